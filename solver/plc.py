@@ -120,7 +120,8 @@ def eps_crit_eq10_printed(delta, kappa, eta):
     f = 4 * PI2 + d**2
     num = ((k - 2 * PI2) ** 2 + PI2 * d**2) + 8 * np.pi**4 * e**2 / f * (2 * (k - 2 * PI2) + d**2 + 2 * np.pi * e**2)
     den = f + 8 * PI2 * e**2 / f * ((4 * PI2 - d**2) - 2 * PI2 * e**2)
-    return 2 * d / k * np.sqrt(num / den)
+    with np.errstate(invalid="ignore"):  # as printed it can go negative: NaN says "no value"
+        return 2 * d / k * np.sqrt(num / den)
 
 
 def eps_crit_eq10_corrected(delta, kappa, eta):
