@@ -1,0 +1,1001 @@
+"""Mass redistribution with CasADi: how much inertia to take off or put on each shaft.
+
+The paper shows that moving inertia between the shafts changes the silent-operation bound
+epsilon_crit, (11)-(13), and that removing mass helps but is limited by structural integrity
+(section 2). This module turns that into a design answer: the inertia changes dI_X, dI_Y
+[kg m^2] that maximise epsilon_crit, or reach a target margin with the least modification, or
+maximise the worst-case margin over an eccentricity tolerance band, under named constraints.
+
+Objective: the exact epsilon_crit of the general two-shaft in-contact linear system
+(``solver.plc``; not the stiff limit, not the misprinted (10)), written as a CasADi expression
+so that IPOPT has exact first and second derivatives::
+
+    epsilon_crit = mean_gap sqrt(w^2 A^2 + 4 delta^2 C^2) / (w sqrt(P Q)),  w = 2 pi
+    mean_gap = 2 pi delta (1 - zeta) / kappa
+
+with A, C, P, Q as in ``solver/plc.py`` (derived: see
+tests/test_optimise.py::test_casadi_epsilon_crit_matches_plc).
+
+Scaling. The decision variables are the relative changes x_i = dI_i / I_i0 (order 1 whatever the
+pump size); the objective is log(epsilon_crit / epsilon_crit0) (order 1, where epsilon_crit itself
+is ~1e-4); the linear total-change row is divided by Ibar0. The design values enter as CasADi
+parameters ``p``, so one NLP is built per problem structure (objective, damping model, which
+constraint rows exist) and reused for every design (``_SOLVERS``), each behind its own lock
+(one IPOPT object called from two threads at once crashes the process).
+
+Non-convexity. In the usual regime (kappa >> 2 pi^2) epsilon_crit ~ c_Y T_p (1/I_X + 1/I_Y)/(2 pi)
+is convex in the inertias, so maximising it over a polytope is non-convex: every vertex can be a
+local maximum (remove from X, or remove from Y). Each solve therefore evaluates the problem on a
+grid in numpy first and starts IPOPT from the best grid point of each distinct basin
+(``n_starts``), keeping the best converged answer.
+
+Rattle constraint (asymptotic, from (22)-(23); not the exact orbit check). Every P(m,1,0) orbit
+with m <= M stays one-sided (never reaches -beta, so no torque reversal) when, to O(delta^2):
+
+* in phase, m odd:   beta > epsilon + pi m^2 delta_Y / (4 (1 - eta^2))          # (22)
+* m even (both):     beta > pi m^2 delta_Y / (4 (1 - eta^2))                   # (22), (23)
+* out of phase, odd: beta > pi m^2 delta_Y / (4 (1 - eta^2)) - epsilon          # (23)
+
+The paper's (22)-(23) are for equal drag (zeta = 0), with delta. For unequal drag, delta is
+replaced by delta_Y = delta (1 - zeta) (derived: in free flight with theta' ~ 2 pi the relative
+acceleration is Phi'' = 4 pi delta_Y / (1 - eta^2), so the flight parabola of length m sinks
+pi delta_Y m^2 / (2 (1 - eta^2)) below +beta; it reduces to (22) at zeta = 0, see
+test_rattle_row_reduces_to_eq22). Since pi delta_Y / (4 (1 - eta^2)) = pi c_Y T_p (1/I_X + 1/I_Y)/8,
+the binding rows are the largest odd m <= M (in phase) and the largest even m <= M; the
+out-of-phase odd row is implied by the in-phase one. The exact check is
+``solver.orbits.rattle_orbits``; when it is available the optimum is verified with it
+(``MassOptimisation.rattle_check``).
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import Any, Iterable, Sequence
+
+import casadi as ca
+import numpy as np
+
+from .errors import DomainError
+from .model import Design
+from .plc import epsilon_crit as _plc_epsilon_crit
+
+TWO_PI = 2.0 * math.pi
+#: Mesh-resonance reference: kappa = 2 pi^2 puts the in-contact natural frequency on the forcing.
+KAPPA_RESONANCE = 2.0 * math.pi**2
+#: Without a removal limit the inertia is kept above this fraction of its design value (the model
+#: needs I > 0). An optimum on this guard means "no optimum": the optimiser would strip the shaft.
+MIN_INERTIA_FRACTION = 1e-3
+#: Cap on relative additions used only to place the grid of starting points when additions are
+#: unbounded (the NLP itself keeps the bound open).
+GRID_ADDITION_CAP = 3.0
+OBJECTIVES = ("max_epsilon_crit", "min_modification", "max_worst_case_margin")
+#: IPOPT return statuses that are an answer ("infeasible") rather than a failure.
+_INFEASIBLE_STATUSES = {"Infeasible_Problem_Detected"}
+_UNBOUNDED_STATUSES = {"Diverging_Iterates"}
+
+_IPOPT_OPTIONS = {
+    "ipopt.print_level": 0,
+    "ipopt.sb": "yes",
+    "ipopt.tol": 1e-10,
+    "ipopt.acceptable_iter": 0,  # never stop at the weaker "acceptable" level
+    "ipopt.max_iter": 200,
+    "ipopt.bound_relax_factor": 0.0,  # bounds are structural limits: honour them exactly
+    "ipopt.mu_strategy": "monotone",  # measured faster than adaptive on these 2-4 variable NLPs
+    "print_time": False,
+    "error_on_fail": False,
+}
+
+# Parameter vector layout (all design values enter the NLP as parameters).
+_P_NAMES = ("inertia_x", "inertia_y", "damping_x", "damping_y", "k_t_tp2", "period",
+            "log_eps_crit0", "inertia_ref", "beta", "m_odd2", "m_even2")
+_P = {name: i for i, name in enumerate(_P_NAMES)}
+
+
+# ---------------------------------------------------------------------------------------------
+# Problem description
+
+
+@dataclass(frozen=True)
+class MassConstraints:
+    """Named, optional constraints of the mass-redistribution problem (``None`` = absent).
+
+    Attributes
+    ----------
+    max_removal_fraction_x, max_removal_fraction_y : float or None
+        Largest inertia that may be removed from the shaft, as a fraction of its design inertia
+        [-], in [0, 1) (structural integrity). Absent: only the domain guard I >= 1e-3 I0.
+    max_addition_x, max_addition_y : float or None
+        Largest inertia that may be added to the shaft [kg m^2], >= 0. Absent: unbounded.
+    total_change_min, total_change_max : float or None
+        Bounds on dI_X + dI_Y [kg m^2]; both 0 is a pure redistribution.
+    kappa_min_factor, kappa_max_factor : float or None
+        Keep kappa >= kappa_min_factor * 2 pi^2 and/or kappa <= kappa_max_factor * 2 pi^2 [-] (away
+        from the mesh resonance kappa = 2 pi^2 at which (7) has its minimum).
+    kappa_avoid_band : (float, float) or None
+        Keep kappa outside (lo * 2 pi^2, hi * 2 pi^2) [-]. A disjunction: both sides are solved
+        and the better one is kept.
+    rattle_m_max : int or None
+        Every P(m,1,0) orbit with m <= rattle_m_max stays one-sided (asymptotic (22)-(23), see the
+        module docstring).
+    """
+
+    max_removal_fraction_x: float | None = None
+    max_removal_fraction_y: float | None = None
+    max_addition_x: float | None = None
+    max_addition_y: float | None = None
+    total_change_min: float | None = None
+    total_change_max: float | None = None
+    kappa_min_factor: float | None = None
+    kappa_max_factor: float | None = None
+    kappa_avoid_band: tuple | None = None
+    rattle_m_max: int | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("max_removal_fraction_x", "max_removal_fraction_y"):
+            v = getattr(self, name)
+            if v is not None and not (math.isfinite(v) and 0.0 <= v < 1.0):
+                raise DomainError(name, v, "must lie in [0, 1)")
+        for name in ("max_addition_x", "max_addition_y"):
+            v = getattr(self, name)
+            if v is not None and not (math.isfinite(v) and v >= 0.0):
+                raise DomainError(name, v, "must be a finite number >= 0 [kg m^2]")
+        for name in ("total_change_min", "total_change_max"):
+            v = getattr(self, name)
+            if v is not None and not math.isfinite(v):
+                raise DomainError(name, v, "must be a finite number [kg m^2]")
+        lo, hi = self.total_change_min, self.total_change_max
+        if lo is not None and hi is not None and lo > hi:
+            raise DomainError("total_change_min", lo, f"must be <= total_change_max = {hi!r}")
+        for name in ("kappa_min_factor", "kappa_max_factor"):
+            v = getattr(self, name)
+            if v is not None and not (math.isfinite(v) and v > 0.0):
+                raise DomainError(name, v, "must be a finite number > 0")
+        lo, hi = self.kappa_min_factor, self.kappa_max_factor
+        if lo is not None and hi is not None and lo > hi:
+            raise DomainError("kappa_min_factor", lo, f"must be <= kappa_max_factor = {hi!r}")
+        if self.kappa_avoid_band is not None:
+            band = tuple(self.kappa_avoid_band)
+            if (len(band) != 2 or not all(math.isfinite(b) and b > 0 for b in band)
+                    or not band[0] < band[1]):
+                raise DomainError("kappa_avoid_band", self.kappa_avoid_band,
+                                  "must be two finite factors 0 < lo < hi")
+            object.__setattr__(self, "kappa_avoid_band", (float(band[0]), float(band[1])))
+        m = self.rattle_m_max
+        if m is not None and (isinstance(m, bool) or int(m) != m or m < 1):
+            raise DomainError("rattle_m_max", m, "must be an integer >= 1")
+
+    def replace(self, **changes) -> "MassConstraints":
+        d = {k: getattr(self, k) for k in self.__dataclass_fields__}
+        d.update(changes)
+        return MassConstraints(**d)
+
+
+@dataclass(frozen=True)
+class ActiveConstraint:
+    """One constraint active at the optimum.
+
+    Attributes
+    ----------
+    name : the constraint's request key (``"max_removal_fraction_x"``, ``"rattle_in_phase_m3"``)
+    side : ``"lower"`` or ``"upper"``: which of its bounds the optimum sits on
+    bound : the bound's value, in the constraint's own unit
+    unit : that unit (``"-"``, ``"kg m^2"``, ``"rad"``)
+    multiplier : d(objective_value)/d(bound) at the optimum: for max_epsilon_crit the gain in
+        epsilon_crit [-] per unit of the bound; for min_modification the change of the least
+        modification [kg m^2]; for max_worst_case_margin the change of the worst-case margin [-].
+        For the rattle rows the bound is beta - epsilon (or beta) and the multiplier is per rad
+        of half backlash beta.
+    """
+
+    name: str
+    side: str
+    bound: float
+    unit: str
+    multiplier: float
+
+
+@dataclass(frozen=True)
+class SolverInfo:
+    """How the optimum was found.
+
+    Attributes
+    ----------
+    status : ``"optimal"``, ``"infeasible"``, ``"not_converged"`` or ``"failed"``. Only an IPOPT
+        ``Solve_Succeeded`` that also passes our own feasibility check is ``"optimal"``.
+    iterations : IPOPT iterations of the start that gave the answer (summed over starts in
+        ``iterations_total``)
+    time : wall time of the whole optimisation [s]
+    starts : number of IPOPT starts
+    return_status : IPOPT's own status string for the reported start
+    message : why, when not optimal
+    """
+
+    status: str
+    iterations: int
+    iterations_total: int
+    time: float
+    starts: int
+    return_status: str
+    message: str = ""
+
+
+@dataclass(frozen=True)
+class MassOptimisation:
+    """Result of :func:`optimise_mass`.
+
+    Attributes
+    ----------
+    status : ``"optimal"``, ``"infeasible"``, ``"not_converged"`` or ``"failed"`` (= solver.status)
+    objective : which objective was solved
+    design : the design as given
+    design_optimised : the design with the optimal inertias (and scaled damping if asked); None
+        unless optimal
+    delta_inertia_x, delta_inertia_y : inertia changes dI_X, dI_Y [kg m^2] (None unless optimal)
+    epsilon_crit_before, epsilon_crit_after : exact critical eccentricity [rad] (non-dimensional)
+    eccentricity_crit_before, eccentricity_crit_after : the same at the pitch line [m]
+    margin_before, margin_after : epsilon_crit / epsilon at the design eccentricity [-] (inf if 0)
+    worst_case_margin_before, worst_case_margin_after : min of epsilon_crit / epsilon over the
+        eccentricity band [-] (max_worst_case_margin only)
+    objective_value : epsilon_crit [-], the modification sum |dI| [kg m^2], or the worst-case
+        margin [-], at the optimum
+    active_constraints : the constraints active at the optimum with their multipliers
+    rattle_check : exact check of the optimum with ``solver.orbits.rattle_orbits`` when the rattle
+        constraint was asked and that module is available, else None
+    solver : :class:`SolverInfo`
+    """
+
+    status: str
+    objective: str
+    design: Design
+    design_optimised: Design | None
+    delta_inertia_x: float | None
+    delta_inertia_y: float | None
+    epsilon_crit_before: float
+    epsilon_crit_after: float | None
+    eccentricity_crit_before: float
+    eccentricity_crit_after: float | None
+    margin_before: float
+    margin_after: float | None
+    worst_case_margin_before: float | None
+    worst_case_margin_after: float | None
+    objective_value: float | None
+    active_constraints: tuple = ()
+    rattle_check: dict | None = None
+    solver: SolverInfo = field(default=None)  # type: ignore[assignment]
+
+
+# ---------------------------------------------------------------------------------------------
+# epsilon_crit as a CasADi expression and as numpy (same algebra)
+
+
+def _log_epsilon_crit(ix, iy, cx, cy, k_t_tp2, tp, lib):
+    """log epsilon_crit of the general in-contact system from dimensional quantities.
+
+    ``lib`` is ``casadi`` or ``numpy``. Differences 1 +- eta, 1 - eta^2, 1 - zeta^2 and
+    1 - eta zeta are formed from the inertias and drags directly, so nothing nearly equal is
+    subtracted (derived from (5) and its mirror for zeta; see test_casadi_epsilon_crit_matches_plc).
+    """
+    w = TWO_PI
+    isum, csum = ix + iy, cx + cy
+    ibar = 0.5 * isum
+    delta = 0.5 * csum * tp / ibar                       # physics.md: cbar T_p / Ibar
+    kappa = k_t_tp2 / ibar                               # physics.md: k r^2 T_p^2 / Ibar
+    one_p_eta, one_m_eta = ix / ibar, iy / ibar          # (5)
+    one_m_eta2 = 4.0 * ix * iy / isum**2                 # (5): 1 - eta^2
+    one_m_zeta2 = 4.0 * cx * cy / csum**2                # derived: mirror of (5)
+    one_m_eta_zeta = 2.0 * (ix * cy + iy * cx) / (isum * csum)  # derived: 1 - eta zeta
+    dx, dy = cx * tp / ibar, cy * tp / ibar              # delta (1 + zeta), delta (1 - zeta)
+    a_ = 2.0 * kappa - w**2 * one_m_eta2 + delta**2 * one_m_zeta2   # derived: plc.py, A
+    c_ = kappa - w**2 * one_m_eta_zeta                              # derived: plc.py, C
+    p_ = w**2 * one_p_eta**2 + dx**2                                # derived: plc.py, P
+    q_ = w**2 * one_m_eta**2 + dy**2                                # derived: plc.py, Q
+    log_gap = lib.log(TWO_PI * dy / kappa)               # derived: plc.py, mean_gap
+    return (log_gap + 0.5 * lib.log(w**2 * a_**2 + 4.0 * delta**2 * c_**2)
+            - math.log(w) - 0.5 * lib.log(p_) - 0.5 * lib.log(q_))
+
+
+def casadi_epsilon_crit(design: Design, scale_damping: bool = False) -> ca.Function:
+    """CasADi function (dI_X, dI_Y) [kg m^2] -> exact epsilon_crit [rad] of the modified design.
+
+    Used by the tests to check the NLP's algebra against :func:`solver.plc.epsilon_crit`.
+    """
+    d = ca.SX.sym("dI", 2)
+    ix, iy, cx, cy = _modified(design.inertia_x, design.inertia_y, design.damping_x,
+                               design.damping_y, d[0] / design.inertia_x,
+                               d[1] / design.inertia_y, scale_damping)
+    kt = design.mesh_stiffness * design.pitch_radius**2 * float(design.period) ** 2
+    ec = ca.exp(_log_epsilon_crit(ix, iy, cx, cy, kt, float(design.period), ca))
+    return ca.Function("epsilon_crit", [d], [ec])
+
+
+def _modified(ix0, iy0, cx0, cy0, xx, xy, scale_damping):
+    """Inertias and drags after relative inertia changes xx, xy (drag optionally scaled with them)."""
+    ix, iy = ix0 * (1 + xx), iy0 * (1 + xy)
+    if scale_damping:
+        return ix, iy, cx0 * (1 + xx), cy0 * (1 + xy)
+    return ix, iy, cx0, cy0
+
+
+def _rattle_ratio(ix, iy, cy, tp, beta, m2):
+    """pi m^2 delta_Y / (4 (1 - eta^2)) / beta = pi m^2 c_Y T_p (1/I_X + 1/I_Y) / (8 beta).
+
+    # (22)-(23), with delta -> delta_Y (derived, see module docstring and
+    # test_rattle_row_reduces_to_eq22)
+    """
+    return math.pi * m2 * cy * tp * (1.0 / ix + 1.0 / iy) / (8.0 * beta)
+
+
+# ---------------------------------------------------------------------------------------------
+# NLP construction and cache
+
+
+@dataclass(frozen=True)
+class _Structure:
+    objective: str
+    scale_damping: bool
+    total_row: bool
+    rattle_odd: bool
+    rattle_even: bool
+
+
+class _Built:
+    """One IPOPT solver for one problem structure, with its lock and row layout."""
+
+    def __init__(self, s: _Structure):
+        self.structure = s
+        self.lock = threading.Lock()
+        p = ca.SX.sym("p", len(_P_NAMES))
+        pv = {name: p[i] for i, name in enumerate(_P_NAMES)}
+        if s.objective == "min_modification":
+            z = ca.SX.sym("z", 4)              # a_X, a_Y, b_X, b_Y >= 0; x = a - b
+            xx, xy = z[0] - z[2], z[1] - z[3]
+        elif s.objective == "max_worst_case_margin":
+            z = ca.SX.sym("z", 3)              # x_X, x_Y, tau (log worst margin, shifted)
+            xx, xy = z[0], z[1]
+        else:
+            z = ca.SX.sym("z", 2)
+            xx, xy = z[0], z[1]
+        ix, iy, cx, cy = _modified(pv["inertia_x"], pv["inertia_y"], pv["damping_x"],
+                                   pv["damping_y"], xx, xy, s.scale_damping)
+        log_ratio = _log_epsilon_crit(ix, iy, cx, cy, pv["k_t_tp2"], pv["period"], ca) \
+            - pv["log_eps_crit0"]
+        rows, names = [], []
+        if s.total_row:
+            rows.append((pv["inertia_x"] * xx + pv["inertia_y"] * xy) / pv["inertia_ref"])
+            names.append("total")
+        if s.objective == "max_epsilon_crit":
+            f = -log_ratio
+        elif s.objective == "min_modification":
+            f = (pv["inertia_x"] * (z[0] + z[2]) + pv["inertia_y"] * (z[1] + z[3])) \
+                / pv["inertia_ref"]
+            rows.append(log_ratio)
+            names.append("target")
+        else:
+            f = -z[2]
+            rows += [log_ratio - z[2], log_ratio - z[2]]
+            names += ["band_lo", "band_hi"]
+        if s.rattle_odd:
+            rows.append(_rattle_ratio(ix, iy, cy, pv["period"], pv["beta"], pv["m_odd2"]))
+            names.append("rattle_odd")
+        if s.rattle_even:
+            rows.append(_rattle_ratio(ix, iy, cy, pv["period"], pv["beta"], pv["m_even2"]))
+            names.append("rattle_even")
+        self.nz = z.numel()
+        self.rows = names
+        g = ca.vertcat(*rows) if rows else ca.SX(0, 1)
+        self.solver = ca.nlpsol("mass_" + s.objective, "ipopt",
+                                {"x": z, "p": p, "f": f, "g": g}, dict(_IPOPT_OPTIONS))
+
+    def solve(self, **kw):
+        with self.lock:
+            out = self.solver(**kw)
+            stats = self.solver.stats()
+        return ({k: np.asarray(v, dtype=float).ravel() for k, v in out.items()},
+                {"return_status": stats.get("return_status", "unknown"),
+                 "success": bool(stats.get("success", False)),
+                 "iter_count": int(stats.get("iter_count", -1))})
+
+
+_SOLVERS: dict = {}
+_SOLVERS_LOCK = threading.Lock()
+
+
+def _solver_for(s: _Structure) -> _Built:
+    with _SOLVERS_LOCK:
+        built = _SOLVERS.get(s)
+        if built is None:
+            built = _SOLVERS[s] = _Built(s)
+        return built
+
+
+# ---------------------------------------------------------------------------------------------
+# One problem instance: bounds, grid of starts, evaluation in numpy
+
+
+def _check_objective(objective, target_margin, epsilon_range):
+    if objective not in OBJECTIVES:
+        raise DomainError("objective", objective, f"must be one of {', '.join(OBJECTIVES)}")
+    if objective == "min_modification":
+        if target_margin is None:
+            raise DomainError("target_margin", None, "is required for min_modification")
+        if not (math.isfinite(target_margin) and target_margin > 0):
+            raise DomainError("target_margin", target_margin, "must be a finite number > 0")
+    if objective == "max_worst_case_margin":
+        if epsilon_range is None or len(epsilon_range) != 2:
+            raise DomainError("epsilon_range", epsilon_range,
+                              "must be [epsilon_min, epsilon_max] for max_worst_case_margin")
+        lo, hi = (float(v) for v in epsilon_range)
+        if not (math.isfinite(lo) and math.isfinite(hi) and 0 <= lo <= hi and hi > 0):
+            raise DomainError("epsilon_range", list(epsilon_range),
+                              "must satisfy 0 <= epsilon_min <= epsilon_max, epsilon_max > 0")
+
+
+class _Instance:
+    """Bounds, parameters and numpy evaluation of one design's problem."""
+
+    def __init__(self, design: Design, cons: MassConstraints, objective: str,
+                 target_margin, epsilon_range, scale_damping: bool):
+        self.design, self.cons, self.objective = design, cons, objective
+        self.scale_damping = scale_damping
+        d = design
+        self.ix0, self.iy0 = float(d.inertia_x), float(d.inertia_y)
+        self.cx0, self.cy0 = float(d.damping_x), float(d.damping_y)
+        self.tp = float(d.period)
+        self.kt = float(d.mesh_stiffness) * float(d.pitch_radius) ** 2 * self.tp**2
+        self.iref = 0.5 * (self.ix0 + self.iy0)
+        self.r = float(d.pitch_radius)
+        self.beta = float(d.backlash) / (2.0 * self.r)
+        self.eps = float(d.eccentricity) / self.r
+        self.log_ec0 = float(_log_epsilon_crit(self.ix0, self.iy0, self.cx0, self.cy0,
+                                               self.kt, self.tp, np))
+        self.target_margin = target_margin
+        self.eps_band = tuple(float(v) for v in epsilon_range) if epsilon_range else None
+
+        # variable box on x = dI / I0 (removal -> lower, addition -> upper)
+        self.guard = [cons.max_removal_fraction_x is None, cons.max_removal_fraction_y is None]
+        rem = [cons.max_removal_fraction_x, cons.max_removal_fraction_y]
+        add = [cons.max_addition_x, cons.max_addition_y]
+        i0 = [self.ix0, self.iy0]
+        self.x_lo = np.array([-(1.0 - MIN_INERTIA_FRACTION) if r is None else -r for r in rem])
+        self.x_hi = np.array([np.inf if a is None else a / i for a, i in zip(add, i0)])
+
+        # the one linear row s = dI_X + dI_Y [kg m^2]: total-change bounds and the kappa band
+        # (kappa = k r^2 T_p^2 / Ibar depends on the inertias only through their sum)
+        lo_src = [("total_change_min", cons.total_change_min)]
+        hi_src = [("total_change_max", cons.total_change_max)]
+        if cons.kappa_min_factor is not None:    # kappa >= f 2 pi^2  <=>  s <= 2 K/(f 2pi^2) - sum
+            hi_src.append(("kappa_min_factor", self._s_of_kappa_factor(cons.kappa_min_factor)))
+        if cons.kappa_max_factor is not None:
+            lo_src.append(("kappa_max_factor", self._s_of_kappa_factor(cons.kappa_max_factor)))
+        lo_src = [(n, v) for n, v in lo_src if v is not None]
+        hi_src = [(n, v) for n, v in hi_src if v is not None]
+        self.s_lo = max(lo_src, key=lambda t: t[1]) if lo_src else None
+        self.s_hi = min(hi_src, key=lambda t: t[1]) if hi_src else None
+
+        # rattle rows: largest odd and largest even m <= M
+        m = cons.rattle_m_max
+        self.m_odd = None if m is None else (m if m % 2 else m - 1)
+        self.m_even = None if m is None or m < 2 else (m if m % 2 == 0 else m - 1)
+        eps_r = self.eps_band[1] if self.eps_band else self.eps
+        self.rattle_odd_rhs = 1.0 - eps_r / self.beta       # # (22): beta - epsilon, over beta
+        self.structure = _Structure(
+            objective=objective, scale_damping=scale_damping,
+            total_row=self.s_lo is not None or self.s_hi is not None,
+            rattle_odd=self.m_odd is not None, rattle_even=self.m_even is not None)
+
+    def _s_of_kappa_factor(self, factor):
+        return 2.0 * self.kt / (factor * KAPPA_RESONANCE) - (self.ix0 + self.iy0)
+
+    # -- numpy evaluation on arrays of x = (xx, xy) ---------------------------------------
+    def log_ratio(self, xx, xy):
+        ix, iy, cx, cy = _modified(self.ix0, self.iy0, self.cx0, self.cy0, xx, xy,
+                                   self.scale_damping)
+        with np.errstate(all="ignore"):
+            return _log_epsilon_crit(ix, iy, cx, cy, self.kt, self.tp, np) - self.log_ec0
+
+    def rattle_ratio(self, xx, xy, m):
+        ix, iy, cx, cy = _modified(self.ix0, self.iy0, self.cx0, self.cy0, xx, xy,
+                                   self.scale_damping)
+        return _rattle_ratio(ix, iy, cy, self.tp, self.beta, m * m)
+
+    def violation(self, xx, xy, tol=0.0):
+        """Largest constraint violation (scaled) at x; the box is assumed to hold."""
+        v = np.zeros(np.broadcast(xx, xy).shape)
+        s = (self.ix0 * xx + self.iy0 * xy) / self.iref
+        if self.s_lo is not None:
+            v = np.maximum(v, self.s_lo[1] / self.iref - s)
+        if self.s_hi is not None:
+            v = np.maximum(v, s - self.s_hi[1] / self.iref)
+        if self.objective == "min_modification":
+            v = np.maximum(v, self.target_lb - self.log_ratio(xx, xy))
+        if self.m_odd is not None:
+            v = np.maximum(v, self.rattle_ratio(xx, xy, self.m_odd) - self.rattle_odd_rhs)
+        if self.m_even is not None:
+            v = np.maximum(v, self.rattle_ratio(xx, xy, self.m_even) - 1.0)
+        return v
+
+    @property
+    def target_lb(self):
+        """log(target epsilon / epsilon_crit0): the margin row's lower bound (-inf if epsilon = 0)."""
+        if self.eps == 0:
+            return -np.inf
+        return math.log(self.target_margin * self.eps) - self.log_ec0
+
+    def merit(self, xx, xy):
+        """Objective to minimise, in the NLP's scaling, evaluated in numpy."""
+        if self.objective == "min_modification":
+            return (self.ix0 * np.abs(xx) + self.iy0 * np.abs(xy)) / self.iref
+        return -self.log_ratio(xx, xy)   # worst-case margin: -tau, with tau = log_ratio at best
+
+    # -- starting points ----------------------------------------------------------------------
+    def starts(self, n_starts: int, n_grid: int = 25):
+        """Starting points: the best grid point of each distinct basin that might hold the optimum.
+
+        Feasible grid points are ranked by merit (else by least violation). A discrete local
+        minimum of the grid is a basin; a further basin is started only if its grid value, less
+        the largest change to a grid neighbour (a bound on how much better its true minimum can
+        be), still beats the best grid value. A total-change equality (both bounds equal, e.g.
+        a pure redistribution) has no interior, so its grid is laid along the line instead.
+        """
+        hi = np.minimum(self.x_hi, GRID_ADDITION_CAP)
+        equality = (self.s_lo is not None and self.s_hi is not None
+                    and self.s_hi[1] - self.s_lo[1] <= 1e-12 * self.iref)
+        if equality:
+            s = self.s_lo[1]
+            # x_X range for which x_Y = (s - I_X0 x_X) / I_Y0 stays in its box
+            lo_x = max(self.x_lo[0], (s - self.iy0 * hi[1]) / self.ix0)
+            hi_x = min(hi[0], (s - self.iy0 * self.x_lo[1]) / self.ix0)
+            if lo_x > hi_x:
+                return [(0.0, 0.0)], False
+            gx = np.linspace(lo_x, hi_x, 8 * n_grid + 1)
+            gy = np.clip((s - self.ix0 * gx) / self.iy0, self.x_lo[1], hi[1])
+        else:
+            axes = [np.unique(np.concatenate([np.linspace(lo, h, n_grid),
+                                              [0.0] if lo <= 0 <= h else []]))
+                    for lo, h in zip(self.x_lo, hi)]
+            gx, gy = np.meshgrid(*axes, indexing="ij")
+        viol = self.violation(gx, gy)
+        merit = self.merit(gx, gy)
+        viol = np.where(np.isfinite(merit), viol, np.inf)
+        feasible = viol <= (1e-12 if equality else 0.0)
+        score = np.where(feasible, merit, np.inf) if feasible.any() else viol
+        minima, spread = _grid_minima(score)
+        if minima.size == 0:
+            return [(0.0, 0.0)], bool(feasible.any())
+        flat, fx, fy = score.ravel(), gx.ravel(), gy.ravel()
+        best = flat[minima[0]]
+        picks, seen = [], []
+        for k in minima:
+            val = flat[k]
+            if len(picks) == n_starts or (picks and val - spread[k] >= best):
+                break
+            if any(abs(val - v) <= 1e-12 * max(1.0, abs(v)) for v in seen):
+                continue  # a plateau of equal grid minima is one basin
+            seen.append(val)
+            picks.append((float(fx[k]), float(fy[k])))
+        return picks, bool(feasible.any())
+
+    # -- NLP arrays -----------------------------------------------------------------------------
+    def params(self):
+        p = np.zeros(len(_P_NAMES))
+        p[_P["inertia_x"]], p[_P["inertia_y"]] = self.ix0, self.iy0
+        p[_P["damping_x"]], p[_P["damping_y"]] = self.cx0, self.cy0
+        p[_P["k_t_tp2"]], p[_P["period"]] = self.kt, self.tp
+        p[_P["log_eps_crit0"]], p[_P["inertia_ref"]] = self.log_ec0, self.iref
+        p[_P["beta"]] = self.beta
+        p[_P["m_odd2"]] = (self.m_odd or 0) ** 2
+        p[_P["m_even2"]] = (self.m_even or 0) ** 2
+        return p
+
+    def bounds(self, rows):
+        if self.objective == "min_modification":
+            lbx = np.zeros(4)
+            ubx = np.concatenate([self.x_hi, -self.x_lo])
+        elif self.objective == "max_worst_case_margin":
+            lbx = np.concatenate([self.x_lo, [-np.inf]])
+            ubx = np.concatenate([self.x_hi, [np.inf]])
+        else:
+            lbx, ubx = self.x_lo.copy(), self.x_hi.copy()
+        lbg, ubg = [], []
+        for r in rows:
+            if r == "total":
+                lbg.append(-np.inf if self.s_lo is None else self.s_lo[1] / self.iref)
+                ubg.append(np.inf if self.s_hi is None else self.s_hi[1] / self.iref)
+            elif r == "target":
+                lbg.append(self.target_lb)
+                ubg.append(np.inf)
+            elif r in ("band_lo", "band_hi"):
+                e = self.eps_band[0] if r == "band_lo" else self.eps_band[1]
+                lbg.append(-np.inf if e == 0 else math.log(e / self.eps_band[1]))
+                ubg.append(np.inf)
+            elif r == "rattle_odd":
+                lbg.append(-np.inf)
+                ubg.append(self.rattle_odd_rhs)
+            elif r == "rattle_even":
+                lbg.append(-np.inf)
+                ubg.append(1.0)
+        return lbx, ubx, np.array(lbg), np.array(ubg)
+
+    def z0(self, xx, xy):
+        if self.objective == "min_modification":
+            return np.array([max(xx, 0), max(xy, 0), max(-xx, 0), max(-xy, 0)])
+        if self.objective == "max_worst_case_margin":
+            return np.array([xx, xy, float(self.log_ratio(xx, xy))])
+        return np.array([xx, xy])
+
+    def x_of_z(self, z):
+        if self.objective == "min_modification":
+            return z[0] - z[2], z[1] - z[3]
+        return z[0], z[1]
+
+    def design_at(self, xx, xy) -> Design:
+        ix, iy, cx, cy = _modified(self.ix0, self.iy0, self.cx0, self.cy0, xx, xy,
+                                   self.scale_damping)
+        return self.design.replace(inertia_x=ix, inertia_y=iy, damping_x=cx, damping_y=cy)
+
+
+def _grid_minima(score: np.ndarray):
+    """Flat indices of the discrete local minima of ``score`` (any ndim), best first, and the
+    largest |score change| to a finite neighbour at every point."""
+    nd = score.ndim
+    padded = np.pad(score, 1, constant_values=np.inf)
+    neigh = []
+    for off in np.ndindex(*(3,) * nd):
+        if all(o == 1 for o in off):
+            continue
+        neigh.append(padded[tuple(slice(o, o + n) for o, n in zip(off, score.shape))])
+    neigh = np.stack(neigh)
+    is_min = (score <= neigh.min(axis=0)) & np.isfinite(score)
+    with np.errstate(invalid="ignore"):
+        diff = np.where(np.isfinite(neigh), np.abs(neigh - score), 0.0)
+    spread = diff.max(axis=0).ravel()
+    idx = np.flatnonzero(is_min.ravel())
+    return idx[np.argsort(score.ravel()[idx], kind="stable")], spread
+
+
+# ---------------------------------------------------------------------------------------------
+# Public entry points
+
+
+def optimise_mass(design: Design, constraints: MassConstraints | dict | None = None,
+                  objective: str = "max_epsilon_crit", *, target_margin: float | None = None,
+                  epsilon_range: Sequence[float] | None = None, scale_damping: bool = False,
+                  n_starts: int = 3, verify_rattle: bool = True) -> MassOptimisation:
+    """Optimal inertia changes dI_X, dI_Y [kg m^2] for one design.
+
+    Parameters
+    ----------
+    design : Design
+        The pump design (scalar fields).
+    constraints : MassConstraints or dict, optional
+        Named constraints (see :class:`MassConstraints`); a dict is passed to it.
+    objective : {"max_epsilon_crit", "min_modification", "max_worst_case_margin"}
+        (a) maximise epsilon_crit; (b) least modification |dI_X| + |dI_Y| [kg m^2] reaching
+        epsilon_crit / epsilon >= ``target_margin`` (split variables dI = I0 (a - b), a, b >= 0,
+        so the objective is smooth); (c) maximise the worst-case margin min epsilon_crit / epsilon
+        over ``epsilon_range`` in epigraph form (t <= epsilon_crit / epsilon at both band ends;
+        the margin is monotone in epsilon, so the ends suffice). Since epsilon_crit does not
+        depend on epsilon, (c) has the optimum of (a) unless a rattle row (evaluated at
+        epsilon_max, its worst end) is present: then it is (a) with the band's robust rattle row
+        (see test_worst_case_margin_reduces_to_max_epsilon_crit).
+    target_margin : float, optional
+        Required margin epsilon_crit / epsilon [-] for min_modification, > 0.
+    epsilon_range : (float, float), optional
+        Eccentricity band [epsilon_min, epsilon_max] [rad] (as ``epsilon`` = e / r) for
+        max_worst_case_margin.
+    scale_damping : bool
+        Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); default: drag as designed.
+    n_starts : int
+        Largest number of IPOPT starts (one per basin found on the grid).
+    verify_rattle : bool
+        Check the optimum with the exact ``solver.orbits.rattle_orbits`` when the rattle
+        constraint is present and that function is available.
+
+    Returns
+    -------
+    MassOptimisation
+        ``status`` "optimal", "infeasible" (no feasible point, or no optimum inside the model's
+        domain), "not_converged" or "failed"; an unconverged solve is never reported optimal.
+
+    Raises
+    ------
+    DomainError
+        Bad constraints (removal fraction outside [0, 1), lower > upper, ...), a bad objective,
+        target or band.
+    """
+    t0 = time.perf_counter()
+    if not isinstance(design, Design):
+        design = Design(**design)
+    cons = _as_constraints(constraints)
+    _check_objective(objective, target_margin, epsilon_range)
+    if np.ndim(design.inertia_x) != 0:
+        raise DomainError("design", "array", "optimise_mass takes one design; use optimise_mass_batch")
+    if cons.kappa_avoid_band is not None:
+        return _solve_avoid_band(design, cons, objective, target_margin, epsilon_range,
+                                 scale_damping, n_starts, verify_rattle, t0)
+    inst = _Instance(design, cons, objective, target_margin, epsilon_range, scale_damping)
+    return _solve(inst, n_starts, verify_rattle, t0)
+
+
+def optimise_mass_batch(designs: Iterable[Design | dict], constraints=None,
+                        objective: str = "max_epsilon_crit", **kw) -> list[MassOptimisation]:
+    """:func:`optimise_mass` for many designs with the same constraints and objective.
+
+    The NLP of the problem structure is built once and reused for every design (the design
+    values are its parameters). A design outside the domain raises DomainError for that design
+    only when ``errors="raise"`` (default); with ``errors="return"`` its slot holds the exception.
+    """
+    errors = kw.pop("errors", "raise")
+    out = []
+    for d in designs:
+        try:
+            out.append(optimise_mass(d if isinstance(d, Design) else Design(**d), constraints,
+                                     objective, **kw))
+        except DomainError as exc:
+            if errors != "return":
+                raise
+            out.append(exc)
+    return out
+
+
+def _as_constraints(constraints) -> MassConstraints:
+    if constraints is None:
+        return MassConstraints()
+    if isinstance(constraints, MassConstraints):
+        return constraints
+    unknown = set(constraints) - set(MassConstraints.__dataclass_fields__)
+    if unknown:
+        name = sorted(unknown)[0]
+        raise DomainError(f"constraints.{name}", constraints[name], "is not a known constraint")
+    return MassConstraints(**{k: v for k, v in constraints.items() if v is not None})
+
+
+def _solve_avoid_band(design, cons, objective, target_margin, epsilon_range, scale_damping,
+                      n_starts, verify_rattle, t0):
+    """kappa outside (lo, hi) 2 pi^2 is a disjunction: solve kappa <= lo and kappa >= hi, keep the better."""
+    lo, hi = cons.kappa_avoid_band
+    branches = []
+    below = cons.replace(kappa_avoid_band=None, kappa_max_factor=min(
+        lo, cons.kappa_max_factor if cons.kappa_max_factor is not None else lo))
+    above = cons.replace(kappa_avoid_band=None, kappa_min_factor=max(
+        hi, cons.kappa_min_factor if cons.kappa_min_factor is not None else hi))
+    for c in (below, above):
+        if c.kappa_min_factor is not None and c.kappa_max_factor is not None \
+                and c.kappa_min_factor > c.kappa_max_factor:
+            continue  # this side of the band is excluded by the other kappa limits
+        inst = _Instance(design, c, objective, target_margin, epsilon_range, scale_damping)
+        branches.append(_solve(inst, n_starts, verify_rattle, t0))
+    optimal = [b for b in branches if b.status == "optimal"]
+    if optimal:
+        sign = 1.0 if objective == "min_modification" else -1.0
+        best = min(optimal, key=lambda b: sign * b.objective_value)
+    else:
+        best = branches[0] if branches else None
+        if best is None:
+            raise DomainError("kappa_avoid_band", cons.kappa_avoid_band,
+                              "excludes every kappa allowed by kappa_min_factor/kappa_max_factor")
+    # the band's own bound is reported under its name
+    renamed = tuple(
+        ActiveConstraint("kappa_avoid_band", a.side, a.bound, a.unit, a.multiplier)
+        if a.name in ("kappa_min_factor", "kappa_max_factor") and a.bound in (lo, hi) else a
+        for a in best.active_constraints)
+    info = best.solver
+    info = SolverInfo(info.status, info.iterations,
+                      sum(b.solver.iterations_total for b in branches),
+                      time.perf_counter() - t0, sum(b.solver.starts for b in branches),
+                      info.return_status, info.message)
+    return _replace(best, active_constraints=renamed, solver=info)
+
+
+def _replace(res: MassOptimisation, **changes) -> MassOptimisation:
+    d = {k: getattr(res, k) for k in res.__dataclass_fields__}
+    d.update(changes)
+    return MassOptimisation(**d)
+
+
+def _before(inst: _Instance):
+    ec0 = math.exp(inst.log_ec0)
+    margin0 = ec0 / inst.eps if inst.eps > 0 else math.inf
+    wc0 = ec0 / inst.eps_band[1] if inst.eps_band else None
+    return ec0, margin0, wc0
+
+
+def _answer(inst, status, t0, iters=0, iters_total=0, starts=0, ret="", msg="", **after):
+    ec0, m0, wc0 = _before(inst)
+    info = SolverInfo(status, iters, iters_total, time.perf_counter() - t0, starts, ret, msg)
+    base = dict(status=status, objective=inst.objective, design=inst.design,
+                design_optimised=None, delta_inertia_x=None, delta_inertia_y=None,
+                epsilon_crit_before=ec0, epsilon_crit_after=None,
+                eccentricity_crit_before=ec0 * inst.r, eccentricity_crit_after=None,
+                margin_before=m0, margin_after=None, worst_case_margin_before=wc0,
+                worst_case_margin_after=None, objective_value=None, solver=info)
+    base.update(after)
+    return MassOptimisation(**base)
+
+
+def _linear_infeasibility(inst: _Instance) -> str:
+    """Reason the box and the linear row alone have no feasible point ('' if they have one)."""
+    lo_box = inst.ix0 * inst.x_lo[0] + inst.iy0 * inst.x_lo[1]
+    hi_box = inst.ix0 * inst.x_hi[0] + inst.iy0 * inst.x_hi[1]
+    if inst.s_lo is not None and inst.s_lo[1] > hi_box:
+        return f"{inst.s_lo[0]} needs dI_X + dI_Y >= {inst.s_lo[1]:.6g} kg m^2; the addition " \
+               f"limits allow at most {hi_box:.6g}"
+    if inst.s_hi is not None and inst.s_hi[1] < lo_box:
+        return f"{inst.s_hi[0]} needs dI_X + dI_Y <= {inst.s_hi[1]:.6g} kg m^2; the removal " \
+               f"limits allow at least {lo_box:.6g}"
+    if inst.s_lo is not None and inst.s_hi is not None and inst.s_lo[1] > inst.s_hi[1]:
+        return f"{inst.s_lo[0]} and {inst.s_hi[0]} leave no total inertia change"
+    if inst.m_odd is not None and inst.rattle_odd_rhs <= 0:
+        return "rattle row (22) needs beta > epsilon, which no mass change can give"
+    return ""
+
+
+def _solve(inst: _Instance, n_starts: int, verify_rattle: bool, t0: float) -> MassOptimisation:
+    reason = _linear_infeasibility(inst)
+    if reason:
+        return _answer(inst, "infeasible", t0, msg=reason)
+    built = _solver_for(inst.structure)
+    p = inst.params()
+    lbx, ubx, lbg, ubg = inst.bounds(built.rows)
+    starts, grid_feasible = inst.starts(max(1, n_starts))
+    runs = []
+    for xx, xy in starts:
+        z0 = np.clip(inst.z0(xx, xy), lbx, ubx)
+        try:
+            out, st = built.solve(x0=z0, p=p, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
+        except RuntimeError as exc:  # evaluation error inside CasADi
+            runs.append((None, {"return_status": f"error: {exc}", "success": False,
+                                "iter_count": 0}))
+            continue
+        runs.append((out, st))
+    iters_total = sum(max(st["iter_count"], 0) for _, st in runs)
+    good = []
+    for out, st in runs:
+        if out is None or not st["success"] or st["return_status"] != "Solve_Succeeded":
+            continue
+        xx, xy = inst.x_of_z(out["x"])
+        if inst.violation(xx, xy) > 1e-7 or np.any(out["x"] < lbx - 1e-7) \
+                or np.any(out["x"] > ubx + 1e-7):
+            continue
+        good.append((float(out["f"][0]), out, st))
+    if not good:
+        statuses = [st["return_status"] for _, st in runs]
+        iters = runs[0][1]["iter_count"] if runs else 0
+        if all(s in _INFEASIBLE_STATUSES for s in statuses) and not grid_feasible:
+            return _answer(inst, "infeasible", t0, iters, iters_total, len(runs), statuses[0],
+                           "no feasible point: IPOPT converged to a point of least "
+                           "infeasibility from every start, and no grid point is feasible")
+        if any(s in _UNBOUNDED_STATUSES for s in statuses):
+            return _answer(inst, "infeasible", t0, iters, iters_total, len(runs), statuses[0],
+                           "unbounded: the iterates diverged (no optimum)")
+        failed = any(s.startswith("error") for s in statuses)
+        return _answer(inst, "failed" if failed else "not_converged", t0, iters, iters_total,
+                       len(runs), ", ".join(sorted(set(statuses))),
+                       "IPOPT did not converge from any start")
+    f, out, st = min(good, key=lambda t: t[0])
+    xx, xy = (float(v) for v in inst.x_of_z(out["x"]))
+    on_guard = [("x", "y")[i] for i in range(2)
+                if inst.guard[i] and (xx, xy)[i] <= inst.x_lo[i] + 1e-6]
+    if on_guard:
+        return _answer(inst, "infeasible", t0, st["iter_count"], iters_total, len(runs),
+                       st["return_status"],
+                       f"unbounded: the optimum strips shaft {on_guard[0].upper()} to the "
+                       f"domain guard I >= {MIN_INERTIA_FRACTION} I0; give "
+                       f"max_removal_fraction_{on_guard[0]}")
+    return _optimal(inst, built, out, st, xx, xy, iters_total, len(runs), verify_rattle, t0)
+
+
+def _objective_value(inst: _Instance, f: float):
+    """Objective quantity Q from the NLP's f, and dQ/df (for converting multipliers)."""
+    if inst.objective == "max_epsilon_crit":
+        q = math.exp(inst.log_ec0 - f)                       # f = -log(ec/ec0)
+        return q, -q
+    if inst.objective == "min_modification":
+        return f * inst.iref, inst.iref                      # f = sum I0 |x| / Iref
+    q = math.exp(inst.log_ec0 - f) / inst.eps_band[1]        # f = -tau, t = ec0 e^tau / eps_hi
+    return q, -q
+
+
+def _optimal(inst, built, out, st, xx, xy, iters_total, starts, verify_rattle, t0):
+    f = float(out["f"][0])
+    _, dq_df = _objective_value(inst, f)
+    active = _active_constraints(inst, built, out, dq_df)
+    opt = inst.design_at(xx, xy)
+    ec = float(_plc_epsilon_crit(opt.to_model()))
+    margin = ec / inst.eps if inst.eps > 0 else math.inf
+    wc = ec / inst.eps_band[1] if inst.eps_band else None
+    rattle = _rattle_check(inst, opt) if (verify_rattle and inst.m_odd is not None) else None
+    return _answer(inst, "optimal", t0, st["iter_count"], iters_total, starts,
+                   st["return_status"], design_optimised=opt,
+                   delta_inertia_x=float(opt.inertia_x) - inst.ix0,
+                   delta_inertia_y=float(opt.inertia_y) - inst.iy0,
+                   epsilon_crit_after=ec, eccentricity_crit_after=ec * inst.r,
+                   margin_after=margin, worst_case_margin_after=wc,
+                   objective_value=(abs(float(opt.inertia_x) - inst.ix0)
+                                    + abs(float(opt.inertia_y) - inst.iy0)
+                                    if inst.objective == "min_modification"
+                                    else (wc if wc is not None else ec)),
+                   active_constraints=tuple(active), rattle_check=rattle)
+
+
+def _active_constraints(inst: _Instance, built: _Built, out, dq_df, tol=1e-6):
+    """Active bounds with dQ/d(bound) = dQ/df * df/d(nlp bound) * d(nlp bound)/d(bound).
+
+    CasADi's multipliers make the Lagrangian f + lam_x' x + lam_g' g stationary, with lam > 0
+    on an active upper bound and lam < 0 on an active lower one, so df*/d(nlp bound) = -lam
+    for whichever bound is active (derived: see test_multipliers_match_finite_differences).
+    """
+    z, lam_x, g, lam_g = out["x"], out["lam_x"], out["g"], out["lam_g"]
+    lbx, ubx, lbg, ubg = inst.bounds(built.rows)
+    act = []
+
+    def add(name, side, bound, unit, lam, dnlp_dbound):
+        act.append(ActiveConstraint(name, side, float(bound), unit,
+                                    float(dq_df * (-lam) * dnlp_dbound)))
+
+    def side_of(val, lo, hi, lam):
+        at_lo = np.isfinite(lo) and val <= lo + tol
+        at_hi = np.isfinite(hi) and val >= hi - tol
+        if at_lo and at_hi:
+            return "lower" if lam < 0 else "upper"
+        return "lower" if at_lo else ("upper" if at_hi else None)
+
+    # variable bounds -> removal / addition limits
+    for i, ax in enumerate("xy"):
+        i0 = (inst.ix0, inst.iy0)[i]
+        rem = getattr(inst.cons, f"max_removal_fraction_{ax}")
+        add_lim = getattr(inst.cons, f"max_addition_{ax}")
+        if inst.objective == "min_modification":
+            ja, jb = i, i + 2            # a = addition part (ub = add/I0), b = removal (ub = r)
+            if add_lim is not None and side_of(z[ja], lbx[ja], ubx[ja], lam_x[ja]) == "upper":
+                add(f"max_addition_{ax}", "upper", add_lim, "kg m^2", lam_x[ja], 1.0 / i0)
+            if rem is not None and side_of(z[jb], lbx[jb], ubx[jb], lam_x[jb]) == "upper":
+                add(f"max_removal_fraction_{ax}", "lower", rem, "-", lam_x[jb], 1.0)
+        else:
+            s = side_of(z[i], lbx[i], ubx[i], lam_x[i])
+            if s == "lower" and rem is not None:
+                add(f"max_removal_fraction_{ax}", "lower", rem, "-", lam_x[i], -1.0)
+            elif s == "upper" and add_lim is not None:
+                add(f"max_addition_{ax}", "upper", add_lim, "kg m^2", lam_x[i], 1.0 / i0)
+    for k, row in enumerate(built.rows):
+        s = side_of(g[k], lbg[k], ubg[k], lam_g[k])
+        if s is None:
+            continue
+        if row == "total":
+            name, bound = inst.s_lo if s == "lower" else inst.s_hi
+            if name.startswith("total_change"):
+                add(name, s, bound, "kg m^2", lam_g[k], 1.0 / inst.iref)
+            else:   # kappa factor f: s_bound = 2 K / (f 2 pi^2) - sum I0
+                fac = getattr(inst.cons, name)
+                dsd = -2.0 * inst.kt / (fac**2 * KAPPA_RESONANCE) / inst.iref
+                add(name, "lower" if name == "kappa_min_factor" else "upper", fac, "-",
+                    lam_g[k], dsd)
+        elif row == "target":
+            add("target_margin", "lower", inst.target_margin, "-", lam_g[k],
+                1.0 / inst.target_margin)
+        elif row == "rattle_odd":
+            add(f"rattle_in_phase_m{inst.m_odd}", "upper",
+                inst.beta - (inst.eps_band[1] if inst.eps_band else inst.eps), "rad",
+                lam_g[k], 1.0 / inst.beta)
+        elif row == "rattle_even":
+            add(f"rattle_m{inst.m_even}", "upper", inst.beta, "rad", lam_g[k], 1.0 / inst.beta)
+    return act
+
+
+def _rattle_check(inst: _Instance, opt: Design):
+    """Exact check of the one-sided rattle rows with solver.orbits, when it is available."""
+    try:
+        from .orbits import rattle_orbits
+        orbits = rattle_orbits(opt.to_model(), m_max=inst.cons.rattle_m_max, p111=False)
+    except (ImportError, NotImplementedError):
+        return None
+    except Exception as exc:  # noqa: BLE001 - the exact check is advisory, never fatal
+        return {"method": "exact (solver.orbits.rattle_orbits)", "error": repr(exc)}
+    two_sided = [f"{o.type} m={o.m} {o.phase}" for o in orbits
+                 if o.type == "P(m,1,0)" and o.exists and o.min_phi is not None
+                 and o.min_phi <= -inst.beta]
+    return {"method": "exact (solver.orbits.rattle_orbits)", "one_sided": not two_sided,
+            "two_sided_orbits": two_sided}
