@@ -1,0 +1,101 @@
+"""``gear-rattle``: serve the API, run one analysis from a JSON file, export the OpenAPI spec.
+
+``gear-rattle plc FILE.json`` reads exactly the body ``POST /v1/plc`` takes and prints exactly
+the body it returns (same parser, validation, service function and error shape); ``-`` reads
+stdin. Exit status: 0 on success, 1 when the input was rejected (the 422 body is printed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Callable
+
+from pydantic import BaseModel, ValidationError
+
+from solver.errors import SolverError
+
+from . import service
+from .errors import error_body, pydantic_details, solver_detail
+from .jsonio import dumps, loads
+from .schemas import BatchRequest, PlcRequest, PlcResponse, RattleRequest, RattleResponse, \
+    ReportRequest, ReportResponse
+from .settings import Settings, get_settings
+
+DEFAULT_SPEC = Path(__file__).resolve().parent.parent / "openapi" / "openapi.json"
+
+#: command -> (request model, service function, response model or None for raw dicts)
+ANALYSES: dict[str, tuple[type[BaseModel], Callable, type[BaseModel] | None]] = {
+    "plc": (PlcRequest, lambda req, s: service.plc(req), PlcResponse),
+    "rattle": (RattleRequest, service.rattle, RattleResponse),
+    "report": (ReportRequest, service.report, ReportResponse),
+    "batch": (BatchRequest, service.batch, None),
+}
+
+
+def run_analysis(command: str, text: bytes, settings: Settings) -> tuple[int, bytes]:
+    """(HTTP-equivalent status, JSON body) for one analysis request given as JSON text."""
+    request_model, fn, response_model = ANALYSES[command]
+    try:
+        data = loads(text)
+    except json.JSONDecodeError as exc:
+        return 422, dumps(error_body(pydantic_details(
+            [{"type": "json_invalid", "loc": ("body", exc.pos), "msg": "JSON decode error",
+              "ctx": {"error": exc.msg}}])))
+    try:
+        req = request_model.model_validate(data)
+        out = fn(req, settings)
+    except ValidationError as exc:
+        return 422, dumps(error_body(pydantic_details(exc.errors(include_url=False), ("body",))))
+    except SolverError as exc:
+        return 422, dumps(error_body([solver_detail(exc)]))
+    if response_model is not None:  # the same response validation and serialisation as the route
+        return 200, response_model.model_validate(out).model_dump_json().encode()
+    return 200, dumps(out)
+
+
+def openapi_json() -> str:
+    """The served OpenAPI document, as committed in openapi/openapi.json."""
+    from .main import create_app
+
+    return json.dumps(create_app(Settings()).openapi(), indent=2, ensure_ascii=False) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="gear-rattle", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    settings = get_settings()
+    p = sub.add_parser("serve", help="run the HTTP service (uvicorn app.main:app)")
+    p.add_argument("--host", default=settings.host, help="default: GEAR_RATTLE_HOST or %(default)s")
+    p.add_argument("--port", type=int, default=settings.port, help="default: %(default)s")
+    p.add_argument("--workers", type=int, default=1)
+    for name in ANALYSES:
+        p = sub.add_parser(name, help=f"run POST /v1/{name} on a JSON file and print the response")
+        p.add_argument("file", help="request JSON file, or - for stdin")
+    p = sub.add_parser("export-openapi", help="write the OpenAPI spec (default openapi/openapi.json)")
+    p.add_argument("-o", "--output", default=str(DEFAULT_SPEC), help="path, or - for stdout")
+    args = parser.parse_args(argv)
+
+    if args.command == "serve":
+        import uvicorn
+
+        uvicorn.run("app.main:app", host=args.host, port=args.port, workers=args.workers)
+        return 0
+    if args.command == "export-openapi":
+        text = openapi_json()
+        if args.output == "-":
+            sys.stdout.write(text)
+        else:
+            Path(args.output).write_text(text, encoding="utf-8")
+            print(f"wrote {args.output}", file=sys.stderr)
+        return 0
+    text = sys.stdin.buffer.read() if args.file == "-" else Path(args.file).read_bytes()
+    status, body = run_analysis(args.command, text, settings)
+    sys.stdout.buffer.write(body + b"\n")
+    return 0 if status == 200 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,57 @@
+"""The FastAPI application: ``uvicorn app.main:app``.
+
+Routers plug in through :data:`ROUTERS`: a new resource is one module in app/routes with an
+``APIRouter`` called ``router`` and one line here.
+"""
+
+from __future__ import annotations
+
+from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+
+from . import __version__, errors
+from .middleware import BodyLimitMiddleware
+from .routes import analyses, batch, health
+from .settings import Settings, get_settings
+
+ROUTERS = [
+    health.router,
+    analyses.router,
+    batch.router,
+]
+
+TAGS = [
+    {"name": "service", "description": "Liveness."},
+    {"name": "analyses", "description": "One pump per request: silent margin, rattle orbits, report."},
+    {"name": "batch", "description": "Many pumps per request, vectorised."},
+]
+
+DESCRIPTION = """\
+Gear rattle in Roots-blower vacuum pumps (Mason, Homer, Wilson): does a pump design have a
+silent operating state, by how much margin, and which rattle orbits coexist with it?
+
+Describe a pump either by its `design` (SI units) or by its non-dimensional `model`; every
+response echoes the `model` used and which reduction of the two-shaft equations is exact.
+Units are given in square brackets, `[-]` for pure numbers. No response carries NaN or
+Infinity: a quantity that is not defined (or is unbounded) is `null`.
+"""
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """Build the app; ``settings`` defaults to the environment (GEAR_RATTLE_*)."""
+    settings = settings or get_settings()
+    app = FastAPI(title="gear-rattle", version=__version__, description=DESCRIPTION,
+                  openapi_tags=TAGS)
+    app.dependency_overrides[get_settings] = lambda: settings
+    errors.install(app)
+    for router in ROUTERS:
+        app.include_router(router)
+    if settings.cors_origins:
+        app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
+                           allow_methods=["GET", "POST", "DELETE"], allow_headers=["*"])
+    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
+    app.state.settings = settings
+    return app
+
+
+app = create_app()

@@ -1,0 +1,15 @@
+"""GET /healthz: liveness."""
+
+from fastapi import APIRouter
+
+from .. import __version__
+from ..schemas import Health
+
+router = APIRouter(tags=["service"])
+
+
+@router.get("/healthz", response_model=Health, operation_id="healthz",
+            summary="Liveness check")
+def healthz() -> dict:
+    """Answers `{"status": "ok", "version": ...}` while the service is up."""
+    return {"status": "ok", "version": __version__}

@@ -1,0 +1,292 @@
+"""The code path shared by the routes and the CLI: validated request in, response dict out.
+
+Every function here calls the solver once and shapes its answer; non-finite numbers become
+``None`` (JSON null) so that no response carries NaN or Infinity. Solver errors propagate
+(``DomainError`` -> 422 in app/errors.py).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import fields as dc_fields
+from typing import Any
+
+import numpy as np
+from pydantic import ValidationError
+
+from solver.errors import DomainError, SolverError
+from solver.model import DESIGN_FIELDS, MODEL_FIELDS, Design, Model
+from solver.orbits import Orbit, rattle_orbits
+from solver.plc import PLCResult, analyse_plc
+from solver.report import has_stable_rattle, verdict, verdict_reason
+
+from .errors import RequestDomainError, domain_detail, pydantic_details, solver_detail
+from .schemas import (BatchRequest, PlcRequest, PumpRequest, RattleRequest, ReportRequest,
+                      complex_out, json_safe, model_out, to_solver_model)
+from .settings import Settings
+
+PLC_SCALARS = ("epsilon_crit", "eccentricity_crit", "margin", "margin_unbounded", "silent",
+               "mean_gap", "amplitude", "min_gap")
+
+
+# --------------------------------------------------------------------------------------------
+# Silent operation, vectorised
+
+
+def _safe_list(arr: np.ndarray) -> list:
+    """``arr.tolist()`` with non-finite floats as None."""
+    arr = np.asarray(arr)
+    out = arr.tolist()
+    if arr.dtype.kind == "f" and not np.all(np.isfinite(arr)):
+        out = [x if math.isfinite(x) else None for x in out]
+    return out
+
+
+def plc_columns(res: PLCResult, model: Model, pitch_radius=None) -> dict[str, Any]:
+    """PLC output as one 1-d array per response field (nested dicts for closed_forms, model).
+
+    ``pitch_radius`` [m] (array, NaN for rows that came from a model) gives eccentricity_crit.
+    Non-finite values stay NaN here; :func:`plc_rows` and the JSON encoder turn them to null.
+    """
+    n = np.size(res.epsilon_crit)
+    col = lambda x: np.broadcast_to(np.asarray(x), (n,)) if np.ndim(x) == 0 else np.ravel(x)  # noqa: E731
+    ec = col(res.epsilon_crit).astype(float)
+    margin = col(res.margin).astype(float)
+    unbounded = np.isposinf(margin)
+    r = np.full(n, np.nan) if pitch_radius is None else col(pitch_radius).astype(float)
+    return {
+        "epsilon_crit": ec,
+        "eccentricity_crit": ec * r,
+        "margin": np.where(unbounded, np.nan, margin),
+        "margin_unbounded": unbounded,
+        "silent": col(res.silent).astype(bool),
+        "mean_gap": col(res.mean_gap).astype(float),
+        "amplitude": col(res.amplitude).astype(float),
+        "min_gap": col(res.min_gap).astype(float),
+        "closed_forms": {k: col(v).astype(float) for k, v in res.closed_forms.items()},
+        "reduction": col(res.reduction).astype(str),
+        "model": {k: col(getattr(model, k)).astype(float) for k in MODEL_FIELDS},
+    }
+
+
+def plc_rows(cols: dict[str, Any]) -> list[dict]:
+    """Per-row response dicts (PlcResponse shape) from :func:`plc_columns`."""
+    flat = {k: _safe_list(cols[k]) for k in PLC_SCALARS}
+    cf = {k: _safe_list(v) for k, v in cols["closed_forms"].items()}
+    mo = {k: _safe_list(v) for k, v in cols["model"].items()}
+    red = cols["reduction"].tolist()
+    cf_keys, mo_keys = list(cf), list(mo)
+    rows = []
+    for i, reduction in enumerate(red):
+        row = {k: flat[k][i] for k in PLC_SCALARS}
+        row["closed_forms"] = {k: cf[k][i] for k in cf_keys}
+        row["model"] = {k: mo[k][i] for k in mo_keys}
+        row["reduction"] = reduction
+        rows.append(row)
+    return rows
+
+
+OVERFLOW_RULE = ("epsilon_crit is not finite in double precision for this pump (overflow): "
+                 "values this extreme are outside the model's domain")
+
+
+def _group(req: PumpRequest) -> str:
+    return "design" if req.design is not None else "model"
+
+
+def _analyse_plc(m: Model) -> PLCResult:
+    # Overflow in extreme (but valid) inputs is detected on the result, so numpy stays quiet.
+    with np.errstate(all="ignore"):
+        return analyse_plc(m)
+
+
+def plc(req: PumpRequest) -> dict:
+    """POST /v1/plc: silent-operation analysis of one pump."""
+    m = to_solver_model(req)
+    r = req.design.pitch_radius if req.design is not None else None
+    row = plc_rows(plc_columns(_analyse_plc(m), m, r))[0]
+    if row["epsilon_crit"] is None:
+        raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
+    return row
+
+
+# --------------------------------------------------------------------------------------------
+# Rattle orbits and report
+
+
+def check_m_max(m_max: int, settings: Settings) -> None:
+    if m_max > settings.max_m_max:
+        raise RequestDomainError(("m_max",), m_max,
+                                 f"must be <= {settings.max_m_max} (GEAR_RATTLE_MAX_M_MAX)")
+
+
+def orbit_out(o: Orbit) -> dict:
+    """One orbit as JSON-safe dict (OrbitOut shape); complex multipliers as {real, imag, abs}."""
+    d = {f.name: getattr(o, f.name) for f in dc_fields(o) if f.name != "multipliers"}
+    d = json_safe(d)
+    d["multipliers"] = [complex_out(z) for z in (o.multipliers or ())]
+    return d
+
+
+def _rattle_part(orbits: list[Orbit], m_max: int) -> dict:
+    return {"m_max": m_max, "orbits": [orbit_out(o) for o in orbits]}
+
+
+def rattle(req: RattleRequest, settings: Settings) -> dict:
+    """POST /v1/rattle: rattle orbits of one pump."""
+    check_m_max(req.m_max, settings)
+    m = to_solver_model(req)
+    out = _rattle_part(rattle_orbits(m, m_max=req.m_max), req.m_max)
+    return {"model": model_out(m), "reduction": m.reduction, **out}
+
+
+def report(req: ReportRequest, settings: Settings) -> dict:
+    """POST /v1/report: silent-operation analysis, rattle orbits and the verdict."""
+    check_m_max(req.m_max, settings)
+    m = to_solver_model(req)
+    r = req.design.pitch_radius if req.design is not None else None
+    res = _analyse_plc(m)
+    row = plc_rows(plc_columns(res, m, r))[0]
+    if row["epsilon_crit"] is None:
+        raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
+    orbits = rattle_orbits(m, m_max=req.m_max)
+    v = verdict(res.silent, has_stable_rattle(orbits))
+    return {**row, **_rattle_part(orbits, req.m_max), "verdict": v, "verdict_reason": verdict_reason(v)}
+
+
+# --------------------------------------------------------------------------------------------
+# Batch
+
+
+def _item_error(details: list[dict]) -> dict:
+    infos = [{"field": d["field"], "value": d["value"], "rule": d["rule"]} for d in details]
+    return {"error": infos[0], "errors": infos}
+
+
+def _validate_item(cls, item: Any):
+    try:
+        return cls.model_validate(item), None
+    except ValidationError as exc:
+        return None, _item_error(pydantic_details(exc.errors(include_url=False)))
+
+
+def _stack(reqs: list, group: str, names: tuple) -> dict[str, np.ndarray]:
+    return {k: np.fromiter((getattr(getattr(q, group), k) for q in reqs), float, len(reqs))
+            for k in names}
+
+
+def _models_of(reqs: list, group: str) -> tuple[list[Model | None], dict[int, dict]]:
+    """Per-group vectorised design->model; on a DomainError, find the offending items one by one."""
+    if not reqs:
+        return [], {}
+    if group == "model":
+        return [Model(**_stack(reqs, "model", MODEL_FIELDS))], {}
+    try:
+        with np.errstate(all="ignore"):
+            return [Design(**_stack(reqs, "design", DESIGN_FIELDS)).to_model()], {}
+    except DomainError:
+        pass
+    models, bad = [], {}
+    for j, q in enumerate(reqs):
+        try:
+            models.append(to_solver_model(q))
+        except DomainError as exc:
+            bad[j] = _item_error([domain_detail(exc, prefix=())])
+    return models, bad
+
+
+def _batch_plc_items(items: list) -> list[dict]:
+    results: list[dict | None] = [None] * len(items)
+    groups: dict[str, list[tuple[int, PlcRequest]]] = {"design": [], "model": []}
+    for i, item in enumerate(items):
+        req, err = _validate_item(PlcRequest, item)
+        if err is not None:
+            results[i] = err
+        else:
+            groups["design" if req.design is not None else "model"].append((i, req))
+
+    idx, parts, radii = [], [], []
+    for group, entries in groups.items():
+        reqs = [q for _, q in entries]
+        models, bad = _models_of(reqs, group)
+        for j, err in bad.items():
+            results[entries[j][0]] = err
+        good = [e for j, e in enumerate(entries) if j not in bad]
+        if not good:
+            continue
+        idx += [i for i, _ in good]
+        parts += models
+        radii.append(np.array([q.design.pitch_radius for _, q in good]) if group == "design"
+                     else np.full(len(good), np.nan))
+    if idx:
+        # one vectorised solver call for every valid item (both groups)
+        m = Model(*(np.concatenate([np.atleast_1d(np.broadcast_to(getattr(p, k), np.shape(p.delta)))
+                                    for p in parts]) for k in MODEL_FIELDS))
+        rows = plc_rows(plc_columns(_analyse_plc(m), m, np.concatenate(radii)))
+        for i, row in zip(idx, rows):
+            results[i] = row if row["epsilon_crit"] is not None else _item_error(
+                [{"field": "body", "value": None, "rule": OVERFLOW_RULE}])
+    return results
+
+
+def _batch_each(items: list, cls, fn, settings: Settings) -> list[dict]:
+    out = []
+    for item in items:
+        req, err = _validate_item(cls, item)
+        if err is None:
+            try:
+                err = fn(req, settings)
+            except SolverError as exc:
+                err = _item_error([solver_detail(exc)])
+        out.append(err)
+    return out
+
+
+def _columns_model(req: BatchRequest, settings: Settings) -> tuple[Model, np.ndarray | None]:
+    name = "columns" if req.columns is not None else "design_columns"
+    data = getattr(req, name).model_dump()
+    data = {k: v for k, v in data.items() if v is not None}
+    lengths = {k: len(v) for k, v in data.items()}
+    if len(set(lengths.values())) > 1:
+        raise RequestDomainError((name,), lengths, "every column must have the same length")
+    n = next(iter(lengths.values()))
+    if n > settings.max_columnar_rows:
+        raise RequestDomainError((name,), n, f"at most {settings.max_columnar_rows} rows "
+                                             "(GEAR_RATTLE_MAX_COLUMNAR_ROWS)")
+    arrays = {k: np.asarray(v, dtype=float) for k, v in data.items()}
+    try:
+        if name == "columns":
+            return Model(**arrays), None
+        with np.errstate(all="ignore"):
+            return Design(**arrays).to_model(), arrays["pitch_radius"]
+    except DomainError as exc:
+        raise RequestDomainError((name, exc.quantity), exc.value, exc.rule) from exc
+
+
+def batch(req: BatchRequest, settings: Settings) -> dict:
+    """POST /v1/batch. Returns a dict with numpy arrays in the columnar form (encode with
+    :func:`app.jsonio.dumps`)."""
+    if req.items is None:
+        m, r = _columns_model(req, settings)
+        m = m.broadcast()
+        n = int(np.size(m.delta))
+        cols = plc_columns(_analyse_plc(m), m, r)
+        if r is None:
+            del cols["eccentricity_crit"]
+        cols["reduction"] = cols["reduction"].tolist()  # orjson encodes no numpy str arrays
+        return {"analysis": "plc", "count": n, "failed": 0, "results": None, "columns": cols}
+
+    n = len(req.items)
+    limit = settings.max_batch_items if req.analysis == "plc" else settings.max_batch_orbit_items
+    if n > limit:
+        raise RequestDomainError(("items",), n, f"at most {limit} items for analysis "
+                                                f"'{req.analysis}'")
+    if req.analysis == "plc":
+        results = _batch_plc_items(req.items)
+    elif req.analysis == "rattle":
+        results = _batch_each(req.items, RattleRequest, rattle, settings)
+    else:
+        results = _batch_each(req.items, ReportRequest, report, settings)
+    failed = sum(1 for r in results if "error" in r)
+    return {"analysis": req.analysis, "count": n, "failed": failed, "results": results,
+            "columns": None}

@@ -1,0 +1,64 @@
+"""Service settings from the environment (prefix ``GEAR_RATTLE_``), as a cached dependency.
+
+Every setting has an embedded default, so ``gear-rattle serve`` needs no configuration.
+Example: ``GEAR_RATTLE_PORT=9000 GEAR_RATTLE_MAX_BATCH_ITEMS=500 gear-rattle serve``.
+"""
+
+from __future__ import annotations
+
+import json
+from functools import lru_cache
+from typing import Annotated
+
+from pydantic import Field, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+#: Hard upper bound on ``m_max`` written into the published schema; the setting can only lower it.
+M_MAX_LIMIT = 20
+
+
+class Settings(BaseSettings):
+    """Runtime configuration of the gear-rattle service."""
+
+    model_config = SettingsConfigDict(env_prefix="GEAR_RATTLE_", extra="ignore")
+
+    host: str = Field("127.0.0.1", description="Interface `gear-rattle serve` binds to.")
+    port: int = Field(8000, ge=1, le=65535, description="TCP port of `gear-rattle serve`.")
+    max_body_bytes: int = Field(
+        64 * 1024 * 1024, ge=1024,
+        description="Largest accepted request body [bytes]; larger bodies get 413.")
+    max_batch_items: int = Field(
+        10_000, ge=1, description="Most items in one POST /v1/batch `items` list.")
+    max_batch_orbit_items: int = Field(
+        1_000, ge=1,
+        description="Most items in one rattle or report batch (each is a root-finding problem).")
+    max_columnar_rows: int = Field(
+        1_000_000, ge=1, description="Most rows in one columnar POST /v1/batch request.")
+    max_m_max: int = Field(
+        M_MAX_LIMIT, ge=1, le=M_MAX_LIMIT, description="Largest accepted `m_max` for rattle orbits.")
+    cors_origins: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="Origins allowed by CORS: a JSON list or comma-separated.")
+
+    # Placeholders read by the jobs feature (app/jobs, app/routes/jobs.py); unused until it lands.
+    db_path: str = Field("gear_rattle.sqlite3", description="SQLite job store path.")
+    dask_address: str | None = Field(
+        None, description="Dask scheduler address; unset means the local executor.")
+    api_keys: Annotated[list[str], NoDecode] = Field(
+        default_factory=list, description="API keys accepted by the jobs endpoints: JSON list or comma-separated.")
+
+    @field_validator("cors_origins", "api_keys", mode="before")
+    @classmethod
+    def _comma_separated(cls, value):
+        # Accept a JSON list or the shell-friendly "a,b".
+        if isinstance(value, str):
+            if value.strip().startswith("["):
+                return json.loads(value)
+            return [v.strip() for v in value.split(",") if v.strip()]
+        return value
+
+
+@lru_cache
+def get_settings() -> Settings:
+    """The process-wide settings (FastAPI dependency; override it in tests)."""
+    return Settings()
