@@ -1,0 +1,229 @@
+"""Exact event-driven integration of the finite-stiffness model (1), (6) and the general system.
+
+Inside a regime (X drives Y, freeplay, Y drives X) the solution is exact
+(:mod:`solver.simulate_system`); the only numerical work is locating each contact change. The exit
+functions are affine in Phi (g = sign Phi + offset, negative inside the regime) and are sampled at a
+step bounded by the fastest local motion (1/16 of the shortest period among the modal frequencies
+|lam| and the forcing harmonics), so a simple crossing cannot be stepped over. A double crossing
+between two samples needs a local maximum of g there: every interval where g' changes sign from
++ to - and the quadratic estimate of the peak comes within the interval's curvature scale of 0 is
+refined (peak located by Newton on g'), so a grazing excursion is not missed either. Each crossing
+is then polished by safeguarded Newton (bisection fallback) to |ds| < 1e-13.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import SolverError
+from .simulate_system import TWO_PI, ContactRegime, FreeSegment, ShaftSystem
+
+#: samples per shortest local period when scanning for a contact change
+SAMPLES_PER_PERIOD = 16
+#: absolute tolerance of a contact-change time [revolutions]
+ROOT_TOL = 1e-13
+
+
+class WallClockExceeded(SolverError):
+    """A simulation ran past its wall-clock budget; no partial result is returned as final."""
+
+    def __init__(self, seconds: float, reached: float):
+        self.seconds, self.reached = seconds, reached
+        super().__init__(f"wall-clock budget of {seconds:g} s exceeded at tau = {reached:.6g}")
+
+
+def newton_bracket(f, df, a: float, b: float, fa: float, fb: float, tol: float = ROOT_TOL) -> float:
+    """Root of f in [a, b] with f(a) <= 0 <= f(b): Newton steps kept inside a shrinking bracket.
+
+    Falls back to bisection whenever a Newton step leaves the bracket, so it always converges;
+    stops when the step or the bracket is below ``tol``.
+    """
+    x = a - fa * (b - a) / (fb - fa) if fb != fa else 0.5 * (a + b)
+    if not a < x < b:
+        x = 0.5 * (a + b)
+    for _ in range(200):
+        fx = f(x)
+        if fx > 0.0:
+            b = x
+        elif fx < 0.0:
+            a = x
+        else:
+            return x
+        d = df(x)
+        xn = x - fx / d if d != 0.0 else 0.5 * (a + b)
+        if not a < xn < b:
+            xn = 0.5 * (a + b)
+        if abs(xn - x) < tol or b - a < tol:
+            return xn
+        x = xn
+    return x
+
+
+def find_exit(seg, exits, h: float, s_max: float, chunk: int = 32):
+    """First local time s in (0, s_max] where an exit function g = sign Phi + offset reaches 0.
+
+    Parameters
+    ----------
+    seg : ContactSegment or FreeSegment
+    exits : list of (sign, offset, label)
+    h : scan step [revolutions]
+    s_max : horizon of this segment [revolutions]
+
+    Returns
+    -------
+    (s, label) of the earliest crossing, or (s_max, None) if none before the horizon.
+    """
+    s_lo = 0.0
+    p, d, _ = seg.phi_derivs(np.array([0.0]))
+    lo = [(min(sg * p[0] + of, 0.0), sg * d[0]) for sg, of, _ in exits]
+    while s_lo < s_max:
+        ss = s_lo + h * np.arange(1, chunk + 1)
+        k_end = int(np.searchsorted(ss, s_max))
+        ss = ss[: k_end + 1]
+        ss[-1] = min(ss[-1], s_max)
+        p, d, _ = seg.phi_derivs(ss)
+        sf = np.concatenate(([s_lo], ss))
+        best = None
+        for (sg, of, label), (g_lo, d_lo) in zip(exits, lo):
+            g = np.concatenate(([g_lo], sg * p + of))
+            dg = np.concatenate(([d_lo], sg * d))
+            br = _first_bracket(seg, sg, of, sf, g, dg)
+            if br is not None and (best is None or br[0] < best[0][0]):
+                best = (br, sg, of, label)
+        if best is not None:
+            (a, b, ga, gb), sg, of, label = best
+            s = newton_bracket(lambda x: sg * seg.phi_scalar(x, 0) + of,
+                               lambda x: sg * seg.phi_scalar(x, 1), a, b, ga, gb)
+            return s, label
+        lo = [(sg * p[-1] + of, sg * d[-1]) for sg, of, _ in exits]
+        s_lo = float(ss[-1])
+        chunk = min(2 * chunk, 1024)
+    return s_max, None
+
+
+def _first_bracket(seg, sg, of, sf, g, dg):
+    """Earliest (a, b, g(a), g(b)) bracketing a crossing of g among the samples, or None."""
+    up = np.flatnonzero(g[1:] > 0.0)
+    k_cross = int(up[0]) + 1 if up.size else len(g)
+    # intervals with an interior maximum of g whose quadratic estimate nears 0 (grazing guard)
+    d0, d1 = dg[:-1], dg[1:]
+    h = np.diff(sf)
+    turn = (d0 > 0.0) & (d1 < 0.0)
+    if np.any(turn):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xstar = h * d0 / (d0 - d1)
+            peak = g[:-1] + 0.5 * d0 * xstar
+        cand = np.flatnonzero(turn & (peak > -(d0 - d1) * h))
+        for k in cand:
+            if k + 1 >= k_cross:
+                break
+            a, b = float(sf[k]), float(sf[k + 1])
+            s_pk = newton_bracket(lambda x: -sg * seg.phi_scalar(x, 1),
+                                  lambda x: -sg * seg.phi_scalar(x, 2), a, b, -d0[k], -d1[k])
+            g_pk = sg * seg.phi_scalar(s_pk, 0) + of
+            if g_pk >= 0.0:
+                return a, s_pk, float(g[k]), g_pk
+    if k_cross < len(g):
+        return float(sf[k_cross - 1]), float(sf[k_cross]), float(g[k_cross - 1]), float(g[k_cross])
+    return None
+
+
+@dataclass(frozen=True)
+class FiniteRun:
+    """Raw output of :func:`integrate_finite`.
+
+    Attributes
+    ----------
+    change_times : contact-change times [revolutions]
+    change_regimes : regime entered at each change (+1 X drives Y, 0 freeplay, -1 Y drives X)
+    change_states : (Phi, Psi, Z) at each change, shape (n, 3)
+    probe_states : (Phi, Psi, Z) at the requested probe times, shape (len(probes), 3)
+    probe_regimes : regime at each probe time
+    final_time, final_state : end of the run and its (Phi, Psi, Z)
+    initial_regime : regime at the start
+    """
+
+    change_times: np.ndarray
+    change_regimes: np.ndarray
+    change_states: np.ndarray
+    probe_states: np.ndarray
+    probe_regimes: np.ndarray
+    final_time: float
+    final_state: np.ndarray
+    initial_regime: int
+
+
+def regime_of(sys: ShaftSystem, phi: float, psi: float) -> int:
+    """Regime of a state by (1); on a boundary, the side the velocity points to."""
+    if phi > sys.beta or (phi == sys.beta and psi > 0):
+        return 1
+    if phi < -sys.beta or (phi == -sys.beta and psi < 0):
+        return -1
+    return 0
+
+
+def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(),
+                     max_changes: int = 10**7, wall_seconds: float = 60.0) -> FiniteRun:
+    """Integrate the finite-stiffness system exactly from (Phi, Psi, Z) = state0 at t0 to t_end.
+
+    Parameters
+    ----------
+    sys : ShaftSystem
+    t0, t_end : start and end times [revolutions]
+    state0 : (Phi, Psi, Z) of (6) at t0
+    probes : sorted times in [t0, t_end] at which to report the state
+    max_changes : cap on contact changes (chatter guard); beyond it a SolverError is raised
+    wall_seconds : wall-clock budget; beyond it :class:`WallClockExceeded` is raised
+    """
+    start_clock = time.monotonic()
+    probes = np.asarray(probes, float)
+    regs = {1: ContactRegime(sys, 1), -1: ContactRegime(sys, -1)}
+    steps = {r: TWO_PI / reg.fastest / SAMPLES_PER_PERIOD for r, reg in regs.items()}
+    fast_free = max(TWO_PI, sys.ripple_omega if sys.gamma else 0.0, sys.a, sys.b)
+    steps[0] = TWO_PI / fast_free / SAMPLES_PER_PERIOD
+    beta = sys.beta
+    exits = {1: [(-1.0, beta, 0)], -1: [(1.0, beta, 0)],
+             0: [(1.0, -beta, 1), (-1.0, -beta, -1)]}
+    phi, psi, z = (float(x) for x in state0)
+    regime = regime_of(sys, phi, psi)
+    y = np.array(sys.to_uv(t0, phi, psi, z), float)
+    t = float(t0)
+    times, regimes, states = [], [], []
+    pstate = np.empty((len(probes), 3))
+    preg = np.empty(len(probes), int)
+    pi = 0
+    while True:
+        seg = regs[regime].segment(t, y) if regime else FreeSegment(sys, t, y)
+        s_exit, new = find_exit(seg, exits[regime], steps[regime], t_end - t)
+        j = int(np.searchsorted(probes, t + s_exit, side="right"))
+        if j > pi:
+            pstate[pi:j] = seg.state(probes[pi:j] - t).T
+            preg[pi:j] = regime
+            pi = j
+        y = seg.state(s_exit)
+        t = t + s_exit
+        if new is None:
+            break
+        y[0] = beta if (regime == 1 or new == 1) else -beta  # on the boundary by construction
+        regime = new
+        times.append(t)
+        regimes.append(regime)
+        states.append(y.copy())
+        if len(times) > max_changes:
+            raise SolverError(f"more than {max_changes} contact changes before tau = {t:.6g} (chatter)")
+        if len(times) % 256 == 0 and time.monotonic() - start_clock > wall_seconds:
+            raise WallClockExceeded(wall_seconds, t)
+    to_pz = lambda arr, tt: np.column_stack(sys.to_psiz(tt, arr[:, 0], arr[:, 1], arr[:, 2])) \
+        if len(arr) else np.empty((0, 3))  # noqa: E731
+    states = np.array(states).reshape(-1, 3)
+    tt = np.array(times)
+    return FiniteRun(
+        change_times=tt, change_regimes=np.array(regimes, int),
+        change_states=to_pz(states, tt),
+        probe_states=to_pz(pstate, probes), probe_regimes=preg,
+        final_time=t, final_state=np.array(sys.to_psiz(t, *y), float),
+        initial_regime=regime_of(sys, float(state0[0]), float(state0[1])),
+    )
