@@ -57,10 +57,10 @@ from typing import Any, Iterable, Sequence
 
 import casadi as ca
 import numpy as np
+from scipy.ndimage import maximum_filter, minimum_filter
 
 from .errors import DomainError
 from .model import Design
-from .plc import epsilon_crit as _plc_epsilon_crit
 
 TWO_PI = 2.0 * math.pi
 #: Mesh-resonance reference: kappa = 2 pi^2 puts the in-contact natural frequency on the forcing.
@@ -83,6 +83,11 @@ _IPOPT_OPTIONS = {
     "ipopt.acceptable_iter": 0,  # never stop at the weaker "acceptable" level
     "ipopt.max_iter": 200,
     "ipopt.bound_relax_factor": 0.0,  # bounds are structural limits: honour them exactly
+    # the start is the best grid point, close to the optimum: start the barrier small and do
+    # not push the start far into the interior (measured: ~2 fewer iterations per solve)
+    "ipopt.mu_init": 1e-3,
+    "ipopt.bound_push": 1e-4,
+    "ipopt.bound_frac": 1e-4,
     "ipopt.mu_strategy": "monotone",  # measured faster than adaptive on these 2-4 variable NLPs
     "print_time": False,
     "error_on_fail": False,
@@ -211,6 +216,9 @@ class SolverInfo:
     starts : number of IPOPT starts
     return_status : IPOPT's own status string for the reported start
     message : why, when not optimal
+    batch_size : number of designs solved together in one block-diagonal NLP
+        (:func:`optimise_mass_batch`); the iterations are then the joint solve's, and ``time``
+        is this design's own work plus its share of the joint solve
     """
 
     status: str
@@ -220,6 +228,7 @@ class SolverInfo:
     starts: int
     return_status: str
     message: str = ""
+    batch_size: int = 1
 
 
 @dataclass(frozen=True)
@@ -386,13 +395,34 @@ class _Built:
         self.nz = z.numel()
         self.rows = names
         g = ca.vertcat(*rows) if rows else ca.SX(0, 1)
+        self.fg = ca.Function("fg", [z, p], [f, g])
         self.solver = ca.nlpsol("mass_" + s.objective, "ipopt",
                                 {"x": z, "p": p, "f": f, "g": g}, dict(_IPOPT_OPTIONS))
+        self._joint: dict = {}
 
-    def solve(self, **kw):
+    def _joint_solver(self, n: int):
+        """IPOPT on n independent copies of the NLP (block-diagonal KKT), built once per n.
+
+        The copies share nothing but the barrier parameter, so a successful joint solve puts
+        every block at a KKT point of its own problem to the same tolerances.
+        """
+        solver = self._joint.get(n)
+        if solver is None:
+            zz = ca.MX.sym("Z", self.nz, n)
+            pp = ca.MX.sym("P", len(_P_NAMES), n)
+            ff, gg = self.fg.map(n)(zz, pp)
+            solver = self._joint[n] = ca.nlpsol(
+                f"mass_{self.structure.objective}_x{n}", "ipopt",
+                {"x": ca.vec(zz), "p": ca.vec(pp), "f": ca.sum2(ff), "g": ca.vec(gg)},
+                {**_IPOPT_OPTIONS, "expand": True})
+        return solver
+
+    def solve(self, n: int = 0, **kw):
+        """One solve (n = 0) or a joint solve of n stacked problems, under this solver's lock."""
         with self.lock:
-            out = self.solver(**kw)
-            stats = self.solver.stats()
+            solver = self.solver if n == 0 else self._joint_solver(n)
+            out = solver(**kw)
+            stats = solver.stats()
         return ({k: np.asarray(v, dtype=float).ravel() for k, v in out.items()},
                 {"return_status": stats.get("return_status", "unknown"),
                  "success": bool(stats.get("success", False)),
@@ -638,20 +668,14 @@ class _Instance:
 
 
 def _grid_minima(score: np.ndarray):
-    """Flat indices of the discrete local minima of ``score`` (any ndim), best first, and the
-    largest |score change| to a finite neighbour at every point."""
-    nd = score.ndim
-    padded = np.pad(score, 1, constant_values=np.inf)
-    neigh = []
-    for off in np.ndindex(*(3,) * nd):
-        if all(o == 1 for o in off):
-            continue
-        neigh.append(padded[tuple(slice(o, o + n) for o, n in zip(off, score.shape))])
-    neigh = np.stack(neigh)
-    is_min = (score <= neigh.min(axis=0)) & np.isfinite(score)
+    """Flat indices of the discrete local minima of ``score`` (any ndim; +inf = excluded), best
+    first, and at every point the largest |score change| to a finite neighbour."""
+    fin = np.isfinite(score)
+    lo = minimum_filter(np.where(fin, score, np.inf), size=3, mode="constant", cval=np.inf)
+    hi = maximum_filter(np.where(fin, score, -np.inf), size=3, mode="constant", cval=-np.inf)
+    is_min = fin & (score <= lo)
     with np.errstate(invalid="ignore"):
-        diff = np.where(np.isfinite(neigh), np.abs(neigh - score), 0.0)
-    spread = diff.max(axis=0).ravel()
+        spread = np.where(fin, np.maximum(hi - score, score - lo), 0.0).ravel()
     idx = np.flatnonzero(is_min.ravel())
     return idx[np.argsort(score.ravel()[idx], kind="stable")], spread
 
@@ -720,25 +744,130 @@ def optimise_mass(design: Design, constraints: MassConstraints | dict | None = N
     return _solve(inst, n_starts, verify_rattle, t0)
 
 
-def optimise_mass_batch(designs: Iterable[Design | dict], constraints=None,
-                        objective: str = "max_epsilon_crit", **kw) -> list[MassOptimisation]:
-    """:func:`optimise_mass` for many designs with the same constraints and objective.
+#: Designs per joint (block-diagonal) IPOPT solve in :func:`optimise_mass_batch`.
+BATCH_CHUNK = 128
 
-    The NLP of the problem structure is built once and reused for every design (the design
-    values are its parameters). A design outside the domain raises DomainError for that design
-    only when ``errors="raise"`` (default); with ``errors="return"`` its slot holds the exception.
+
+def optimise_mass_batch(designs: Iterable[Design | dict], constraints=None,
+                        objective: str = "max_epsilon_crit", *, errors: str = "raise",
+                        target_margin: float | None = None,
+                        epsilon_range: Sequence[float] | None = None,
+                        scale_damping: bool = False, n_starts: int = 3,
+                        verify_rattle: bool = True, chunk: int = BATCH_CHUNK) -> list:
+    """:func:`optimise_mass` for many designs, with the NLP built once and solved in blocks.
+
+    The designs of one problem structure are solved ``chunk`` at a time as one block-diagonal
+    NLP (IPOPT's fixed cost per call is paid once per chunk; the blocks share no variable, so
+    a successful joint solve is a KKT point of every block). Each design's first start comes
+    from its own grid; any further basin is solved on its own, and the best converged answer is
+    kept, exactly as in :func:`optimise_mass`. A chunk whose joint solve does not succeed (one
+    infeasible design is enough) is solved design by design instead, so the statuses are the
+    single-solve ones.
+
+    Parameters
+    ----------
+    designs : iterable of Design or dict
+    constraints : MassConstraints, dict, or a sequence of them (one per design)
+        The same constraints for every design, or one set per design (the NLP depends on which
+        constraint rows are present, not on their values).
+    objective, target_margin, epsilon_range, scale_damping, n_starts, verify_rattle
+        As in :func:`optimise_mass`.
+    errors : {"raise", "return"}
+        A design or constraint set outside the domain raises DomainError (``"raise"``) or leaves
+        the exception in its slot of the result (``"return"``), without failing the others.
+    chunk : int
+        Designs per joint solve (>= 1; 1 solves each design on its own).
+
+    Returns
+    -------
+    list of MassOptimisation (or DomainError with ``errors="return"``), in input order.
     """
-    errors = kw.pop("errors", "raise")
-    out = []
-    for d in designs:
+    designs = list(designs)
+    if constraints is None or isinstance(constraints, (MassConstraints, dict)):
+        per = [constraints] * len(designs)
+    else:
+        per = list(constraints)
+        if len(per) != len(designs):
+            raise DomainError("constraints", len(per),
+                              f"must be one set or one per design ({len(designs)})")
+    if isinstance(chunk, bool) or int(chunk) != chunk or chunk < 1:
+        raise DomainError("chunk", chunk, "must be an integer >= 1")
+    _check_objective(objective, target_margin, epsilon_range)
+    out: list = [None] * len(designs)
+    spent = [0.0] * len(designs)
+    preps: dict = {}                       # structure -> [(index, _Prepared)]
+    for i, (d, c) in enumerate(zip(designs, per)):
+        t0 = time.perf_counter()
         try:
-            out.append(optimise_mass(d if isinstance(d, Design) else Design(**d), constraints,
-                                     objective, **kw))
+            d = d if isinstance(d, Design) else Design(**d)
+            cons = _as_constraints(c)
+            if np.ndim(d.inertia_x) != 0:
+                raise DomainError("design", "array", "each batch item is one design")
         except DomainError as exc:
             if errors != "return":
                 raise
-            out.append(exc)
+            out[i] = exc
+            continue
+        if cons.kappa_avoid_band is not None:   # a disjunction: two problems, solved alone
+            out[i] = _solve_avoid_band(d, cons, objective, target_margin, epsilon_range,
+                                       scale_damping, n_starts, verify_rattle, t0)
+            continue
+        inst = _Instance(d, cons, objective, target_margin, epsilon_range, scale_damping)
+        prep = _prepare(inst, n_starts, t0)
+        spent[i] = time.perf_counter() - t0
+        if isinstance(prep, MassOptimisation):
+            out[i] = prep
+        else:
+            preps.setdefault(inst.structure, []).append((i, prep))
+    for group in preps.values():
+        for k in range(0, len(group), int(chunk)):
+            block = group[k:k + int(chunk)]
+            t0 = time.perf_counter()
+            first = _run_joint([p for _, p in block]) if len(block) > 1 else None
+            share = (time.perf_counter() - t0) / len(block)
+            for j, (i, prep) in enumerate(block):
+                t1 = time.perf_counter() - spent[i] - share
+                if first is None:
+                    runs = [_run(prep, s) for s in prep.starts]
+                    size = 1
+                else:
+                    runs = [first[j]] + [_run(prep, s) for s in prep.starts[1:]]
+                    size = len(block)
+                out[i] = _finish(prep, runs, verify_rattle, t1, batch_size=size)
     return out
+
+
+def _run_joint(block: list):
+    """Solve the first start of every problem in ``block`` as one NLP; None if it fails.
+
+    The block is padded with copies of its last problem up to a power of two, so that at most
+    log2(chunk) joint NLPs are ever built per structure.
+    """
+    n = len(block)
+    size = 1 << (n - 1).bit_length()
+    block = block + [block[-1]] * (size - n)
+    built = block[0].built
+    cat = lambda xs: np.concatenate(xs)  # noqa: E731
+    try:
+        out, st = built.solve(
+            n=len(block), x0=cat([_z0(p, p.starts[0]) for p in block]),
+            p=cat([p.p for p in block]), lbx=cat([p.lbx for p in block]),
+            ubx=cat([p.ubx for p in block]), lbg=cat([p.lbg for p in block]),
+            ubg=cat([p.ubg for p in block]))
+    except RuntimeError:
+        return None
+    if not st["success"] or st["return_status"] != "Solve_Succeeded":
+        return None
+    nz, ng = built.nz, len(built.rows)
+    runs = []
+    for j, prep in enumerate(block[:n]):
+        z = out["x"][j * nz:(j + 1) * nz]
+        f, _ = built.fg(z, prep.p)
+        runs.append(({"x": z, "f": np.array([float(f)]),
+                      "g": out["g"][j * ng:(j + 1) * ng],
+                      "lam_x": out["lam_x"][j * nz:(j + 1) * nz],
+                      "lam_g": out["lam_g"][j * ng:(j + 1) * ng]}, st))
+    return runs
 
 
 def _as_constraints(constraints) -> MassConstraints:
@@ -786,7 +915,7 @@ def _solve_avoid_band(design, cons, objective, target_margin, epsilon_range, sca
     info = SolverInfo(info.status, info.iterations,
                       sum(b.solver.iterations_total for b in branches),
                       time.perf_counter() - t0, sum(b.solver.starts for b in branches),
-                      info.return_status, info.message)
+                      info.return_status, info.message, info.batch_size)
     return _replace(best, active_constraints=renamed, solver=info)
 
 
@@ -803,9 +932,11 @@ def _before(inst: _Instance):
     return ec0, margin0, wc0
 
 
-def _answer(inst, status, t0, iters=0, iters_total=0, starts=0, ret="", msg="", **after):
+def _answer(inst, status, t0, iters=0, iters_total=0, starts=0, ret="", msg="", batch_size=1,
+            **after):
     ec0, m0, wc0 = _before(inst)
-    info = SolverInfo(status, iters, iters_total, time.perf_counter() - t0, starts, ret, msg)
+    info = SolverInfo(status, iters, iters_total, time.perf_counter() - t0, starts, ret, msg,
+                      batch_size)
     base = dict(status=status, objective=inst.objective, design=inst.design,
                 design_optimised=None, delta_inertia_x=None, delta_inertia_y=None,
                 epsilon_crit_before=ec0, epsilon_crit_after=None,
@@ -833,24 +964,57 @@ def _linear_infeasibility(inst: _Instance) -> str:
     return ""
 
 
-def _solve(inst: _Instance, n_starts: int, verify_rattle: bool, t0: float) -> MassOptimisation:
+@dataclass
+class _Prepared:
+    """One design's problem ready for IPOPT: its solver, parameters, bounds and starts."""
+
+    inst: _Instance
+    built: _Built
+    p: np.ndarray
+    lbx: np.ndarray
+    ubx: np.ndarray
+    lbg: np.ndarray
+    ubg: np.ndarray
+    starts: list
+    grid_feasible: bool
+
+
+def _prepare(inst: _Instance, n_starts: int, t0: float):
+    """A _Prepared problem, or the MassOptimisation answer when the linear part is infeasible."""
     reason = _linear_infeasibility(inst)
     if reason:
         return _answer(inst, "infeasible", t0, msg=reason)
     built = _solver_for(inst.structure)
-    p = inst.params()
     lbx, ubx, lbg, ubg = inst.bounds(built.rows)
     starts, grid_feasible = inst.starts(max(1, n_starts))
-    runs = []
-    for xx, xy in starts:
-        z0 = np.clip(inst.z0(xx, xy), lbx, ubx)
-        try:
-            out, st = built.solve(x0=z0, p=p, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
-        except RuntimeError as exc:  # evaluation error inside CasADi
-            runs.append((None, {"return_status": f"error: {exc}", "success": False,
-                                "iter_count": 0}))
-            continue
-        runs.append((out, st))
+    return _Prepared(inst, built, inst.params(), lbx, ubx, lbg, ubg, starts, grid_feasible)
+
+
+def _z0(prep: _Prepared, start) -> np.ndarray:
+    return np.clip(prep.inst.z0(*start), prep.lbx, prep.ubx)
+
+
+def _run(prep: _Prepared, start):
+    try:
+        return prep.built.solve(x0=_z0(prep, start), p=prep.p, lbx=prep.lbx, ubx=prep.ubx,
+                                lbg=prep.lbg, ubg=prep.ubg)
+    except RuntimeError as exc:  # evaluation error inside CasADi
+        return None, {"return_status": f"error: {exc}", "success": False, "iter_count": 0}
+
+
+def _solve(inst: _Instance, n_starts: int, verify_rattle: bool, t0: float) -> MassOptimisation:
+    prep = _prepare(inst, n_starts, t0)
+    if isinstance(prep, MassOptimisation):
+        return prep
+    runs = [_run(prep, start) for start in prep.starts]
+    return _finish(prep, runs, verify_rattle, t0)
+
+
+def _finish(prep: _Prepared, runs, verify_rattle: bool, t0: float,
+            batch_size: int = 1) -> MassOptimisation:
+    """The answer from the IPOPT runs of one design: best converged, feasible run, or why not."""
+    inst, built, lbx, ubx = prep.inst, prep.built, prep.lbx, prep.ubx
+    grid_feasible = prep.grid_feasible
     iters_total = sum(max(st["iter_count"], 0) for _, st in runs)
     good = []
     for out, st in runs:
@@ -885,7 +1049,8 @@ def _solve(inst: _Instance, n_starts: int, verify_rattle: bool, t0: float) -> Ma
                        f"unbounded: the optimum strips shaft {on_guard[0].upper()} to the "
                        f"domain guard I >= {MIN_INERTIA_FRACTION} I0; give "
                        f"max_removal_fraction_{on_guard[0]}")
-    return _optimal(inst, built, out, st, xx, xy, iters_total, len(runs), verify_rattle, t0)
+    return _optimal(inst, built, out, st, xx, xy, iters_total, len(runs), verify_rattle, t0,
+                    batch_size)
 
 
 def _objective_value(inst: _Instance, f: float):
@@ -899,17 +1064,20 @@ def _objective_value(inst: _Instance, f: float):
     return q, -q
 
 
-def _optimal(inst, built, out, st, xx, xy, iters_total, starts, verify_rattle, t0):
+def _optimal(inst, built, out, st, xx, xy, iters_total, starts, verify_rattle, t0,
+             batch_size=1):
     f = float(out["f"][0])
     _, dq_df = _objective_value(inst, f)
     active = _active_constraints(inst, built, out, dq_df)
     opt = inst.design_at(xx, xy)
-    ec = float(_plc_epsilon_crit(opt.to_model()))
+    # the closed form of solver.plc.epsilon_crit, same algebra (see
+    # test_casadi_epsilon_crit_matches_plc); avoids re-validating a Model per solve
+    ec = math.exp(float(inst.log_ratio(xx, xy)) + inst.log_ec0)
     margin = ec / inst.eps if inst.eps > 0 else math.inf
     wc = ec / inst.eps_band[1] if inst.eps_band else None
     rattle = _rattle_check(inst, opt) if (verify_rattle and inst.m_odd is not None) else None
     return _answer(inst, "optimal", t0, st["iter_count"], iters_total, starts,
-                   st["return_status"], design_optimised=opt,
+                   st["return_status"], batch_size=batch_size, design_optimised=opt,
                    delta_inertia_x=float(opt.inertia_x) - inst.ix0,
                    delta_inertia_y=float(opt.inertia_y) - inst.iy0,
                    epsilon_crit_after=ec, eccentricity_crit_after=ec * inst.r,

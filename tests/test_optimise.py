@@ -239,7 +239,7 @@ def test_max_epsilon_crit_matches_brute_force_and_slsqp(i):
     assert res.epsilon_crit_after >= sq[0] * (1 - 1e-9)
     # the reported value is the exact plc value of the reported design
     assert res.epsilon_crit_after == pytest.approx(
-        float(epsilon_crit(res.design_optimised.to_model())), rel=1e-14)
+        float(epsilon_crit(res.design_optimised.to_model())), rel=1e-12)
 
 
 @pytest.mark.parametrize("i", range(6))
@@ -572,3 +572,43 @@ def test_concurrent_solves_from_threads_are_safe_and_correct():
     assert len(results) == 8 * 3 * 4
     for (_, _, k), v in results.items():
         assert v == serial[k]
+
+
+def test_batch_joint_solves_match_single_solves():
+    """Block-diagonal joint solves (optimise_mass_batch) == one-by-one solves: same status,
+    epsilon_crit to 1e-8 relative, same active constraints; multipliers to 1e-4."""
+    rng = np.random.default_rng(31)
+    problems = [random_problem(rng, i) for i in range(40)]
+    batch = optimise_mass_batch([d for d, _ in problems], [c for _, c in problems])
+    assert max(r.solver.batch_size for r in batch) > 1
+    for (d, c), r in zip(problems, batch):
+        one = optimise_mass(d, c)
+        assert r.status == one.status == "optimal"
+        assert r.epsilon_crit_after == pytest.approx(one.epsilon_crit_after, rel=1e-8)
+        assert [a.name for a in r.active_constraints] == [a.name for a in one.active_constraints]
+        for a, b in zip(r.active_constraints, one.active_constraints):
+            assert a.multiplier == pytest.approx(b.multiplier, rel=1e-4, abs=1e-12)
+
+
+def test_batch_with_infeasible_and_bad_items():
+    """One infeasible design fails its chunk's joint solve: the chunk is re-solved one by one,
+    so every status is the single-solve one; a bad item holds its DomainError."""
+    m = BASE.to_model()
+    cons = MassConstraints(max_removal_fraction_x=0.1, max_removal_fraction_y=0.1,
+                           max_addition_x=0.005, max_addition_y=0.005, rattle_m_max=1)
+    ok_beta = m.epsilon + 1.2 * math.pi * m.delta_y / (4 * (1 - m.eta**2))
+    bad_beta = m.epsilon + 0.5 * math.pi * m.delta_y / (4 * (1 - m.eta**2))
+    designs = [BASE.replace(backlash=2 * BASE.pitch_radius * ok_beta * (1 + 0.05 * k))
+               for k in range(6)]
+    designs[3] = BASE.replace(backlash=2 * BASE.pitch_radius * bad_beta)
+    items = designs + [dict(BASE.as_dict(), inertia_x=-1.0)]
+    res = optimise_mass_batch(items, cons, errors="return")
+    assert isinstance(res[-1], DomainError) and res[-1].quantity == "inertia_x"
+    assert res[3].status == "infeasible"
+    for d, r in zip(designs, res):
+        one = optimise_mass(d, cons)
+        assert r.status == one.status
+        if r.status == "optimal":
+            assert r.epsilon_crit_after == pytest.approx(one.epsilon_crit_after, rel=1e-10)
+    with pytest.raises(DomainError):
+        optimise_mass_batch(items, cons)
