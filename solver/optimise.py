@@ -1162,8 +1162,9 @@ def _rattle_check(inst: _Instance, opt: Design):
         return None
     except Exception as exc:  # noqa: BLE001 - the exact check is advisory, never fatal
         return {"method": "exact (solver.orbits.rattle_orbits)", "error": repr(exc)}
-    two_sided = [f"{o.type} m={o.m} {o.phase}" for o in orbits
-                 if o.type == "P(m,1,0)" and o.exists and o.min_phi is not None
-                 and o.min_phi <= -inst.beta]
+    existing = [o for o in orbits if o.type == "P(m,1,0)" and o.exists and o.min_phi is not None]
+    two_sided = [f"{o.type} m={o.m} {o.phase}" for o in existing if o.min_phi <= -inst.beta]
+    # beta is unchanged by the inertias; the clearance is the exact distance to the -beta face
+    clearance = min((o.min_phi + inst.beta for o in existing), default=None)
     return {"method": "exact (solver.orbits.rattle_orbits)", "one_sided": not two_sided,
-            "two_sided_orbits": two_sided}
+            "two_sided_orbits": two_sided, "min_clearance": clearance}

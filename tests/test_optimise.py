@@ -612,3 +612,41 @@ def test_batch_with_infeasible_and_bad_items():
             assert r.epsilon_crit_after == pytest.approx(one.epsilon_crit_after, rel=1e-10)
     with pytest.raises(DomainError):
         optimise_mass_batch(items, cons)
+
+
+def test_rattle_optimum_checked_with_exact_orbits_when_available():
+    """The asymptotic rows (22)-(23) bind at the optimum; the exact orbit check (when
+    solver.orbits is implemented) agrees to O(delta^2): clearance >= -10 delta^2."""
+    d, cons = MULTIPLIER_CASES[3][1], MULTIPLIER_CASES[3][2]
+    res = optimise_mass(d, cons)
+    assert res.status == "optimal"
+    assert [a.name for a in res.active_constraints] == ["rattle_in_phase_m1"]
+    if res.rattle_check is None:
+        pytest.skip("solver.orbits.rattle_orbits not implemented yet")
+    assert "error" not in res.rattle_check, res.rattle_check
+    delta = res.design_optimised.to_model().delta
+    assert res.rattle_check["min_clearance"] >= -10 * delta**2
+
+
+def test_problem_is_non_convex_and_multistart_finds_the_global_end():
+    """Pure redistribution in the stiff regime: epsilon_crit along the line dI_Y = -dI_X is
+    convex with an interior minimum, so both ends are local maxima (a non-convex NLP). IPOPT
+    from dI = 0 alone may end at either; the grid-seeded multi-start returns the better end."""
+    cons = MassConstraints(max_removal_fraction_x=0.3, max_removal_fraction_y=0.1,
+                           total_change_min=0.0, total_change_max=0.0)
+    ix, iy = STIFF.inertia_x, STIFF.inertia_y
+    u = np.linspace(-0.1 * iy, 0.3 * ix, 2001)
+    ref = Reference(STIFF, cons)
+    ec = ref.ec(-u / ix, u / iy)
+    k = int(np.argmin(ec))
+    assert 0 < k < len(u) - 1 and ec[0] > ec[1] and ec[-1] > ec[-2]   # two local maxima
+    res = optimise_mass(STIFF, cons)
+    assert res.epsilon_crit_after == pytest.approx(max(ec[0], ec[-1]), rel=1e-9)
+    inst = opt._Instance(STIFF, cons, "max_epsilon_crit", None, None, False)
+    prep = opt._prepare(inst, 3, 0.0)
+    ends = []
+    for x0 in ((0.0, 0.0), (-0.3, 0.3 * ix / iy), (0.1 * iy / ix, -0.1)):
+        out, st = opt._run(prep, x0)
+        assert st["return_status"] == "Solve_Succeeded"
+        ends.append(round(float(out["x"][0]), 6))
+    assert len(set(ends)) == 2          # different starts, different local optima
