@@ -18,6 +18,7 @@ ROUTERS = [
     health.router,
     analyses.router,
     batch.router,
+    __import__("app.routes.optimise", fromlist=["router"]).router,
 ]
 
 TAGS = [

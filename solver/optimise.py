@@ -247,7 +247,7 @@ class MassOptimisation:
     eccentricity_crit_before, eccentricity_crit_after : the same at the pitch line [m]
     margin_before, margin_after : epsilon_crit / epsilon at the design eccentricity [-] (inf if 0)
     worst_case_margin_before, worst_case_margin_after : min of epsilon_crit / epsilon over the
-        eccentricity band [-] (max_worst_case_margin only)
+        eccentricity band [-] (whenever ``epsilon_range`` is given)
     objective_value : epsilon_crit [-], the modification sum |dI| [kg m^2], or the worst-case
         margin [-], at the optimum
     active_constraints : the constraints active at the optimum with their multipliers
@@ -453,10 +453,13 @@ def _check_objective(objective, target_margin, epsilon_range):
             raise DomainError("target_margin", None, "is required for min_modification")
         if not (math.isfinite(target_margin) and target_margin > 0):
             raise DomainError("target_margin", target_margin, "must be a finite number > 0")
-    if objective == "max_worst_case_margin":
-        if epsilon_range is None or len(epsilon_range) != 2:
-            raise DomainError("epsilon_range", epsilon_range,
-                              "must be [epsilon_min, epsilon_max] for max_worst_case_margin")
+    if objective == "max_worst_case_margin" and epsilon_range is None:
+        raise DomainError("epsilon_range", epsilon_range,
+                          "must be [epsilon_min, epsilon_max] for max_worst_case_margin")
+    if epsilon_range is not None:   # given with any objective: its worst-case margins are reported
+        if len(epsilon_range) != 2:
+            raise DomainError("epsilon_range", list(epsilon_range),
+                              "must be [epsilon_min, epsilon_max]")
         lo, hi = (float(v) for v in epsilon_range)
         if not (math.isfinite(lo) and math.isfinite(hi) and 0 <= lo <= hi and hi > 0):
             raise DomainError("epsilon_range", list(epsilon_range),
@@ -479,8 +482,12 @@ class _Instance:
         self.r = float(d.pitch_radius)
         self.beta = float(d.backlash) / (2.0 * self.r)
         self.eps = float(d.eccentricity) / self.r
-        self.log_ec0 = float(_log_epsilon_crit(self.ix0, self.iy0, self.cx0, self.cy0,
-                                               self.kt, self.tp, np))
+        with np.errstate(all="ignore"):
+            self.log_ec0 = float(_log_epsilon_crit(self.ix0, self.iy0, self.cx0, self.cy0,
+                                                   self.kt, self.tp, np))
+        if not math.isfinite(self.log_ec0):
+            raise DomainError("design", self.log_ec0,
+                              "log epsilon_crit is not finite in double precision")
         self.target_margin = target_margin
         self.eps_band = tuple(float(v) for v in epsilon_range) if epsilon_range else None
 
@@ -509,7 +516,9 @@ class _Instance:
         m = cons.rattle_m_max
         self.m_odd = None if m is None else (m if m % 2 else m - 1)
         self.m_even = None if m is None or m < 2 else (m if m % 2 == 0 else m - 1)
-        eps_r = self.eps_band[1] if self.eps_band else self.eps
+        # the robust rattle row of the band objective sits at its worst end, epsilon_max
+        self.eps_rattle = self.eps_band[1] if objective == "max_worst_case_margin" else self.eps
+        eps_r = self.eps_rattle
         self.rattle_odd_rhs = 1.0 - eps_r / self.beta       # # (22): beta - epsilon, over beta
         self.structure = _Structure(
             objective=objective, scale_damping=scale_damping,
@@ -886,15 +895,14 @@ def _solve_avoid_band(design, cons, objective, target_margin, epsilon_range, sca
                       n_starts, verify_rattle, t0):
     """kappa outside (lo, hi) 2 pi^2 is a disjunction: solve kappa <= lo and kappa >= hi, keep the better."""
     lo, hi = cons.kappa_avoid_band
+    kmin, kmax = cons.kappa_min_factor, cons.kappa_max_factor
+    sides = [(kmin, lo if kmax is None else min(lo, kmax)),      # kappa <= lo 2 pi^2
+             (hi if kmin is None else max(hi, kmin), kmax)]      # kappa >= hi 2 pi^2
     branches = []
-    below = cons.replace(kappa_avoid_band=None, kappa_max_factor=min(
-        lo, cons.kappa_max_factor if cons.kappa_max_factor is not None else lo))
-    above = cons.replace(kappa_avoid_band=None, kappa_min_factor=max(
-        hi, cons.kappa_min_factor if cons.kappa_min_factor is not None else hi))
-    for c in (below, above):
-        if c.kappa_min_factor is not None and c.kappa_max_factor is not None \
-                and c.kappa_min_factor > c.kappa_max_factor:
+    for smin, smax in sides:
+        if smin is not None and smax is not None and smin > smax:
             continue  # this side of the band is excluded by the other kappa limits
+        c = cons.replace(kappa_avoid_band=None, kappa_min_factor=smin, kappa_max_factor=smax)
         inst = _Instance(design, c, objective, target_margin, epsilon_range, scale_damping)
         branches.append(_solve(inst, n_starts, verify_rattle, t0))
     optimal = [b for b in branches if b.status == "optimal"]
@@ -1146,7 +1154,7 @@ def _active_constraints(inst: _Instance, built: _Built, out, dq_df, tol=1e-6):
                 1.0 / inst.target_margin)
         elif row == "rattle_odd":
             add(f"rattle_in_phase_m{inst.m_odd}", "upper",
-                inst.beta - (inst.eps_band[1] if inst.eps_band else inst.eps), "rad",
+                inst.beta - inst.eps_rattle, "rad",
                 lam_g[k], 1.0 / inst.beta)
         elif row == "rattle_even":
             add(f"rattle_m{inst.m_even}", "upper", inst.beta, "rad", lam_g[k], 1.0 / inst.beta)
