@@ -1,6 +1,30 @@
 """Rattle orbits of the impacting model (section 3): P(m,1,0), P(1,1,1) and their stability.
 
-Work in progress: the public interface is fixed here so that the service can be built on it.
+Impacting model (kappa -> infinity, as in the paper's section 3). In free flight |Phi| < beta the
+shafts decouple (model.py's shaft equations with B = 0)::
+
+    theta_X' = w0_X + (p - w0_X) exp(-lam_X u),   w0_X = 4 pi / (1 + zeta),  lam_X = delta_X / (1 + eta)
+    theta_Y' = q exp(-lam_Y u),                                               lam_Y = delta_Y / (1 - eta)
+
+(u = time since the last impact, p, q = shaft speeds just after it). For zeta = 0 the rates are the
+paper's lambda_+- = delta / (1 +- eta) of (17). At Phi = +-beta the impact reverses the relative
+velocity Psi with restitution r (Newtonian, r = 1 in the paper, (27)) and conserves the angular
+momentum (1 + eta) theta_X' + (1 - eta) theta_Y' ((16), (28), (29): Z + eta Psi is conserved).
+
+State between impacts: the impact time tau, the relative shaft speed w = theta_X' - theta_Y'
+and the momentum M = (1 + eta) theta_X' + (1 - eta) theta_Y'. Carrying w itself (not p - q) keeps
+the O(delta) relative motion free of cancellation against the O(4 pi) shaft speeds.
+
+P(m,1,0), generalised here to unequal damping (derived: periodicity of the shaft speeds over m
+revolutions, zero net relative rotation, momentum conservation and velocity reversal; see
+tests/test_orbits.py::test_pm10_condition_reduces_to_eq18 and the simulation tests)::
+
+    epsilon sin(2 pi sigma) = -[(1 - zeta) g(x_X) + (1 + zeta) g(x_Y)] / (1 + zeta)
+    x_X = lam_X m / 2,  x_Y = lam_Y m / 2,  g(x) = x coth x - 1
+    v   = 2 pi m delta (1 - zeta) / (1 - eta^2)             (impact velocity, any sigma)
+
+For zeta = 0 the first line is (18) exactly (2 - x coth x - ... with x = delta m / (2 (1 -+ eta))),
+written through g so that the ~1e-9 right-hand side is not the difference of numbers ~1.
 """
 
 from __future__ import annotations
@@ -8,7 +32,645 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy import optimize
 
+from .errors import DomainError
+from .model import Model, as_model
+
+TWO_PI = 2.0 * np.pi
+#: Grid points per revolution used to bracket the extrema of Phi in a flight (then refined).
+GRID_PER_REV = 16
+M_MAX_LIMIT = 64
+
+
+# ------------------------------------------------------------------------------------------
+# Cancellation-free elementary functions (derived; tested against mpmath in test_orbits.py).
+
+def xcothx_minus_1(x):
+    """g(x) = x coth x - 1, accurate for small x (series of (x cosh x - sinh x), all terms > 0)."""
+    x = np.asarray(x, dtype=float)
+    ax = np.abs(x)
+    small = ax < 1.0
+    xs = np.where(small, ax, 0.5)
+    x2 = xs * xs
+    term = xs**3 / 3.0           # n = 1 term of sum_{n>=1} 2n x^{2n+1} / (2n+1)!
+    num = term.copy()
+    for n in range(2, 14):
+        term = term * x2 * (2 * n) / ((2 * n - 2) * (2 * n) * (2 * n + 1))
+        num = num + term
+    with np.errstate(divide="ignore", invalid="ignore"):
+        series = np.where(xs > 0, num / np.sinh(np.where(xs > 0, xs, 1.0)), 0.0)
+        direct = np.where(small, 0.0, ax / np.tanh(np.where(small, 1.0, ax)) - 1.0)
+    return np.where(small, series, direct)
+
+
+def phi1(z):
+    """(1 - exp(-z)) / z, with its limit 1 at z = 0."""
+    z = np.asarray(z, dtype=float)
+    zz = np.where(z == 0, 1.0, z)
+    return np.where(z == 0, 1.0, -np.expm1(-zz) / zz)
+
+
+def phi2(z):
+    """(exp(-z) - 1 + z) / z^2 = sum (-z)^n / (n+2)!, with its limit 1/2 at z = 0.
+
+    Horner form of the series: 9 terms for |z| < 0.05 (truncation < 1e-18), 19 for |z| < 1,
+    the direct form (no cancellation there) beyond.
+    """
+    z = np.asarray(z, dtype=float)
+    az = np.abs(z)
+    if az.size and az.max() < 0.05:
+        acc = np.zeros_like(z)
+        for n in range(8, -1, -1):
+            acc = acc * (-z) + _INV_FACT[n + 2]
+        return acc
+    small = az < 1.0
+    zs = np.where(small, z, 0.0)
+    acc = np.zeros_like(zs)
+    for n in range(18, -1, -1):
+        acc = acc * (-zs) + _INV_FACT[n + 2]
+    zl = np.where(small, 1.0, z)
+    direct = (np.expm1(-zl) + zl) / (zl * zl)
+    return np.where(small, acc, direct)
+
+
+_INV_FACT = [1.0 / float(np.prod(np.arange(1, k + 1))) for k in range(0, 24)]
+
+
+# ------------------------------------------------------------------------------------------
+# Free flight and impact in the (tau, w, M) state.
+
+@dataclass(frozen=True)
+class _Par:
+    """Flight constants of a model (arrays broadcast together)."""
+
+    eta: np.ndarray
+    zeta: np.ndarray
+    delta: np.ndarray
+    beta: np.ndarray
+    eps: np.ndarray
+    lam_x: np.ndarray
+    lam_y: np.ndarray
+    w0x: np.ndarray
+
+    @classmethod
+    def of(cls, m: Model) -> "_Par":
+        eta, zeta, d = np.asarray(m.eta, float), np.asarray(m.zeta, float), np.asarray(m.delta, float)
+        return cls(eta=eta, zeta=zeta, delta=d, beta=np.asarray(m.beta, float),
+                   eps=np.asarray(m.epsilon, float),
+                   lam_x=d * (1 + zeta) / (1 + eta), lam_y=d * (1 - zeta) / (1 - eta),
+                   w0x=2 * TWO_PI / (1 + zeta))
+
+    def map(self, fn) -> "_Par":
+        """Apply fn to every field (indexing, broadcasting, adding axes)."""
+        return _Par(*(fn(np.asarray(getattr(self, f))) for f in _PAR_FIELDS))
+
+
+_PAR_FIELDS = ("eta", "zeta", "delta", "beta", "eps", "lam_x", "lam_y", "w0x")
+
+
+def _speeds(par: _Par, w, mom):
+    """Shaft speeds (p, q) from relative speed w and momentum M."""
+    p = 0.5 * (mom + (1 - par.eta) * w)
+    q = 0.5 * (mom - (1 + par.eta) * w)
+    return p, q
+
+
+def flight(par: _Par, tau0, w, mom, u):
+    """Exact free flight after an impact: returns (dTheta, Theta', Theta'', M) at time tau0 + u.
+
+    dTheta = Theta(u) - Theta(0) with Theta = theta_X - theta_Y (Phi = Theta + eps cos 2 pi tau).
+    Derived from the decoupled shaft equations (module docstring); a = w0_X - p.
+    """
+    p, q = _speeds(par, w, mom)
+    a = par.w0x - p
+    zx, zy = par.lam_x * u, par.lam_y * u
+    ex, ey = np.exp(-zx), np.exp(-zy)
+    dtheta = w * u + (a * par.lam_x * phi2(zx) + q * par.lam_y * phi2(zy)) * u * u
+    dtheta_dot = w + (a * par.lam_x * phi1(zx) + q * par.lam_y * phi1(zy)) * u
+    dtheta_ddot = a * par.lam_x * ex + q * par.lam_y * ey
+    mom_u = (1 + par.eta) * (par.w0x - a * ex) + (1 - par.eta) * q * ey
+    return dtheta, dtheta_dot, dtheta_ddot, mom_u
+
+
+def phi_psi(par: _Par, phi0, tau0, w, mom, u):
+    """Phi, Psi = Phi', Psi' during the flight that left face phi0 at tau0 (e = eps cos 2 pi tau)."""
+    dth, thd, thdd, _ = flight(par, tau0, w, mom, u)
+    t = tau0 + u
+    # cos(2 pi t) - cos(2 pi tau0) written as a product so that small u loses nothing
+    ecc = -2 * par.eps * np.sin(np.pi * (t + tau0)) * np.sin(np.pi * u)
+    phi = phi0 + dth + ecc
+    psi = thd - TWO_PI * par.eps * np.sin(TWO_PI * t)
+    dpsi = thdd - TWO_PI**2 * par.eps * np.cos(TWO_PI * t)
+    return phi, psi, dpsi
+
+
+def psi_dpsi(par: _Par, tau0, w, mom, u):
+    """Psi and Psi' only (cheaper than :func:`phi_psi`: no phi2), for locating extrema."""
+    p, q = _speeds(par, w, mom)
+    a = par.w0x - p
+    ex, ey = np.exp(-par.lam_x * u), np.exp(-par.lam_y * u)
+    thd = w + a * (-np.expm1(-par.lam_x * u)) + q * (-np.expm1(-par.lam_y * u))
+    thdd = a * par.lam_x * ex + q * par.lam_y * ey
+    arg = TWO_PI * (tau0 + u)
+    return thd - TWO_PI * par.eps * np.sin(arg), thdd - TWO_PI**2 * par.eps * np.cos(arg)
+
+
+def impact(par: _Par, tau, w_pre, restitution=1.0):
+    """Relative shaft speed after an impact at time tau: Psi_post = -r Psi_pre ((27) for r = 1)."""
+    edot = -TWO_PI * par.eps * np.sin(TWO_PI * tau)
+    return -restitution * w_pre - (1 + restitution) * edot
+
+
+def map_jacobian(par: _Par, tau0, w0, mom0, u, restitution=1.0):
+    """Jacobian d(tau1, w1, M1)/d(tau0, w0, M0) of one flight-plus-impact (derived by the
+    implicit function theorem on Phi(tau1) = face; see test_map_jacobian_matches_mpmath)."""
+    eta, r = par.eta, restitution
+    p, q = _speeds(par, w0, mom0)
+    a = par.w0x - p
+    zx, zy = par.lam_x * u, par.lam_y * u
+    ex, ey = np.exp(-zx), np.exp(-zy)
+    hx, hy = phi2(zx), phi2(zy)
+    omx, omy = -np.expm1(-zx), -np.expm1(-zy)
+    tau1 = tau0 + u
+    _, thd, thdd, _ = flight(par, tau0, w0, mom0, u)
+    psi_pre = thd - TWO_PI * par.eps * np.sin(TWO_PI * tau1)
+    # partials of p, q (a = w0x - p) with respect to w0 and M0
+    pw, pm = 0.5 * (1 - eta), 0.5
+    qw, qm = -0.5 * (1 + eta), 0.5
+    g_w = u + (-pw * par.lam_x * hx + qw * par.lam_y * hy) * u * u
+    g_m = (-pm * par.lam_x * hx + qm * par.lam_y * hy) * u * u
+    g_t0 = -thd + TWO_PI * par.eps * np.sin(TWO_PI * tau0)
+    dt1_t0, dt1_w, dt1_m = -g_t0 / psi_pre, -g_w / psi_pre, -g_m / psi_pre
+    du_t0, du_w, du_m = dt1_t0 - 1.0, dt1_w, dt1_m
+    thd_w = 1 - pw * omx + qw * omy
+    thd_m = -pm * omx + qm * omy
+    mu_w = (1 + eta) * pw * ex + (1 - eta) * qw * ey
+    mu_m = (1 + eta) * pm * ex + (1 - eta) * qm * ey
+    mu_u = (1 + eta) * a * par.lam_x * ex - (1 - eta) * q * par.lam_y * ey
+    dedot = -(TWO_PI**2) * par.eps * np.cos(TWO_PI * tau1)  # d(edot)/d tau1
+    row_t = np.stack([dt1_t0, dt1_w, dt1_m], axis=-1)
+    wpre = np.stack([thdd * du_t0, thd_w + thdd * du_w, thd_m + thdd * du_m], axis=-1)
+    row_w = -r * wpre - (1 + r) * dedot[..., None] * row_t
+    row_m = np.stack([mu_u * du_t0, mu_w + mu_u * du_w, mu_m + mu_u * du_m], axis=-1)
+    return np.stack([row_t, row_w, row_m], axis=-2)
+
+
+# ------------------------------------------------------------------------------------------
+# P(m,1,0): exact condition, flight extremes, stability (vectorised over models).
+
+@dataclass(frozen=True)
+class PM10:
+    """P(m,1,0) orbits for an array of models: every array has shape model_shape + (m_max, 2);
+    the last axis is the phase (0 = in phase, sigma near 0; 1 = out of phase, sigma near 1/2).
+
+    Attributes
+    ----------
+    m : period [revolutions]
+    arg : the arcsin argument of (18), epsilon sin(2 pi sigma) / epsilon
+    exists : |arg| <= 1
+    sigma : impact phase in [0, 1) (NaN where not existing)
+    impact_velocity : v = 2 pi m delta (1 - zeta) / (1 - eta^2) [rad per revolution]
+    min_phi, max_phi : exact extremes of Phi over the open flight (0, m) [rad]; max_phi is the
+        largest interior local maximum (beta when Phi has none)
+    admissible : exists, min_phi > -beta and max_phi < beta
+    multipliers : eigenvalues of the linearised impact map, shape (..., 3), complex (NaN where
+        not existing)
+    stable : admissible and every |multiplier| < 1
+    sigma_asymptotic : (19) [-]
+    admissible_asymptotic, min_phi_asymptotic : (22), (23) as printed
+    """
+
+    m: np.ndarray
+    arg: np.ndarray
+    exists: np.ndarray
+    sigma: np.ndarray
+    impact_velocity: np.ndarray
+    min_phi: np.ndarray
+    max_phi: np.ndarray
+    admissible: np.ndarray
+    multipliers: np.ndarray
+    stable: np.ndarray
+    sigma_asymptotic: np.ndarray
+    admissible_asymptotic: np.ndarray
+    min_phi_asymptotic: np.ndarray
+
+
+def pm10_rhs(model, m):
+    """epsilon sin(2 pi sigma) from the generalised (18) (module docstring), for period m."""
+    par = _Par.of(as_model(model))
+    m = np.asarray(m, float)
+    gx = xcothx_minus_1(0.5 * par.lam_x * m)
+    gy = xcothx_minus_1(0.5 * par.lam_y * m)
+    return -((1 - par.zeta) * gx + (1 + par.zeta) * gy) / (1 + par.zeta)
+
+
+def eq18_printed(model, m):
+    """The arcsin argument of (18) evaluated as printed (zeta = 0 only)."""
+    mm = as_model(model)
+    d, e = np.asarray(mm.delta), np.asarray(mm.eta)
+    a, b = d * m / (2 * (1 - e)), d * m / (2 * (1 + e))
+    return (2 - a / np.tanh(a) - b / np.tanh(b)) / mm.epsilon
+
+
+def eq19_sigma(model, m):
+    """(19): sigma to O(delta^2), (in, out); generalised to zeta (derived from the series of g)."""
+    par = _Par.of(as_model(model))
+    m = np.asarray(m, float)
+    s2 = -(par.delta**2 * m**2 * (1 - par.zeta) / 12) * (
+        (1 + par.zeta) / (1 + par.eta) ** 2 + (1 - par.zeta) / (1 - par.eta) ** 2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = s2 / (TWO_PI * par.eps)
+    return np.mod(s, 1.0), 0.5 - s
+
+
+def eq20_bound(model, m):
+    """Existence threshold on epsilon from (18) to leading order: P(m,1,0) exists for
+    epsilon >= delta^2 m^2 (1 + eta^2) / (6 (1 - eta^2)^2) (zeta = 0).
+
+    The paper's (20) prints (1 - eta^2) to the first power and the inequality the other way
+    round; see the README and tests/test_orbits.py::test_eq20_as_printed_is_inconsistent.
+    """
+    mm = as_model(model)
+    d, e = np.asarray(mm.delta), np.asarray(mm.eta)
+    return d**2 * m**2 * (1 + e**2) / (6 * (1 - e**2) ** 2)
+
+
+def eq20_printed(model, m):
+    """(20) as printed: delta^2 m^2 (1 + eta^2) / (6 (1 - eta^2))."""
+    mm = as_model(model)
+    d, e = np.asarray(mm.delta), np.asarray(mm.eta)
+    return d**2 * m**2 * (1 + e**2) / (6 * (1 - e**2))
+
+
+def eq22_23_min_phi(model, m):
+    """Leading-order minimum of Phi behind (22), (23) as printed: (in, out) phase.
+
+    beta - pi m^2 delta_Y / (2 (1 - eta^2)) -+ 2 eps [m odd], delta_Y = delta (1 - zeta): the
+    extremum near tau_hat = sigma + m/2 of (21) only. min_phi > -beta is (22), (23) exactly for
+    zeta = 0 (the delta_Y generalisation is derived: the leading drift is
+    D(u) = 2 pi delta_Y u (u - m) / (1 - eta^2)).
+    """
+    par = _Par.of(as_model(model))
+    m = np.asarray(m)
+    drift = np.pi * m**2 * par.delta * (1 - par.zeta) / (2 * (1 - par.eta**2))
+    odd = (m % 2) == 1
+    ecc = np.where(odd, 2 * par.eps, 0.0)
+    return par.beta - drift - ecc, par.beta - drift + ecc
+
+
+def min_phi_leading_order(model, m, grid_per_rev=512):
+    """Leading-order minimum of Phi over the whole P(m,1,0) flight: (in, out) phase.
+
+    Derived here: Phi - beta = L(u) + O(delta^2, eps delta) with
+    L(u) = c u (u - m) -+ 2 eps sin^2(pi u), c = 2 pi delta_Y / (1 - eta^2) (sigma ~ 0 in phase,
+    ~ 1/2 out of phase). (21)-(23) expand about u = m/2 only. That is the minimum of L for odd m
+    in phase and even m out of phase; for even m in phase and odd m out of phase it is not once
+    eps is comparable with c: the eccentric dip then sits half a revolution (or less) away.
+    L is minimised here on a fine grid (this is a diagnostic, not the exact check).
+    """
+    par = _Par.of(as_model(model))
+    m = np.asarray(m, float)
+    c = TWO_PI * par.delta * (1 - par.zeta) / (1 - par.eta**2)
+    s = np.linspace(0.0, 1.0, int(grid_per_rev * np.max(m)) + 1)
+    u = np.asarray(m)[..., None] * s
+    drift = np.asarray(c)[..., None] * u * (u - np.asarray(m)[..., None])
+    dip = 2 * np.asarray(par.eps)[..., None] * np.sin(np.pi * u) ** 2
+    return par.beta + (drift - dip).min(axis=-1), par.beta + (drift + dip).min(axis=-1)
+
+
+def _refine_roots(f, lo, hi, iters=60):
+    """Safeguarded Newton (bisection fallback) on brackets [lo, hi] where f changes sign; f(x, idx)
+    returns (value, derivative) for the brackets idx. Vectorised; converged brackets drop out."""
+    lo, hi = np.array(lo, float), np.array(hi, float)
+    flo = f(lo, np.arange(lo.size))[0]
+    x = 0.5 * (lo + hi)
+    act = np.arange(lo.size)
+    for _ in range(iters):
+        if act.size == 0:
+            break
+        xa, la, ha, fla = x[act], lo[act], hi[act], flo[act]
+        fx, dfx = f(xa, act)
+        same = np.sign(fx) == np.sign(fla)
+        la, ha = np.where(same, xa, la), np.where(same, ha, xa)
+        fla = np.where(same, fx, fla)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = fx / dfx
+        xn = xa - step
+        lo_b, hi_b = np.minimum(la, ha), np.maximum(la, ha)
+        # converged: the Newton correction is below 1e-13 in time (an extremum's value is
+        # second-order insensitive to its location), or the bracket is that narrow
+        done = (np.abs(step) <= 1e-13) | (hi_b - lo_b <= 1e-13) | (fx == 0)
+        bad = ~np.isfinite(xn) | (xn < lo_b) | (xn > hi_b)
+        xn = np.where(bad, 0.5 * (la + ha), np.clip(xn, lo_b, hi_b))
+        x[act], lo[act], hi[act], flo[act] = xn, la, ha, fla
+        act = act[~done]
+    return x
+
+
+def _psi_grid(par: _Par, tau0, w, mom, duration, s, chunk=8192):
+    """Psi on the grid u = duration * s for many flights: only for bracketing sign changes, so
+    1 - exp(-z) is formed directly (absolute error ~1e-16) and sin(2 pi (tau0 + u)) by the
+    angle-sum rule; the brackets are refined on the exact form afterwards."""
+    out = np.empty((len(duration), len(s)))
+    p, q = _speeds(par, w, mom)
+    a = par.w0x - p
+    for i in range(0, len(duration), chunk):
+        sl = slice(i, i + chunk)
+        u = duration[sl, None] * s[None, :]
+        th = (w[sl, None] + a[sl, None] * (1.0 - np.exp(-par.lam_x[sl, None] * u))
+              + q[sl, None] * (1.0 - np.exp(-par.lam_y[sl, None] * u)))
+        ang = TWO_PI * u
+        s0, c0 = np.sin(TWO_PI * tau0[sl]), np.cos(TWO_PI * tau0[sl])
+        if np.all(duration[sl] == duration[i]):   # one period per chunk: tabulate sin, cos once
+            sa, ca = np.sin(ang[0]), np.cos(ang[0])
+            sn = s0[:, None] * ca[None, :] + c0[:, None] * sa[None, :]
+        else:
+            sn = np.sin(TWO_PI * tau0[sl, None] + ang)
+        out[sl] = th - TWO_PI * par.eps[sl, None] * sn
+    return out
+
+
+def flight_extremes(par: _Par, phi0, tau0, w, mom, duration, grid_per_rev=GRID_PER_REV):
+    """Exact min and max of Phi over the open flight (0, duration), vectorised over flights.
+
+    Extrema are the roots of Psi: bracketed on a grid of ``grid_per_rev`` points per revolution
+    and refined by safeguarded Newton on the exact flight solution. Returns (min_phi, max_phi,
+    u_min, u_max), where max_phi is the largest interior local maximum (-inf if none) and
+    min_phi the smallest interior local minimum (+inf if none).
+    """
+    n = int(np.ceil(np.max(duration) * grid_per_rev)) + 1
+    s = np.linspace(0.0, 1.0, n)
+    u = duration[:, None] * s[None, :]
+    nf = len(duration)
+    par = par.map(lambda a: np.broadcast_to(a, (nf,)))
+    phi0, tau0, w, mom = (np.broadcast_to(np.asarray(a, float), (nf,)) for a in (phi0, tau0, w, mom))
+    psi = _psi_grid(par, tau0, w, mom, duration, s)
+    neg = psi < 0
+    up = neg[:, :-1] & ~neg[:, 1:]      # Psi - -> + : a local minimum of Phi in the cell
+    down = ~neg[:, :-1] & neg[:, 1:]    # Psi + -> - : a local maximum
+    dur = np.asarray(duration, float)
+    min_phi, max_phi = np.full(nf, np.inf), np.full(nf, -np.inf)
+    u_min, u_max = np.full(nf, np.nan), np.full(nf, np.nan)
+    for mask, out, uout, sign in ((up, min_phi, u_min, 1.0), (down, max_phi, u_max, -1.0)):
+        rows, cols = np.nonzero(mask)   # row-major: rows come sorted
+        if rows.size == 0:
+            continue
+        pr = par.map(lambda a, rows=rows: a[rows])
+        args = (phi0[rows], tau0[rows], w[rows], mom[rows])
+
+        def f(x, k, pr=pr, args=args):
+            return psi_dpsi(pr.map(lambda a: a[k]), args[1][k], args[2][k], args[3][k], x)
+
+        root = _refine_roots(f, u[rows, cols], u[rows, cols + 1])
+        val = phi_psi(pr, args[0], args[1], args[2], args[3], root)[0]
+        inside = (root > 0) & (root < dur[rows])          # roots strictly inside the flight
+        key = np.where(inside, sign * val, np.inf)
+        starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
+        best = np.minimum.reduceat(key, starts)
+        urows = rows[starts]
+        # location of the best root of each row
+        pos = np.flatnonzero(key == np.repeat(best, np.diff(np.r_[starts, rows.size])))
+        first = pos[np.r_[True, rows[pos][1:] != rows[pos][:-1]]]
+        out[urows] = sign * best
+        uout[rows[first]] = root[first]
+    return min_phi, max_phi, u_min, u_max
+
+
+def pm10_orbits(model, m_max: int = 4, stability: bool = True) -> PM10:
+    """All P(m,1,0) orbits, m = 1..m_max, both phases, for a model or an array of models.
+
+    Exact: sigma from the generalised (18), the flight checked on the exact solution, the
+    multipliers of the analytic Jacobian of the impact map. Vectorised: one call for many models.
+    """
+    if not (isinstance(m_max, (int, np.integer)) and 1 <= m_max <= M_MAX_LIMIT):
+        raise DomainError("m_max", m_max, f"must be an integer in [1, {M_MAX_LIMIT}]")
+    mod = as_model(model).broadcast()
+    shape = np.shape(mod.delta)
+    flat = Model(*(np.ravel(getattr(mod, f)) for f in ("delta", "kappa", "beta", "epsilon", "eta", "zeta")))
+    nmod = flat.delta.size
+    ms = np.arange(1, m_max + 1)
+    # broadcast to (nmod, m_max, 2)
+    full = lambda a: np.broadcast_to(np.asarray(a, float)[:, None, None], (nmod, m_max, 2))  # noqa: E731
+    par = _Par.of(flat)
+    P = par.map(full)
+    mm = np.broadcast_to(ms[None, :, None], (nmod, m_max, 2)).astype(float)
+    rhs = pm10_rhs(Model(P.delta, 1.0, P.beta, P.eps, P.eta, P.zeta), mm)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        arg = np.where(P.eps > 0, rhs / np.where(P.eps > 0, P.eps, 1.0), -np.inf)
+    exists = np.abs(arg) <= 1.0
+    asn = np.arcsin(np.clip(arg, -1, 1)) / TWO_PI
+    phase_out = np.zeros((nmod, m_max, 2), bool)
+    phase_out[..., 1] = True
+    sigma = np.where(phase_out, 0.5 - asn, np.mod(asn, 1.0))
+    sigma = np.where(sigma >= 1.0, sigma - 1.0, sigma)
+    v = TWO_PI * mm * P.delta * (1 - P.zeta) / (1 - P.eta**2)
+    # post-impact state: w = Theta' = Psi - e' = -v + 2 pi eps sin(2 pi sigma) = -v + 2 pi rhs
+    w_post = -v + TWO_PI * rhs
+    # momentum after the impact, from the periodic shaft speeds (derived: q = -K/((1-eta)(1-E_Y)),
+    # p = w0_X + K/((1-E_X)(1+eta)), K = -2 pi m delta (1 - zeta))
+    kk = -TWO_PI * mm * P.delta * (1 - P.zeta)
+    one_mx = -np.expm1(-P.lam_x * mm)
+    one_my = -np.expm1(-P.lam_y * mm)
+    p_post = P.w0x + kk / (one_mx * (1 + P.eta))
+    q_post = -kk / ((1 - P.eta) * one_my)
+    mom_post = (1 + P.eta) * p_post + (1 - P.eta) * q_post
+
+    nanf = np.full((nmod, m_max, 2), np.nan)
+    min_phi, max_phi = nanf.copy(), nanf.copy()
+    idx = np.nonzero(exists.ravel())[0]
+    if idx.size:
+        sub = lambda a: np.ravel(a)[idx]  # noqa: E731
+        ps = P.map(sub)
+        mflat = sub(mm)
+        for mval in np.unique(mflat):  # one grid length per period keeps short flights cheap
+            g = np.nonzero(mflat == mval)[0]
+            pg = ps.map(lambda a, g=g: a[g])
+            mn, mx, _, _ = flight_extremes(pg, pg.beta, sub(sigma)[g], sub(w_post)[g],
+                                           sub(mom_post)[g], mflat[g])
+            min_phi.ravel()[idx[g]] = mn
+            max_phi.ravel()[idx[g]] = mx
+    # no interior maximum (max_phi = -inf) means Phi stays below beta inside the flight
+    admissible = exists & (min_phi > -P.beta) & (max_phi < P.beta)
+    max_phi = np.where(exists & ~np.isfinite(max_phi), P.beta, max_phi)
+
+    mult = np.full((nmod, m_max, 2, 3), np.nan + 0j)
+    if stability and idx.size:
+        jac = map_jacobian(ps, sub(sigma), sub(w_post), sub(mom_post), sub(mm))
+        ev = np.linalg.eigvals(jac)
+        ev = ev[np.arange(len(ev))[:, None], np.argsort(-np.abs(ev), axis=-1)]
+        mult.reshape(-1, 3)[idx] = ev
+    stable = admissible & np.all(np.abs(mult) < 1.0, axis=-1)
+
+    s_in, s_out = eq19_sigma(Model(P.delta, 1.0, P.beta, np.where(P.eps > 0, P.eps, 1.0), P.eta, P.zeta), mm)
+    sig_as = np.where(phase_out, s_out, s_in)
+    asym_model = Model(P.delta, 1.0, P.beta, P.eps, P.eta, P.zeta)
+    mn_in, mn_out = eq22_23_min_phi(asym_model, mm.astype(int))
+    min_as = np.where(phase_out, mn_out, mn_in)
+    adm_as = exists & (min_as > -P.beta)
+
+    rs = lambda a: a.reshape(shape + a.shape[1:])  # noqa: E731
+    return PM10(
+        m=rs(np.broadcast_to(mm, (nmod, m_max, 2)).astype(int)), arg=rs(arg), exists=rs(exists),
+        sigma=rs(np.where(exists, sigma, np.nan)), impact_velocity=rs(v),
+        min_phi=rs(min_phi), max_phi=rs(max_phi), admissible=rs(admissible), multipliers=rs(mult),
+        stable=rs(stable), sigma_asymptotic=rs(sig_as), admissible_asymptotic=rs(adm_as),
+        min_phi_asymptotic=rs(min_as),
+    )
+
+
+def pm10_initial_state(model, m: int, phase: str):
+    """Post-impact state (tau, Phi, Psi, Z, theta_X', theta_Y') of the P(m,1,0) orbit, for
+    starting a simulation on it. Raises DomainError when the orbit does not exist."""
+    res = pm10_orbits(model, m_max=m, stability=False)
+    k = 0 if phase == "in" else 1
+    if not bool(res.exists[m - 1, k]):
+        raise DomainError("orbit", f"P({m},1,0) {phase}", "does not exist for this model ((18))")
+    mod = as_model(model)
+    par = _Par.of(mod)
+    sigma = float(res.sigma[m - 1, k])
+    v = float(res.impact_velocity[m - 1, k])
+    kk = -TWO_PI * m * par.delta * (1 - par.zeta)
+    p = float(par.w0x + kk / (-np.expm1(-par.lam_x * m) * (1 + par.eta)))
+    q = float(-kk / ((1 - par.eta) * -np.expm1(-par.lam_y * m)))
+    z = p + q
+    return {"tau": sigma, "phi": float(mod.beta), "psi": -v, "z": z, "theta_x_dot": p,
+            "theta_y_dot": q}
+
+
+# ------------------------------------------------------------------------------------------
+# P(1,1,1): impacts at +beta (sigma_A) and -beta (sigma_B) every revolution, (24)-(30).
+
+def _p111_cycle(par: _Par, sa, ua, r=1.0):
+    """For impact times sigma_A and sigma_B = sigma_A + u_A (arrays), the periodic post-impact
+    state at A (the cycle map (w, M) -> (w', M') is affine: its fixed point is solved exactly)
+    and the two arrival residuals of (25), (26). Vectorised over (sa, ua)."""
+    sa, ua = np.asarray(sa, float), np.asarray(ua, float)
+    sb, ub = sa + ua, 1.0 - ua
+
+    def cycle(w, mom):
+        _, thd, _, mb = flight(par, sa, w, mom, ua)
+        wb = impact(par, sb, thd, r)
+        _, thd2, _, ma = flight(par, sb, wb, mb, ub)
+        return impact(par, sa + 1.0, thd2, r), ma
+
+    w00, m00 = np.zeros_like(sa), np.full_like(sa, 4 * np.pi)
+    c_w, c_m = cycle(w00, m00)
+    a_ww, a_mw = (x - y for x, y in zip(cycle(w00 + 1.0, m00), (c_w, c_m)))
+    a_wm, a_mm = (x - y for x, y in zip(cycle(w00, m00 + 1.0), (c_w, c_m)))
+    # fixed point of x -> c + A (x - x00): (I - A) x = c - A x00
+    rw = c_w - a_wm * m00
+    rm = c_m - a_mm * m00
+    det = (1 - a_ww) * (1 - a_mm) - a_wm * a_mw
+    w_a = ((1 - a_mm) * rw + a_wm * rm) / det
+    m_a = (a_mw * rw + (1 - a_ww) * rm) / det
+    dth_a, thd_a, _, m_b = flight(par, sa, w_a, m_a, ua)
+    w_b = impact(par, sb, thd_a, r)
+    dth_b, _, _, _ = flight(par, sb, w_b, m_b, ub)
+    e = par.eps
+    res1 = 2 * par.beta + dth_a + e * (np.cos(TWO_PI * sb) - np.cos(TWO_PI * sa))   # (25)
+    res2 = -2 * par.beta + dth_b + e * (np.cos(TWO_PI * sa) - np.cos(TWO_PI * sb))  # (26)
+    return (w_a, m_a, w_b, m_b), np.stack([res1, res2], axis=-1)
+
+
+def _scalar_cycle(par, sa, ua):
+    (w_a, m_a, w_b, m_b), res = _p111_cycle(par, np.array([sa]), np.array([ua]))
+    return (float(w_a[0]), float(m_a[0]), float(w_b[0]), float(m_b[0])), res[0]
+
+
+def _newton2(fun, x, iters=40, h=1e-7):
+    """Damped Newton for many 2-d systems at once (finite-difference Jacobian)."""
+    for _ in range(iters):
+        f = fun(x)
+        j0 = (fun(x + [h, 0.0]) - f) / h
+        j1 = (fun(x + [0.0, h]) - f) / h
+        det = j0[:, 0] * j1[:, 1] - j1[:, 0] * j0[:, 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dx0 = (f[:, 0] * j1[:, 1] - j1[:, 0] * f[:, 1]) / det
+            dx1 = (j0[:, 0] * f[:, 1] - f[:, 0] * j0[:, 1]) / det
+        step = np.stack([dx0, dx1], axis=-1)
+        step = np.where(np.isfinite(step), step, 0.0)
+        # keep u_A in (0, 1) and steps modest
+        scale = np.minimum(1.0, 0.1 / np.maximum(np.abs(step).max(axis=1), 1e-300))
+        x = x - step * scale[:, None]
+        x[:, 1] = np.clip(x[:, 1], 1e-6, 1 - 1e-6)
+    return x
+
+
+def p111_orbits(model, n_starts: int = 12) -> list[dict]:
+    """All P(1,1,1) orbits found by root finding on (25)-(30) from an n_starts^2 grid of
+    (sigma_A, sigma_B - sigma_A), with admissibility and stability. Scalar model only."""
+    mod = as_model(model)
+    par = _Par.of(mod)
+    scale = float(par.beta + par.eps)
+    g = np.linspace(0, 1, n_starts, endpoint=False)
+    x0 = np.array([[a, b + 0.5 / n_starts] for a in g for b in g])
+    resid = lambda x: _p111_cycle(par, x[:, 0], x[:, 1])[1] / scale  # noqa: E731
+    x = _newton2(resid, x0)
+    ok = np.all(np.abs(resid(x)) < 1e-9, axis=1) & (x[:, 1] > 1e-6) & (x[:, 1] < 1 - 1e-6)
+    found = []
+    for sa, ua in x[ok]:
+        # polish with scipy's hybrid method on the scalar problem
+        sol = optimize.root(lambda y: resid(np.array([y]))[0], [sa, ua], method="hybr",
+                            options={"xtol": 1e-15})
+        sa, ua = (float(np.mod(sol.x[0], 1.0)), float(sol.x[1])) if sol.success else (float(np.mod(sa, 1.0)), float(ua))
+        if not (0 < ua < 1) or np.max(np.abs(resid(np.array([[sa, ua]])))) > 1e-12:
+            continue
+        if any(abs(((sa - f["sigma_a"] + 0.5) % 1.0) - 0.5) < 1e-8 and abs(ua - f["_ua"]) < 1e-8
+               for f in found):
+            continue
+        found.append({"sigma_a": sa, "_ua": ua})
+    out = []
+    for f in sorted(found, key=lambda d: d["sigma_a"]):
+        sa, ua = f["sigma_a"], f["_ua"]
+        (w_a, m_a, w_b, m_b), _ = _scalar_cycle(par, sa, ua)
+        sb = sa + ua
+        # approach velocities: at B Psi_pre < 0 (moving to -beta), at A (end of leg B) Psi_pre > 0
+        _, psi_b_pre, _ = phi_psi(par, par.beta, sa, w_a, m_a, ua)
+        _, psi_a_pre, _ = phi_psi(par, -par.beta, sb, w_b, m_b, 1.0 - ua)
+        mn_a, mx_a, _, _ = flight_extremes(par, np.array([par.beta]), np.array([sa]), np.array([w_a]),
+                                           np.array([m_a]), np.array([ua]))
+        # leg B leaves -beta upward: its extremes are the negatives of a mirrored search; search
+        # directly for Phi's interior extremes by sampling both signs
+        mn_b, mx_b = _leg_extremes(par, -par.beta, sb, w_b, m_b, 1.0 - ua)
+        psi_a_post = -psi_a_pre
+        adm = bool(psi_b_pre < 0 and psi_a_pre > 0 and mn_a[0] > -par.beta and mx_a[0] < par.beta
+                   and mn_b > -par.beta and mx_b < par.beta)
+        ja = map_jacobian(par, sa, w_a, m_a, ua)
+        jb = map_jacobian(par, sb, w_b, m_b, 1.0 - ua)
+        mult = np.linalg.eigvals(jb @ ja)
+        mult = mult[np.argsort(-np.abs(mult))]
+        out.append({
+            "sigma_a": sa, "sigma_b": float(np.mod(sb, 1.0)), "impact_velocity": float(abs(psi_a_pre)),
+            "impact_velocity_b": float(abs(psi_b_pre)), "exists": True, "admissible": adm,
+            "min_phi": float(min(mn_a[0], mn_b, -par.beta)), "max_phi": float(max(mx_a[0], mx_b, par.beta)),
+            "multipliers": mult, "stable": bool(adm and np.all(np.abs(mult) < 1)),
+            "state_a": {"tau": sa, "w": float(w_a), "mom": float(m_a), "psi_post": float(psi_a_post)},
+        })
+    return out
+
+
+def _leg_extremes(par, phi0, tau0, w, mom, duration):
+    """Interior extremes of Phi on a flight that starts at -beta going up (Psi > 0)."""
+    n = int(np.ceil(duration * GRID_PER_REV * 4)) + 2
+    u = np.linspace(0, duration, n)
+    _, psi, _ = phi_psi(par, phi0, tau0, w, mom, u)
+    sg = np.sign(psi)
+    mins, maxs = [np.inf], [-np.inf]
+    for j in range(n - 1):
+        if sg[j] != sg[j + 1] and 0 < j + 1 < n - 1 or (sg[j] != sg[j + 1] and j + 1 == n - 1 and psi[-1] < 0):
+            def f(x, k):
+                _, ps, dps = phi_psi(par, phi0, tau0, w, mom, x)
+                return ps, dps
+            x = float(_refine_roots(f, np.array([u[j]]), np.array([u[j + 1]]))[0])
+            if 0 < x < duration:
+                val = float(phi_psi(par, phi0, tau0, w, mom, x)[0])
+                (mins if sg[j] < 0 else maxs).append(val)
+    return min(mins), max(maxs)
+
+
+# ------------------------------------------------------------------------------------------
+# Public scalar interface.
 
 @dataclass(frozen=True)
 class Orbit:
@@ -50,4 +712,36 @@ class Orbit:
 
 def rattle_orbits(model, m_max: int = 4, p111: bool = True) -> list[Orbit]:
     """Every P(m,1,0) orbit for m = 1..m_max, both phases (existing or not), then P(1,1,1) orbits."""
-    raise NotImplementedError
+    mod = as_model(model)
+    if np.ndim(mod.delta) or np.ndim(mod.epsilon):
+        raise DomainError("model", "array", "rattle_orbits takes one model; use pm10_orbits for arrays")
+    res = pm10_orbits(mod, m_max=m_max)
+    out = []
+    f = lambda x: None if not np.isfinite(x) else float(x)  # noqa: E731
+    for i in range(m_max):
+        for k, phase in enumerate(("in", "out")):
+            ex = bool(res.exists[i, k])
+            adm = bool(res.admissible[i, k])
+            out.append(Orbit(
+                type="P(m,1,0)", m=i + 1, phase=phase, exists=ex, admissible=adm,
+                sigma=f(res.sigma[i, k]) if ex else None,
+                impact_velocity=float(res.impact_velocity[i, k]) if ex else None,
+                min_phi=f(res.min_phi[i, k]) if ex else None,
+                max_phi=f(res.max_phi[i, k]) if ex else None,
+                stable=bool(res.stable[i, k]) if adm else None,
+                multipliers=tuple(complex(z) for z in res.multipliers[i, k]) if ex else (),
+                asymptotic={"sigma_eq19": f(res.sigma_asymptotic[i, k]),
+                            "min_phi_eq22_23": f(res.min_phi_asymptotic[i, k]),
+                            "admissible_eq22_23": bool(res.admissible_asymptotic[i, k]),
+                            "arcsin_argument_eq18": f(res.arg[i, k])},
+            ))
+    if p111:
+        for o in p111_orbits(mod):
+            out.append(Orbit(
+                type="P(1,1,1)", m=1, phase=None, exists=True, admissible=o["admissible"],
+                sigma_a=o["sigma_a"], sigma_b=o["sigma_b"], impact_velocity=o["impact_velocity"],
+                impact_velocity_b=o["impact_velocity_b"], min_phi=o["min_phi"], max_phi=o["max_phi"],
+                stable=o["stable"] if o["admissible"] else None,
+                multipliers=tuple(complex(z) for z in o["multipliers"]),
+            ))
+    return out
