@@ -53,7 +53,7 @@ import math
 import threading
 import time
 from dataclasses import dataclass, field
-from typing import Any, Iterable, Sequence
+from typing import Iterable, Sequence
 
 import casadi as ca
 import numpy as np
@@ -321,7 +321,7 @@ def casadi_epsilon_crit(design: Design, scale_damping: bool = False) -> ca.Funct
 
 
 def _modified(ix0, iy0, cx0, cy0, xx, xy, scale_damping):
-    """Inertias and drags after relative inertia changes xx, xy (drag optionally scaled with them)."""
+    """Inertias and drags after relative inertia changes xx, xy (drags optionally scaled)."""
     ix, iy = ix0 * (1 + xx), iy0 * (1 + xy)
     if scale_damping:
         return ix, iy, cx0 * (1 + xx), cy0 * (1 + xy)
@@ -558,7 +558,7 @@ class _Instance:
 
     @property
     def target_lb(self):
-        """log(target epsilon / epsilon_crit0): the margin row's lower bound (-inf if epsilon = 0)."""
+        """log(target epsilon / epsilon_crit0), the margin row's lower bound (-inf: epsilon = 0)."""
         if self.eps == 0:
             return -np.inf
         return math.log(self.target_margin * self.eps) - self.log_ec0
@@ -745,7 +745,8 @@ def optimise_mass(design: Design, constraints: MassConstraints | dict | None = N
     cons = _as_constraints(constraints)
     _check_objective(objective, target_margin, epsilon_range)
     if np.ndim(design.inertia_x) != 0:
-        raise DomainError("design", "array", "optimise_mass takes one design; use optimise_mass_batch")
+        raise DomainError("design", "array",
+                          "optimise_mass takes one design; use optimise_mass_batch")
     if cons.kappa_avoid_band is not None:
         return _solve_avoid_band(design, cons, objective, target_margin, epsilon_range,
                                  scale_damping, n_starts, verify_rattle, t0)
@@ -893,7 +894,7 @@ def _as_constraints(constraints) -> MassConstraints:
 
 def _solve_avoid_band(design, cons, objective, target_margin, epsilon_range, scale_damping,
                       n_starts, verify_rattle, t0):
-    """kappa outside (lo, hi) 2 pi^2 is a disjunction: solve kappa <= lo and kappa >= hi, keep the better."""
+    """kappa outside (lo, hi) 2 pi^2 is a disjunction: solve both sides, keep the better."""
     lo, hi = cons.kappa_avoid_band
     kmin, kmax = cons.kappa_min_factor, cons.kappa_max_factor
     sides = [(kmin, lo if kmax is None else min(lo, kmax)),      # kappa <= lo 2 pi^2

@@ -207,7 +207,7 @@ def test_casadi_epsilon_crit_matches_plc():
 
 
 def test_rattle_row_reduces_to_eq22():
-    """pi m^2 c_Y T_p (1/I_X + 1/I_Y) / 8 == pi m^2 delta_Y / (4 (1 - eta^2)), = (22) at zeta = 0."""
+    """pi m^2 c_Y T_p (1/I_X + 1/I_Y) / 8 == pi m^2 delta_Y / (4 (1 - eta^2)): (22) at zeta = 0."""
     for zeta in (0.0, 0.3):
         d = design_from(1e-3, 1e3, 0.2, zeta)
         m = d.to_model()
@@ -365,7 +365,15 @@ MULTIPLIER_CASES = [
     ("min_modification", BASE, MassConstraints(max_removal_fraction_x=0.5,
                                                max_removal_fraction_y=0.1,
                                                max_addition_x=0.01, max_addition_y=0.01)),
+    ("max_worst_case_margin", BASE, MassConstraints(max_removal_fraction_x=0.2,
+                                                    max_removal_fraction_y=0.3,
+                                                    total_change_min=-0.004,
+                                                    total_change_max=0.01)),
+    ("max_worst_case_margin", BASE.replace(backlash=2 * BASE.pitch_radius * 9e-4),
+     MassConstraints(max_removal_fraction_x=0.5, max_removal_fraction_y=0.5,
+                     max_addition_x=0.01, max_addition_y=0.01, rattle_m_max=1)),
 ]
+BAND = (1e-4, 3e-4)   # epsilon_range of the max_worst_case_margin cases [rad]
 
 
 @pytest.mark.parametrize("objective, design, cons", MULTIPLIER_CASES)
@@ -374,7 +382,8 @@ def test_multipliers_match_finite_differences(objective, design, cons):
     optima (h = 1e-6 of the bound's scale; agreement 1e-4 relative)."""
     target = 1.1 * float(epsilon_crit(design.to_model())) / design.to_model().epsilon \
         if objective == "min_modification" else None
-    res = optimise_mass(design, cons, objective, target_margin=target)
+    band = BAND if objective == "max_worst_case_margin" else None
+    res = optimise_mass(design, cons, objective, target_margin=target, epsilon_range=band)
     assert res.status == "optimal"
     assert res.active_constraints, "case must have an active constraint"
     for a in res.active_constraints:
@@ -385,7 +394,7 @@ def test_multipliers_match_finite_differences(objective, design, cons):
         vals = []
         for sgn in (+1, -1):
             d2, c2, t2 = _perturbed(design, cons, a.name, sgn * h, target)
-            r2 = optimise_mass(d2, c2, objective, target_margin=t2)
+            r2 = optimise_mass(d2, c2, objective, target_margin=t2, epsilon_range=band)
             assert r2.status == "optimal"
             vals.append(r2.objective_value)
         fd = (vals[0] - vals[1]) / (2 * h)
@@ -650,3 +659,14 @@ def test_problem_is_non_convex_and_multistart_finds_the_global_end():
         assert st["return_status"] == "Solve_Succeeded"
         ends.append(round(float(out["x"][0]), 6))
     assert len(set(ends)) == 2          # different starts, different local optima
+
+
+def test_epsilon_range_with_any_objective_reports_worst_case_margins():
+    cons = MassConstraints(max_removal_fraction_x=0.2, max_removal_fraction_y=0.2)
+    res = optimise_mass(BASE, cons, epsilon_range=BAND)
+    assert res.worst_case_margin_before == pytest.approx(res.epsilon_crit_before / BAND[1],
+                                                         rel=1e-14)
+    assert res.worst_case_margin_after == pytest.approx(res.epsilon_crit_after / BAND[1],
+                                                        rel=1e-14)
+    with pytest.raises(DomainError):
+        optimise_mass(BASE, cons, epsilon_range=(0.0, 0.0))

@@ -154,7 +154,7 @@ class SolverInfoOut(BaseModel):
 
 
 class OptimiseMassResponse(BaseModel):
-    """The optimal inertia changes, epsilon_crit and margins before and after, active constraints."""
+    """Optimal inertia changes, epsilon_crit and margins before and after, active constraints."""
 
     status: Status = _f("Same as solver.status.", "optimal")
     objective: Objective = _f("The objective solved.", "max_epsilon_crit")
@@ -211,7 +211,8 @@ def response_of(res: MassOptimisation) -> dict:
     opt = res.design_optimised
     body = {
         "status": res.status, "objective": res.objective,
-        "design_optimised": None if opt is None else {k: float(v) for k, v in opt.as_dict().items()},
+        "design_optimised": (None if opt is None
+                             else {k: float(v) for k, v in opt.as_dict().items()}),
         "delta_inertia_x": res.delta_inertia_x, "delta_inertia_y": res.delta_inertia_y,
         "epsilon_crit_before": res.epsilon_crit_before,
         "epsilon_crit_after": res.epsilon_crit_after,
