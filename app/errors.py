@@ -31,7 +31,9 @@ def echo_value(value: Any) -> Any:
         return repr(value).replace("inf", "Infinity").replace("nan", "NaN")
     if isinstance(value, bool) or value is None or isinstance(value, str) and len(value) <= MAX_ECHO_CHARS:
         return value
-    if isinstance(value, (int, float)):
+    if isinstance(value, float):
+        return value
+    if isinstance(value, int):  # beyond 64 bits some JSON clients lose it: send the digits
         return value if abs(value) < 2**63 else repr(value)[:MAX_ECHO_CHARS]
     if isinstance(value, (dict, list)) and len(repr(value)) <= MAX_ECHO_CHARS:
         return [echo_value(v) for v in value] if isinstance(value, list) else \

@@ -16,10 +16,10 @@ NaN/Infinity. Units are in square brackets in each description, ``[-]`` for pure
 from __future__ import annotations
 
 import math
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
 from solver.errors import DomainError
 from solver.model import Design, Model
@@ -29,6 +29,14 @@ from .errors import RequestDomainError
 STRICT = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False)
 
 Reduction = Literal["1dof", "2dof", "general"]
+
+
+def _integral_float(v: Any) -> Any:
+    # JSON Schema counts 3.0 as an integer; strict mode would not
+    return int(v) if isinstance(v, float) and v.is_integer() else v
+
+
+JSONInt = Annotated[int, BeforeValidator(_integral_float)]
 
 # --------------------------------------------------------------------------------------------
 # JSON-safety helpers
@@ -80,6 +88,35 @@ EXAMPLE_MODEL = {"delta": 1.0e-4, "kappa": 1.0e3, "beta": 1.0e-4, "epsilon": 2.0
                  "eta": 0.2, "zeta": 0.0}
 
 
+#: Accepted range of each design quantity in its SI unit: generous for any real pump, and narrow
+#: enough that the derived model (ratios such as eta, zeta and the products in delta, kappa)
+#: stays inside double precision, so absurd sizes are a 422 from the schema, not an overflow.
+DESIGN_RANGE = {
+    "inertia_x": (1e-6, 1e4), "inertia_y": (1e-6, 1e4),
+    "damping_x": (1e-9, 1e3), "damping_y": (1e-9, 1e3),
+    "mesh_stiffness": (1.0, 1e12), "pitch_radius": (1e-3, 10.0), "backlash": (1e-9, 1e-2),
+    "eccentricity": (0.0, 1e-2), "speed_rpm": (1.0, 1e6),
+}
+#: The same for the non-dimensional model (angles beta, epsilon at most 1 rad).
+MODEL_RANGE = {"delta": (1e-12, 1e6), "kappa": (1e-12, 1e15), "beta": (1e-12, 1.0),
+               "epsilon": (0.0, 1.0)}
+
+
+def _rdesc(name: str, text: str) -> str:
+    """``text`` (ending in its unit) plus the accepted range of ``name``."""
+    lo, hi = _range(name).values()
+    return f"{text}, {lo:g} to {hi:g}."
+
+
+def _rf(name: str, text: str, example: float) -> Any:
+    return Field(description=_rdesc(name, text), examples=[example], **_range(name))
+
+
+def _range(name: str) -> dict:
+    lo, hi = DESIGN_RANGE[name] if name in DESIGN_RANGE else MODEL_RANGE[name]
+    return {"ge": lo, "le": hi}
+
+
 def _f(description: str, example: float, **constraints) -> Any:
     return Field(description=description, examples=[example], **constraints)
 
@@ -89,17 +126,15 @@ class DesignIn(BaseModel):
 
     model_config = ConfigDict(**STRICT, json_schema_extra={"examples": [EXAMPLE_DESIGN]})
 
-    inertia_x: float = _f("Inertia of the motor-driven shaft X assembly [kg m^2], > 0.", 0.06, gt=0)
-    inertia_y: float = _f("Inertia of the gear-driven shaft Y assembly [kg m^2], > 0.", 0.04, gt=0)
-    damping_x: float = _f("Viscous drag coefficient on shaft X [N m s/rad], > 0.", 2.5e-4, gt=0)
-    damping_y: float = _f("Viscous drag coefficient on shaft Y [N m s/rad], > 0.", 2.5e-4, gt=0)
-    mesh_stiffness: float = _f("Gear mesh stiffness at the pitch line [N/m], > 0.", 5.0e7, gt=0)
-    pitch_radius: float = _f("Pitch radius of the 1:1 gears [m], > 0.", 0.05, gt=0)
-    backlash: float = _f("Full backlash width at the pitch line [m], > 0.", 2.0e-5, gt=0)
-    eccentricity: float = _f(
-        "Transmission-error amplitude from eccentric gear mounting [m], >= 0 (0: perfect gear).",
-        1.0e-6, ge=0)
-    speed_rpm: float = _f("Shaft speed [1/min], > 0.", 3000.0, gt=0)
+    inertia_x: float = _rf("inertia_x", "Inertia of the motor-driven shaft X assembly [kg m^2]", 0.06)
+    inertia_y: float = _rf("inertia_y", "Inertia of the gear-driven shaft Y assembly [kg m^2]", 0.04)
+    damping_x: float = _rf("damping_x", "Viscous drag coefficient on shaft X [N m s/rad]", 2.5e-4)
+    damping_y: float = _rf("damping_y", "Viscous drag coefficient on shaft Y [N m s/rad]", 2.5e-4)
+    mesh_stiffness: float = _rf("mesh_stiffness", "Gear mesh stiffness at the pitch line [N/m]", 5.0e7)
+    pitch_radius: float = _rf("pitch_radius", "Pitch radius of the 1:1 gears [m]", 0.05)
+    backlash: float = _rf("backlash", "Full backlash width at the pitch line [m]", 2.0e-5)
+    eccentricity: float = _rf("eccentricity", "Transmission-error amplitude from eccentric gear mounting [m]", 1.0e-6)
+    speed_rpm: float = _rf("speed_rpm", "Shaft speed [1/min]", 3000.0)
 
 
 class ModelIn(BaseModel):
@@ -107,10 +142,10 @@ class ModelIn(BaseModel):
 
     model_config = ConfigDict(**STRICT, json_schema_extra={"examples": [EXAMPLE_MODEL]})
 
-    delta: float = _f("Rescaled mean damping cbar T_p / Ibar [-], > 0.", 1.0e-4, gt=0)
-    kappa: float = _f("Rescaled mesh stiffness k r^2 T_p^2 / Ibar [-], > 0.", 1.0e3, gt=0)
-    beta: float = _f("Half backlash as an angle b / (2 r) [rad], > 0.", 1.0e-4, gt=0)
-    epsilon: float = _f("Eccentricity as an angle e / r [rad], >= 0.", 2.0e-5, ge=0)
+    delta: float = _rf("delta", "Rescaled mean damping cbar T_p / Ibar [-]", 1.0e-4)
+    kappa: float = _rf("kappa", "Rescaled mesh stiffness k r^2 T_p^2 / Ibar [-]", 1.0e3)
+    beta: float = _rf("beta", "Half backlash as an angle b / (2 r) [rad]", 1.0e-4)
+    epsilon: float = _rf("epsilon", "Eccentricity as an angle e / r [rad]", 2.0e-5)
     eta: float = _f("Inertia asymmetry (I_X - I_Y)/(I_X + I_Y), eq. (5) [-], in (-1, 1).",
                     0.2, gt=-1, lt=1, default=0.0)
     zeta: float = _f("Damping asymmetry (c_X - c_Y)/(c_X + c_Y) [-], in (-1, 1); "
@@ -225,7 +260,7 @@ class PlcResponse(PlcResult):
 class RattleRequest(PumpRequest):
     """Rattle-orbit analysis of one pump in the impacting limit."""
 
-    m_max: int = Field(4, ge=1, le=20, examples=[4],
+    m_max: JSONInt = Field(4, ge=1, le=20, examples=[4],
                        description="Largest period m [revolutions] of the P(m,1,0) orbits listed; "
                                    "capped by GEAR_RATTLE_MAX_M_MAX.")
 
@@ -309,20 +344,27 @@ def _col(description: str, **constraints) -> Any:
     return Field(description=description, **constraints)
 
 
+def _range_col(name: str) -> Any:
+    return list[Annotated[float, Field(**_range(name))]]
+
+
+Asym = Annotated[float, Field(gt=-1, lt=1)]
+
+
 class DesignColumns(BaseModel):
     """Designs as columns: one equal-length array per key of DesignIn (same units and rules)."""
 
     model_config = STRICT
 
-    inertia_x: list[float] = _col("Shaft X inertias [kg m^2], > 0.", examples=[[0.06, 0.05]])
-    inertia_y: list[float] = _col("Shaft Y inertias [kg m^2], > 0.", examples=[[0.04, 0.05]])
-    damping_x: list[float] = _col("Shaft X drags [N m s/rad], > 0.", examples=[[2.5e-4, 2.5e-4]])
-    damping_y: list[float] = _col("Shaft Y drags [N m s/rad], > 0.", examples=[[2.5e-4, 2.5e-4]])
-    mesh_stiffness: list[float] = _col("Mesh stiffnesses [N/m], > 0.", examples=[[5.0e7, 5.0e7]])
-    pitch_radius: list[float] = _col("Pitch radii [m], > 0.", examples=[[0.05, 0.05]])
-    backlash: list[float] = _col("Full backlash widths [m], > 0.", examples=[[2.0e-5, 2.0e-5]])
-    eccentricity: list[float] = _col("Eccentricities [m], >= 0.", examples=[[1.0e-6, 0.0]])
-    speed_rpm: list[float] = _col("Shaft speeds [1/min], > 0.", examples=[[3000.0, 3600.0]])
+    inertia_x: _range_col("inertia_x") = _col(_rdesc("inertia_x", "Shaft X inertias [kg m^2]"), examples=[[0.06, 0.05]])
+    inertia_y: _range_col("inertia_y") = _col(_rdesc("inertia_y", "Shaft Y inertias [kg m^2]"), examples=[[0.04, 0.05]])
+    damping_x: _range_col("damping_x") = _col(_rdesc("damping_x", "Shaft X drags [N m s/rad]"), examples=[[2.5e-4, 2.5e-4]])
+    damping_y: _range_col("damping_y") = _col(_rdesc("damping_y", "Shaft Y drags [N m s/rad]"), examples=[[2.5e-4, 2.5e-4]])
+    mesh_stiffness: _range_col("mesh_stiffness") = _col(_rdesc("mesh_stiffness", "Mesh stiffnesses [N/m]"), examples=[[5.0e7, 5.0e7]])
+    pitch_radius: _range_col("pitch_radius") = _col(_rdesc("pitch_radius", "Pitch radii [m]"), examples=[[0.05, 0.05]])
+    backlash: _range_col("backlash") = _col(_rdesc("backlash", "Full backlash widths [m]"), examples=[[2.0e-5, 2.0e-5]])
+    eccentricity: _range_col("eccentricity") = _col(_rdesc("eccentricity", "Eccentricities [m]"), examples=[[1.0e-6, 0.0]])
+    speed_rpm: _range_col("speed_rpm") = _col(_rdesc("speed_rpm", "Shaft speeds [1/min]"), examples=[[3000.0, 3600.0]])
 
 
 class ModelColumns(BaseModel):
@@ -330,13 +372,13 @@ class ModelColumns(BaseModel):
 
     model_config = STRICT
 
-    delta: list[float] = _col("Rescaled damping [-], > 0.", examples=[[1.0e-4, 2.0e-4]])
-    kappa: list[float] = _col("Rescaled stiffness [-], > 0.", examples=[[1.0e3, 1.0e3]])
-    beta: list[float] = _col("Half backlash [rad], > 0.", examples=[[1.0e-4, 1.0e-4]])
-    epsilon: list[float] = _col("Eccentricity [rad], >= 0.", examples=[[2.0e-5, 0.0]])
-    eta: list[float] = _col("Inertia asymmetry [-], in (-1, 1); omitted: all 0.",
+    delta: _range_col("delta") = _col(_rdesc("delta", "Rescaled damping [-]"), examples=[[1.0e-4, 2.0e-4]])
+    kappa: _range_col("kappa") = _col(_rdesc("kappa", "Rescaled stiffness [-]"), examples=[[1.0e3, 1.0e3]])
+    beta: _range_col("beta") = _col(_rdesc("beta", "Half backlash [rad]"), examples=[[1.0e-4, 1.0e-4]])
+    epsilon: _range_col("epsilon") = _col(_rdesc("epsilon", "Eccentricity [rad]"), examples=[[2.0e-5, 0.0]])
+    eta: list[Asym] = _col("Inertia asymmetry [-], in (-1, 1); omitted: all 0.",
                                    default=None, examples=[[0.2, 0.0]])
-    zeta: list[float] = _col("Damping asymmetry [-], in (-1, 1); omitted: all 0.",
+    zeta: list[Asym] = _col("Damping asymmetry [-], in (-1, 1); omitted: all 0.",
                                     default=None, examples=[[0.0, 0.0]])
 
 
@@ -347,19 +389,22 @@ class BatchRequest(BaseModel):
     model_config = ConfigDict(
         **STRICT,
         json_schema_extra={
-            "oneOf": [{"required": ["items"]}, {"required": ["columns"]},
-                      {"required": ["design_columns"]}],
+            "oneOf": [{"required": ["items"]},
+                      {"required": ["columns"], "properties": {"analysis": {"const": "plc"}}},
+                      {"required": ["design_columns"], "properties": {"analysis": {"const": "plc"}}}],
             "examples": [{"analysis": "plc", "items": [{"design": EXAMPLE_DESIGN},
                                                        {"model": EXAMPLE_MODEL}]}],
         },
     )
 
-    analysis: Literal["plc", "rattle", "report"] = _f("Which analysis to run on every item.", "plc")
-    items: list[dict[str, Any]] = Field(
+    analysis: Literal["plc", "rattle", "report"] = Field(
+        "plc", description="Which analysis to run on every item.", examples=["plc"])
+    # list[Any], not list[object]: an item that is not even an object is that item's error
+    items: list[Any] = Field(
         None, examples=[[{"model": EXAMPLE_MODEL}]],
         description="Requests shaped like the single-analysis body (PlcRequest, RattleRequest or "
                     "ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), "
-                    "GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 1000) for rattle and report.")
+                    "GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle and report.")
     columns: ModelColumns = Field(None, description="Columnar models (plc only).")
     design_columns: DesignColumns = Field(None, description="Columnar designs (plc only).")
 

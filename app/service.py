@@ -114,6 +114,12 @@ def plc(req: PumpRequest) -> dict:
 # Rattle orbits and report
 
 
+def _rattle_orbits(m: Model, m_max: int) -> list[Orbit]:
+    # flights of extreme (valid) models overflow harmlessly in exp(); the output is sanitised
+    with np.errstate(all="ignore"):
+        return rattle_orbits(m, m_max=m_max)
+
+
 def check_m_max(m_max: int, settings: Settings) -> None:
     if m_max > settings.max_m_max:
         raise RequestDomainError(("m_max",), m_max,
@@ -124,7 +130,8 @@ def orbit_out(o: Orbit) -> dict:
     """One orbit as JSON-safe dict (OrbitOut shape); complex multipliers as {real, imag, abs}."""
     d = {f.name: getattr(o, f.name) for f in dc_fields(o) if f.name != "multipliers"}
     d = json_safe(d)
-    d["multipliers"] = [complex_out(z) for z in (o.multipliers or ())]
+    d["multipliers"] = [complex_out(z) for z in np.ravel(o.multipliers if o.multipliers is not None
+                                                          else ())]
     return d
 
 
@@ -136,7 +143,7 @@ def rattle(req: RattleRequest, settings: Settings) -> dict:
     """POST /v1/rattle: rattle orbits of one pump."""
     check_m_max(req.m_max, settings)
     m = to_solver_model(req)
-    out = _rattle_part(rattle_orbits(m, m_max=req.m_max), req.m_max)
+    out = _rattle_part(_rattle_orbits(m, req.m_max), req.m_max)
     return {"model": model_out(m), "reduction": m.reduction, **out}
 
 
@@ -149,7 +156,7 @@ def report(req: ReportRequest, settings: Settings) -> dict:
     row = plc_rows(plc_columns(res, m, r))[0]
     if row["epsilon_crit"] is None:
         raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
-    orbits = rattle_orbits(m, m_max=req.m_max)
+    orbits = _rattle_orbits(m, req.m_max)
     v = verdict(res.silent, has_stable_rattle(orbits))
     return {**row, **_rattle_part(orbits, req.m_max), "verdict": v, "verdict_reason": verdict_reason(v)}
 

@@ -94,7 +94,7 @@ def test_huge_integer_is_422(client):
 def test_zero_or_negative_physical_quantity_is_422(client, design, field, value):
     design[field] = value
     d = _one(client.post("/v1/plc", json={"design": design}), f"design.{field}")
-    assert d["value"] == value and d["rule"] == "Input should be greater than 0"
+    assert d["value"] == value and d["rule"].startswith("Input should be greater than or equal to")
 
 
 def test_negative_eccentricity_is_422_but_zero_is_valid(client, design):
@@ -106,7 +106,7 @@ def test_negative_eccentricity_is_422_but_zero_is_valid(client, design):
 
 @pytest.mark.parametrize("field", ["delta", "kappa", "beta"])
 def test_nonpositive_model_quantity_is_422(client, model, field):
-    model[field] = 0.0
+    model[field] = 0.0  # the solver requires > 0; the schema's floor is 1e-15
     _one(client.post("/v1/plc", json={"model": model}), f"model.{field}")
 
 
@@ -144,17 +144,29 @@ def test_missing_content_type_is_422(client, model):
     assert r.status_code == 422
 
 
-def test_design_overflowing_double_precision_is_domain_422(client, design):
-    # valid numbers whose non-dimensional model overflows: DomainError from the solver -> 422
-    design.update(inertia_x=1e-320, inertia_y=1e-320)
-    d = _one(client.post("/v1/plc", json={"design": design}), "design")
-    assert d["type"] == "domain_error" and "finite" in d["rule"]
+@pytest.mark.parametrize("field, value", [("inertia_x", 1e-320), ("mesh_stiffness", 1e300),
+                                          ("eccentricity", 2.0), ("speed_rpm", 1e-13)])
+def test_absurd_design_sizes_are_422(client, design, field, value):
+    # bounds keep every derived quantity inside double precision: no overflow reaches the solver
+    design[field] = value
+    d = _one(client.post("/v1/plc", json={"design": design}), f"design.{field}")
+    assert d["value"] == value and "should be" in d["rule"]
 
 
-def test_model_whose_epsilon_crit_overflows_is_422(client):
-    m = {"delta": 1e300, "kappa": 1e300, "beta": 1.0, "epsilon": 1.0, "eta": 0.5}
-    d = _one(client.post("/v1/plc", json={"model": m}), "model")
-    assert d["type"] == "domain_error"
+@pytest.mark.parametrize("field, value", [("delta", 1e300), ("kappa", 1e-300), ("epsilon", 1e16)])
+def test_absurd_model_sizes_are_422(client, model, field, value):
+    model[field] = value
+    assert _one(client.post("/v1/plc", json={"model": model}), f"model.{field}")["value"] == value
+
+
+def test_model_overflow_in_solver_is_domain_422_not_null(client, model, monkeypatch):
+    import app.service as service
+
+    real = service.analyse_plc
+    monkeypatch.setattr(service, "analyse_plc",
+                        lambda m: real(type(m)(m.delta, m.kappa * 1e-320, m.beta, m.epsilon)))
+    d = _one(client.post("/v1/plc", json={"model": model}), "model")
+    assert d["type"] == "domain_error" and "overflow" in d["rule"]
 
 
 def test_domain_error_from_solver_maps_to_422(client, model, monkeypatch):
@@ -205,8 +217,13 @@ def test_m_max_above_setting_is_422(small_client, model):
     assert d["value"] == 7 and "GEAR_RATTLE_MAX_M_MAX" in d["rule"]
 
 
-def test_m_max_must_be_an_integer(client, model):
-    _one(client.post("/v1/rattle", json={"model": model, "m_max": 2.0}), "m_max")
+@pytest.mark.parametrize("m_max", [2.5, "2", True])
+def test_m_max_must_be_an_integer(client, model, m_max):
+    _one(client.post("/v1/rattle", json={"model": model, "m_max": m_max}), "m_max")
+
+
+def test_m_max_integral_float_is_an_integer_as_in_json_schema(client, model):
+    assert client.post("/v1/rattle", json={"model": model, "m_max": 2.0}).json()["m_max"] == 2
 
 
 def test_oversized_body_by_content_length_is_413(small_client, model):
