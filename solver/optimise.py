@@ -29,20 +29,27 @@ local maximum (remove from X, or remove from Y). Each solve therefore evaluates 
 grid in numpy first and starts IPOPT from the best grid point of each distinct basin
 (``n_starts``), keeping the best converged answer.
 
-Rattle constraint (asymptotic, from (22)-(23); not the exact orbit check). Every P(m,1,0) orbit
-with m <= M stays one-sided (never reaches -beta, so no torque reversal) when, to O(delta^2):
+Rattle constraint (leading order in delta and epsilon; not the exact orbit check). "Every
+P(m,1,0) orbit with m <= M stays one-sided" (never reaches -beta: no torque reversal). The paper's
+(22)-(23) state it at mid-flight, to O(delta^2):
 
 * in phase, m odd:   beta > epsilon + pi m^2 delta_Y / (4 (1 - eta^2))          # (22)
 * m even (both):     beta > pi m^2 delta_Y / (4 (1 - eta^2))                   # (22), (23)
 * out of phase, odd: beta > pi m^2 delta_Y / (4 (1 - eta^2)) - epsilon          # (23)
 
-The paper's (22)-(23) are for equal drag (zeta = 0), with delta. For unequal drag, delta is
-replaced by delta_Y = delta (1 - zeta) (derived: in free flight with theta' ~ 2 pi the relative
-acceleration is Phi'' = 4 pi delta_Y / (1 - eta^2), so the flight parabola of length m sinks
-pi delta_Y m^2 / (2 (1 - eta^2)) below +beta; it reduces to (22) at zeta = 0, see
+The paper's forms are for equal drag (zeta = 0), with delta; for unequal drag delta becomes
+delta_Y = delta (1 - zeta) (derived: in free flight with theta' ~ 2 pi the relative acceleration
+is Phi'' = 4 pi delta_Y / (1 - eta^2); it reduces to (22) at zeta = 0, see
 test_rattle_row_reduces_to_eq22). Since pi delta_Y / (4 (1 - eta^2)) = pi c_Y T_p (1/I_X + 1/I_Y)/8,
-the binding rows are the largest odd m <= M (in phase) and the largest even m <= M; the
-out-of-phase odd row is implied by the in-phase one. The exact check is
+removing inertia deepens every flight.
+
+Mid-flight is the deepest point only for odd m in phase: for even m in phase the eccentric dip
+2 epsilon sin^2(pi u) vanishes at u = m/2 and the flight is deepest up to half a revolution
+away once 2 pi^2 epsilon > 2 pi delta_Y / (1 - eta^2) (found by the exact orbit solver,
+tests/test_orbits.py). The default form (``rattle_form="leading_order"``) therefore bounds the
+whole leading-order flight, :func:`flight_depth_bound`: it equals (22) for odd M and is never
+weaker than (22)-(23) for any m <= M. ``rattle_form="eq22_23"`` keeps the printed rows (largest
+odd m in phase and largest even m; the out-of-phase odd row is implied). The exact check is
 ``solver.orbits.rattle_orbits``; when it is available the optimum is verified with it
 (``MassOptimisation.rattle_check``).
 """
@@ -72,6 +79,7 @@ MIN_INERTIA_FRACTION = 1e-3
 #: unbounded (the NLP itself keeps the bound open).
 GRID_ADDITION_CAP = 3.0
 OBJECTIVES = ("max_epsilon_crit", "min_modification", "max_worst_case_margin")
+RATTLE_FORMS = ("leading_order", "eq22_23")
 #: IPOPT return statuses that are an answer ("infeasible") rather than a failure.
 _INFEASIBLE_STATUSES = {"Infeasible_Problem_Detected"}
 _UNBOUNDED_STATUSES = {"Diverging_Iterates"}
@@ -123,8 +131,11 @@ class MassConstraints:
         Keep kappa outside (lo * 2 pi^2, hi * 2 pi^2) [-]. A disjunction: both sides are solved
         and the better one is kept.
     rattle_m_max : int or None
-        Every P(m,1,0) orbit with m <= rattle_m_max stays one-sided (asymptotic (22)-(23), see the
-        module docstring).
+        Every P(m,1,0) orbit with m <= rattle_m_max stays one-sided (see the module docstring).
+    rattle_form : {"leading_order", "eq22_23"}
+        Which bound: the leading-order minimum over the whole flight (default; it contains
+        (22)-(23) and corrects them where the minimum is not at mid-flight), or (22)-(23) as
+        printed (with delta_Y).
     """
 
     max_removal_fraction_x: float | None = None
@@ -137,6 +148,7 @@ class MassConstraints:
     kappa_max_factor: float | None = None
     kappa_avoid_band: tuple | None = None
     rattle_m_max: int | None = None
+    rattle_form: str = "leading_order"
 
     def __post_init__(self) -> None:
         for name in ("max_removal_fraction_x", "max_removal_fraction_y"):
@@ -171,6 +183,9 @@ class MassConstraints:
         m = self.rattle_m_max
         if m is not None and (isinstance(m, bool) or int(m) != m or m < 1):
             raise DomainError("rattle_m_max", m, "must be an integer >= 1")
+        if self.rattle_form not in RATTLE_FORMS:
+            raise DomainError("rattle_form", self.rattle_form,
+                              f"must be one of {', '.join(RATTLE_FORMS)}")
 
     def replace(self, **changes) -> "MassConstraints":
         d = {k: getattr(self, k) for k in self.__dataclass_fields__}
@@ -184,7 +199,7 @@ class ActiveConstraint:
 
     Attributes
     ----------
-    name : the constraint's request key (``"max_removal_fraction_x"``, ``"rattle_in_phase_m3"``)
+    name : the constraint's request key (``"max_removal_fraction_x"``, ``"rattle_m3"``)
     side : ``"lower"`` or ``"upper"``: which of its bounds the optimum sits on
     bound : the bound's value, in the constraint's own unit
     unit : that unit (``"-"``, ``"kg m^2"``, ``"rad"``)
@@ -335,6 +350,69 @@ def _rattle_ratio(ix, iy, cy, tp, beta, m2):
     # test_rattle_row_reduces_to_eq22)
     """
     return math.pi * m2 * cy * tp * (1.0 / ix + 1.0 / iy) / (8.0 * beta)
+
+
+@dataclass(frozen=True)
+class _RattleRow:
+    """One rattle row: rattle_ratio(m2) <= rhs; bound [rad] as reported; d(rhs-form)/d beta."""
+
+    name: str
+    m2: float
+    rhs: float
+    bound: float
+    dnlp_dbeta: float
+
+
+def flight_depth_bound(beta: float, epsilon: float, m: int) -> tuple[float, float]:
+    """Largest drift coefficient c = 2 pi delta_Y / (1 - eta^2) for which the in-phase P(m,1,0)
+    flight stays above -beta to leading order, and where the flight is deepest.
+
+    Derived (the leading-order flight of ``solver.orbits.min_phi_leading_order``): with u the
+    time since the impact, Phi - beta = c u (u - m) - 2 epsilon sin^2(pi u) (in phase; the out-of-
+    phase flight has + and is shallower), so the flight stays one-sided iff for all u in (0, m)
+    c u (m - u) + 2 epsilon sin^2(pi u) < 2 beta, i.e. c < c* = min_u (2 beta - 2 epsilon
+    sin^2(pi u)) / (u (m - u)). For odd m the minimum is at u = m/2 and c* gives (22) exactly;
+    for even m (22) takes u = m/2, where the eccentric term vanishes, and over-estimates c* once
+    2 pi^2 epsilon > c (see test_flight_depth_bound_contains_eq22). c* decreases with m, so
+    m = M binds for every m <= M; c* <= 0 (beta <= epsilon) means no mass change can help.
+
+    Returns
+    -------
+    (c_star, u_star) : the bound [-] and the deepest point u* [revolutions], in (0, m/2].
+    """
+    from scipy.optimize import minimize_scalar
+
+    def h(u):
+        return (2.0 * beta - 2.0 * epsilon * np.sin(np.pi * u) ** 2) / (u * (m - u))
+
+    u = np.linspace(0.0, 0.5 * m, 400 * m + 1)[1:]   # h is symmetric about m/2
+    k = int(np.argmin(h(u)))
+    lo, hi = u[max(k - 1, 0)] if k else u[0] * 1e-3, u[min(k + 1, u.size - 1)]
+    r = minimize_scalar(h, bounds=(lo, hi), method="bounded", options={"xatol": 1e-13})
+    best = (float(r.fun), float(r.x)) if r.fun < h(u[k]) else (float(h(u[k])), float(u[k]))
+    return best
+
+
+def _rattle_rows(m_max, form, beta, eps) -> dict:
+    """The rattle rows of "every P(m,1,0) with m <= m_max stays one-sided", by NLP slot."""
+    if m_max is None:
+        return {}
+    if form == "eq22_23":
+        m_odd = m_max if m_max % 2 else m_max - 1
+        rows = {"rattle_odd": _RattleRow(f"rattle_in_phase_m{m_odd}", float(m_odd**2),
+                                         1.0 - eps / beta, beta - eps, 1.0 / beta)}   # (22)
+        if m_max >= 2:
+            m_even = m_max if m_max % 2 == 0 else m_max - 1
+            rows["rattle_even"] = _RattleRow(f"rattle_m{m_even}", float(m_even**2), 1.0,
+                                             beta, 1.0 / beta)                     # (22), (23)
+        return rows
+    c_star, u_star = flight_depth_bound(beta, eps, m_max)
+    if not c_star > 0:
+        return {"rattle_even": _RattleRow(f"rattle_m{m_max}", 1.0, -1.0, beta, 0.0)}
+    # row c / c* <= 1 written as rattle_ratio = c m2 / (8 beta) with m2 = 8 beta / c*;
+    # d c*/d beta = 2 / (u* (m - u*)) (envelope theorem), so d(bound)/d beta = c*'/c*
+    return {"rattle_even": _RattleRow(f"rattle_m{m_max}", 8.0 * beta / c_star, 1.0, beta,
+                                      2.0 / (u_star * (m_max - u_star)) / c_star)}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -512,18 +590,14 @@ class _Instance:
         self.s_lo = max(lo_src, key=lambda t: t[1]) if lo_src else None
         self.s_hi = min(hi_src, key=lambda t: t[1]) if hi_src else None
 
-        # rattle rows: largest odd and largest even m <= M
-        m = cons.rattle_m_max
-        self.m_odd = None if m is None else (m if m % 2 else m - 1)
-        self.m_even = None if m is None or m < 2 else (m if m % 2 == 0 else m - 1)
         # the robust rattle row of the band objective sits at its worst end, epsilon_max
         self.eps_rattle = self.eps_band[1] if objective == "max_worst_case_margin" else self.eps
-        eps_r = self.eps_rattle
-        self.rattle_odd_rhs = 1.0 - eps_r / self.beta       # # (22): beta - epsilon, over beta
+        self.rattle = _rattle_rows(cons.rattle_m_max, cons.rattle_form, self.beta,
+                                   self.eps_rattle)
         self.structure = _Structure(
             objective=objective, scale_damping=scale_damping,
             total_row=self.s_lo is not None or self.s_hi is not None,
-            rattle_odd=self.m_odd is not None, rattle_even=self.m_even is not None)
+            rattle_odd="rattle_odd" in self.rattle, rattle_even="rattle_even" in self.rattle)
 
     def _s_of_kappa_factor(self, factor):
         return 2.0 * self.kt / (factor * KAPPA_RESONANCE) - (self.ix0 + self.iy0)
@@ -535,10 +609,10 @@ class _Instance:
         with np.errstate(all="ignore"):
             return _log_epsilon_crit(ix, iy, cx, cy, self.kt, self.tp, np) - self.log_ec0
 
-    def rattle_ratio(self, xx, xy, m):
+    def rattle_ratio(self, xx, xy, m2):
         ix, iy, cx, cy = _modified(self.ix0, self.iy0, self.cx0, self.cy0, xx, xy,
                                    self.scale_damping)
-        return _rattle_ratio(ix, iy, cy, self.tp, self.beta, m * m)
+        return _rattle_ratio(ix, iy, cy, self.tp, self.beta, m2)
 
     def violation(self, xx, xy, tol=0.0):
         """Largest constraint violation (scaled) at x; the box is assumed to hold."""
@@ -550,10 +624,8 @@ class _Instance:
             v = np.maximum(v, s - self.s_hi[1] / self.iref)
         if self.objective == "min_modification":
             v = np.maximum(v, self.target_lb - self.log_ratio(xx, xy))
-        if self.m_odd is not None:
-            v = np.maximum(v, self.rattle_ratio(xx, xy, self.m_odd) - self.rattle_odd_rhs)
-        if self.m_even is not None:
-            v = np.maximum(v, self.rattle_ratio(xx, xy, self.m_even) - 1.0)
+        for row in self.rattle.values():
+            v = np.maximum(v, self.rattle_ratio(xx, xy, row.m2) - row.rhs)
         return v
 
     @property
@@ -625,8 +697,10 @@ class _Instance:
         p[_P["k_t_tp2"]], p[_P["period"]] = self.kt, self.tp
         p[_P["log_eps_crit0"]], p[_P["inertia_ref"]] = self.log_ec0, self.iref
         p[_P["beta"]] = self.beta
-        p[_P["m_odd2"]] = (self.m_odd or 0) ** 2
-        p[_P["m_even2"]] = (self.m_even or 0) ** 2
+        for slot in ("rattle_odd", "rattle_even"):
+            row = self.rattle.get(slot)
+            key = "m_odd2" if slot == "rattle_odd" else "m_even2"
+            p[_P[key]] = 0.0 if row is None else row.m2
         return p
 
     def bounds(self, rows):
@@ -650,12 +724,9 @@ class _Instance:
                 e = self.eps_band[0] if r == "band_lo" else self.eps_band[1]
                 lbg.append(-np.inf if e == 0 else math.log(e / self.eps_band[1]))
                 ubg.append(np.inf)
-            elif r == "rattle_odd":
+            elif r in ("rattle_odd", "rattle_even"):
                 lbg.append(-np.inf)
-                ubg.append(self.rattle_odd_rhs)
-            elif r == "rattle_even":
-                lbg.append(-np.inf)
-                ubg.append(1.0)
+                ubg.append(self.rattle[r].rhs)
         return lbx, ubx, np.array(lbg), np.array(ubg)
 
     def z0(self, xx, xy):
@@ -968,8 +1039,10 @@ def _linear_infeasibility(inst: _Instance) -> str:
                f"limits allow at least {lo_box:.6g}"
     if inst.s_lo is not None and inst.s_hi is not None and inst.s_lo[1] > inst.s_hi[1]:
         return f"{inst.s_lo[0]} and {inst.s_hi[0]} leave no total inertia change"
-    if inst.m_odd is not None and inst.rattle_odd_rhs <= 0:
-        return "rattle row (22) needs beta > epsilon, which no mass change can give"
+    for row in inst.rattle.values():
+        if not row.rhs > 0:
+            return (f"{row.name} needs beta > epsilon (no P(m,1,0) flight stays one-sided "
+                    "otherwise), which no mass change can give")
     return ""
 
 
@@ -1084,7 +1157,7 @@ def _optimal(inst, built, out, st, xx, xy, iters_total, starts, verify_rattle, t
     ec = math.exp(float(inst.log_ratio(xx, xy)) + inst.log_ec0)
     margin = ec / inst.eps if inst.eps > 0 else math.inf
     wc = ec / inst.eps_band[1] if inst.eps_band else None
-    rattle = _rattle_check(inst, opt) if (verify_rattle and inst.m_odd is not None) else None
+    rattle = _rattle_check(inst, opt) if (verify_rattle and inst.rattle) else None
     return _answer(inst, "optimal", t0, st["iter_count"], iters_total, starts,
                    st["return_status"], batch_size=batch_size, design_optimised=opt,
                    delta_inertia_x=float(opt.inertia_x) - inst.ix0,
@@ -1153,12 +1226,9 @@ def _active_constraints(inst: _Instance, built: _Built, out, dq_df, tol=1e-6):
         elif row == "target":
             add("target_margin", "lower", inst.target_margin, "-", lam_g[k],
                 1.0 / inst.target_margin)
-        elif row == "rattle_odd":
-            add(f"rattle_in_phase_m{inst.m_odd}", "upper",
-                inst.beta - inst.eps_rattle, "rad",
-                lam_g[k], 1.0 / inst.beta)
-        elif row == "rattle_even":
-            add(f"rattle_m{inst.m_even}", "upper", inst.beta, "rad", lam_g[k], 1.0 / inst.beta)
+        elif row in ("rattle_odd", "rattle_even"):
+            r = inst.rattle[row]
+            add(r.name, "upper", r.bound, "rad", lam_g[k], r.dnlp_dbeta)
     return act
 
 

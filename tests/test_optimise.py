@@ -80,12 +80,28 @@ class Reference:
             out.append(1 - m.kappa / (c.kappa_max_factor * PI2))
         if c.rattle_m_max is not None:
             eps = self.band[1] if self.band else m.epsilon
-            for mm in range(1, c.rattle_m_max + 1):
-                depth = math.pi * mm**2 * m.delta * (1 - m.zeta) / (4 * (1 - m.eta**2))  # (22)
-                out.append((m.beta - (eps if mm % 2 else 0.0) - depth) / m.beta)
+            if c.rattle_form == "eq22_23":
+                for mm in range(1, c.rattle_m_max + 1):
+                    depth = math.pi * mm**2 * m.delta_y / (4 * (1 - m.eta**2))  # (22), (23)
+                    out.append((m.beta - (eps if mm % 2 else 0.0) - depth) / m.beta)
+            else:  # the whole leading-order flight: c u (m - u) + 2 eps sin^2(pi u) < 2 beta
+                drift = 2 * math.pi * m.delta_y / (1 - m.eta**2)
+                out.append(1 - drift / self.c_star(m.beta, eps, c.rattle_m_max))
         if self.obj == "min_modification":
             out.append(self.ec(xx, xy) / (self.target * m.epsilon) - 1)
         return out
+
+    @staticmethod
+    def c_star(beta, eps, m_max):
+        """min over u of (2 beta - 2 eps sin^2(pi u)) / (u (m - u)), dense grid + parabola."""
+        beta, eps = float(np.ravel(beta)[0]), float(np.ravel(eps)[0])
+        u = np.linspace(0, m_max / 2, 200001)[1:]
+        h = (2 * beta - 2 * eps * np.sin(np.pi * u) ** 2) / (u * (m_max - u))
+        k = int(np.argmin(h))
+        if 0 < k < len(u) - 1:   # vertex of the parabola through the three points
+            h0, h1, h2 = h[k - 1:k + 2]
+            return h1 - 0.125 * (h2 - h0) ** 2 / (h2 - 2 * h1 + h0)
+        return h[k]
 
     def feasible(self, xx, xy, tol=0.0):
         ok = (xx >= self.lo[0]) & (xx <= self.hi[0]) & (xy >= self.lo[1]) & (xy <= self.hi[1])
@@ -280,7 +296,7 @@ def test_worst_case_margin_reduces_to_max_epsilon_crit():
     a2 = optimise_mass(d.replace(eccentricity=band[1] * d.pitch_radius), rc)
     assert c2.status == a2.status == "optimal"
     assert c2.epsilon_crit_after == pytest.approx(a2.epsilon_crit_after, rel=1e-8)
-    assert any(x.name == "rattle_in_phase_m1" for x in c2.active_constraints)
+    assert any(x.name == "rattle_m1" for x in c2.active_constraints)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -365,6 +381,11 @@ MULTIPLIER_CASES = [
     ("min_modification", BASE, MassConstraints(max_removal_fraction_x=0.5,
                                                max_removal_fraction_y=0.1,
                                                max_addition_x=0.01, max_addition_y=0.01)),
+    # even M with 2 pi^2 epsilon > c: the leading-order row binds off mid-flight
+    ("max_epsilon_crit", BASE.replace(eccentricity=1e-3 * BASE.pitch_radius,
+                                      backlash=2 * BASE.pitch_radius * 2.5e-3),
+     MassConstraints(max_removal_fraction_x=0.3, max_removal_fraction_y=0.3,
+                     max_addition_x=0.02, max_addition_y=0.02, rattle_m_max=2)),
     ("max_worst_case_margin", BASE, MassConstraints(max_removal_fraction_x=0.2,
                                                     max_removal_fraction_y=0.3,
                                                     total_change_min=-0.004,
@@ -451,6 +472,7 @@ def test_no_removal_limit_is_reported_unbounded_not_optimal():
     {"total_change_min": 0.01, "total_change_max": 0.0},
     {"kappa_min_factor": 10.0, "kappa_max_factor": 5.0}, {"kappa_min_factor": 0.0},
     {"kappa_avoid_band": (5.0, 2.0)}, {"rattle_m_max": 0}, {"rattle_m_max": 1.5},
+    {"rattle_m_max": 2, "rattle_form": "exact"},
 ])
 def test_bad_constraints_raise_domain_error(kw):
     with pytest.raises(DomainError) as e:
@@ -629,7 +651,7 @@ def test_rattle_optimum_checked_with_exact_orbits_when_available():
     d, cons = MULTIPLIER_CASES[3][1], MULTIPLIER_CASES[3][2]
     res = optimise_mass(d, cons)
     assert res.status == "optimal"
-    assert [a.name for a in res.active_constraints] == ["rattle_in_phase_m1"]
+    assert [a.name for a in res.active_constraints] == ["rattle_m1"]
     if res.rattle_check is None:
         pytest.skip("solver.orbits.rattle_orbits not implemented yet")
     assert "error" not in res.rattle_check, res.rattle_check
@@ -670,3 +692,48 @@ def test_epsilon_range_with_any_objective_reports_worst_case_margins():
                                                         rel=1e-14)
     with pytest.raises(DomainError):
         optimise_mass(BASE, cons, epsilon_range=(0.0, 0.0))
+
+
+@pytest.mark.parametrize("m_max", [1, 2, 3, 4])
+@pytest.mark.parametrize("eps", [1e-5, 2e-4, 1e-3])
+def test_flight_depth_bound_contains_eq22(m_max, eps):
+    """c* of the whole leading-order flight: (22) exactly for odd m; for even m the printed
+    mid-flight bound 8 beta / m^2 unless 2 pi^2 eps > c*, where c* is smaller; and at c = c* the
+    leading-order flight of solver.orbits touches -beta (to its 512/rev grid, 1e-5 beta)."""
+    beta = 2.5e-3
+    c_star, u_star = opt.flight_depth_bound(beta, eps, m_max)
+    if m_max % 2:
+        assert c_star == pytest.approx(8 * (beta - eps) / m_max**2, rel=1e-12)   # (22)
+        assert u_star == pytest.approx(m_max / 2, abs=1e-6)
+    elif 2 * math.pi**2 * eps <= 8 * beta / m_max**2:
+        assert c_star == pytest.approx(8 * beta / m_max**2, rel=1e-12)           # (22), (23)
+    else:
+        assert c_star < 8 * beta / m_max**2 * (1 - 1e-3)
+    assert c_star == pytest.approx(Reference.c_star(beta, eps, m_max), rel=1e-9)
+    from solver import orbits
+    from solver.model import Model
+    if not hasattr(orbits, "min_phi_leading_order"):
+        pytest.skip("solver.orbits.min_phi_leading_order not available")
+    # a model with 2 pi delta_Y / (1 - eta^2) = c*: eta = zeta = 0, delta = c* / (2 pi)
+    lo_in, _ = orbits.min_phi_leading_order(Model(c_star / (2 * math.pi), 1e3, beta, eps),
+                                            m_max)
+    assert float(lo_in) == pytest.approx(-beta, abs=1e-5 * beta)
+
+
+def test_leading_order_rattle_row_is_one_sided_where_eq22_23_is_not():
+    """Even M = 2 with 2 pi^2 eps > c: the optimum under (22)-(23) as printed has a two-sided
+    in-phase P(2,1,0) in the exact orbit solver (clearance < -0.1 beta); the leading-order row
+    keeps it one-sided to O(delta^2 + eps delta)."""
+    d, cons = next((d, c) for _, d, c in MULTIPLIER_CASES if c.rattle_m_max == 2)
+    lead = optimise_mass(d, cons)
+    printed = optimise_mass(d, cons.replace(rattle_form="eq22_23"))
+    assert lead.status == printed.status == "optimal"
+    if lead.rattle_check is None:
+        pytest.skip("solver.orbits.rattle_orbits not implemented yet")
+    m = lead.design_optimised.to_model()
+    assert lead.rattle_check["min_clearance"] >= -2 * (m.delta**2 + m.epsilon * m.delta)
+    assert printed.rattle_check["min_clearance"] < -0.1 * m.beta
+    assert "P(m,1,0) m=2 in" in printed.rattle_check["two_sided_orbits"]
+    # the printed rows allow inertia removal; the whole flight needs inertia added
+    assert printed.delta_inertia_x + printed.delta_inertia_y < 0
+    assert lead.delta_inertia_x + lead.delta_inertia_y > 0

@@ -70,8 +70,14 @@ class MassConstraintsIn(BaseModel):
         [0.5, 2.0], default=None, min_length=2, max_length=2)
     rattle_m_max: JSONInt = _f(
         "Every P(m,1,0) rattle orbit with m <= rattle_m_max stays one-sided (never reaches "
-        "-beta: no torque reversal), from the asymptotic bounds (22)-(23) [-].", 3,
+        "-beta: no torque reversal), to leading order in delta (see rattle_form) [-].", 3,
         default=None, ge=1, le=20)
+    rattle_form: Literal["leading_order", "eq22_23"] = _f(
+        "Bound used for rattle_m_max: leading_order (default) bounds the whole leading-order "
+        "flight, which equals (22) for odd m and corrects (22)-(23) for even m where the flight "
+        "is deepest away from mid-flight; eq22_23 uses the paper's (22)-(23) as printed. The "
+        "optimum is checked with the exact orbit solver in `rattle_check`.", "leading_order",
+        default="leading_order")
 
 
 class OptimiseMassRequest(BaseModel):
@@ -126,8 +132,8 @@ class DesignOut(BaseModel):
 class ActiveConstraintOut(BaseModel):
     """A constraint active at the optimum, with its multiplier."""
 
-    name: str = _f("The constraint's request key (rattle rows: rattle_in_phase_m<M>, "
-                   "rattle_m<M>).", "max_removal_fraction_y")
+    name: str = _f("The constraint's request key (rattle rows: rattle_m<M>, and with "
+                   "eq22_23 also rattle_in_phase_m<M>).", "max_removal_fraction_y")
     side: Literal["lower", "upper"] = _f("Which bound of it the optimum sits on.", "lower")
     bound: float = _f("The bound's value [in `unit`].", 0.2)
     unit: str = _f("Unit of `bound`: -, kg m^2 or rad.", "-")
