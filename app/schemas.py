@@ -169,7 +169,8 @@ class PumpRequest(BaseModel):
 
     model_config = ConfigDict(
         **STRICT,
-        json_schema_extra={"oneOf": [{"required": ["design"]}, {"required": ["model"]}],
+        json_schema_extra={"oneOf": [{"required": ["design"], "not": {"required": ["model"]}},
+                                     {"required": ["model"], "not": {"required": ["design"]}}],
                            "examples": [{"design": EXAMPLE_DESIGN}, {"model": EXAMPLE_MODEL}]},
     )
 
@@ -389,9 +390,14 @@ class BatchRequest(BaseModel):
     model_config = ConfigDict(
         **STRICT,
         json_schema_extra={
-            "oneOf": [{"required": ["items"]},
-                      {"required": ["columns"], "properties": {"analysis": {"const": "plc"}}},
-                      {"required": ["design_columns"], "properties": {"analysis": {"const": "plc"}}}],
+            "oneOf": [
+                {"required": ["items"],
+                 "not": {"anyOf": [{"required": ["columns"]}, {"required": ["design_columns"]}]}},
+                {"required": ["columns"], "properties": {"analysis": {"const": "plc"}},
+                 "not": {"anyOf": [{"required": ["items"]}, {"required": ["design_columns"]}]}},
+                {"required": ["design_columns"], "properties": {"analysis": {"const": "plc"}},
+                 "not": {"anyOf": [{"required": ["items"]}, {"required": ["columns"]}]}},
+            ],
             "examples": [{"analysis": "plc", "items": [{"design": EXAMPLE_DESIGN},
                                                        {"model": EXAMPLE_MODEL}]}],
         },

@@ -1,0 +1,62 @@
+"""The gear-rattle CLI reads the API's request JSON and prints the API's response JSON."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from app.cli import main
+from tests.conftest import REPO
+
+
+def _run(capsys, *argv) -> tuple[int, dict]:
+    code = main(list(argv))
+    return code, json.loads(capsys.readouterr().out)
+
+
+@pytest.mark.parametrize("command", ["plc", "report", "rattle"])
+def test_cli_prints_what_the_route_returns(capsys, client, tmp_path, design, command):
+    body = {"design": design, "m_max": 2} if command != "plc" else {"design": design}
+    f = tmp_path / "req.json"
+    f.write_text(json.dumps(body))
+    code, out = _run(capsys, command, str(f))
+    assert code == 0
+    assert out == client.post(f"/v1/{command}", json=body).json()
+
+
+def test_cli_batch_matches_route(capsys, client, tmp_path, model):
+    body = {"analysis": "plc", "items": [{"model": model}, {"model": {"delta": 1}}]}
+    f = tmp_path / "batch.json"
+    f.write_text(json.dumps(body))
+    code, out = _run(capsys, "batch", str(f))
+    assert code == 0 and out == client.post("/v1/batch", json=body).json()
+
+
+@pytest.mark.parametrize("text", ['{"model": {"delta": -1}}', '{"model": ',
+                                  '{"model": {"delta": NaN, "kappa": 1, "beta": 1, "epsilon": 0}}'])
+def test_cli_rejects_bad_input_with_the_routes_422_body(capsys, client, tmp_path, text):
+    f = tmp_path / "bad.json"
+    f.write_text(text)
+    code, out = _run(capsys, "plc", str(f))
+    assert code == 1
+    assert out == client.post("/v1/plc", content=text,
+                              headers={"content-type": "application/json"}).json()
+
+
+def test_cli_reads_stdin_as_installed_script(model):
+    r = subprocess.run([sys.executable, "-m", "app.cli", "plc", "-"], input=json.dumps({"model": model}),
+                       capture_output=True, text=True, cwd=REPO, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["reduction"] == "2dof"
+
+
+def test_export_openapi_writes_the_served_spec(tmp_path, capsys):
+    from app.main import create_app
+    from app.settings import Settings
+
+    out = tmp_path / "spec.json"
+    assert main(["export-openapi", "-o", str(out)]) == 0
+    assert json.loads(out.read_text()) == create_app(Settings()).openapi()

@@ -1,0 +1,51 @@
+"""Property-based conformance of the ASGI app to its own OpenAPI spec (schemathesis, v4 API).
+
+Every default check runs on every operation: no 5xx, status codes, content types and bodies
+conform to the documented schema, schema-invalid requests are rejected, schema-valid ones
+accepted. One rule JSON Schema cannot state is exempted where it applies: the columns of a
+columnar batch must have equal lengths (a 422 naming the lengths, tested in test_app_batch.py).
+Runs are derandomised (the same cases every run) and the example counts kept modest: the fast
+operations get 40 examples, the solver-heavy ones (rattle orbits take 0.1-5 s; optimisation,
+simulation) 6, so the file stays well under two minutes on two cores.
+"""
+
+from __future__ import annotations
+
+import schemathesis
+from hypothesis import HealthCheck, settings
+from schemathesis.specs.openapi.checks import positive_data_acceptance
+
+from app.main import create_app
+from app.settings import Settings
+
+schema = schemathesis.openapi.from_asgi("/openapi.json", create_app(Settings()))
+SLOW = r"^/v1/(rattle|report|optimise|simulate|jobs)"
+COMMON = dict(deadline=None, derandomize=True, suppress_health_check=list(HealthCheck),
+              database=None)
+
+
+def _unequal_columns(case) -> bool:
+    body = case.body if isinstance(case.body, dict) else {}
+    for key in ("columns", "design_columns"):
+        cols = body.get(key)
+        if isinstance(cols, dict):
+            if len({len(v) for v in cols.values() if isinstance(v, list)}) > 1:
+                return True
+    return False
+
+
+def _check(case) -> None:
+    excluded = [positive_data_acceptance] if _unequal_columns(case) else None
+    case.call_and_validate(excluded_checks=excluded)
+
+
+@schema.exclude(path_regex=SLOW).parametrize()
+@settings(max_examples=40, **COMMON)
+def test_fast_operations_conform_to_the_spec(case):
+    _check(case)
+
+
+@schema.include(path_regex=SLOW).parametrize()
+@settings(max_examples=6, **COMMON)
+def test_solver_heavy_operations_conform_to_the_spec(case):
+    _check(case)
