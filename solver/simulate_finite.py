@@ -95,8 +95,13 @@ def find_exit(seg, exits, h: float, s_max: float, chunk: int = 32):
                 best = (br, sg, of, label)
         if best is not None:
             (a, b, ga, gb), sg, of, label = best
-            s = newton_bracket(lambda x: sg * seg.phi_scalar(x, 0) + of,
-                               lambda x: sg * seg.phi_scalar(x, 1), a, b, ga, gb)
+            f = lambda x: sg * seg.phi_scalar(x, 0) + of  # noqa: E731
+            if a == 0.0:
+                # g(0) = 0 up to rounding: keep the root finder off that trivial root
+                a1 = 1e-6 * b
+                g1 = f(a1)
+                a, b, ga, gb = (a1, b, g1, gb) if g1 < 0.0 else (0.0, a1, ga, g1)
+            s = newton_bracket(f, lambda x: sg * seg.phi_scalar(x, 1), a, b, ga, gb)
             return s, label
         lo = [(sg * p[-1] + of, sg * d[-1]) for sg, of, _ in exits]
         s_lo = float(ss[-1])

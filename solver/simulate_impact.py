@@ -37,11 +37,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .simulate_finite import ROOT_TOL, WallClockExceeded, newton_bracket
+from .simulate_finite import ROOT_TOL, WallClockExceeded
 from .simulate_system import OMEGA, TWO_PI, ShaftSystem
 
 FLIGHT, STUCK_PLUS, STUCK_MINUS = 0, 1, -1
-SCAN_SAMPLES = 12
+SCAN_SAMPLES = 8
 
 
 def default_stick_velocity(sys: ShaftSystem) -> float:
@@ -290,24 +290,39 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
         found_j = np.zeros(idx.size, int)
         adv = ss[:, -1].copy()
         for j, (kc, kg, ug) in enumerate(((kc1, kg1, ug1), (kc2, kg2, ug2))):
+            sg = 1.0 if j == 0 else -1.0
+            G, D = (G1, D1) if j == 0 else (G2, D2)
             sign_rows = np.flatnonzero((kc > 0) & ~ug)
             if sign_rows.size:
                 k = kc[sign_rows]
-                a, b = sf[sign_rows, k - 1], sf[sign_rows, k]
-                G = G1 if j == 0 else G2
-                root = _vector_root(c, beta, mode, idx, sign_rows, j, a, b, G[sign_rows, k - 1],
-                                    G[sign_rows, k], t_org, base, cu, v_o, cz)
+                i = idx[sign_rows]
+                root = _vector_root(c, beta, mode[i], sg, t_org[i], base[i], cu[i], v_o[i], cz[i],
+                                    sf[sign_rows, k - 1], sf[sign_rows, k],
+                                    G[sign_rows, k - 1], G[sign_rows, k])
                 better = root < found_s[sign_rows]
                 found_s[sign_rows[better]] = root[better]
                 found_j[sign_rows[better]] = j
-            for row in np.flatnonzero(ug):
-                root = _guarded_root(c, beta, int(mode[idx[row]]), j, idx[row], sf[row], kg[row],
-                                     (G1, G2)[j][row], t_org, base, cu, v_o, cz)
-                if root is None:
-                    # this interval is clear; later ones are rescanned from its end
-                    adv[row] = min(adv[row], sf[row, kg[row]])
-                elif root < found_s[row]:
-                    found_s[row], found_j[row] = root, j
+            grows = np.flatnonzero(ug)
+            if grows.size:
+                # grazing guard: locate the interior maximum of g, then the crossing if it is >= 0
+                k = kg[grows]
+                i = idx[grows]
+                args = (c, beta, mode[i], sg, t_org[i], base[i], cu[i], v_o[i], cz[i])
+                a, b = sf[grows, k - 1], sf[grows, k]
+                s_pk = _vector_root(*args, a, b, -D[grows, k - 1], -D[grows, k], order=1)
+                g_pk = _exit_values(*args, s_pk, 0)[0]
+                hit = g_pk >= 0.0
+                miss = grows[~hit]
+                adv[miss] = np.minimum(adv[miss], b[~hit])
+                if hit.any():
+                    ih = i[hit]
+                    root = _vector_root(c, beta, mode[ih], sg, t_org[ih], base[ih], cu[ih], v_o[ih],
+                                        cz[ih], a[hit], s_pk[hit], np.minimum(G[grows[hit], k[hit] - 1], 0.0),
+                                        g_pk[hit])
+                    rows_h = grows[hit]
+                    better = root < found_s[rows_h]
+                    found_s[rows_h[better]] = root[better]
+                    found_j[rows_h[better]] = j
         # an event beyond a partly checked stretch waits for the rescan
         found_s[found_s > adv] = np.inf
         # rows with no event: advance the scan, or finish at the horizon
@@ -361,9 +376,12 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
             # plastic trial: would the teeth stay together (force of the right sign)?
             capped = rev_count[imp] >= chatter_cap
             slow = (speed < v_stick) | capped
-            up, vp = u - (1 - eta) * psi / 2, v + (1 + eta) * psi / 2      # dPsi = -Psi, (28)
-            f_trial, _, _ = c.stuck(t_i, c.stuck_init(t_i, up + vp), 0.0)
-            stick = slow & (face * f_trial > 0)
+            stick = slow.copy()
+            if slow.any():
+                sl = np.flatnonzero(slow)
+                zp = u[sl] + v[sl] + eta * psi[sl]                            # Z + eta Psi kept, (28)
+                f_trial, _, _ = c.stuck(t_i[sl], c.stuck_init(t_i[sl], zp), 0.0)
+                stick[sl] = face[sl] * f_trial > 0
             stop = capped & ~stick
             rr = np.where(stick, 0.0, r)
             dpsi = -(1 + rr) * psi
@@ -411,39 +429,50 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
                      dissipated, flight_time, mode, stuck_since, chatter, end_time, fs, events)
 
 
-def _exit_eval(c: _Coefs, beta, md, j, t0, base, cu, v0, cz, s, order):
-    """Exit function j (0: +beta / stuck force, 1: -beta) of one mode, and derivatives."""
-    if md == FLIGHT:
-        vals = c.flight(t0, base, cu, v0, s, derivs=2)
-        sg = 1.0 if j == 0 else -1.0
-        return sg * vals[0] - beta if order == 0 else sg * vals[order]
-    vals = c.stuck(t0, cz, s, derivs=2)
-    return -md * vals[order]
+def _exit_values(c: _Coefs, beta, md, sg, t0, base, cu, v0, cz, s, order):
+    """Exit function and its next derivative (orders ``order``, ``order + 1``) of rows in mode md.
 
-
-def _vector_root(c, beta, mode, idx, rows, j, a, b, ga, gb, t_org, base, cu, v_o, cz):
-    """Safeguarded Newton on many brackets at once (same exit j, modes may differ per row)."""
-    i = idx[rows]
-    md = mode[i]
-    t0, bs, cuu, v0, czz = t_org[i], base[i], cu[i], v_o[i], cz[i]
-    sg = 1.0 if j == 0 else -1.0
-
+    Flight: g = sg Phi - beta (sg = +1 for +beta, -1 for -beta); stuck: g = -side F.
+    """
     fl = md == FLIGHT
-    allfl = bool(fl.all())
+    lo, hi = np.empty(np.shape(s)), np.empty(np.shape(s))
+    if fl.any():
+        if order == 0:
+            p, d, _, _ = c.flight(t0[fl], base[fl], cu[fl], v0[fl], s[fl])
+            lo[fl], hi[fl] = sg * p - beta, sg * d
+        else:
+            _, d, dd = c.flight(t0[fl], base[fl], cu[fl], v0[fl], s[fl], derivs=2)
+            lo[fl], hi[fl] = sg * d, sg * dd
+    if (~fl).any():
+        vals = c.stuck(t0[~fl], cz[~fl], s[~fl], derivs=2)
+        lo[~fl], hi[~fl] = -md[~fl] * vals[order], -md[~fl] * vals[order + 1]
+    return lo, hi
 
-    def ev(s):
-        if allfl:
-            p, d, _, _ = c.flight(t0, bs, cuu, v0, s)
-            return sg * p - beta, sg * d
-        g, dg = np.empty(s.size), np.empty(s.size)
-        p, d, _, _ = c.flight(t0[fl], bs[fl], cuu[fl], v0[fl], s[fl])
-        g[fl], dg[fl] = sg * p - beta, sg * d
-        f, df, _ = c.stuck(t0[~fl], czz[~fl], s[~fl])
-        g[~fl], dg[~fl] = -md[~fl] * f, -md[~fl] * df
-        return g, dg
 
-    a, b = a.copy(), b.copy()
-    x = np.where(gb != ga, a - ga * (b - a) / np.where(gb != ga, gb - ga, 1.0), 0.5 * (a + b))
+def _vector_root(c, beta, md, sg, t0, base, cu, v0, cz, a, b, ga, gb, order=0):
+    """Safeguarded Newton on many brackets [a, b] at once, for the exit function's derivative
+    of the given order (0: the crossing; 1: the extremum of the grazing guard, where the
+    function solved is -g' so that it rises through 0). Bisection whenever Newton leaves the
+    bracket; converged when the step or the bracket is below ROOT_TOL."""
+    flip = -1.0 if order == 1 else 1.0
+
+    def ev(x):
+        g, dg = _exit_values(c, beta, md, sg, t0, base, cu, v0, cz, x, order)
+        return flip * g, flip * dg
+
+    a, b, ga, gb = a.copy(), b.copy(), ga.copy(), gb.copy()
+    if order == 0:
+        # brackets opening at a segment origin, where g = 0 up to rounding: step off that root
+        z0 = a == 0.0
+        if z0.any():
+            a1 = 1e-6 * b[z0]
+            g1 = flip * _exit_values(c, beta, md[z0], sg, t0[z0], base[z0], cu[z0], v0[z0], cz[z0], a1, 0)[0]
+            neg = g1 < 0.0
+            zi = np.flatnonzero(z0)
+            a[zi[neg]], ga[zi[neg]] = a1[neg], g1[neg]
+            b[zi[~neg]], gb[zi[~neg]] = a1[~neg], g1[~neg]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = np.where(gb != ga, a - ga * (b - a) / (gb - ga), 0.5 * (a + b))
     x = np.where((x > a) & (x < b), x, 0.5 * (a + b))
     done = np.zeros(x.size, bool)
     for _ in range(100):
@@ -460,17 +489,3 @@ def _vector_root(c, beta, mode, idx, rows, j, a, b, ga, gb, t_org, base, cu, v_o
         if done.all():
             break
     return x
-
-
-def _guarded_root(c, beta, md, j, i, sf, kg, g, t_org, base, cu, v_o, cz):
-    """Refine a grazing-guard interval of one start: the crossing inside it, or None."""
-    if md != FLIGHT and j == 1:
-        return None
-    args = (c, beta, md, j, t_org[i], base[i], cu[i], v_o[i], cz[i])
-    f = lambda s, o: float(_exit_eval(*args, s, o))  # noqa: E731
-    a, b = float(sf[kg - 1]), float(sf[kg])
-    s_pk = newton_bracket(lambda s: -f(s, 1), lambda s: -f(s, 2), a, b, -f(a, 1), -f(b, 1))
-    g_pk = f(s_pk, 0)
-    if g_pk >= 0.0:
-        return newton_bracket(lambda s: f(s, 0), lambda s: f(s, 1), a, s_pk, min(float(g[kg - 1]), 0.0), g_pk)
-    return None
