@@ -22,7 +22,7 @@ from solver.report import has_stable_rattle, verdict, verdict_reason
 
 from .errors import RequestDomainError, domain_detail, pydantic_details, solver_detail
 from .schemas import (BatchRequest, PlcRequest, PumpRequest, RattleRequest, ReportRequest,
-                      complex_out, json_safe, model_out, to_solver_model)
+                      complex_out, finite_or_none, json_safe, model_out, to_solver_model)
 from .settings import Settings
 
 PLC_SCALARS = ("epsilon_crit", "eccentricity_crit", "margin", "margin_unbounded", "silent",
@@ -100,11 +100,32 @@ def _analyse_plc(m: Model) -> PLCResult:
         return analyse_plc(m)
 
 
+def plc_row(res: PLCResult, model: Model, pitch_radius: float | None = None) -> dict:
+    """One response dict (PlcResponse shape) for a scalar result: the per-request fast path of
+    :func:`plc_rows` (same keys and values, no array round trip)."""
+    f = finite_or_none
+    ec, margin = float(res.epsilon_crit), float(res.margin)
+    unbounded = margin == math.inf
+    return {
+        "epsilon_crit": f(ec),
+        "eccentricity_crit": None if pitch_radius is None else f(ec * pitch_radius),
+        "margin": None if unbounded else f(margin),
+        "margin_unbounded": unbounded,
+        "silent": bool(res.silent),
+        "mean_gap": f(res.mean_gap),
+        "amplitude": f(res.amplitude),
+        "min_gap": f(res.min_gap),
+        "closed_forms": {k: f(v) for k, v in res.closed_forms.items()},
+        "reduction": str(res.reduction),
+        "model": model_out(model),
+    }
+
+
 def plc(req: PumpRequest) -> dict:
     """POST /v1/plc: silent-operation analysis of one pump."""
     m = to_solver_model(req)
     r = req.design.pitch_radius if req.design is not None else None
-    row = plc_rows(plc_columns(_analyse_plc(m), m, r))[0]
+    row = plc_row(_analyse_plc(m), m, r)
     if row["epsilon_crit"] is None:
         raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
     return row
@@ -153,7 +174,7 @@ def report(req: ReportRequest, settings: Settings) -> dict:
     m = to_solver_model(req)
     r = req.design.pitch_radius if req.design is not None else None
     res = _analyse_plc(m)
-    row = plc_rows(plc_columns(res, m, r))[0]
+    row = plc_row(res, m, r)
     if row["epsilon_crit"] is None:
         raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
     orbits = _rattle_orbits(m, req.m_max)

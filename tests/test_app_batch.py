@@ -202,3 +202,13 @@ def test_batch_empty_items_and_empty_columns(client):
     assert client.post("/v1/batch", json={"items": []}).json()["results"] == []
     cols = {k: [] for k in ("delta", "kappa", "beta", "epsilon")}
     assert client.post("/v1/batch", json={"columns": cols}).json()["columns"]["epsilon_crit"] == []
+
+
+def test_scalar_fast_path_equals_vectorised_rows():
+    from solver.model import Model as M
+
+    for eps in (1e-5, 0.0):
+        m = M(1e-4, 1e3, 1e-4, eps, 0.3, -0.2)
+        res = analyse_plc(m)
+        assert service.plc_row(res, m, 0.05) == service.plc_rows(service.plc_columns(res, m, 0.05))[0]
+        assert service.plc_row(res, m) == service.plc_rows(service.plc_columns(res, m))[0]

@@ -15,9 +15,11 @@ router = APIRouter(prefix="/v1", tags=["analyses"], route_class=JSONRoute,
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 
 
+# async on purpose: ~0.2 ms of GIL-bound numpy costs less on the event loop than the thread-pool
+# hop a sync route pays. Rattle and report (0.1-5 s) stay sync so they never block the loop.
 @router.post("/plc", response_model=PlcResponse, operation_id="analysePlc",
              summary="Silent-operation margin (permanent linear contact)")
-def plc(req: PlcRequest) -> dict:
+async def plc(req: PlcRequest) -> dict:
     """Exact critical eccentricity `epsilon_crit`, `margin` = epsilon_crit / epsilon, whether a
     silent state exists, the mean contact gap, and the paper's closed forms beside the exact value.
     A `design` request also gets `eccentricity_crit` [m]."""

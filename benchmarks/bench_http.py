@@ -1,0 +1,128 @@
+"""HTTP benchmark of the gear-rattle service against a live uvicorn (prints figures, asserts nothing).
+
+    python3 -m uv run --frozen python benchmarks/bench_http.py [--requests 2000] [--url URL]
+
+Without --url it starts ``uvicorn app.main:app`` on a free port (one worker) and stops it at
+the end. Figures:
+
+- GET /healthz (trivial baseline) and POST /v1/plc on the same server in the same run:
+  requests/s over one keep-alive connection, p50/p99 latency, and the ratio plc / healthz
+  (target >= 0.7);
+- POST /v1/batch with 10^4 designs as items, end to end (client encode + request + decode),
+  target <= 0.3 s;
+- POST /v1/batch columnar with 10^5 designs, end to end, target <= 1 s.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import socket
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+import numpy as np
+import orjson
+
+REPO = Path(__file__).resolve().parent.parent
+DESIGN = {"inertia_x": 0.06, "inertia_y": 0.04, "damping_x": 2.5e-4, "damping_y": 2.5e-4,
+          "mesh_stiffness": 5.0e7, "pitch_radius": 0.05, "backlash": 2.0e-5,
+          "eccentricity": 1.0e-6, "speed_rpm": 3000.0}
+MODEL = {"delta": 1.0e-4, "kappa": 1.0e3, "beta": 1.0e-4, "epsilon": 2.0e-5, "eta": 0.2}
+
+
+def random_designs(n: int, seed: int = 0) -> dict[str, np.ndarray]:
+    rng = np.random.default_rng(seed)
+    return {"inertia_x": rng.uniform(0.01, 0.1, n), "inertia_y": rng.uniform(0.01, 0.1, n),
+            "damping_x": rng.uniform(1e-4, 1e-3, n), "damping_y": rng.uniform(1e-4, 1e-3, n),
+            "mesh_stiffness": rng.uniform(1e7, 1e9, n), "pitch_radius": rng.uniform(0.02, 0.1, n),
+            "backlash": rng.uniform(1e-5, 1e-4, n), "eccentricity": rng.uniform(0, 2e-5, n),
+            "speed_rpm": rng.uniform(1000, 6000, n)}
+
+
+def start_server() -> tuple[subprocess.Popen, str]:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    proc = subprocess.Popen([sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1",
+                             "--port", str(port), "--log-level", "warning"], cwd=REPO,
+                            env={**os.environ})
+    url = f"http://127.0.0.1:{port}"
+    for _ in range(600):
+        try:
+            if httpx.get(url + "/healthz", timeout=1).status_code == 200:
+                return proc, url
+        except httpx.HTTPError:
+            time.sleep(0.1)
+    proc.kill()
+    raise SystemExit("server did not start")
+
+
+def latency_run(client: httpx.Client, method: str, path: str, body: bytes | None, n: int):
+    headers = {"content-type": "application/json"}
+    for _ in range(min(100, n)):  # warm-up
+        client.request(method, path, content=body, headers=headers)
+    lat = []
+    t0 = time.perf_counter()
+    for _ in range(n):
+        t = time.perf_counter()
+        r = client.request(method, path, content=body, headers=headers)
+        lat.append(time.perf_counter() - t)
+        assert r.status_code == 200, r.text
+    total = time.perf_counter() - t0
+    lat.sort()
+    return n / total, statistics.median(lat), lat[min(n - 1, int(0.99 * n))]
+
+
+def timed_post(client: httpx.Client, payload: dict, repeat: int = 3) -> tuple[float, dict]:
+    best, out = float("inf"), None
+    for _ in range(repeat):
+        t = time.perf_counter()
+        body = orjson.dumps(payload, option=orjson.OPT_SERIALIZE_NUMPY)
+        r = client.post("/v1/batch", content=body, headers={"content-type": "application/json"})
+        out = orjson.loads(r.content)
+        best = min(best, time.perf_counter() - t)
+        assert r.status_code == 200, r.text[:500]
+    return best, out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--url", help="benchmark a running server instead of starting one")
+    ap.add_argument("--requests", type=int, default=2000)
+    args = ap.parse_args()
+    proc, url = (None, args.url) if args.url else start_server()
+    try:
+        with httpx.Client(base_url=url, timeout=120) as c:
+            print(f"server {url}, {args.requests} sequential requests per endpoint, one connection")
+            h = latency_run(c, "GET", "/healthz", None, args.requests)
+            pd = latency_run(c, "POST", "/v1/plc", orjson.dumps({"design": DESIGN}), args.requests)
+            pm = latency_run(c, "POST", "/v1/plc", orjson.dumps({"model": MODEL}), args.requests)
+            for name, (rps, p50, p99) in (("GET /healthz", h), ("POST /v1/plc design", pd),
+                                          ("POST /v1/plc model", pm)):
+                print(f"  {name:20s} {rps:7.0f} req/s   p50 {p50 * 1e3:6.2f} ms   p99 {p99 * 1e3:6.2f} ms")
+            print(f"  ratio plc/healthz (req/s): design {pd[0] / h[0]:.2f}, model {pm[0] / h[0]:.2f}"
+                  "   (target >= 0.7)")
+
+            cols = random_designs(10_000)
+            items = [{"design": {k: float(v[i]) for k, v in cols.items()}} for i in range(10_000)]
+            t, out = timed_post(c, {"analysis": "plc", "items": items})
+            assert out["count"] == 10_000 and out["failed"] == 0
+            print(f"  POST /v1/batch 10^4 design items, end to end: {t:.3f} s   (target <= 0.3 s)")
+
+            cols = random_designs(100_000, seed=1)
+            t, out = timed_post(c, {"analysis": "plc", "design_columns": cols})
+            assert out["count"] == 100_000
+            print(f"  POST /v1/batch columnar 10^5 designs, end to end: {t:.3f} s   (target <= 1 s)")
+    finally:
+        if proc is not None:
+            proc.terminate()
+            proc.wait(timeout=10)
+
+
+if __name__ == "__main__":
+    main()
