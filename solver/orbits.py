@@ -39,7 +39,7 @@ from .model import Model, as_model
 
 TWO_PI = 2.0 * np.pi
 #: Grid points per revolution used to bracket the extrema of Phi in a flight (then refined).
-GRID_PER_REV = 16
+GRID_PER_REV = 6
 M_MAX_LIMIT = 64
 
 
@@ -174,6 +174,17 @@ def psi_dpsi(par: _Par, tau0, w, mom, u):
     thdd = a * par.lam_x * ex + q * par.lam_y * ey
     arg = TWO_PI * (tau0 + u)
     return thd - TWO_PI * par.eps * np.sin(arg), thdd - TWO_PI**2 * par.eps * np.cos(arg)
+
+
+def dpsi_d2psi(par: _Par, tau0, w, mom, u):
+    """Psi' and Psi'' of a flight (to locate the extrema of Psi)."""
+    p, q = _speeds(par, w, mom)
+    a = par.w0x - p
+    ex, ey = np.exp(-par.lam_x * u), np.exp(-par.lam_y * u)
+    th2 = a * par.lam_x * ex + q * par.lam_y * ey
+    th3 = -a * par.lam_x**2 * ex - q * par.lam_y**2 * ey
+    arg = TWO_PI * (tau0 + u)
+    return th2 - TWO_PI**2 * par.eps * np.cos(arg), th3 + TWO_PI**3 * par.eps * np.sin(arg)
 
 
 def impact(par: _Par, tau, w_pre, restitution=1.0):
@@ -339,12 +350,18 @@ def min_phi_leading_order(model, m, grid_per_rev=512):
     return par.beta + (drift - dip).min(axis=-1), par.beta + (drift + dip).min(axis=-1)
 
 
-def _refine_roots(f, lo, hi, iters=60):
+def _refine_roots(f, lo, hi, iters=60, f_lo=None, f_hi=None):
     """Safeguarded Newton (bisection fallback) on brackets [lo, hi] where f changes sign; f(x, idx)
     returns (value, derivative) for the brackets idx. Vectorised; converged brackets drop out."""
     lo, hi = np.array(lo, float), np.array(hi, float)
-    flo = f(lo, np.arange(lo.size))[0]
-    x = 0.5 * (lo + hi)
+    flo = f(lo, np.arange(lo.size))[0] if f_lo is None else np.array(f_lo, float)
+    if f_hi is None:
+        x = 0.5 * (lo + hi)
+    else:  # secant start from the bracket's end values: Newton then needs ~3 steps
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = lo - flo * (hi - lo) / (np.asarray(f_hi) - flo)
+        x = np.where(np.isfinite(x) & (x > np.minimum(lo, hi)) & (x < np.maximum(lo, hi)), x,
+                     0.5 * (lo + hi))
     act = np.arange(lo.size)
     for _ in range(iters):
         if act.size == 0:
@@ -358,9 +375,10 @@ def _refine_roots(f, lo, hi, iters=60):
             step = fx / dfx
         xn = xa - step
         lo_b, hi_b = np.minimum(la, ha), np.maximum(la, ha)
-        # converged: the Newton correction is below 1e-13 in time (an extremum's value is
+        # converged: the Newton correction just applied is below 1e-9 in time (Newton is
+        # quadratic here, so the remaining error is ~1e-18; an extremum's value is moreover
         # second-order insensitive to its location), or the bracket is that narrow
-        done = (np.abs(step) <= 1e-13) | (hi_b - lo_b <= 1e-13) | (fx == 0)
+        done = (np.abs(step) <= 1e-9) | (hi_b - lo_b <= 1e-13) | (fx == 0)
         bad = ~np.isfinite(xn) | (xn < lo_b) | (xn > hi_b)
         xn = np.where(bad, 0.5 * (la + ha), np.clip(xn, lo_b, hi_b))
         x[act], lo[act], hi[act], flo[act] = xn, la, ha, fla
@@ -368,71 +386,114 @@ def _refine_roots(f, lo, hi, iters=60):
     return x
 
 
-def _psi_grid(par: _Par, tau0, w, mom, duration, s, chunk=8192):
-    """Psi on the grid u = duration * s for many flights: only for bracketing sign changes, so
-    1 - exp(-z) is formed directly (absolute error ~1e-16) and sin(2 pi (tau0 + u)) by the
-    angle-sum rule; the brackets are refined on the exact form afterwards."""
-    out = np.empty((len(duration), len(s)))
+def _psi_grid(par: _Par, tau0, w, mom, duration, s, chunk=2048):
+    """Psi and Psi' on the grid u = duration * s for many flights, only to bracket roots.
+
+    Cheap forms suffice because every bracket is then refined on the exact flight, and an
+    extremum's value is second-order insensitive to its location: 1 - exp(-z) is formed
+    directly (absolute error ~1e-16) and sin, cos(2 pi (tau0 + u)) by the angle-sum rule.
+    """
+    psi = np.empty((len(duration), len(s)))
+    dpsi = np.empty_like(psi)
     p, q = _speeds(par, w, mom)
     a = par.w0x - p
+    lx, ly = par.lam_x, par.lam_y
     for i in range(0, len(duration), chunk):
         sl = slice(i, i + chunk)
-        u = duration[sl, None] * s[None, :]
-        th = (w[sl, None] + a[sl, None] * (1.0 - np.exp(-par.lam_x[sl, None] * u))
-              + q[sl, None] * (1.0 - np.exp(-par.lam_y[sl, None] * u)))
-        ang = TWO_PI * u
+        dur = duration[sl]
+        u = dur[:, None] * s[None, :]
+        ex, ey = np.exp(-lx[sl, None] * u), np.exp(-ly[sl, None] * u)
+        th = w[sl, None] + a[sl, None] * (1.0 - ex) + q[sl, None] * (1.0 - ey)
+        th2 = (a[sl] * lx[sl])[:, None] * ex + (q[sl] * ly[sl])[:, None] * ey
         s0, c0 = np.sin(TWO_PI * tau0[sl]), np.cos(TWO_PI * tau0[sl])
-        if np.all(duration[sl] == duration[i]):   # one period per chunk: tabulate sin, cos once
-            sa, ca = np.sin(ang[0]), np.cos(ang[0])
-            sn = s0[:, None] * ca[None, :] + c0[:, None] * sa[None, :]
+        if np.all(dur == dur[0]):   # one period per chunk: tabulate sin, cos once
+            ang = TWO_PI * u[0]
+            sa, ca = np.sin(ang)[None, :], np.cos(ang)[None, :]
+            sn = s0[:, None] * ca + c0[:, None] * sa
+            cs = c0[:, None] * ca - s0[:, None] * sa
         else:
-            sn = np.sin(TWO_PI * tau0[sl, None] + ang)
-        out[sl] = th - TWO_PI * par.eps[sl, None] * sn
-    return out
+            sn, cs = np.sin(TWO_PI * (tau0[sl, None] + u)), np.cos(TWO_PI * (tau0[sl, None] + u))
+        e2 = (TWO_PI * par.eps[sl])[:, None]
+        psi[sl] = th - e2 * sn
+        dpsi[sl] = th2 - TWO_PI * e2 * cs
+    return psi, dpsi
 
 
 def flight_extremes(par: _Par, phi0, tau0, w, mom, duration, grid_per_rev=GRID_PER_REV):
     """Exact min and max of Phi over the open flight (0, duration), vectorised over flights.
 
-    Extrema are the roots of Psi: bracketed on a grid of ``grid_per_rev`` points per revolution
-    and refined by safeguarded Newton on the exact flight solution. Returns (min_phi, max_phi,
-    u_min, u_max), where max_phi is the largest interior local maximum (-inf if none) and
-    min_phi the smallest interior local minimum (+inf if none).
+    Extrema are the roots of Psi. They are bracketed on a grid of ``grid_per_rev`` points per
+    revolution: a sign change of Psi across a cell brackets one root; a cell whose ends have the
+    same sign but where Psi' changes sign while Psi heads for zero may hide two roots, so the
+    extremum of Psi inside it is located (root of Psi', refined with Psi'') and, if Psi changes
+    sign there, the cell is split in two brackets. Psi'' = Theta''' + 8 pi^3 eps sin(...) changes
+    sign about twice a revolution, so a cell of 1/6 revolution holds at most one extremum of Psi.
+    Every bracket is refined by safeguarded Newton on the exact flight solution. Returns
+    (min_phi, max_phi, u_min, u_max): the smallest interior local minimum (+inf if none) and the
+    largest interior local maximum (-inf if none), with their times since the flight's start.
     """
     n = int(np.ceil(np.max(duration) * grid_per_rev)) + 1
     s = np.linspace(0.0, 1.0, n)
-    u = duration[:, None] * s[None, :]
     nf = len(duration)
+    dur = np.asarray(duration, float)
+    u = dur[:, None] * s[None, :]
     par = par.map(lambda a: np.broadcast_to(a, (nf,)))
     phi0, tau0, w, mom = (np.broadcast_to(np.asarray(a, float), (nf,)) for a in (phi0, tau0, w, mom))
-    psi = _psi_grid(par, tau0, w, mom, duration, s)
+    psi, dpsi = _psi_grid(par, tau0, w, mom, dur, s)
     neg = psi < 0
     up = neg[:, :-1] & ~neg[:, 1:]      # Psi - -> + : a local minimum of Phi in the cell
     down = ~neg[:, :-1] & neg[:, 1:]    # Psi + -> - : a local maximum
-    dur = np.asarray(duration, float)
+    brackets = []
+    for mask in (up, down):
+        r, c = np.nonzero(mask)
+        brackets.append([r, u[r, c], u[r, c + 1], psi[r, c], psi[r, c + 1]])
+    # cells that may hide a pair of roots: Psi' changes sign and Psi heads for zero at the start
+    turn = ((dpsi[:, :-1] * dpsi[:, 1:] < 0) & (psi[:, :-1] * dpsi[:, :-1] < 0) & ~(up | down))
+    tr, tc = np.nonzero(turn)
+    if tr.size:
+        pp = par.map(lambda a: a[tr])
+        t0, ww, mm = tau0[tr], w[tr], mom[tr]
+
+        def g(x, k):
+            return dpsi_d2psi(pp.map(lambda a: a[k]), t0[k], ww[k], mm[k], x)
+
+        lo, hi = u[tr, tc], u[tr, tc + 1]
+        ext = _refine_roots(g, lo, hi, f_lo=dpsi[tr, tc], f_hi=dpsi[tr, tc + 1])
+        pe = psi_dpsi(pp, t0, ww, mm, ext)[0]
+        pa, pb = psi[tr, tc], psi[tr, tc + 1]
+        split = np.sign(pe) != np.sign(pa)
+        r, lo, hi, ext, pe, pa, pb = (x[split] for x in (tr, lo, hi, ext, pe, pa, pb))
+        first_up = pa < 0   # - + - : a minimum, then a maximum; + - + : the reverse
+        for kind, first, second in ((0, first_up, ~first_up), (1, ~first_up, first_up)):
+            add = [np.concatenate([r[first], r[second]]),
+                   np.concatenate([lo[first], ext[second]]),
+                   np.concatenate([ext[first], hi[second]]),
+                   np.concatenate([pa[first], pe[second]]),
+                   np.concatenate([pe[first], pb[second]])]
+            brackets[kind] = [np.concatenate([x, y]) for x, y in zip(brackets[kind], add)]
     min_phi, max_phi = np.full(nf, np.inf), np.full(nf, -np.inf)
     u_min, u_max = np.full(nf, np.nan), np.full(nf, np.nan)
-    for mask, out, uout, sign in ((up, min_phi, u_min, 1.0), (down, max_phi, u_max, -1.0)):
-        rows, cols = np.nonzero(mask)   # row-major: rows come sorted
+    for (rows, lo, hi, flo, fhi), out, uout, sign in ((brackets[0], min_phi, u_min, 1.0),
+                                                      (brackets[1], max_phi, u_max, -1.0)):
         if rows.size == 0:
             continue
+        order = np.argsort(rows, kind="stable")
+        rows, lo, hi, flo, fhi = rows[order], lo[order], hi[order], flo[order], fhi[order]
         pr = par.map(lambda a, rows=rows: a[rows])
         args = (phi0[rows], tau0[rows], w[rows], mom[rows])
 
         def f(x, k, pr=pr, args=args):
             return psi_dpsi(pr.map(lambda a: a[k]), args[1][k], args[2][k], args[3][k], x)
 
-        root = _refine_roots(f, u[rows, cols], u[rows, cols + 1])
+        root = _refine_roots(f, lo, hi, f_lo=flo, f_hi=fhi)
         val = phi_psi(pr, args[0], args[1], args[2], args[3], root)[0]
         inside = (root > 0) & (root < dur[rows])          # roots strictly inside the flight
         key = np.where(inside, sign * val, np.inf)
         starts = np.flatnonzero(np.r_[True, rows[1:] != rows[:-1]])
         best = np.minimum.reduceat(key, starts)
-        urows = rows[starts]
-        # location of the best root of each row
         pos = np.flatnonzero(key == np.repeat(best, np.diff(np.r_[starts, rows.size])))
         first = pos[np.r_[True, rows[pos][1:] != rows[pos][:-1]]]
-        out[urows] = sign * best
+        out[rows[starts]] = sign * best
         uout[rows[first]] = root[first]
     return min_phi, max_phi, u_min, u_max
 

@@ -387,3 +387,40 @@ def test_p111_inadmissible_roots_are_flagged():
     assert orbs and not any(o["admissible"] for o in orbs)
     for o in orbs:
         assert o["min_phi"] < -1e-3
+
+
+@pytest.mark.parametrize("model,m,phase", [
+    (Model(1e-4, 1e3, 1e-3, 1e-5), 1, "in"), (Model(1e-4, 1e3, 1e-3, 2e-5, 0.3, -0.1), 2, "out"),
+    (Model(2e-4, 1e3, 1e-3, 1e-5, -0.25, 0.4), 3, "in"), (Model(1e-4, 1e3, 1e-3, 1e-5), 4, "in"),
+])
+def test_flight_extremes_extended_precision(model, m, phase):
+    """min_phi and max_phi at typical pump values against a 40-digit mpmath flight (rel. 1e-9 of
+    the excursion, absolute 1e-13 or better)."""
+    mp.mp.dps = 40
+    k = 0 if phase == "in" else 1
+    res = orbits.pm10_orbits(model, m_max=m)
+    fix, _ = mp_pm10_fixed_point(model, m, phase)
+    t0, p, q = fix
+    d, b, e = mp.mpf(model.delta), mp.mpf(model.beta), mp.mpf(model.epsilon)
+    eta, zeta = mp.mpf(model.eta), mp.mpf(model.zeta)
+    lx, ly = d * (1 + zeta) / (1 + eta), d * (1 - zeta) / (1 - eta)
+    w0 = 4 * mp.pi / (1 + zeta)
+
+    def phi(u):
+        return (b + w0 * u + (p - w0) * (1 - mp.e**(-lx * u)) / lx - q * (1 - mp.e**(-ly * u)) / ly
+                + e * (mp.cos(2 * mp.pi * (t0 + u)) - mp.cos(2 * mp.pi * t0)))
+
+    dphi = lambda u: mp.diff(phi, u)  # noqa: E731
+    grid = [mp.mpf(m) * j / (64 * m) for j in range(64 * m + 1)]
+    vals = [dphi(u) for u in grid]
+    mins, maxs = [], []
+    for j in range(len(grid) - 1):
+        if vals[j] < 0 <= vals[j + 1] or vals[j] > 0 >= vals[j + 1]:
+            r = mp.findroot(dphi, (grid[j], grid[j + 1]), solver="anderson")
+            if 0 < r < m:
+                (mins if vals[j] < 0 else maxs).append(phi(r))
+    ref_min = min(mins)
+    excursion = float(np.pi * m**2 * model.delta / 2 + 2 * model.epsilon)
+    assert res.min_phi[m - 1, k] == pytest.approx(float(ref_min), abs=1e-9 * excursion)
+    if maxs:
+        assert res.max_phi[m - 1, k] == pytest.approx(float(max(maxs)), abs=1e-9 * excursion)
