@@ -424,3 +424,28 @@ def test_flight_extremes_extended_precision(model, m, phase):
     assert res.min_phi[m - 1, k] == pytest.approx(float(ref_min), abs=1e-9 * excursion)
     if maxs:
         assert res.max_phi[m - 1, k] == pytest.approx(float(max(maxs)), abs=1e-9 * excursion)
+
+
+def test_flight_extremes_do_not_depend_on_the_bracketing_grid():
+    """Hidden root pairs are split (flight_extremes): 4 and 48 grid points per revolution give the
+    same interior minima and maxima to 1e-15 on 3000 random designs, m <= 4, including the shallow
+    interior maxima that a plain sign-change scan at 16 points per revolution misses."""
+    rng = np.random.default_rng(9)
+    n = 3000
+    mod = Model(10 ** rng.uniform(-5, -2, n), 1e3, 10 ** rng.uniform(-5, -2, n),
+                10 ** rng.uniform(-6, -2, n), rng.uniform(-0.8, 0.8, n), rng.uniform(-0.8, 0.8, n))
+    default = orbits.flight_extremes.__defaults__
+    try:
+        results = []
+        for k in (4, 48):
+            orbits.flight_extremes.__defaults__ = (k,)
+            results.append(orbits.pm10_orbits(mod, m_max=4, stability=False))
+    finally:
+        orbits.flight_extremes.__defaults__ = default
+    a, b = results
+    np.testing.assert_array_equal(a.admissible, b.admissible)
+    both = np.isfinite(b.min_phi)
+    np.testing.assert_allclose(a.min_phi[both], b.min_phi[both], rtol=0, atol=1e-15)
+    fin = np.isfinite(b.max_phi)
+    np.testing.assert_array_equal(np.isfinite(a.max_phi), fin)
+    np.testing.assert_allclose(a.max_phi[fin], b.max_phi[fin], rtol=0, atol=1e-15)
