@@ -35,8 +35,9 @@ class WallClockExceeded(SolverError):
         super().__init__(f"wall-clock budget of {seconds:g} s exceeded at tau = {reached:.6g}")
 
 
-def newton_bracket(f, df, a: float, b: float, fa: float, fb: float, tol: float = ROOT_TOL) -> float:
-    """Root of f in [a, b] with f(a) <= 0 <= f(b): Newton steps kept inside a shrinking bracket.
+def newton_bracket(fdf, a: float, b: float, fa: float, fb: float, tol: float = ROOT_TOL) -> float:
+    """Root of f in [a, b] with f(a) <= 0 <= f(b), ``fdf(x) = (f(x), f'(x))``: Newton steps kept
+    inside a shrinking bracket.
 
     Falls back to bisection whenever a Newton step leaves the bracket, so it always converges;
     stops when the step or the bracket is below ``tol``.
@@ -45,14 +46,13 @@ def newton_bracket(f, df, a: float, b: float, fa: float, fb: float, tol: float =
     if not a < x < b:
         x = 0.5 * (a + b)
     for _ in range(200):
-        fx = f(x)
+        fx, d = fdf(x)
         if fx > 0.0:
             b = x
         elif fx < 0.0:
             a = x
         else:
             return x
-        d = df(x)
         xn = x - fx / d if d != 0.0 else 0.5 * (a + b)
         if not a < xn < b:
             xn = 0.5 * (a + b)
@@ -62,8 +62,11 @@ def newton_bracket(f, df, a: float, b: float, fa: float, fb: float, tol: float =
     return x
 
 
-def find_exit(seg, exits, h: float, s_max: float, chunk: int = 32):
+def find_exit(seg, exits, h: float, s_max: float):
     """First local time s in (0, s_max] where an exit function g = sign Phi + offset reaches 0.
+
+    Scalar scan at step h (plain Python: a segment spans few steps, so per-call numpy overhead
+    would dominate), with the grazing guard of the module docstring on every interval.
 
     Parameters
     ----------
@@ -77,63 +80,49 @@ def find_exit(seg, exits, h: float, s_max: float, chunk: int = 32):
     (s, label) of the earliest crossing, or (s_max, None) if none before the horizon.
     """
     s_lo = 0.0
-    p, d, _ = seg.phi_derivs(np.array([0.0]))
-    lo = [(min(sg * p[0] + of, 0.0), sg * d[0]) for sg, of, _ in exits]
+    p, d = seg.phi_pair(0.0)
+    lo = [(min(sg * p + of, 0.0), sg * d) for sg, of, _ in exits]
     while s_lo < s_max:
-        ss = s_lo + h * np.arange(1, chunk + 1)
-        k_end = int(np.searchsorted(ss, s_max))
-        ss = ss[: k_end + 1]
-        ss[-1] = min(ss[-1], s_max)
-        p, d, _ = seg.phi_derivs(ss)
-        sf = np.concatenate(([s_lo], ss))
+        s_hi = min(s_lo + h, s_max)
+        p, d = seg.phi_pair(s_hi)
         best = None
-        for (sg, of, label), (g_lo, d_lo) in zip(exits, lo):
-            g = np.concatenate(([g_lo], sg * p + of))
-            dg = np.concatenate(([d_lo], sg * d))
-            br = _first_bracket(seg, sg, of, sf, g, dg)
-            if br is not None and (best is None or br[0] < best[0][0]):
-                best = (br, sg, of, label)
+        hi = []
+        for (sg, of, label), (g0, d0) in zip(exits, lo):
+            g1, d1 = sg * p + of, sg * d
+            hi.append((g1, d1))
+            br = None
+            if d0 > 0.0 > d1 and g0 + 0.5 * d0 * d0 * (s_hi - s_lo) / (d0 - d1) > -(d0 - d1) * (s_hi - s_lo):
+                # an interior maximum of g near 0: locate it, test it (grazing guard)
+                s_pk = newton_bracket(lambda x: (-sg * seg.phi_scalar(x, 1), -sg * seg.phi_scalar(x, 2)),
+                                      s_lo, s_hi, -d0, -d1)
+                g_pk = sg * seg.phi_scalar(s_pk, 0) + of
+                if g_pk >= 0.0:
+                    br = (s_lo, s_pk, g0, g_pk)
+            if br is None and g1 > 0.0:
+                br = (s_lo, s_hi, g0, g1)
+            if br is not None:
+                root = _polish(seg, sg, of, *br)
+                if best is None or root < best[0]:
+                    best = (root, label)
         if best is not None:
-            (a, b, ga, gb), sg, of, label = best
-            f = lambda x: sg * seg.phi_scalar(x, 0) + of  # noqa: E731
-            if a == 0.0:
-                # g(0) = 0 up to rounding: keep the root finder off that trivial root
-                a1 = 1e-6 * b
-                g1 = f(a1)
-                a, b, ga, gb = (a1, b, g1, gb) if g1 < 0.0 else (0.0, a1, ga, g1)
-            s = newton_bracket(f, lambda x: sg * seg.phi_scalar(x, 1), a, b, ga, gb)
-            return s, label
-        lo = [(sg * p[-1] + of, sg * d[-1]) for sg, of, _ in exits]
-        s_lo = float(ss[-1])
-        chunk = min(2 * chunk, 1024)
+            return best
+        lo = hi
+        s_lo = s_hi
     return s_max, None
 
 
-def _first_bracket(seg, sg, of, sf, g, dg):
-    """Earliest (a, b, g(a), g(b)) bracketing a crossing of g among the samples, or None."""
-    up = np.flatnonzero(g[1:] > 0.0)
-    k_cross = int(up[0]) + 1 if up.size else len(g)
-    # intervals with an interior maximum of g whose quadratic estimate nears 0 (grazing guard)
-    d0, d1 = dg[:-1], dg[1:]
-    h = np.diff(sf)
-    turn = (d0 > 0.0) & (d1 < 0.0)
-    if np.any(turn):
-        with np.errstate(divide="ignore", invalid="ignore"):
-            xstar = h * d0 / (d0 - d1)
-            peak = g[:-1] + 0.5 * d0 * xstar
-        cand = np.flatnonzero(turn & (peak > -(d0 - d1) * h))
-        for k in cand:
-            if k + 1 >= k_cross:
-                break
-            a, b = float(sf[k]), float(sf[k + 1])
-            s_pk = newton_bracket(lambda x: -sg * seg.phi_scalar(x, 1),
-                                  lambda x: -sg * seg.phi_scalar(x, 2), a, b, -d0[k], -d1[k])
-            g_pk = sg * seg.phi_scalar(s_pk, 0) + of
-            if g_pk >= 0.0:
-                return a, s_pk, float(g[k]), g_pk
-    if k_cross < len(g):
-        return float(sf[k_cross - 1]), float(sf[k_cross]), float(g[k_cross - 1]), float(g[k_cross])
-    return None
+def _polish(seg, sg, of, a, b, ga, gb):
+    """Newton-polished crossing of g = sg Phi + of in [a, b]."""
+    def fdf(x):
+        p, d = seg.phi_pair(x)
+        return sg * p + of, sg * d
+
+    if a == 0.0:
+        # g(0) = 0 up to rounding: keep the root finder off that trivial root
+        a1 = 1e-6 * b
+        g1 = fdf(a1)[0]
+        a, b, ga, gb = (a1, b, g1, gb) if g1 < 0.0 else (0.0, a1, ga, g1)
+    return newton_bracket(fdf, a, b, ga, gb)
 
 
 @dataclass(frozen=True)
@@ -208,7 +197,7 @@ def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(
             pstate[pi:j] = seg.state(probes[pi:j] - t).T
             preg[pi:j] = regime
             pi = j
-        y = seg.state(s_exit)
+        y = np.array(seg.state_py(s_exit))
         t = t + s_exit
         if new is None:
             break

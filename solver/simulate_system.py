@@ -205,6 +205,19 @@ class ContactRegime:
         self.Vinv = np.linalg.inv(self.V)
         self.wn = sys.ripple_omega
         self.fastest = max(float(np.max(np.abs(self.lam))), OMEGA, self.wn if sys.gamma else 0.0)
+        # plain-Python copies: a segment's set-up and scan are scalar work, where numpy's
+        # per-call overhead would dominate
+        self.py = ([complex(x) for x in self.lam], [[complex(x) for x in row] for row in self.V],
+                   [[complex(x) for x in row] for row in self.Vinv], [float(x) for x in self.yc],
+                   [complex(x) for x in self.Yw], [complex(x) for x in self.Yn], bool(sys.gamma))
+
+    def particular_py(self, t: float):
+        """Scalar y_p(tau) as a list (plain Python)."""
+        _, _, _, yc, yw, yn, rip = self.py
+        tf = t % 1.0
+        ew = cmath.exp(1j * OMEGA * tf)
+        en = cmath.exp(1j * self.wn * tf) if rip else 0.0
+        return [yc[k] + (yw[k] * ew).real + (yn[k] * en).real for k in range(3)]
 
     def particular(self, t):
         """Steady (constant + harmonic) solution y_p(tau), shape (3,) + shape(t)."""
@@ -214,22 +227,48 @@ class ContactRegime:
                 + np.real(np.multiply.outer(self.Yw, ew)) + np.real(np.multiply.outer(self.Yn, en)))
 
     def segment(self, t0: float, y0) -> "ContactSegment":
-        q = self.Vinv @ (np.asarray(y0, float) - self.particular(t0))
+        yp = self.particular_py(t0)
+        z = [float(y0[k]) - yp[k] for k in range(3)]
+        vinv = self.py[2]
+        q = [vinv[j][0] * z[0] + vinv[j][1] * z[1] + vinv[j][2] * z[2] for j in range(3)]
         return ContactSegment(self, t0, q)
 
 
 class ContactSegment:
     """One contact phase from (t0, y0): y(t0 + s) = y_p(t0 + s) + Re{V (q e^{lam s})}."""
 
-    __slots__ = ("reg", "t0", "q", "a0", "lam_l", "a0_l", "hw", "hn", "c0", "wn")
+    __slots__ = ("reg", "t0", "q", "a0", "lam_l", "a0_l", "la0_l", "hw", "hn", "c0", "wn", "rip")
 
     def __init__(self, reg: ContactRegime, t0: float, q):
-        self.reg, self.t0, self.q = reg, t0, q
-        self.a0 = reg.V[0] * q
-        self.lam_l = [complex(x) for x in reg.lam]
-        self.a0_l = [complex(x) for x in self.a0]
+        self.reg, self.t0 = reg, t0
+        lam, V = reg.py[0], reg.py[1]
+        self.q = np.array(q)
+        self.lam_l = lam
+        self.a0_l = [V[0][j] * q[j] for j in range(3)]
+        self.la0_l = [lam[j] * self.a0_l[j] for j in range(3)]
+        self.a0 = np.array(self.a0_l)
         self.hw, self.hn = complex(reg.Yw[0]), complex(reg.Yn[0])
-        self.c0, self.wn = float(reg.yc[0]), reg.wn
+        self.c0, self.wn, self.rip = float(reg.yc[0]), reg.wn, reg.py[6]
+
+    def phi_pair(self, s: float):
+        """Scalar (Phi, Phi') at t0 + s in plain Python (the scan's inner loop)."""
+        tf = (self.t0 + s) % 1.0
+        ew = cmath.exp(1j * OMEGA * tf)
+        p, d = self.hw * ew, 1j * OMEGA * self.hw * ew
+        if self.rip:
+            en = cmath.exp(1j * self.wn * tf)
+            p, d = p + self.hn * en, d + 1j * self.wn * self.hn * en
+        for lam, a, la in zip(self.lam_l, self.a0_l, self.la0_l):
+            e = cmath.exp(lam * s)
+            p, d = p + a * e, d + la * e
+        return self.c0 + p.real, d.real
+
+    def state_py(self, s: float):
+        """Scalar (Phi, u, v) at t0 + s as a list (plain Python)."""
+        lam, V = self.reg.py[0], self.reg.py[1]
+        yp = self.reg.particular_py(self.t0 + s)
+        qe = [self.q[j] * cmath.exp(lam[j] * s) for j in range(3)]
+        return [yp[k] + (V[k][0] * qe[0] + V[k][1] * qe[1] + V[k][2] * qe[2]).real for k in range(3)]
 
     def phi_derivs(self, s):
         """Phi, Phi', Phi'' at local times s (array)."""
@@ -307,6 +346,28 @@ class FreeSegment:
         dd = (np.real(1j * self.wn * self.U * en) - self.a * self.cu * ea + self.b * self.v0 * eb
               - TWO_PI**2 * self.eps * np.cos(ph))
         return p, d, dd
+
+    def phi_pair(self, s: float):
+        """Scalar (Phi, Phi') at t0 + s in plain Python (the scan's inner loop)."""
+        tf = (self.t0 + s) % 1.0
+        ph = TWO_PI * tf
+        a, b = self.a, self.b
+        pa = -math.expm1(-a * s) / a if a > 0 else s
+        pb = -math.expm1(-b * s) / b if b > 0 else s
+        p = self.base + self.uinf * s + self.eps * math.cos(ph) + self.cu * pa - self.v0 * pb
+        d = self.uinf + self.cu * (1.0 - a * pa) - self.v0 * (1.0 - b * pb) - TWO_PI * self.eps * math.sin(ph)
+        if self.sys.gamma:
+            en = cmath.exp(1j * self.wn * tf)
+            p += (self.U * en / (1j * self.wn)).real
+            d += (self.U * en).real
+        return p, d
+
+    def state_py(self, s: float):
+        """Scalar (Phi, u, v) at t0 + s as a list (plain Python)."""
+        u = self.uinf + self.cu * math.exp(-self.a * s)
+        if self.sys.gamma:
+            u += (self.U * cmath.exp(1j * self.wn * ((self.t0 + s) % 1.0))).real
+        return [self.phi_scalar(s, 0), u, self.v0 * math.exp(-self.b * s)]
 
     def phi_scalar(self, s: float, order: int):
         """Scalar Phi^(order)(t0 + s) with math/cmath (the root finder's inner loop)."""
