@@ -328,7 +328,7 @@ class ReportRequest(RattleRequest):
     """Silent-operation and rattle analysis of one pump, with a verdict."""
 
 
-class ReportResponse(PlcResponse, RattleResult):
+class ReportResponse(RattleResult, PlcResponse):
     """Everything /v1/plc and /v1/rattle return, plus the verdict."""
 
     verdict: Literal["silent", "coexisting", "rattle"] = _f(
