@@ -72,6 +72,18 @@ def mp_pm10_fixed_point(model, m, phase):
     return fix, sorted((complex(z) for z in ev), key=lambda z: -abs(z))
 
 
+def mp_impact_velocity(model, fix, m):
+    """Psi just before the impact that closes the mpmath fixed point's flight."""
+    mp.mp.dps = 60
+    d, e = mp.mpf(model.delta), mp.mpf(model.epsilon)
+    eta, zeta = mp.mpf(model.eta), mp.mpf(model.zeta)
+    lx, ly = d * (1 + zeta) / (1 + eta), d * (1 - zeta) / (1 - eta)
+    w0 = 4 * mp.pi / (1 + zeta)
+    t0, p, q = fix
+    x1, y1 = w0 + (p - w0) * mp.e**(-lx * m), q * mp.e**(-ly * m)
+    return x1 - y1 - 2 * mp.pi * e * mp.sin(2 * mp.pi * (t0 + m))
+
+
 CASES = [  # (delta, beta, epsilon, eta, zeta): typical pump, asymmetric, unequal damping
     Model(1e-4, 1e3, 1e-3, 1e-5),
     Model(1e-4, 1e3, 1e-3, 2e-5, 0.3),
@@ -96,6 +108,8 @@ def test_pm10_fixed_point_and_multipliers_match_mpmath(model, m, phase):
         assert min(abs(a - b) for b in ev) <= 1e-9
     assert res.impact_velocity[m - 1, k] == pytest.approx(
         TWO_PI * m * model.delta * (1 - model.zeta) / (1 - model.eta**2), rel=1e-14)
+    assert res.impact_velocity[m - 1, k] == pytest.approx(
+        float(mp_impact_velocity(model, fix, m)), rel=1e-10)
 
 
 def test_pm10_condition_reduces_to_eq18():
