@@ -41,12 +41,24 @@ class Settings(BaseSettings):
         default_factory=list,
         description="Origins allowed by CORS: a JSON list or comma-separated.")
 
-    # Placeholders read by the jobs feature (app/jobs, app/routes/jobs.py); unused until it lands.
+    # The jobs feature (app/jobs, app/routes/jobs.py).
     db_path: str = Field("gear_rattle.sqlite3", description="SQLite job store path.")
     dask_address: str | None = Field(
         None, description="Dask scheduler address; unset means the local executor.")
     api_keys: Annotated[list[str], NoDecode] = Field(
         default_factory=list, description="API keys accepted by the jobs endpoints: JSON list or comma-separated.")
+    jobs_max_items: int = Field(
+        1_000_000, ge=1, description="Most items (batch) or samples (sweep) in one PLC job; 413 beyond.")
+    jobs_max_orbit_items: int = Field(
+        10_000, ge=1, description="Most items or samples in one rattle, report, optimise or simulate job.")
+    jobs_max_running: int = Field(
+        2, ge=1, description="Jobs run at the same time; later ones wait as `queued`.")
+    jobs_max_queued: int = Field(
+        100, ge=1, description="Most unfinished (queued or running) jobs per API key; 429 beyond.")
+    jobs_retention_days: float = Field(
+        7.0, gt=0, description="Finished jobs and their results are purged this long after they end [days].")
+    jobs_workers: int = Field(
+        0, ge=0, description="Processes of the local executor; 0 means one per CPU core.")
 
     @field_validator("cors_origins", "api_keys", mode="before")
     @classmethod
