@@ -75,8 +75,11 @@ KAPPA_RESONANCE = 2.0 * math.pi**2
 #: Without a removal limit the inertia is kept above this fraction of its design value (the model
 #: needs I > 0). An optimum on this guard means "no optimum": the optimiser would strip the shaft.
 MIN_INERTIA_FRACTION = 1e-3
-#: Cap on relative additions used only to place the grid of starting points when additions are
-#: unbounded (the NLP itself keeps the bound open).
+#: Without an addition limit the inertia is kept below this multiple of its design value: near
+#: the mesh resonance epsilon_crit can grow without bound as a shaft is made heavier, and an
+#: optimum on this guard is likewise reported as "no optimum" (give max_addition_*).
+MAX_INERTIA_FACTOR = 100.0
+#: Relative additions above this are covered by a few log-spaced grid points only.
 GRID_ADDITION_CAP = 3.0
 OBJECTIVES = ("max_epsilon_crit", "min_modification", "max_worst_case_margin")
 RATTLE_FORMS = ("leading_order", "eq22_23")
@@ -121,7 +124,8 @@ class MassConstraints:
         Largest inertia that may be removed from the shaft, as a fraction of its design inertia
         [-], in [0, 1) (structural integrity). Absent: only the domain guard I >= 1e-3 I0.
     max_addition_x, max_addition_y : float or None
-        Largest inertia that may be added to the shaft [kg m^2], >= 0. Absent: unbounded.
+        Largest inertia that may be added to the shaft [kg m^2], >= 0. Absent: only the guard
+        I <= 100 I0 (an optimum on it is reported as no optimum).
     total_change_min, total_change_max : float or None
         Bounds on dI_X + dI_Y [kg m^2]; both 0 is a pure redistribution.
     kappa_min_factor, kappa_max_factor : float or None
@@ -570,12 +574,14 @@ class _Instance:
         self.eps_band = tuple(float(v) for v in epsilon_range) if epsilon_range else None
 
         # variable box on x = dI / I0 (removal -> lower, addition -> upper)
-        self.guard = [cons.max_removal_fraction_x is None, cons.max_removal_fraction_y is None]
         rem = [cons.max_removal_fraction_x, cons.max_removal_fraction_y]
         add = [cons.max_addition_x, cons.max_addition_y]
+        self.guard_lo = [r is None for r in rem]
+        self.guard_hi = [a is None for a in add]
         i0 = [self.ix0, self.iy0]
         self.x_lo = np.array([-(1.0 - MIN_INERTIA_FRACTION) if r is None else -r for r in rem])
-        self.x_hi = np.array([np.inf if a is None else a / i for a, i in zip(add, i0)])
+        self.x_hi = np.array([MAX_INERTIA_FACTOR - 1.0 if a is None else a / i
+                              for a, i in zip(add, i0)])
 
         # the one linear row s = dI_X + dI_Y [kg m^2]: total-change bounds and the kappa band
         # (kappa = k r^2 T_p^2 / Ibar depends on the inertias only through their sum)
@@ -664,9 +670,10 @@ class _Instance:
             gx = np.linspace(lo_x, hi_x, 8 * n_grid + 1)
             gy = np.clip((s - self.ix0 * gx) / self.iy0, self.x_lo[1], hi[1])
         else:
-            axes = [np.unique(np.concatenate([np.linspace(lo, h, n_grid),
-                                              [0.0] if lo <= 0 <= h else []]))
-                    for lo, h in zip(self.x_lo, hi)]
+            axes = [np.unique(np.concatenate([
+                np.linspace(lo, h, n_grid), [0.0] if lo <= 0 <= h else [],
+                np.geomspace(h, top, 5) if top > h else []]))
+                for lo, h, top in zip(self.x_lo, hi, self.x_hi)]
             gx, gy = np.meshgrid(*axes, indexing="ij")
         viol = self.violation(gx, gy)
         merit = self.merit(gx, gy)
@@ -1117,22 +1124,65 @@ def _finish(prep: _Prepared, runs, verify_rattle: bool, t0: float,
         if any(s in _UNBOUNDED_STATUSES for s in statuses):
             return _answer(inst, "infeasible", t0, iters, iters_total, len(runs), statuses[0],
                            "unbounded: the iterates diverged (no optimum)")
+        proof = "" if grid_feasible else _prove_infeasible(inst)
+        if proof:
+            return _answer(inst, "infeasible", t0, iters, iters_total, len(runs),
+                           ", ".join(sorted(set(statuses))), proof)
         failed = any(s.startswith("error") for s in statuses)
         return _answer(inst, "failed" if failed else "not_converged", t0, iters, iters_total,
                        len(runs), ", ".join(sorted(set(statuses))),
                        "IPOPT did not converge from any start")
     f, out, st = min(good, key=lambda t: t[0])
     xx, xy = (float(v) for v in inst.x_of_z(out["x"]))
-    on_guard = [("x", "y")[i] for i in range(2)
-                if inst.guard[i] and (xx, xy)[i] <= inst.x_lo[i] + 1e-6]
-    if on_guard:
-        return _answer(inst, "infeasible", t0, st["iter_count"], iters_total, len(runs),
-                       st["return_status"],
-                       f"unbounded: the optimum strips shaft {on_guard[0].upper()} to the "
-                       f"domain guard I >= {MIN_INERTIA_FRACTION} I0; give "
-                       f"max_removal_fraction_{on_guard[0]}")
+    for i, ax in enumerate("xy"):
+        xi = (xx, xy)[i]
+        if inst.guard_lo[i] and xi <= inst.x_lo[i] + 1e-6:
+            return _answer(inst, "infeasible", t0, st["iter_count"], iters_total, len(runs),
+                           st["return_status"],
+                           f"unbounded: the optimum strips shaft {ax.upper()} to the domain "
+                           f"guard I >= {MIN_INERTIA_FRACTION} I0; give max_removal_fraction_{ax}")
+        if inst.guard_hi[i] and xi >= inst.x_hi[i] * (1 - 1e-6):
+            return _answer(inst, "infeasible", t0, st["iter_count"], iters_total, len(runs),
+                           st["return_status"],
+                           f"unbounded: the optimum makes shaft {ax.upper()} heavier without "
+                           f"limit (guard I <= {MAX_INERTIA_FACTOR:g} I0); give max_addition_{ax}")
     return _optimal(inst, built, out, st, xx, xy, iters_total, len(runs), verify_rattle, t0,
                     batch_size)
+
+
+def _prove_infeasible(inst: _Instance) -> str:
+    """A proof that no point is feasible, for the two nonlinear rows where one is cheap ('' if none).
+
+    Rattle rows (drag as designed): the drift c = pi c_Y T_p (1/I_X + 1/I_Y) falls with either
+    inertia, and its least value over the box and I_X + I_Y <= S is at I_X = I_Y = S/2 clipped
+    to the box (1/I_X + 1/(S - I_X) is convex and symmetric); if even that breaks a rattle row,
+    nothing meets it. Target margin: the largest reachable epsilon_crit is the optimum of
+    max_epsilon_crit under the same constraints; if that falls short of the target, so does
+    every point.
+    """
+    if inst.rattle and not inst.scale_damping:
+        ix_lo, iy_lo = inst.ix0 * (1 + inst.x_lo[0]), inst.iy0 * (1 + inst.x_lo[1])
+        ix_hi, iy_hi = inst.ix0 * (1 + inst.x_hi[0]), inst.iy0 * (1 + inst.x_hi[1])
+        total = ix_hi + iy_hi
+        if inst.s_hi is not None:
+            total = min(total, inst.ix0 + inst.iy0 + inst.s_hi[1])
+        lo, hi = max(ix_lo, total - iy_hi), min(ix_hi, total - iy_lo)
+        if lo <= hi:
+            ix = min(max(0.5 * total, lo), hi)
+            for row in inst.rattle.values():
+                least = _rattle_ratio(ix, total - ix, inst.cy0, inst.tp, inst.beta, row.m2)
+                if least > row.rhs * (1 + 1e-9):
+                    return (f"no feasible point: {row.name} is broken even at the heaviest "
+                            f"allowed shafts (I_X = {ix:.6g}, I_Y = {total - ix:.6g} kg m^2)")
+    if inst.objective == "min_modification" and inst.eps > 0:
+        best = optimise_mass(inst.design, inst.cons, "max_epsilon_crit",
+                             scale_damping=inst.scale_damping, verify_rattle=False)
+        if best.status == "infeasible":
+            return best.solver.message
+        if best.status == "optimal" and best.margin_after < inst.target_margin * (1 - 1e-9):
+            return (f"no feasible point: the largest margin these constraints allow is "
+                    f"{best.margin_after:.6g} < target_margin {inst.target_margin:.6g}")
+    return ""
 
 
 def _objective_value(inst: _Instance, f: float):

@@ -51,8 +51,8 @@ class Reference:
         self.ix0, self.iy0 = design.inertia_x, design.inertia_y
         lo = [-(cons.max_removal_fraction_x if cons.max_removal_fraction_x is not None else 0.999),
               -(cons.max_removal_fraction_y if cons.max_removal_fraction_y is not None else 0.999)]
-        hi = [cons.max_addition_x / self.ix0 if cons.max_addition_x is not None else 3.0,
-              cons.max_addition_y / self.iy0 if cons.max_addition_y is not None else 3.0]
+        hi = [cons.max_addition_x / self.ix0 if cons.max_addition_x is not None else np.inf,
+              cons.max_addition_y / self.iy0 if cons.max_addition_y is not None else np.inf]
         self.lo, self.hi = np.array(lo), np.array(hi)
 
     def designs(self, xx, xy):
@@ -123,8 +123,9 @@ class Reference:
         eq = (self.c.total_change_min is not None and self.c.total_change_min
               == self.c.total_change_max)
         best = None
-        span = (self.hi - self.lo) / n * 10
-        lo, hi = self.lo.copy(), self.hi.copy()
+        top = np.minimum(self.hi, 3.0)   # unbounded additions: search up to 3x the inertia
+        span = (top - self.lo) / n * 10
+        lo, hi = self.lo.copy(), top.copy()
         for level in range(zoom + 1):
             if eq:  # a line: parametrise by x_X
                 gx = np.linspace(lo[0], hi[0], 20 * n if level == 0 else 201)
@@ -138,14 +139,14 @@ class Reference:
             ok = self.feasible(gx, gy)
             if not ok.any():
                 break
-            val = np.where(ok, self.merit(np.clip(gx, self.lo[0], self.hi[0]),
-                                          np.clip(gy, self.lo[1], self.hi[1])), -np.inf)
+            val = np.where(ok, self.merit(np.clip(gx, self.lo[0], top[0]),
+                                          np.clip(gy, self.lo[1], top[1])), -np.inf)
             k = int(np.argmax(val))
             best = (val[k], gx[k], gy[k])
             if level:
                 span = span / 3
             lo = np.maximum(self.lo, np.array([best[1], best[2]]) - span)
-            hi = np.minimum(self.hi, np.array([best[1], best[2]]) + span)
+            hi = np.minimum(top, np.array([best[1], best[2]]) + span)
         return best
 
     def slsqp(self, starts):
@@ -737,3 +738,68 @@ def test_leading_order_rattle_row_is_one_sided_where_eq22_23_is_not():
     # the printed rows allow inertia removal; the whole flight needs inertia added
     assert printed.delta_inertia_x + printed.delta_inertia_y < 0
     assert lead.delta_inertia_x + lead.delta_inertia_y > 0
+
+
+def test_no_addition_limit_below_resonance_is_reported_unbounded():
+    """kappa < 2 pi^2: a heavier shaft lowers kappa further from the resonance and epsilon_crit
+    keeps growing, so without max_addition_* there is no optimum (guard I <= 100 I0)."""
+    d = design_from(1e-4, 5.0, 0.1, 0.0)
+    res = optimise_mass(d, MassConstraints(max_removal_fraction_x=0.1, max_removal_fraction_y=0.1))
+    assert res.status == "infeasible" and "heavier without limit" in res.solver.message
+    bounded = optimise_mass(d, MassConstraints(max_removal_fraction_x=0.1,
+                                               max_removal_fraction_y=0.1,
+                                               max_addition_x=0.05, max_addition_y=0.05))
+    assert bounded.status == "optimal"
+    assert {a.name for a in bounded.active_constraints} & {"max_addition_x", "max_addition_y"}
+
+
+def test_random_problems_are_answered_consistently():
+    """300 random problems over wide ranges (any objective, constraint mix, damping model): no
+    exception but DomainError, only the four statuses, an optimum is feasible (independent
+    reference, 1e-7) and never worse than dI = 0 when that point is feasible (1e-9)."""
+    rng = np.random.default_rng(5)
+    seen = set()
+    for i in range(300):
+        d = design_from(10 ** rng.uniform(-5, -1), 10 ** rng.uniform(0.5, 7),
+                        rng.uniform(-0.9, 0.9), rng.uniform(-0.9, 0.9),
+                        ibar=10 ** rng.uniform(-4, 2), eps=10 ** rng.uniform(-6, -2),
+                        beta=10 ** rng.uniform(-5, -1))
+        kw = {"max_removal_fraction_x": rng.uniform(0, 0.9),
+              "max_removal_fraction_y": rng.uniform(0, 0.9)}
+        if rng.random() < 0.7:
+            kw.update(max_addition_x=rng.uniform(0, 2) * d.inertia_x,
+                      max_addition_y=rng.uniform(0, 2) * d.inertia_y)
+        r = rng.random()
+        if r < 0.25:
+            kw.update(total_change_min=0.0, total_change_max=0.0)
+        elif r < 0.5:
+            kw.update(total_change_min=-rng.uniform(0, 0.3) * d.inertia_x,
+                      total_change_max=rng.uniform(0, 0.3) * d.inertia_y)
+        if rng.random() < 0.2:
+            kw["kappa_min_factor"] = 10 ** rng.uniform(-1, 3)
+        if rng.random() < 0.3:
+            kw.update(rattle_m_max=int(rng.integers(1, 5)),
+                      rattle_form=("leading_order", "eq22_23")[int(rng.integers(0, 2))])
+        obj = opt.OBJECTIVES[i % 3]
+        eps = d.to_model().epsilon
+        extra = {"target_margin": 10 ** rng.uniform(-0.5, 1.5)} if i % 3 == 1 else \
+            {"epsilon_range": (eps * rng.uniform(0.2, 1), eps * rng.uniform(1, 3))} \
+            if i % 3 == 2 else {}
+        scale = bool(rng.random() < 0.2)
+        cons = MassConstraints(**kw)
+        res = optimise_mass(d, cons, obj, scale_damping=scale, **extra)
+        seen.add(res.status)
+        assert res.status in ("optimal", "infeasible", "not_converged", "failed")
+        if res.status != "optimal":
+            assert res.design_optimised is None
+            continue
+        ref = Reference(d, cons, obj, target_margin=extra.get("target_margin"),
+                        eps_band=extra.get("epsilon_range"), scale_damping=scale)
+        xx, xy = res.delta_inertia_x / d.inertia_x, res.delta_inertia_y / d.inertia_y
+        assert ref.feasible(np.array(xx), np.array(xy), tol=1e-7), (i, kw, obj)
+        if ref.feasible(np.array(0.0), np.array(0.0)):
+            if obj == "min_modification":
+                assert res.objective_value <= 1e-9 * (d.inertia_x + d.inertia_y)
+            else:
+                assert res.epsilon_crit_after >= res.epsilon_crit_before * (1 - 1e-9)
+    assert {"optimal", "infeasible"} <= seen

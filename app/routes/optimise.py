@@ -40,9 +40,10 @@ def _f(description: str, example: Any, **kw) -> Any:
 
 
 class MassConstraintsIn(BaseModel):
-    """Named, optional constraints; an absent key is no constraint (except the domain guard:
-    without a removal limit a shaft keeps at least 1e-3 of its inertia, and an optimum on that
-    guard is reported `infeasible`, as no optimum exists)."""
+    """Named, optional constraints; an absent key is no constraint, except for the domain
+    guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
+    addition limit at most 100 times it, and an optimum on a guard is reported `infeasible`
+    (no optimum exists: the optimiser would strip the shaft or make it ever heavier)."""
 
     model_config = STRICT
 
