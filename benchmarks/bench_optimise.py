@@ -5,7 +5,9 @@ Run: ``.venv/bin/python benchmarks/bench_optimise.py [n_designs]``
 Prints: one max_epsilon_crit solve after warm-up (target <= 5 ms) and a batch of 1000 designs
 (target <= 2 s), each beside scipy.optimize SLSQP (finite-difference gradients of the same
 numpy closed form, started at dI = 0, bounds and constraints as in the NLP) in the same run, with
-the time ratio and how often the two agree on epsilon_crit (1e-6 relative).
+the time ratio and how often the two agree on epsilon_crit (1e-6 relative); then 1000 pure
+redistributions, where the problem has two local maxima and a single local start can miss the
+better one.
 """
 
 from __future__ import annotations
@@ -48,10 +50,16 @@ def slsqp(d: Design, c: MassConstraints):
         return -_log_epsilon_crit(ix0 * (1 + x[0]), iy0 * (1 + x[1]), cx, cy, kt, tp, np)
 
     s = lambda x: ix0 * x[0] + iy0 * x[1]  # noqa: E731
-    cons = [{"type": "ineq", "fun": lambda x: (s(x) - c.total_change_min) / ix0},
-            {"type": "ineq", "fun": lambda x: (c.total_change_max - s(x)) / ix0}]
-    bounds = [(-c.max_removal_fraction_x, c.max_addition_x / ix0),
-              (-c.max_removal_fraction_y, c.max_addition_y / iy0)]
+    if c.total_change_min == c.total_change_max:
+        cons = [{"type": "eq", "fun": lambda x: (s(x) - c.total_change_min) / ix0}]
+    else:
+        cons = [{"type": "ineq", "fun": lambda x: (s(x) - c.total_change_min) / ix0},
+                {"type": "ineq", "fun": lambda x: (c.total_change_max - s(x)) / ix0}]
+    top = 99.0   # solver.optimise.MAX_INERTIA_FACTOR - 1 when no addition limit is given
+    bounds = [(-c.max_removal_fraction_x,
+               top if c.max_addition_x is None else c.max_addition_x / ix0),
+              (-c.max_removal_fraction_y,
+               top if c.max_addition_y is None else c.max_addition_y / iy0)]
     r = minimize(f, np.zeros(2), method="SLSQP", bounds=bounds, constraints=cons,
                  options={"ftol": 1e-12, "maxiter": 200})
     return math.exp(-r.fun) if r.success else float("nan")
@@ -108,5 +116,36 @@ def main(n: int = 1000) -> None:
           f"(SLSQP from dI = 0 stuck in another basin or failed), IPOPT worse {worse}")
 
 
+def redistribution_for(d: Design) -> MassConstraints:
+    """Pure redistribution (dI_X + dI_Y = 0): two local maxima, one per shaft to lighten."""
+    return MassConstraints(max_removal_fraction_x=0.3, max_removal_fraction_y=0.3,
+                           total_change_min=0.0, total_change_max=0.0)
+
+
+def non_convex(n: int) -> None:
+    rng = np.random.default_rng(7)
+    designs = [design_from(10 ** rng.uniform(-4, -2.5), 10 ** rng.uniform(2, 4.5),
+                           rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3),
+                           ibar=10 ** rng.uniform(-3, 0)) for _ in range(n)]
+    cons = [redistribution_for(d) for d in designs]
+    optimise_mass_batch(designs[:8], cons[:8])
+    t = time.perf_counter()
+    batch = optimise_mass_batch(designs, cons)
+    t_batch = time.perf_counter() - t
+    t = time.perf_counter()
+    ref = np.array([slsqp(d, c) for d, c in zip(designs, cons)])
+    t_ref = time.perf_counter() - t
+    ec = np.array([r.epsilon_crit_after if r.status == "optimal" else np.nan for r in batch])
+    better = int(np.sum(ec > ref * (1 + 1e-6)))
+    worse = int(np.sum(ec < ref * (1 - 1e-6)))
+    starts = sum(r.solver.starts for r in batch)
+    print(f"{n} designs, pure redistribution (non-convex): CasADi/IPOPT {t_batch:.3f} s "
+          f"({starts} IPOPT starts) | scipy SLSQP from dI = 0 {t_ref:.3f} s | ratio "
+          f"{t_batch / t_ref:.2f} | IPOPT better on {better} (SLSQP in the other basin), "
+          f"worse on {worse}")
+
+
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 1000)
+    n_designs = int(sys.argv[1]) if len(sys.argv) > 1 else 1000
+    main(n_designs)
+    non_convex(n_designs)
