@@ -12,7 +12,7 @@ from dataclasses import fields as dc_fields
 from typing import Any
 
 import numpy as np
-from pydantic import ValidationError
+from pydantic import TypeAdapter, ValidationError
 
 from solver.errors import DomainError, SolverError
 from solver.model import DESIGN_FIELDS, MODEL_FIELDS, Design, Model
@@ -71,18 +71,16 @@ def plc_columns(res: PLCResult, model: Model, pitch_radius=None) -> dict[str, An
 
 def plc_rows(cols: dict[str, Any]) -> list[dict]:
     """Per-row response dicts (PlcResponse shape) from :func:`plc_columns`."""
-    flat = {k: _safe_list(cols[k]) for k in PLC_SCALARS}
-    cf = {k: _safe_list(v) for k, v in cols["closed_forms"].items()}
-    mo = {k: _safe_list(v) for k, v in cols["model"].items()}
-    red = cols["reduction"].tolist()
-    cf_keys, mo_keys = list(cf), list(mo)
-    rows = []
-    for i, reduction in enumerate(red):
-        row = {k: flat[k][i] for k in PLC_SCALARS}
-        row["closed_forms"] = {k: cf[k][i] for k in cf_keys}
-        row["model"] = {k: mo[k][i] for k in mo_keys}
-        row["reduction"] = reduction
-        rows.append(row)
+    # zip/dict in C: 10^4 rows in a few ms
+    flat = zip(*(_safe_list(cols[k]) for k in PLC_SCALARS))
+    cf_keys, mo_keys = list(cols["closed_forms"]), list(cols["model"])
+    cf = zip(*(_safe_list(cols["closed_forms"][k]) for k in cf_keys))
+    mo = zip(*(_safe_list(cols["model"][k]) for k in mo_keys))
+    rows = [dict(zip(PLC_SCALARS, v)) for v in flat]
+    for row, c, m_, red in zip(rows, cf, mo, cols["reduction"].tolist()):
+        row["closed_forms"] = dict(zip(cf_keys, c))
+        row["model"] = dict(zip(mo_keys, m_))
+        row["reduction"] = red
     return rows
 
 
@@ -198,26 +196,43 @@ def _validate_item(cls, item: Any):
         return None, _item_error(pydantic_details(exc.errors(include_url=False)))
 
 
-def _stack(reqs: list, group: str, names: tuple) -> dict[str, np.ndarray]:
-    return {k: np.fromiter((getattr(getattr(q, group), k) for q in reqs), float, len(reqs))
-            for k in names}
+_PLC_ITEMS = TypeAdapter(list[PlcRequest])
 
 
-def _models_of(reqs: list, group: str) -> tuple[list[Model | None], dict[int, dict]]:
+def _validate_plc_items(items: list) -> tuple[list[int], dict[int, dict]]:
+    """Indices of the valid items and the errors of the others, validating the whole list in one
+    pydantic call (10^4 separate calls cost several times more); errors are located by index."""
+    bad: dict[int, list[dict]] = {}
+    try:
+        _PLC_ITEMS.validate_python(items)
+    except ValidationError as exc:
+        for e in exc.errors(include_url=False):
+            bad.setdefault(e["loc"][0], []).append({**e, "loc": e["loc"][1:]})
+    good = [i for i in range(len(items)) if i not in bad]
+    return good, {i: _item_error(pydantic_details(errs)) for i, errs in bad.items()}
+
+
+def _stack(items: list, group: str, names: tuple, defaults: dict) -> np.ndarray:
+    """(len(items), len(names)) float array from already validated raw item dicts."""
+    return np.array([[it[group].get(k, defaults.get(k)) for k in names] for it in items], float)
+
+
+def _models_of(items: list, group: str) -> tuple[list[Model], dict[int, dict]]:
     """Per-group vectorised design->model; on a DomainError, find the offending items one by one."""
-    if not reqs:
+    if not items:
         return [], {}
     if group == "model":
-        return [Model(**_stack(reqs, "model", MODEL_FIELDS))], {}
+        arr = _stack(items, "model", MODEL_FIELDS, {"eta": 0.0, "zeta": 0.0})
+        return [Model(*arr.T)], {}
     try:
         with np.errstate(all="ignore"):
-            return [Design(**_stack(reqs, "design", DESIGN_FIELDS)).to_model()], {}
+            return [Design(*_stack(items, "design", DESIGN_FIELDS, {}).T).to_model()], {}
     except DomainError:
         pass
     models, bad = [], {}
-    for j, q in enumerate(reqs):
+    for j, it in enumerate(items):
         try:
-            models.append(to_solver_model(q))
+            models.append(to_solver_model(PlcRequest.model_validate(it)))
         except DomainError as exc:
             bad[j] = _item_error([domain_detail(exc, prefix=())])
     return models, bad
@@ -225,27 +240,26 @@ def _models_of(reqs: list, group: str) -> tuple[list[Model | None], dict[int, di
 
 def _batch_plc_items(items: list) -> list[dict]:
     results: list[dict | None] = [None] * len(items)
-    groups: dict[str, list[tuple[int, PlcRequest]]] = {"design": [], "model": []}
-    for i, item in enumerate(items):
-        req, err = _validate_item(PlcRequest, item)
-        if err is not None:
-            results[i] = err
-        else:
-            groups["design" if req.design is not None else "model"].append((i, req))
+    good, errors = _validate_plc_items(items)
+    for i, err in errors.items():
+        results[i] = err
+    groups: dict[str, list[int]] = {"design": [], "model": []}
+    for i in good:
+        groups["design" if "design" in items[i] else "model"].append(i)
 
     idx, parts, radii = [], [], []
     for group, entries in groups.items():
-        reqs = [q for _, q in entries]
-        models, bad = _models_of(reqs, group)
+        raw = [items[i] for i in entries]
+        models, bad = _models_of(raw, group)
         for j, err in bad.items():
-            results[entries[j][0]] = err
-        good = [e for j, e in enumerate(entries) if j not in bad]
-        if not good:
+            results[entries[j]] = err
+        kept = [j for j in range(len(entries)) if j not in bad]
+        if not kept:
             continue
-        idx += [i for i, _ in good]
+        idx += [entries[j] for j in kept]
         parts += models
-        radii.append(np.array([q.design.pitch_radius for _, q in good]) if group == "design"
-                     else np.full(len(good), np.nan))
+        radii.append(np.array([raw[j]["design"]["pitch_radius"] for j in kept], float)
+                     if group == "design" else np.full(len(kept), np.nan))
     if idx:
         # one vectorised solver call for every valid item (both groups)
         m = Model(*(np.concatenate([np.atleast_1d(np.broadcast_to(getattr(p, k), np.shape(p.delta)))

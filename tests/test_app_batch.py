@@ -212,3 +212,23 @@ def test_scalar_fast_path_equals_vectorised_rows():
         res = analyse_plc(m)
         assert service.plc_row(res, m, 0.05) == service.plc_rows(service.plc_columns(res, m, 0.05))[0]
         assert service.plc_row(res, m) == service.plc_rows(service.plc_columns(res, m))[0]
+
+
+def test_batch_domain_error_isolates_the_offending_design(client, design, monkeypatch):
+    # the solver may reject a schema-valid design; only that item fails, the others are answered
+    from solver.errors import DomainError
+
+    class Strict(Design):
+        def to_model(self):
+            if np.any(np.asarray(self.inertia_x) == 0.0123):
+                raise DomainError("inertia_x", 0.0123, "rejected by this test")
+            return super().to_model()
+
+    monkeypatch.setattr(service, "Design", Strict)
+    import app.schemas as schemas
+
+    monkeypatch.setattr(schemas, "Design", Strict)
+    items = [{"design": design}, {"design": {**design, "inertia_x": 0.0123}}, {"design": design}]
+    res = client.post("/v1/batch", json={"analysis": "plc", "items": items}).json()["results"]
+    assert "epsilon_crit" in res[0] and "epsilon_crit" in res[2]
+    assert res[1]["error"]["field"] == "design" and "rejected by this test" in res[1]["error"]["rule"]
