@@ -24,10 +24,16 @@ constraint rows exist) and reused for every design (``_SOLVERS``), each behind i
 (one IPOPT object called from two threads at once crashes the process).
 
 Non-convexity. In the usual regime (kappa >> 2 pi^2) epsilon_crit ~ c_Y T_p (1/I_X + 1/I_Y)/(2 pi)
-is convex in the inertias, so maximising it over a polytope is non-convex: every vertex can be a
-local maximum (remove from X, or remove from Y). Each solve therefore evaluates the problem on a
-grid in numpy first and starts IPOPT from the best grid point of each distinct basin
-(``n_starts``), keeping the best converged answer.
+(the stiff limit (8), generalised in ``solver.plc.epsilon_crit_stiff_limit``) is convex in the
+inertias, so maximising it over a polytope is non-convex: every vertex can be a local maximum
+(remove from X, or remove from Y; see test_problem_is_non_convex_and_multistart_finds_the_global_end).
+Each solve therefore evaluates the problem on a grid in numpy first and starts IPOPT from the
+best grid point of each distinct basin (``n_starts``), keeping the best converged answer.
+
+Batches. :func:`optimise_mass_batch` stacks up to ``BATCH_CHUNK`` designs of one structure into
+one block-diagonal NLP (built once per structure and power-of-two size), which pays IPOPT's
+fixed cost per call once per chunk; a chunk that does not converge jointly is re-solved design
+by design, so every status is the single-solve one.
 
 Rattle constraint (leading order in delta and epsilon; not the exact orbit check). "Every
 P(m,1,0) orbit with m <= M stays one-sided" (never reaches -beta: no torque reversal). The paper's
@@ -210,8 +216,8 @@ class ActiveConstraint:
     multiplier : d(objective_value)/d(bound) at the optimum: for max_epsilon_crit the gain in
         epsilon_crit [-] per unit of the bound; for min_modification the change of the least
         modification [kg m^2]; for max_worst_case_margin the change of the worst-case margin [-].
-        For the rattle rows the bound is beta - epsilon (or beta) and the multiplier is per rad
-        of half backlash beta.
+        For the rattle rows the bound is beta (beta - epsilon for the odd row of eq22_23) and
+        the multiplier is per rad of half backlash beta.
     """
 
     name: str

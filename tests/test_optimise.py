@@ -579,8 +579,9 @@ def test_solver_built_once_per_structure_and_reused_by_batch():
 
 
 def test_concurrent_solves_from_threads_are_safe_and_correct():
-    """Eight threads share the cached IPOPT objects (one lock each); without the lock two threads
-    calling one IPOPT object at once crash the process. Results equal the serial ones."""
+    """Eight threads of single solves and one of batch (joint) solves share the cached IPOPT
+    objects (one lock each); without the lock two threads calling one IPOPT object at once crash
+    the process (seen: segfault). Results equal the serial ones (batch: 1e-8)."""
     rng = np.random.default_rng(11)
     problems = [random_problem(rng, i) for i in range(16)]
     serial = [optimise_mass(d, c).epsilon_crit_after for d, c in problems]
@@ -595,13 +596,27 @@ def test_concurrent_solves_from_threads_are_safe_and_correct():
         except Exception as exc:  # noqa: BLE001
             errors.append(exc)
 
+    def batch_work():
+        try:
+            for rep in range(3):
+                out = optimise_mass_batch([d for d, _ in problems], [c for _, c in problems])
+                results.update({("batch", rep, k): r.epsilon_crit_after
+                                for k, r in enumerate(out)})
+        except Exception as exc:  # noqa: BLE001
+            errors.append(exc)
+
     threads = [threading.Thread(target=work, args=(t,)) for t in range(8)]
+    threads.append(threading.Thread(target=batch_work))   # joint solves share the same locks
     for t in threads:
         t.start()
     for t in threads:
         t.join()
     assert not errors
-    assert len(results) == 8 * 3 * 4
+    assert len(results) == 8 * 3 * 4 + 3 * 16
+    for (who, _, k), v in list(results.items()):
+        if who == "batch":
+            assert v == pytest.approx(serial[k], rel=1e-8)
+            del results[(who, _, k)]
     for (_, _, k), v in results.items():
         assert v == serial[k]
 
