@@ -8,8 +8,9 @@ import sys
 
 import pytest
 
-from app.cli import main
-from tests.conftest import REPO
+from app.cli import DEFAULT_SPEC, main
+
+REPO = DEFAULT_SPEC.parent.parent
 
 
 def _run(capsys, *argv) -> tuple[int, dict]:

@@ -88,3 +88,19 @@ def test_contract_keys_of_api_md_are_in_the_spec(spec):
     assert {"verdict", "orbits", "epsilon_crit"} <= set(s["ReportResponse"]["properties"])
     assert {"analysis", "items"} <= set(s["BatchRequest"]["properties"])
     assert "results" in s["BatchResponse"]["properties"]
+
+
+SERVICE_SCHEMAS = ("DesignIn", "ModelIn", "ModelOut", "PlcRequest", "PlcResponse", "ClosedForms",
+                   "RattleRequest", "RattleResponse", "OrbitOut", "Multiplier", "ReportRequest",
+                   "ReportResponse", "BatchRequest", "BatchResponse", "DesignColumns",
+                   "ModelColumns", "ItemError", "ItemErrorInfo", "ErrorResponse", "ErrorDetail",
+                   "Health")
+
+
+def test_every_leaf_field_of_the_service_schemas_has_an_example(spec):
+    # object-valued fields point to schemas that carry their own examples
+    for name in SERVICE_SCHEMAS:
+        for field, prop in spec["components"]["schemas"][name].get("properties", {}).items():
+            kinds = {prop.get("type")} | {a.get("type") for a in prop.get("anyOf", [])}
+            if kinds & {"number", "integer", "string", "boolean"} or "enum" in prop or "const" in prop:
+                assert prop.get("examples") is not None, f"{name}.{field} has no example"
