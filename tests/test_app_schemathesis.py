@@ -6,7 +6,7 @@ accepted. One rule JSON Schema cannot state is exempted where it applies: the co
 columnar batch must have equal lengths (a 422 naming the lengths, tested in test_app_batch.py).
 Runs are derandomised (the same cases every run) and the example counts kept modest: the fast
 operations get 40 examples, the solver-heavy ones (rattle orbits take 0.1-5 s; optimisation,
-simulation) 6, so the file stays well under two minutes on two cores.
+simulation, plots) 6, so the file stays well under two minutes on two cores.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from app.main import create_app
 from app.settings import Settings
 
 schema = schemathesis.openapi.from_asgi("/openapi.json", create_app(Settings()))
-SLOW = r"^/v1/(rattle|report|optimise|simulate|jobs)"
+SLOW = r"^/v1/(rattle|report|optimise|simulate|jobs|plots)"
 COMMON = dict(deadline=None, derandomize=True, suppress_health_check=list(HealthCheck),
               database=None)
 
