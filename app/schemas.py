@@ -491,7 +491,8 @@ ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
                          "the model's domain; names each field, its value and the rule."},
 }
 
-#: Extra documented response of analyses that need the rattle solver.
+#: Documented 501 for a route over a solver function that still raises NotImplementedError
+#: (app/errors.py maps it to 501); drop it from the route once the solver lands.
 NOT_IMPLEMENTED_RESPONSE: dict[int | str, dict[str, Any]] = {
     501: {"model": ErrorResponse, "description": "The solver feature is not available in this build."},
 }

@@ -6,7 +6,7 @@ from fastapi import APIRouter, Depends
 
 from .. import service
 from ..jsonio import JSONRoute
-from ..schemas import (ERROR_RESPONSES, NOT_IMPLEMENTED_RESPONSE, PlcRequest, PlcResponse,
+from ..schemas import (ERROR_RESPONSES, PlcRequest, PlcResponse,
                        RattleRequest, RattleResponse, ReportRequest, ReportResponse)
 from ..settings import Settings, get_settings
 
@@ -27,7 +27,7 @@ async def plc(req: PlcRequest) -> dict:
 
 
 @router.post("/rattle", response_model=RattleResponse, operation_id="analyseRattle",
-             summary="Rattle orbits P(m,1,0) and P(1,1,1)", responses=NOT_IMPLEMENTED_RESPONSE)
+             summary="Rattle orbits P(m,1,0) and P(1,1,1)")
 def rattle(req: RattleRequest, settings: SettingsDep) -> dict:
     """Every P(m,1,0) orbit for m = 1..m_max (in and out of phase, existing or not) and the
     P(1,1,1) orbits of the impacting model, with admissibility, stability and multipliers."""
@@ -35,7 +35,7 @@ def rattle(req: RattleRequest, settings: SettingsDep) -> dict:
 
 
 @router.post("/report", response_model=ReportResponse, operation_id="analyseReport",
-             summary="Silent margin, rattle orbits and verdict", responses=NOT_IMPLEMENTED_RESPONSE)
+             summary="Silent margin, rattle orbits and verdict")
 def report(req: ReportRequest, settings: SettingsDep) -> dict:
     """Everything /v1/plc and /v1/rattle return, plus `verdict`: `silent`, `coexisting`
     (a silent state and an admissible stable rattle orbit both exist) or `rattle`."""
