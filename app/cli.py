@@ -20,8 +20,15 @@ from solver.errors import SolverError
 from . import service
 from .errors import error_body, pydantic_details, solver_detail
 from .jsonio import dumps, loads
-from .schemas import BatchRequest, PlcRequest, PlcResponse, RattleRequest, RattleResponse, \
-    ReportRequest, ReportResponse
+from .schemas import (
+    BatchRequest,
+    PlcRequest,
+    PlcResponse,
+    RattleRequest,
+    RattleResponse,
+    ReportRequest,
+    ReportResponse,
+)
 from .settings import Settings, get_settings
 
 DEFAULT_SPEC = Path(__file__).resolve().parent.parent / "openapi" / "openapi.json"
@@ -41,9 +48,20 @@ def run_analysis(command: str, text: bytes, settings: Settings) -> tuple[int, by
     try:
         data = loads(text)
     except json.JSONDecodeError as exc:
-        return 422, dumps(error_body(pydantic_details(
-            [{"type": "json_invalid", "loc": ("body", exc.pos), "msg": "JSON decode error",
-              "ctx": {"error": exc.msg}}])))
+        return 422, dumps(
+            error_body(
+                pydantic_details(
+                    [
+                        {
+                            "type": "json_invalid",
+                            "loc": ("body", exc.pos),
+                            "msg": "JSON decode error",
+                            "ctx": {"error": exc.msg},
+                        }
+                    ]
+                )
+            )
+        )
     try:
         req = request_model.model_validate(data)
         out = fn(req, settings)
@@ -74,7 +92,9 @@ def main(argv: list[str] | None = None) -> int:
     for name in ANALYSES:
         p = sub.add_parser(name, help=f"run POST /v1/{name} on a JSON file and print the response")
         p.add_argument("file", help="request JSON file, or - for stdin")
-    p = sub.add_parser("export-openapi", help="write the OpenAPI spec (default openapi/openapi.json)")
+    p = sub.add_parser(
+        "export-openapi", help="write the OpenAPI spec (default openapi/openapi.json)"
+    )
     p.add_argument("-o", "--output", default=str(DEFAULT_SPEC), help="path, or - for stdout")
     args = parser.parse_args(argv)
 

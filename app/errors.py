@@ -29,15 +29,23 @@ def echo_value(value: Any) -> Any:
     """A JSON-safe, size-bounded copy of an offending input value."""
     if isinstance(value, float) and not math.isfinite(value):
         return repr(value).replace("inf", "Infinity").replace("nan", "NaN")
-    if isinstance(value, bool) or value is None or isinstance(value, str) and len(value) <= MAX_ECHO_CHARS:
+    if (
+        isinstance(value, bool)
+        or value is None
+        or isinstance(value, str)
+        and len(value) <= MAX_ECHO_CHARS
+    ):
         return value
     if isinstance(value, float):
         return value
     if isinstance(value, int):  # beyond 64 bits some JSON clients lose it: send the digits
         return value if abs(value) < 2**63 else repr(value)[:MAX_ECHO_CHARS]
     if isinstance(value, (dict, list)) and len(repr(value)) <= MAX_ECHO_CHARS:
-        return [echo_value(v) for v in value] if isinstance(value, list) else \
-            {str(k): echo_value(v) for k, v in value.items()}
+        return (
+            [echo_value(v) for v in value]
+            if isinstance(value, list)
+            else {str(k): echo_value(v) for k, v in value.items()}
+        )
     text = repr(value)
     return text[:MAX_ECHO_CHARS] + ("..." if len(text) > MAX_ECHO_CHARS else "")
 
@@ -54,8 +62,14 @@ def detail(type_: str, loc: Iterable, value: Any, rule: str) -> dict:
     loc = [p if isinstance(p, int) else str(p) for p in loc]
     field = _field(loc)
     value = echo_value(value)
-    return {"type": type_, "loc": loc, "field": field, "value": value, "rule": rule,
-            "msg": f"{field} = {value!r}: {rule}"}
+    return {
+        "type": type_,
+        "loc": loc,
+        "field": field,
+        "value": value,
+        "rule": rule,
+        "msg": f"{field} = {value!r}: {rule}",
+    }
 
 
 def pydantic_details(errors: Iterable[dict], prefix: tuple = ()) -> list[dict]:
@@ -113,15 +127,27 @@ def solver_detail(exc: SolverError) -> dict:
 
 
 async def _not_implemented_handler(request: Request, exc: NotImplementedError) -> JSONResponse:
-    return _json(501, [detail("not_implemented", ["body"], None,
-                              str(exc) or "this analysis is not available in this build yet")])
+    return _json(
+        501,
+        [
+            detail(
+                "not_implemented",
+                ["body"],
+                None,
+                str(exc) or "this analysis is not available in this build yet",
+            )
+        ],
+    )
 
 
 async def _http_handler(request: Request, exc: StarletteHTTPException) -> JSONResponse:
     where = ["path"] if exc.status_code in (404, 405) else ["body"]
     value = f"{request.method} {request.url.path}" if where == ["path"] else None
-    return _json(exc.status_code, [detail(f"http_{exc.status_code}", where, value, str(exc.detail))],
-                 headers=getattr(exc, "headers", None))
+    return _json(
+        exc.status_code,
+        [detail(f"http_{exc.status_code}", where, value, str(exc.detail))],
+        headers=getattr(exc, "headers", None),
+    )
 
 
 def install(app: FastAPI) -> None:

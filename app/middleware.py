@@ -21,12 +21,29 @@ class BodyLimitMiddleware:
         self.max_bytes = max_bytes
 
     async def _reject(self, send: Send, size: int | str) -> None:
-        body = dumps(error_body([detail("body_too_large", ["body"], size,
-                                        f"request body must be at most {self.max_bytes} bytes")]))
-        await send({"type": "http.response.start", "status": 413,
-                    "headers": [(b"content-type", b"application/json"),
-                                (b"content-length", str(len(body)).encode()),
-                                (b"connection", b"close")]})
+        body = dumps(
+            error_body(
+                [
+                    detail(
+                        "body_too_large",
+                        ["body"],
+                        size,
+                        f"request body must be at most {self.max_bytes} bytes",
+                    )
+                ]
+            )
+        )
+        await send(
+            {
+                "type": "http.response.start",
+                "status": 413,
+                "headers": [
+                    (b"content-type", b"application/json"),
+                    (b"content-length", str(len(body)).encode()),
+                    (b"connection", b"close"),
+                ],
+            }
+        )
         await send({"type": "http.response.body", "body": body})
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:

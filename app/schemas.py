@@ -72,34 +72,58 @@ def json_safe(obj: Any) -> Any:
 def complex_out(z: Any) -> dict:
     """A complex number as ``{"real", "imag", "abs"}`` (JSON has no complex type)."""
     z = complex(z)
-    return {"real": finite_or_none(z.real), "imag": finite_or_none(z.imag),
-            "abs": finite_or_none(abs(z))}
+    return {
+        "real": finite_or_none(z.real),
+        "imag": finite_or_none(z.imag),
+        "abs": finite_or_none(abs(z)),
+    }
 
 
 # --------------------------------------------------------------------------------------------
 # Describing a pump
 
 EXAMPLE_DESIGN = {
-    "inertia_x": 0.06, "inertia_y": 0.04, "damping_x": 2.5e-4, "damping_y": 2.5e-4,
-    "mesh_stiffness": 5.0e7, "pitch_radius": 0.05, "backlash": 2.0e-5,
-    "eccentricity": 1.0e-6, "speed_rpm": 3000.0,
+    "inertia_x": 0.06,
+    "inertia_y": 0.04,
+    "damping_x": 2.5e-4,
+    "damping_y": 2.5e-4,
+    "mesh_stiffness": 5.0e7,
+    "pitch_radius": 0.05,
+    "backlash": 2.0e-5,
+    "eccentricity": 1.0e-6,
+    "speed_rpm": 3000.0,
 }
-EXAMPLE_MODEL = {"delta": 1.0e-4, "kappa": 1.0e3, "beta": 1.0e-4, "epsilon": 2.0e-5,
-                 "eta": 0.2, "zeta": 0.0}
+EXAMPLE_MODEL = {
+    "delta": 1.0e-4,
+    "kappa": 1.0e3,
+    "beta": 1.0e-4,
+    "epsilon": 2.0e-5,
+    "eta": 0.2,
+    "zeta": 0.0,
+}
 
 
 #: Accepted range of each design quantity in its SI unit: generous for any real pump, and narrow
 #: enough that the derived model (ratios such as eta, zeta and the products in delta, kappa)
 #: stays inside double precision, so absurd sizes are a 422 from the schema, not an overflow.
 DESIGN_RANGE = {
-    "inertia_x": (1e-6, 1e4), "inertia_y": (1e-6, 1e4),
-    "damping_x": (1e-9, 1e3), "damping_y": (1e-9, 1e3),
-    "mesh_stiffness": (1.0, 1e12), "pitch_radius": (1e-3, 10.0), "backlash": (1e-9, 1e-2),
-    "eccentricity": (0.0, 1e-2), "speed_rpm": (1.0, 1e6),
+    "inertia_x": (1e-6, 1e4),
+    "inertia_y": (1e-6, 1e4),
+    "damping_x": (1e-9, 1e3),
+    "damping_y": (1e-9, 1e3),
+    "mesh_stiffness": (1.0, 1e12),
+    "pitch_radius": (1e-3, 10.0),
+    "backlash": (1e-9, 1e-2),
+    "eccentricity": (0.0, 1e-2),
+    "speed_rpm": (1.0, 1e6),
 }
 #: The same for the non-dimensional model (angles beta, epsilon at most 1 rad).
-MODEL_RANGE = {"delta": (1e-12, 1e6), "kappa": (1e-12, 1e15), "beta": (1e-12, 1.0),
-               "epsilon": (0.0, 1.0)}
+MODEL_RANGE = {
+    "delta": (1e-12, 1e6),
+    "kappa": (1e-12, 1e15),
+    "beta": (1e-12, 1.0),
+    "epsilon": (0.0, 1.0),
+}
 
 
 def _rdesc(name: str, text: str) -> str:
@@ -126,14 +150,22 @@ class DesignIn(BaseModel):
 
     model_config = ConfigDict(**STRICT, json_schema_extra={"examples": [EXAMPLE_DESIGN]})
 
-    inertia_x: float = _rf("inertia_x", "Inertia of the motor-driven shaft X assembly [kg m^2]", 0.06)
-    inertia_y: float = _rf("inertia_y", "Inertia of the gear-driven shaft Y assembly [kg m^2]", 0.04)
+    inertia_x: float = _rf(
+        "inertia_x", "Inertia of the motor-driven shaft X assembly [kg m^2]", 0.06
+    )
+    inertia_y: float = _rf(
+        "inertia_y", "Inertia of the gear-driven shaft Y assembly [kg m^2]", 0.04
+    )
     damping_x: float = _rf("damping_x", "Viscous drag coefficient on shaft X [N m s/rad]", 2.5e-4)
     damping_y: float = _rf("damping_y", "Viscous drag coefficient on shaft Y [N m s/rad]", 2.5e-4)
-    mesh_stiffness: float = _rf("mesh_stiffness", "Gear mesh stiffness at the pitch line [N/m]", 5.0e7)
+    mesh_stiffness: float = _rf(
+        "mesh_stiffness", "Gear mesh stiffness at the pitch line [N/m]", 5.0e7
+    )
     pitch_radius: float = _rf("pitch_radius", "Pitch radius of the 1:1 gears [m]", 0.05)
     backlash: float = _rf("backlash", "Full backlash width at the pitch line [m]", 2.0e-5)
-    eccentricity: float = _rf("eccentricity", "Transmission-error amplitude from eccentric gear mounting [m]", 1.0e-6)
+    eccentricity: float = _rf(
+        "eccentricity", "Transmission-error amplitude from eccentric gear mounting [m]", 1.0e-6
+    )
     speed_rpm: float = _rf("speed_rpm", "Shaft speed [1/min]", 3000.0)
 
 
@@ -146,11 +178,21 @@ class ModelIn(BaseModel):
     kappa: float = _rf("kappa", "Rescaled mesh stiffness k r^2 T_p^2 / Ibar [-]", 1.0e3)
     beta: float = _rf("beta", "Half backlash as an angle b / (2 r) [rad]", 1.0e-4)
     epsilon: float = _rf("epsilon", "Eccentricity as an angle e / r [rad]", 2.0e-5)
-    eta: float = _f("Inertia asymmetry (I_X - I_Y)/(I_X + I_Y), eq. (5) [-], in (-1, 1).",
-                    0.2, gt=-1, lt=1, default=0.0)
-    zeta: float = _f("Damping asymmetry (c_X - c_Y)/(c_X + c_Y) [-], in (-1, 1); "
-                     "0 is the paper's 2-dof model (6), zeta = eta its 1-dof model (4).",
-                     0.0, gt=-1, lt=1, default=0.0)
+    eta: float = _f(
+        "Inertia asymmetry (I_X - I_Y)/(I_X + I_Y), eq. (5) [-], in (-1, 1).",
+        0.2,
+        gt=-1,
+        lt=1,
+        default=0.0,
+    )
+    zeta: float = _f(
+        "Damping asymmetry (c_X - c_Y)/(c_X + c_Y) [-], in (-1, 1); "
+        "0 is the paper's 2-dof model (6), zeta = eta its 1-dof model (4).",
+        0.0,
+        gt=-1,
+        lt=1,
+        default=0.0,
+    )
 
 
 class ModelOut(BaseModel):
@@ -169,9 +211,13 @@ class PumpRequest(BaseModel):
 
     model_config = ConfigDict(
         **STRICT,
-        json_schema_extra={"oneOf": [{"required": ["design"], "not": {"required": ["model"]}},
-                                     {"required": ["model"], "not": {"required": ["design"]}}],
-                           "examples": [{"design": EXAMPLE_DESIGN}, {"model": EXAMPLE_MODEL}]},
+        json_schema_extra={
+            "oneOf": [
+                {"required": ["design"], "not": {"required": ["model"]}},
+                {"required": ["model"], "not": {"required": ["design"]}},
+            ],
+            "examples": [{"design": EXAMPLE_DESIGN}, {"model": EXAMPLE_MODEL}],
+        },
     )
 
     # Typed without "| None": an explicit null is rejected, absence is the only way to omit one.
@@ -194,8 +240,12 @@ def to_solver_model(req: PumpRequest) -> Model:
         with np.errstate(all="ignore"):
             return Design(**req.design.model_dump()).to_model()
     except DomainError as exc:
-        raise RequestDomainError(("design",), exc.value, f"derived {exc.quantity} {exc.rule} (the "
-                                 "design lies outside the range double precision can evaluate)") from exc
+        raise RequestDomainError(
+            ("design",),
+            exc.value,
+            f"derived {exc.quantity} {exc.rule} (the "
+            "design lies outside the range double precision can evaluate)",
+        ) from exc
 
 
 def model_out(m: Model) -> dict:
@@ -218,8 +268,12 @@ class ClosedForms(BaseModel):
 
     eq7: float | None = _f("(7): 1-dof closed form [rad].", 3.18e-5)
     eq8: float | None = _f("(8): stiff limit delta / pi [rad].", 3.18e-5)
-    eq10_printed: float | None = _f("(10) exactly as printed (misprinted; do not use) [rad].", 3.2e-5)
-    eq10_corrected: float | None = _f("(10) with its misprints corrected: exact for (6) [rad].", 3.3e-5)
+    eq10_printed: float | None = _f(
+        "(10) exactly as printed (misprinted; do not use) [rad].", 3.2e-5
+    )
+    eq10_corrected: float | None = _f(
+        "(10) with its misprints corrected: exact for (6) [rad].", 3.3e-5
+    )
     eq11: float | None = _f("(11): small-eta expansion eps1 (1 + eta^2) [rad].", 3.3e-5)
     eq12: float | None = _f("(12): mass on one shaft, eps1 (1 - mu + 2 mu^2) [rad].", 3.3e-5)
     stiff_limit: float | None = _f("kappa -> infinity limit of the exact form [rad].", 3.3e-5)
@@ -230,20 +284,33 @@ class PlcResult(BaseModel):
 
     epsilon_crit: float | None = _f(
         "Critical eccentricity: the largest epsilon with a silent (permanent-contact) state "
-        "[rad], exact for any inertias and drags.", 3.3e-5)
+        "[rad], exact for any inertias and drags.",
+        3.3e-5,
+    )
     eccentricity_crit: float | None = _f(
-        "Critical eccentricity epsilon_crit * pitch_radius [m]; null for a `model` request.", 1.65e-6)
+        "Critical eccentricity epsilon_crit * pitch_radius [m]; null for a `model` request.",
+        1.65e-6,
+    )
     margin: float | None = _f(
         "epsilon_crit / epsilon [-]: above 1 a silent state exists. Null when unbounded "
-        "(epsilon = 0), see `margin_unbounded`.", 1.65)
-    margin_unbounded: bool = _f("True when epsilon = 0 (a perfect gear): the margin is infinite [-].",
-                                False)
-    silent: bool = _f("A silent (permanent linear contact) state exists: epsilon < epsilon_crit.", True)
-    mean_gap: float | None = _f("Mean contact deflection Phi_mean - beta of the silent state [rad].",
-                                6.3e-7)
+        "(epsilon = 0), see `margin_unbounded`.",
+        1.65,
+    )
+    margin_unbounded: bool = _f(
+        "True when epsilon = 0 (a perfect gear): the margin is infinite [-].", False
+    )
+    silent: bool = _f(
+        "A silent (permanent linear contact) state exists: epsilon < epsilon_crit.", True
+    )
+    mean_gap: float | None = _f(
+        "Mean contact deflection Phi_mean - beta of the silent state [rad].", 6.3e-7
+    )
     amplitude: float | None = _f("Harmonic amplitude of Phi at this epsilon [rad].", 3.8e-7)
-    min_gap: float | None = _f("Smallest Phi - beta over a revolution, mean_gap - amplitude [rad]; "
-                               "< 0 means the teeth separate.", 2.5e-7)
+    min_gap: float | None = _f(
+        "Smallest Phi - beta over a revolution, mean_gap - amplitude [rad]; "
+        "< 0 means the teeth separate.",
+        2.5e-7,
+    )
     closed_forms: ClosedForms = Field(description="The paper's forms evaluated, keyed by equation.")
 
 
@@ -261,9 +328,14 @@ class PlcResponse(PlcResult):
 class RattleRequest(PumpRequest):
     """Rattle-orbit analysis of one pump in the impacting limit."""
 
-    m_max: JSONInt = Field(4, ge=1, le=20, examples=[4],
-                       description="Largest period m [revolutions] of the P(m,1,0) orbits listed; "
-                                   "capped by GEAR_RATTLE_MAX_M_MAX.")
+    m_max: JSONInt = Field(
+        4,
+        ge=1,
+        le=20,
+        examples=[4],
+        description="Largest period m [revolutions] of the P(m,1,0) orbits listed; "
+        "capped by GEAR_RATTLE_MAX_M_MAX.",
+    )
 
 
 class Multiplier(BaseModel):
@@ -282,35 +354,46 @@ class OrbitOut(BaseModel):
     m: int = _f("Period [revolutions].", 1)
     phase: Literal["in", "out"] | None = _f(
         "P(m,1,0) solution: in phase (sigma near 0) or out of phase (near 1/2); null for P(1,1,1).",
-        "out")
-    exists: bool = _f("The orbit's defining equations have a solution ((18): |arcsin arg| <= 1).",
-                      True)
-    admissible: bool = _f("The solution stays inside the freeplay band between impacts: a real "
-                          "motion of the pump.", True)
+        "out",
+    )
+    exists: bool = _f(
+        "The orbit's defining equations have a solution ((18): |arcsin arg| <= 1).", True
+    )
+    admissible: bool = _f(
+        "The solution stays inside the freeplay band between impacts: a real motion of the pump.",
+        True,
+    )
     sigma: float | None = _f("Impact phase in [0, 1) [revolutions]; P(m,1,0) only.", 0.5)
     sigma_a: float | None = _f("Impact phase at +beta [revolutions]; P(1,1,1) only.", None)
     sigma_b: float | None = _f("Impact phase at -beta [revolutions]; P(1,1,1) only.", None)
     impact_velocity: float | None = _f(
-        "Relative velocity |Psi| at the +beta impact [rad/revolution].", 1.0e-3)
+        "Relative velocity |Psi| at the +beta impact [rad/revolution].", 1.0e-3
+    )
     impact_velocity_b: float | None = _f(
-        "Relative velocity |Psi| at the -beta impact [rad/revolution]; P(1,1,1) only.", None)
+        "Relative velocity |Psi| at the -beta impact [rad/revolution]; P(1,1,1) only.", None
+    )
     min_phi: float | None = _f("Minimum of Phi over the flight(s) [rad].", -5.0e-5)
     max_phi: float | None = _f("Maximum of Phi over the flight(s) [rad].", 1.0e-4)
-    stable: bool | None = _f("All multipliers inside the unit circle; null when not admissible.",
-                             True)
+    stable: bool | None = _f(
+        "All multipliers inside the unit circle; null when not admissible.", True
+    )
     multipliers: list[Multiplier] = Field(
-        description="Floquet multipliers of the impact-to-impact map [-]; empty if not applicable.")
+        description="Floquet multipliers of the impact-to-impact map [-]; empty if not applicable."
+    )
     asymptotic: dict[str, float | bool | str | None] = Field(
-        default_factory=dict, examples=[{"sigma_19": 0.5}],
+        default_factory=dict,
+        examples=[{"sigma_19": 0.5}],
         description="The paper's asymptotic values ((19), (22)/(23)) beside the exact ones "
-                    "[units as the matching exact field].")
+        "[units as the matching exact field].",
+    )
 
 
 class RattleResult(BaseModel):
     m_max: int = _f("Largest period listed [revolutions].", 4)
     orbits: list[OrbitOut] = Field(
         description="Every P(m,1,0) for m = 1..m_max, both phases, existing or not; then the "
-                    "P(1,1,1) orbits found.")
+        "P(1,1,1) orbits found."
+    )
 
 
 class RattleResponse(RattleResult):
@@ -333,7 +416,9 @@ class ReportResponse(RattleResult, PlcResponse):
 
     verdict: Literal["silent", "coexisting", "rattle"] = _f(
         "silent: only the silent state; coexisting: silent and an admissible stable rattle orbit "
-        "(which one the pump sits in depends on its history); rattle: no silent state.", "coexisting")
+        "(which one the pump sits in depends on its history); rattle: no silent state.",
+        "coexisting",
+    )
     verdict_reason: str = _f("One sentence explaining the verdict.", "silent state exists ...")
 
 
@@ -357,15 +442,33 @@ class DesignColumns(BaseModel):
 
     model_config = STRICT
 
-    inertia_x: _range_col("inertia_x") = _col(_rdesc("inertia_x", "Shaft X inertias [kg m^2]"), examples=[[0.06, 0.05]])
-    inertia_y: _range_col("inertia_y") = _col(_rdesc("inertia_y", "Shaft Y inertias [kg m^2]"), examples=[[0.04, 0.05]])
-    damping_x: _range_col("damping_x") = _col(_rdesc("damping_x", "Shaft X drags [N m s/rad]"), examples=[[2.5e-4, 2.5e-4]])
-    damping_y: _range_col("damping_y") = _col(_rdesc("damping_y", "Shaft Y drags [N m s/rad]"), examples=[[2.5e-4, 2.5e-4]])
-    mesh_stiffness: _range_col("mesh_stiffness") = _col(_rdesc("mesh_stiffness", "Mesh stiffnesses [N/m]"), examples=[[5.0e7, 5.0e7]])
-    pitch_radius: _range_col("pitch_radius") = _col(_rdesc("pitch_radius", "Pitch radii [m]"), examples=[[0.05, 0.05]])
-    backlash: _range_col("backlash") = _col(_rdesc("backlash", "Full backlash widths [m]"), examples=[[2.0e-5, 2.0e-5]])
-    eccentricity: _range_col("eccentricity") = _col(_rdesc("eccentricity", "Eccentricities [m]"), examples=[[1.0e-6, 0.0]])
-    speed_rpm: _range_col("speed_rpm") = _col(_rdesc("speed_rpm", "Shaft speeds [1/min]"), examples=[[3000.0, 3600.0]])
+    inertia_x: _range_col("inertia_x") = _col(
+        _rdesc("inertia_x", "Shaft X inertias [kg m^2]"), examples=[[0.06, 0.05]]
+    )
+    inertia_y: _range_col("inertia_y") = _col(
+        _rdesc("inertia_y", "Shaft Y inertias [kg m^2]"), examples=[[0.04, 0.05]]
+    )
+    damping_x: _range_col("damping_x") = _col(
+        _rdesc("damping_x", "Shaft X drags [N m s/rad]"), examples=[[2.5e-4, 2.5e-4]]
+    )
+    damping_y: _range_col("damping_y") = _col(
+        _rdesc("damping_y", "Shaft Y drags [N m s/rad]"), examples=[[2.5e-4, 2.5e-4]]
+    )
+    mesh_stiffness: _range_col("mesh_stiffness") = _col(
+        _rdesc("mesh_stiffness", "Mesh stiffnesses [N/m]"), examples=[[5.0e7, 5.0e7]]
+    )
+    pitch_radius: _range_col("pitch_radius") = _col(
+        _rdesc("pitch_radius", "Pitch radii [m]"), examples=[[0.05, 0.05]]
+    )
+    backlash: _range_col("backlash") = _col(
+        _rdesc("backlash", "Full backlash widths [m]"), examples=[[2.0e-5, 2.0e-5]]
+    )
+    eccentricity: _range_col("eccentricity") = _col(
+        _rdesc("eccentricity", "Eccentricities [m]"), examples=[[1.0e-6, 0.0]]
+    )
+    speed_rpm: _range_col("speed_rpm") = _col(
+        _rdesc("speed_rpm", "Shaft speeds [1/min]"), examples=[[3000.0, 3600.0]]
+    )
 
 
 class ModelColumns(BaseModel):
@@ -373,14 +476,24 @@ class ModelColumns(BaseModel):
 
     model_config = STRICT
 
-    delta: _range_col("delta") = _col(_rdesc("delta", "Rescaled damping [-]"), examples=[[1.0e-4, 2.0e-4]])
-    kappa: _range_col("kappa") = _col(_rdesc("kappa", "Rescaled stiffness [-]"), examples=[[1.0e3, 1.0e3]])
-    beta: _range_col("beta") = _col(_rdesc("beta", "Half backlash [rad]"), examples=[[1.0e-4, 1.0e-4]])
-    epsilon: _range_col("epsilon") = _col(_rdesc("epsilon", "Eccentricity [rad]"), examples=[[2.0e-5, 0.0]])
-    eta: list[Asym] = _col("Inertia asymmetry [-], in (-1, 1); omitted: all 0.",
-                                   default=None, examples=[[0.2, 0.0]])
-    zeta: list[Asym] = _col("Damping asymmetry [-], in (-1, 1); omitted: all 0.",
-                                    default=None, examples=[[0.0, 0.0]])
+    delta: _range_col("delta") = _col(
+        _rdesc("delta", "Rescaled damping [-]"), examples=[[1.0e-4, 2.0e-4]]
+    )
+    kappa: _range_col("kappa") = _col(
+        _rdesc("kappa", "Rescaled stiffness [-]"), examples=[[1.0e3, 1.0e3]]
+    )
+    beta: _range_col("beta") = _col(
+        _rdesc("beta", "Half backlash [rad]"), examples=[[1.0e-4, 1.0e-4]]
+    )
+    epsilon: _range_col("epsilon") = _col(
+        _rdesc("epsilon", "Eccentricity [rad]"), examples=[[2.0e-5, 0.0]]
+    )
+    eta: list[Asym] = _col(
+        "Inertia asymmetry [-], in (-1, 1); omitted: all 0.", default=None, examples=[[0.2, 0.0]]
+    )
+    zeta: list[Asym] = _col(
+        "Damping asymmetry [-], in (-1, 1); omitted: all 0.", default=None, examples=[[0.0, 0.0]]
+    )
 
 
 class BatchRequest(BaseModel):
@@ -391,26 +504,38 @@ class BatchRequest(BaseModel):
         **STRICT,
         json_schema_extra={
             "oneOf": [
-                {"required": ["items"],
-                 "not": {"anyOf": [{"required": ["columns"]}, {"required": ["design_columns"]}]}},
-                {"required": ["columns"], "properties": {"analysis": {"const": "plc"}},
-                 "not": {"anyOf": [{"required": ["items"]}, {"required": ["design_columns"]}]}},
-                {"required": ["design_columns"], "properties": {"analysis": {"const": "plc"}},
-                 "not": {"anyOf": [{"required": ["items"]}, {"required": ["columns"]}]}},
+                {
+                    "required": ["items"],
+                    "not": {"anyOf": [{"required": ["columns"]}, {"required": ["design_columns"]}]},
+                },
+                {
+                    "required": ["columns"],
+                    "properties": {"analysis": {"const": "plc"}},
+                    "not": {"anyOf": [{"required": ["items"]}, {"required": ["design_columns"]}]},
+                },
+                {
+                    "required": ["design_columns"],
+                    "properties": {"analysis": {"const": "plc"}},
+                    "not": {"anyOf": [{"required": ["items"]}, {"required": ["columns"]}]},
+                },
             ],
-            "examples": [{"analysis": "plc", "items": [{"design": EXAMPLE_DESIGN},
-                                                       {"model": EXAMPLE_MODEL}]}],
+            "examples": [
+                {"analysis": "plc", "items": [{"design": EXAMPLE_DESIGN}, {"model": EXAMPLE_MODEL}]}
+            ],
         },
     )
 
     analysis: Literal["plc", "rattle", "report"] = Field(
-        "plc", description="Which analysis to run on every item.", examples=["plc"])
+        "plc", description="Which analysis to run on every item.", examples=["plc"]
+    )
     # list[Any], not list[object]: an item that is not even an object is that item's error
     items: list[Any] = Field(
-        None, examples=[[{"model": EXAMPLE_MODEL}]],
+        None,
+        examples=[[{"model": EXAMPLE_MODEL}]],
         description="Requests shaped like the single-analysis body (PlcRequest, RattleRequest or "
-                    "ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), "
-                    "GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle and report.")
+        "ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), "
+        "GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle and report.",
+    )
     columns: ModelColumns = Field(None, description="Columnar models (plc only).")
     design_columns: DesignColumns = Field(None, description="Columnar designs (plc only).")
 
@@ -418,10 +543,14 @@ class BatchRequest(BaseModel):
     def _exactly_one(self):
         given = [k for k in ("items", "columns", "design_columns") if getattr(self, k) is not None]
         if len(given) != 1:
-            raise ValueError("exactly one of 'items', 'columns' or 'design_columns' is required, "
-                             f"got {given or 'none'}")
+            raise ValueError(
+                "exactly one of 'items', 'columns' or 'design_columns' is required, "
+                f"got {given or 'none'}"
+            )
         if given[0] != "items" and self.analysis != "plc":
-            raise ValueError(f"the columnar form supports analysis 'plc' only, got '{self.analysis}'")
+            raise ValueError(
+                f"the columnar form supports analysis 'plc' only, got '{self.analysis}'"
+            )
         return self
 
 
@@ -448,10 +577,13 @@ class BatchResponse(BaseModel):
     count: int = _f("Number of items or rows [-].", 2)
     failed: int = _f("Number of items that carry an `error` [-].", 0)
     results: list[PlcResponse | ReportResponse | RattleResponse | ItemError] | None = Field(
-        None, description="Per-item results in request order (the `items` form).")
+        None, description="Per-item results in request order (the `items` form)."
+    )
     columns: dict[str, Any] | None = Field(
-        None, description="Columnar results (the columnar forms): one array per PlcResponse field "
-                          "(`closed_forms` and `model` as objects of arrays), non-finite as null.")
+        None,
+        description="Columnar results (the columnar forms): one array per PlcResponse field "
+        "(`closed_forms` and `model` as objects of arrays), non-finite as null.",
+    )
 
 
 # --------------------------------------------------------------------------------------------
@@ -461,11 +593,17 @@ class BatchResponse(BaseModel):
 class ErrorDetail(BaseModel):
     """One problem with a request."""
 
-    type: str = _f("Machine-readable error type (pydantic's, or domain_error, body_too_large, ...).",
-                   "greater_than")
-    loc: list[str | int] = _f("Location of the field, from `body`.", ["body", "design", "inertia_x"])
+    type: str = _f(
+        "Machine-readable error type (pydantic's, or domain_error, body_too_large, ...).",
+        "greater_than",
+    )
+    loc: list[str | int] = _f(
+        "Location of the field, from `body`.", ["body", "design", "inertia_x"]
+    )
     field: str = _f("Dotted path of the offending field.", "design.inertia_x")
-    value: Any = _f("The value received (non-finite numbers as strings, large inputs elided).", -1.0)
+    value: Any = _f(
+        "The value received (non-finite numbers as strings, large inputs elided).", -1.0
+    )
     rule: str = _f("The rule it broke.", "Input should be greater than 0")
     msg: str = _f("Human-readable message: field = value: rule.", "design.inertia_x = -1.0: ...")
 
@@ -484,15 +622,23 @@ class Health(BaseModel):
 
 
 ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
-    413: {"model": ErrorResponse, "description": "Request body larger than GEAR_RATTLE_MAX_BODY_BYTES."},
-    422: {"model": ErrorResponse,
-          "description": "Invalid request (malformed JSON, wrong type, missing or unknown field, "
-                         "non-finite number, value outside its rule) or a valid request outside "
-                         "the model's domain; names each field, its value and the rule."},
+    413: {
+        "model": ErrorResponse,
+        "description": "Request body larger than GEAR_RATTLE_MAX_BODY_BYTES.",
+    },
+    422: {
+        "model": ErrorResponse,
+        "description": "Invalid request (malformed JSON, wrong type, missing or unknown field, "
+        "non-finite number, value outside its rule) or a valid request outside "
+        "the model's domain; names each field, its value and the rule.",
+    },
 }
 
 #: Documented 501 for a route over a solver function that still raises NotImplementedError
 #: (app/errors.py maps it to 501); drop it from the route once the solver lands.
 NOT_IMPLEMENTED_RESPONSE: dict[int | str, dict[str, Any]] = {
-    501: {"model": ErrorResponse, "description": "The solver feature is not available in this build."},
+    501: {
+        "model": ErrorResponse,
+        "description": "The solver feature is not available in this build.",
+    },
 }

@@ -21,12 +21,30 @@ from solver.plc import PLCResult, analyse_plc
 from solver.report import has_stable_rattle, verdict, verdict_reason
 
 from .errors import RequestDomainError, domain_detail, pydantic_details, solver_detail
-from .schemas import (BatchRequest, PlcRequest, PumpRequest, RattleRequest, ReportRequest,
-                      complex_out, finite_or_none, json_safe, model_out, to_solver_model)
+from .schemas import (
+    BatchRequest,
+    PlcRequest,
+    PumpRequest,
+    RattleRequest,
+    ReportRequest,
+    complex_out,
+    finite_or_none,
+    json_safe,
+    model_out,
+    to_solver_model,
+)
 from .settings import Settings
 
-PLC_SCALARS = ("epsilon_crit", "eccentricity_crit", "margin", "margin_unbounded", "silent",
-               "mean_gap", "amplitude", "min_gap")
+PLC_SCALARS = (
+    "epsilon_crit",
+    "eccentricity_crit",
+    "margin",
+    "margin_unbounded",
+    "silent",
+    "mean_gap",
+    "amplitude",
+    "min_gap",
+)
 
 
 # --------------------------------------------------------------------------------------------
@@ -84,8 +102,10 @@ def plc_rows(cols: dict[str, Any]) -> list[dict]:
     return rows
 
 
-OVERFLOW_RULE = ("epsilon_crit is not finite in double precision for this pump (overflow): "
-                 "values this extreme are outside the model's domain")
+OVERFLOW_RULE = (
+    "epsilon_crit is not finite in double precision for this pump (overflow): "
+    "values this extreme are outside the model's domain"
+)
 
 
 def _group(req: PumpRequest) -> str:
@@ -141,16 +161,18 @@ def _rattle_orbits(m: Model, m_max: int) -> list[Orbit]:
 
 def check_m_max(m_max: int, settings: Settings) -> None:
     if m_max > settings.max_m_max:
-        raise RequestDomainError(("m_max",), m_max,
-                                 f"must be <= {settings.max_m_max} (GEAR_RATTLE_MAX_M_MAX)")
+        raise RequestDomainError(
+            ("m_max",), m_max, f"must be <= {settings.max_m_max} (GEAR_RATTLE_MAX_M_MAX)"
+        )
 
 
 def orbit_out(o: Orbit) -> dict:
     """One orbit as JSON-safe dict (OrbitOut shape); complex multipliers as {real, imag, abs}."""
     d = {f.name: getattr(o, f.name) for f in dc_fields(o) if f.name != "multipliers"}
     d = json_safe(d)
-    d["multipliers"] = [complex_out(z) for z in np.ravel(o.multipliers if o.multipliers is not None
-                                                          else ())]
+    d["multipliers"] = [
+        complex_out(z) for z in np.ravel(o.multipliers if o.multipliers is not None else ())
+    ]
     return d
 
 
@@ -177,7 +199,12 @@ def report(req: ReportRequest, settings: Settings) -> dict:
         raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
     orbits = _rattle_orbits(m, req.m_max)
     v = verdict(res.silent, has_stable_rattle(orbits))
-    return {**row, **_rattle_part(orbits, req.m_max), "verdict": v, "verdict_reason": verdict_reason(v)}
+    return {
+        **row,
+        **_rattle_part(orbits, req.m_max),
+        "verdict": v,
+        "verdict_reason": verdict_reason(v),
+    }
 
 
 # --------------------------------------------------------------------------------------------
@@ -258,16 +285,31 @@ def _batch_plc_items(items: list) -> list[dict]:
             continue
         idx += [entries[j] for j in kept]
         parts += models
-        radii.append(np.array([raw[j]["design"]["pitch_radius"] for j in kept], float)
-                     if group == "design" else np.full(len(kept), np.nan))
+        radii.append(
+            np.array([raw[j]["design"]["pitch_radius"] for j in kept], float)
+            if group == "design"
+            else np.full(len(kept), np.nan)
+        )
     if idx:
         # one vectorised solver call for every valid item (both groups)
-        m = Model(*(np.concatenate([np.atleast_1d(np.broadcast_to(getattr(p, k), np.shape(p.delta)))
-                                    for p in parts]) for k in MODEL_FIELDS))
+        m = Model(
+            *(
+                np.concatenate(
+                    [
+                        np.atleast_1d(np.broadcast_to(getattr(p, k), np.shape(p.delta)))
+                        for p in parts
+                    ]
+                )
+                for k in MODEL_FIELDS
+            )
+        )
         rows = plc_rows(plc_columns(_analyse_plc(m), m, np.concatenate(radii)))
         for i, row in zip(idx, rows):
-            results[i] = row if row["epsilon_crit"] is not None else _item_error(
-                [{"field": "body", "value": None, "rule": OVERFLOW_RULE}])
+            results[i] = (
+                row
+                if row["epsilon_crit"] is not None
+                else _item_error([{"field": "body", "value": None, "rule": OVERFLOW_RULE}])
+            )
     return results
 
 
@@ -293,8 +335,9 @@ def _columns_model(req: BatchRequest, settings: Settings) -> tuple[Model, np.nda
         raise RequestDomainError((name,), lengths, "every column must have the same length")
     n = next(iter(lengths.values()))
     if n > settings.max_columnar_rows:
-        raise RequestDomainError((name,), n, f"at most {settings.max_columnar_rows} rows "
-                                             "(GEAR_RATTLE_MAX_COLUMNAR_ROWS)")
+        raise RequestDomainError(
+            (name,), n, f"at most {settings.max_columnar_rows} rows (GEAR_RATTLE_MAX_COLUMNAR_ROWS)"
+        )
     arrays = {k: np.asarray(v, dtype=float) for k, v in data.items()}
     try:
         if name == "columns":
@@ -321,8 +364,9 @@ def batch(req: BatchRequest, settings: Settings) -> dict:
     n = len(req.items)
     limit = settings.max_batch_items if req.analysis == "plc" else settings.max_batch_orbit_items
     if n > limit:
-        raise RequestDomainError(("items",), n, f"at most {limit} items for analysis "
-                                                f"'{req.analysis}'")
+        raise RequestDomainError(
+            ("items",), n, f"at most {limit} items for analysis '{req.analysis}'"
+        )
     if req.analysis == "plc":
         results = _batch_plc_items(req.items)
     elif req.analysis == "rattle":
@@ -330,5 +374,10 @@ def batch(req: BatchRequest, settings: Settings) -> dict:
     else:
         results = _batch_each(req.items, ReportRequest, report, settings)
     failed = sum(1 for r in results if "error" in r)
-    return {"analysis": req.analysis, "count": n, "failed": failed, "results": results,
-            "columns": None}
+    return {
+        "analysis": req.analysis,
+        "count": n,
+        "failed": failed,
+        "results": results,
+        "columns": None,
+    }

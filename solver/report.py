@@ -28,8 +28,11 @@ def has_stable_rattle(orbits) -> bool:
 
 def verdict(silent, stable_rattle):
     """The verdict from ``silent`` and ``stable_rattle`` (bools or boolean arrays, broadcast)."""
-    out = np.where(np.asarray(silent, bool),
-                   np.where(np.asarray(stable_rattle, bool), "coexisting", "silent"), "rattle")
+    out = np.where(
+        np.asarray(silent, bool),
+        np.where(np.asarray(stable_rattle, bool), "coexisting", "silent"),
+        "rattle",
+    )
     return str(out) if out.ndim == 0 else out
 
 
@@ -37,9 +40,9 @@ def verdict_reason(v: str) -> str:
     """One sentence a pump designer can read."""
     return {
         "silent": "A silent (permanent-contact) state exists and no admissible stable rattle "
-                  "orbit was found: the pump runs quietly.",
+        "orbit was found: the pump runs quietly.",
         "coexisting": "A silent state exists, but so does an admissible stable rattle orbit: "
-                      "which one the pump settles in depends on its start-up history.",
+        "which one the pump settles in depends on its start-up history.",
         "rattle": "No silent state exists at this eccentricity (margin <= 1): the pump rattles.",
     }[v]
 

@@ -6,19 +6,31 @@ from fastapi import APIRouter, Depends
 
 from .. import service
 from ..jsonio import JSONRoute
-from ..schemas import (ERROR_RESPONSES, PlcRequest, PlcResponse,
-                       RattleRequest, RattleResponse, ReportRequest, ReportResponse)
+from ..schemas import (
+    ERROR_RESPONSES,
+    PlcRequest,
+    PlcResponse,
+    RattleRequest,
+    RattleResponse,
+    ReportRequest,
+    ReportResponse,
+)
 from ..settings import Settings, get_settings
 
-router = APIRouter(prefix="/v1", tags=["analyses"], route_class=JSONRoute,
-                   responses=ERROR_RESPONSES)
+router = APIRouter(
+    prefix="/v1", tags=["analyses"], route_class=JSONRoute, responses=ERROR_RESPONSES
+)
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 
 
 # async on purpose: ~0.2 ms of GIL-bound numpy costs less on the event loop than the thread-pool
 # hop a sync route pays. Rattle and report (0.1-5 s) stay sync so they never block the loop.
-@router.post("/plc", response_model=PlcResponse, operation_id="analysePlc",
-             summary="Silent-operation margin (permanent linear contact)")
+@router.post(
+    "/plc",
+    response_model=PlcResponse,
+    operation_id="analysePlc",
+    summary="Silent-operation margin (permanent linear contact)",
+)
 async def plc(req: PlcRequest) -> dict:
     """Exact critical eccentricity `epsilon_crit`, `margin` = epsilon_crit / epsilon, whether a
     silent state exists, the mean contact gap, and the paper's closed forms beside the exact value.
@@ -26,16 +38,24 @@ async def plc(req: PlcRequest) -> dict:
     return service.plc(req)
 
 
-@router.post("/rattle", response_model=RattleResponse, operation_id="analyseRattle",
-             summary="Rattle orbits P(m,1,0) and P(1,1,1)")
+@router.post(
+    "/rattle",
+    response_model=RattleResponse,
+    operation_id="analyseRattle",
+    summary="Rattle orbits P(m,1,0) and P(1,1,1)",
+)
 def rattle(req: RattleRequest, settings: SettingsDep) -> dict:
     """Every P(m,1,0) orbit for m = 1..m_max (in and out of phase, existing or not) and the
     P(1,1,1) orbits of the impacting model, with admissibility, stability and multipliers."""
     return service.rattle(req, settings)
 
 
-@router.post("/report", response_model=ReportResponse, operation_id="analyseReport",
-             summary="Silent margin, rattle orbits and verdict")
+@router.post(
+    "/report",
+    response_model=ReportResponse,
+    operation_id="analyseReport",
+    summary="Silent margin, rattle orbits and verdict",
+)
 def report(req: ReportRequest, settings: SettingsDep) -> dict:
     """Everything /v1/plc and /v1/rattle return, plus `verdict`: `silent`, `coexisting`
     (a silent state and an admissible stable rattle orbit both exist) or `rattle`."""

@@ -12,8 +12,12 @@ from ..settings import Settings, get_settings
 router = APIRouter(prefix="/v1", tags=["batch"], route_class=JSONRoute, responses=ERROR_RESPONSES)
 
 
-@router.post("/batch", response_model=BatchResponse, operation_id="analyseBatch",
-             summary="Many analyses in one request")
+@router.post(
+    "/batch",
+    response_model=BatchResponse,
+    operation_id="analyseBatch",
+    summary="Many analyses in one request",
+)
 def batch(req: BatchRequest, settings: Annotated[Settings, Depends(get_settings)]) -> Response:
     """`items`: results in request order, each shaped like the single-analysis response; an
     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
