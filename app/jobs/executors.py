@@ -1,0 +1,114 @@
+"""Where chunks run: a local process pool (default) or a Dask distributed cluster.
+
+Both take the same top-level chunk functions of :mod:`app.jobs.work` and return
+:class:`concurrent.futures.Future` objects, so the runner does not care which one it has.
+
+The local pool uses the ``forkserver`` start method: forking the threaded server process
+itself is unsafe, and the fork server (started clean, with the solver preloaded) makes new
+workers cheap. One pool per process is shared by every app (tests build many apps).
+"""
+
+from __future__ import annotations
+
+import atexit
+import multiprocessing
+import os
+import threading
+from concurrent.futures import Future, ProcessPoolExecutor
+from typing import Any, Callable
+
+from ..settings import Settings
+
+_pools: dict[int, ProcessPoolExecutor] = {}
+_pools_lock = threading.Lock()
+
+
+def _shared_pool(workers: int) -> ProcessPoolExecutor:
+    with _pools_lock:
+        pool = _pools.get(workers)
+        if pool is None:
+            ctx = multiprocessing.get_context("forkserver")
+            ctx.set_forkserver_preload(["app.jobs.work"])
+            pool = _pools[workers] = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+        return pool
+
+
+def _discard_pool(workers: int) -> None:
+    with _pools_lock:
+        pool = _pools.pop(workers, None)
+    if pool is not None:
+        pool.shutdown(wait=False, cancel_futures=True)
+
+
+@atexit.register
+def _shutdown_pools() -> None:
+    for pool in list(_pools.values()):
+        pool.shutdown(wait=False, cancel_futures=True)
+
+
+class LocalExecutor:
+    """A process pool on this machine (``GEAR_RATTLE_JOBS_WORKERS`` processes, default one per
+    core)."""
+
+    name = "local"
+
+    def __init__(self, workers: int = 0) -> None:
+        self.workers = workers or os.cpu_count() or 1
+        self.capacity = 2 * self.workers  # chunks in flight: keep every worker fed
+
+    def submit(self, fn: Callable, *args: Any) -> Future:
+        return _shared_pool(self.workers).submit(fn, *args)
+
+    def cancel(self, fut: Future) -> None:
+        fut.cancel()  # only a chunk that has not started; a running one is discarded when done
+
+    def reset(self) -> None:
+        """Replace a broken pool (a worker died)."""
+        _discard_pool(self.workers)
+
+    def close(self) -> None:
+        """The pool is shared by the process; it is shut down at exit."""
+
+
+class DaskExecutor:
+    """A Dask distributed cluster at ``address``: the same chunk functions as tasks."""
+
+    name = "dask"
+
+    def __init__(self, address: str) -> None:
+        from distributed import Client
+
+        self.client = Client(address, set_as_default=False, timeout=30)
+        threads = sum(w.get("nthreads", 1) for w in
+                      self.client.scheduler_info().get("workers", {}).values()) or 1
+        self.capacity = 2 * threads
+
+    def submit(self, fn: Callable, *args: Any) -> Future:
+        dfut = self.client.submit(fn, *args, pure=False)
+        fut: Future = Future()
+        fut.dask_future = dfut  # type: ignore[attr-defined]
+
+        def done(d) -> None:
+            try:
+                fut.set_result(d.result())
+            except BaseException as exc:  # noqa: BLE001 - handed to the runner
+                fut.set_exception(exc)
+
+        dfut.add_done_callback(done)
+        return fut
+
+    def cancel(self, fut: Future) -> None:
+        fut.dask_future.cancel()  # type: ignore[attr-defined]
+
+    def reset(self) -> None:
+        """Nothing to rebuild: the cluster reschedules lost tasks itself."""
+
+    def close(self) -> None:
+        self.client.close()
+
+
+def make_executor(settings: Settings):
+    """Dask when ``GEAR_RATTLE_DASK_ADDRESS`` is set, else the local process pool."""
+    if settings.dask_address:
+        return DaskExecutor(settings.dask_address)
+    return LocalExecutor(settings.jobs_workers)

@@ -1,0 +1,261 @@
+"""From a validated job spec to chunks of work: limits, sweep sampling, chunk boundaries.
+
+A job is split into chunks of consecutive items; a chunk is the unit that runs on an executor,
+is stored (results and progress in one transaction) and is skipped on resume. Everything a
+chunk needs is derived deterministically from the stored spec (the seed of a random sweep is
+fixed at submission), so a resumed job recomputes exactly the chunks that were missing.
+"""
+
+from __future__ import annotations
+
+import math
+import secrets
+import warnings
+from typing import Any
+
+import numpy as np
+from pydantic import ValidationError
+from scipy.stats import qmc
+
+from solver.model import DESIGN_FIELDS, MODEL_FIELDS
+
+from ..errors import detail, pydantic_details
+from ..schemas import DESIGN_RANGE, MODEL_RANGE
+from ..settings import Settings
+from . import analyses
+from .specs import BasinsJobSpec, BatchJobSpec, SweepJobSpec
+
+#: Default items per chunk: whole vectorised solver calls for plc, a few items otherwise.
+CHUNK_PLC = 100_000
+CHUNK_ORBIT = 4
+#: Sobol points are balanced in powers of two; other sizes are fine for a sweep.
+_SOBOL_WARNING = "The balance properties of Sobol' points require n to be a power of 2"
+
+
+class SpecError(Exception):
+    """A job spec that cannot run: ``status`` 422 (bad spec) or 413 (beyond a limit)."""
+
+    def __init__(self, status: int, details: list[dict]):
+        super().__init__(details[0]["msg"] if details else "invalid job spec")
+        self.status = status
+        self.details = details
+
+
+def _bad(loc: tuple, value: Any, rule: str, status: int = 422) -> SpecError:
+    return SpecError(status, [detail("job_spec", ("body", *loc), value, rule)])
+
+
+def _limit(analysis: str, settings: Settings) -> tuple[int, str]:
+    if analysis == "plc":
+        return settings.jobs_max_items, "GEAR_RATTLE_JOBS_MAX_ITEMS"
+    return settings.jobs_max_orbit_items, "GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS"
+
+
+def _analysis(name: str) -> analyses.Analysis:
+    a = analyses.get(name)
+    if a is None:
+        raise _bad(("analysis",), name, f"analysis '{name}' is not available in this build "
+                                        "(its single-analysis endpoint does not exist yet)")
+    return a
+
+
+def chunk_bounds(total: int, chunk_size: int) -> list[tuple[int, int]]:
+    """(start, count) of every chunk."""
+    return [(s, min(chunk_size, total - s)) for s in range(0, total, chunk_size)]
+
+
+# --------------------------------------------------------------------------------------------
+# Resolving a spec: the stored form, with seed, chunk size and total fixed
+
+
+def resolve(spec, settings: Settings) -> dict:
+    """Check a parsed spec against the analyses and the limits; return the dict to store.
+
+    Raises :class:`SpecError` (422 naming field, value and rule, or 413 beyond a limit).
+    """
+    if isinstance(spec, BatchJobSpec):
+        return _resolve_batch(spec, settings)
+    if isinstance(spec, SweepJobSpec):
+        return _resolve_sweep(spec, settings)
+    if isinstance(spec, BasinsJobSpec):
+        return _resolve_basins(spec, settings)
+    raise TypeError(type(spec).__name__)
+
+
+def _resolve_batch(spec: BatchJobSpec, settings: Settings) -> dict:
+    a = _analysis(spec.analysis)
+    limit, name = _limit(a.name, settings)
+    if len(spec.items) > limit:
+        raise _bad(("items",), len(spec.items), f"at most {limit} items for analysis "
+                                                f"'{a.name}' ({name})", 413)
+    out = spec.model_dump()
+    out["chunk_size"] = spec.chunk_size or (CHUNK_ORBIT if a.orbit else CHUNK_PLC)
+    out["total"] = len(spec.items)
+    return out
+
+
+def _field_range(group: str, field: str) -> tuple[float, float, bool]:
+    """(lo, hi, open interval) accepted for a swept field."""
+    if field in ("eta", "zeta"):
+        return -1.0, 1.0, True
+    lo, hi = (DESIGN_RANGE if group == "design" else MODEL_RANGE)[field]
+    return lo, hi, False
+
+
+def _resolve_sweep(spec: SweepJobSpec, settings: Settings) -> dict:
+    a = _analysis(spec.analysis)
+    group = "design" if spec.base.design is not None else "model"
+    if group not in a.groups:
+        raise _bad(("base", group), {"keys": [group]},
+                   f"analysis '{a.name}' needs a base {' or '.join(a.groups)}")
+    names = DESIGN_FIELDS if group == "design" else MODEL_FIELDS
+    axes = {}
+    for key, axis in spec.axes.items():
+        field = key.removeprefix(f"{group}.")
+        loc = ("axes", key)
+        if field not in names:
+            raise _bad(loc, key, f"not a field of the base {group}; one of {', '.join(names)}")
+        if field in axes:
+            raise _bad(loc, key, "field swept twice")
+        lo, hi, open_ = _field_range(group, field)
+        if axis.values is not None:
+            checks = [(("values", i), v) for i, v in enumerate(axis.values)]
+        else:
+            checks = [(("start",), axis.start), (("stop",), axis.stop)]
+        for sub, v in checks:
+            if (open_ and not lo < v < hi) or (not open_ and not lo <= v <= hi):
+                interval = f"({lo:g}, {hi:g})" if open_ else f"[{lo:g}, {hi:g}]"
+                raise _bad((*loc, *sub), v, f"{field} must lie in {interval}")
+            if axis.scale == "log" and not v > 0:
+                raise _bad((*loc, *sub), v, "a log-scaled axis needs values > 0")
+        if spec.sampling == "grid" and axis.values is None and axis.num is None:
+            raise _bad((*loc, "num"), None, "a range axis needs 'num' for grid sampling")
+        axes[field] = axis.model_dump(exclude_none=True)
+
+    if spec.sampling == "grid":
+        if spec.samples is not None:
+            raise _bad(("samples",), spec.samples, "applies to random, lhs and sobol sampling only")
+        total = math.prod(len(ax["values"]) if "values" in ax else ax["num"] for ax in axes.values())
+        seed = None
+    else:
+        if spec.samples is None:
+            raise _bad(("samples",), None, f"required for '{spec.sampling}' sampling")
+        total, seed = spec.samples, spec.seed if spec.seed is not None else secrets.randbelow(2**31)
+    limit, name = _limit(a.name, settings)
+    if total > limit:
+        raise _bad(("axes",) if spec.sampling == "grid" else ("samples",), total,
+                   f"at most {limit} samples for analysis '{a.name}' ({name})", 413)
+
+    fields = set(a.response.model_fields)
+    for i, o in enumerate(spec.outputs or ()):
+        if o not in fields:
+            raise _bad(("outputs", i), o, f"not a response field of '{a.name}'; one of "
+                                          f"{', '.join(a.response.model_fields)}")
+    for k in spec.options:
+        if k in ("design", "model"):
+            raise _bad(("options", k), {"keys": [k]}, "the pump comes from 'base' and 'axes'")
+    base = getattr(spec.base, group).model_dump()
+    # the first sample's request, validated like a single request: names bad options early
+    try:
+        a.request.model_validate({group: base, **spec.options})
+    except ValidationError as exc:
+        details = pydantic_details(exc.errors(include_url=False))
+        for d in details:
+            loc = d["loc"]
+            d.update(detail(d["type"], ("body", "base", *loc) if loc and loc[0] == group
+                            else ("body", "options", *loc), d["value"], d["rule"]))
+        raise SpecError(422, details) from None
+    return {"kind": "sweep", "analysis": a.name, "group": group, "base": base, "axes": axes,
+            "sampling": spec.sampling, "samples": spec.samples, "seed": seed,
+            "options": spec.options, "outputs": spec.outputs,
+            "chunk_size": spec.chunk_size or (CHUNK_ORBIT if a.orbit else CHUNK_PLC),
+            "total": total}
+
+
+def _resolve_basins(spec: BasinsJobSpec, settings: Settings) -> dict:
+    from solver.errors import DomainError
+    from solver.simulate import CAPS, basins
+
+    from ..errors import RequestDomainError, domain_detail
+    from ..schemas import to_solver_model
+
+    grid = spec.n_phi * spec.n_psi
+    if grid > CAPS["grid"]:
+        raise _bad(("n_phi",), grid, f"n_phi * n_psi must be <= {CAPS['grid']}", 413)
+    revs = spec.periods + spec.transient_periods
+    if revs > CAPS["basin_revolutions"]:
+        raise _bad(("periods",), revs, "periods + transient_periods must be <= "
+                                       f"{CAPS['basin_revolutions']}")
+    if grid * revs > CAPS["basin_work"]:
+        raise _bad(("n_phi",), grid * revs, f"n_phi * n_psi * revolutions must be <= "
+                                            f"{CAPS['basin_work']:.0e}", 413)
+    out = spec.model_dump()
+    try:
+        m = to_solver_model(spec)
+        # one start over one revolution checks the ranges and the model with the solver's rules
+        basins(m, spec.phi_range, spec.psi_range, n_phi=1, n_psi=1, periods=1,
+               transient_periods=0, z=spec.z, restitution=spec.restitution)
+    except RequestDomainError as exc:
+        raise SpecError(422, [domain_detail(exc)]) from None
+    except DomainError as exc:
+        loc = (exc.quantity,) if exc.quantity in out else ("model" if spec.model else "design",)
+        raise _bad(loc, exc.value, f"{exc.quantity} {exc.rule}") from None
+    out["model_used"] = m.as_dict()
+    out["analysis"] = "basins"
+    out["chunk_size"] = spec.chunk_size or 1
+    out["total"] = spec.n_psi
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# Sweep samples
+
+
+def _axis_grid(ax: dict) -> np.ndarray:
+    if "values" in ax:
+        return np.asarray(ax["values"], dtype=float)
+    if ax.get("scale") == "log":
+        return np.geomspace(ax["start"], ax["stop"], ax["num"])
+    return np.linspace(ax["start"], ax["stop"], ax["num"])
+
+
+def grid_values(spec: dict) -> dict[str, np.ndarray]:
+    """The values of every grid axis, in axis order."""
+    return {f: _axis_grid(ax) for f, ax in spec["axes"].items()}
+
+
+def unit_samples(sampling: str, n: int, d: int, seed: int) -> np.ndarray:
+    """n points in [0, 1)^d: plain random, Latin hypercube or scrambled Sobol."""
+    if sampling == "random":
+        return np.random.default_rng(seed).random((n, d))
+    if sampling == "lhs":
+        return qmc.LatinHypercube(d, rng=seed).random(n)
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=_SOBOL_WARNING)
+        return qmc.Sobol(d, scramble=True, rng=seed).random(n)
+
+
+def _map_unit(ax: dict, u: np.ndarray) -> np.ndarray:
+    if "values" in ax:
+        vals = np.asarray(ax["values"], dtype=float)
+        return vals[np.minimum((u * vals.size).astype(np.int64), vals.size - 1)]
+    lo, hi = ax["start"], ax["stop"]
+    if ax.get("scale") == "log":
+        return 10.0 ** (np.log10(lo) + u * (np.log10(hi) - np.log10(lo)))
+    return lo + u * (hi - lo)
+
+
+def sweep_points(spec: dict, start: int = 0, count: int | None = None) -> dict[str, np.ndarray]:
+    """Swept values of samples ``start .. start + count`` (all by default), one array per axis.
+
+    Grid order: axis order as given, the last axis fastest (numpy C order).
+    """
+    total = spec["total"]
+    count = total - start if count is None else count
+    axes = spec["axes"]
+    if spec["sampling"] == "grid":
+        vals = grid_values(spec)
+        idx = np.unravel_index(np.arange(start, start + count), [v.size for v in vals.values()])
+        return {f: v[i] for (f, v), i in zip(vals.items(), idx)}
+    u = unit_samples(spec["sampling"], total, len(axes), spec["seed"])[start:start + count]
+    return {f: _map_unit(ax, u[:, k]) for k, (f, ax) in enumerate(axes.items())}

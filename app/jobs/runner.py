@@ -1,0 +1,252 @@
+"""The background runner: a thread in the server process that feeds chunks to the executor.
+
+One runner per job store: the process holding an exclusive ``flock`` on ``<db_path>.runner``
+runs the jobs (other server processes on the same store only answer requests, and take over
+when the runner's process dies: the kernel drops its lock at once, even on kill -9). On start
+the runner picks up every job left ``running`` (a crash) and runs only its missing chunks.
+
+Loop: promote queued jobs while fewer than ``jobs_max_running`` run; keep up to the executor's
+capacity of chunks in flight, round robin over the running jobs; store each finished chunk
+with its progress in one transaction; drop jobs that were cancelled (their chunks in flight
+are discarded when they come back: work stops at the next chunk); purge expired jobs.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import logging
+import os
+import queue
+import threading
+import time
+import traceback
+from collections import deque
+from concurrent.futures import Future
+from concurrent.futures.process import BrokenProcessPool
+
+import numpy as np
+
+from ..settings import Settings
+from . import plan, work
+from .executors import make_executor
+from .store import JobStore
+
+log = logging.getLogger("gear_rattle.jobs")
+
+#: Attempts of one chunk when its worker process dies (the pool is rebuilt in between).
+CHUNK_ATTEMPTS = 2
+
+
+class _Job:
+    """A running job as the runner sees it."""
+
+    def __init__(self, store: JobStore, job_id: str) -> None:
+        self.id = job_id
+        self.spec = store.spec(job_id)
+        self.bounds = plan.chunk_bounds(self.spec["total"], self.spec["chunk_size"])
+        done = store.done_chunks(job_id)
+        self.pending = deque(i for i in range(len(self.bounds)) if i not in done)
+        self.inflight: set[Future] = set()
+        self.attempts: dict[int, int] = {}
+        self._points = None
+        self._psis = None
+
+    def task(self, idx: int, settings: Settings):
+        """(function, args) of chunk ``idx``."""
+        start, count = self.bounds[idx]
+        s = self.spec
+        if s["kind"] == "batch":
+            return work.batch_chunk, (s["analysis"], s["items"][start:start + count], settings)
+        if s["kind"] == "sweep":
+            if s["sampling"] == "grid":
+                inputs = plan.sweep_points(s, start, count)
+            else:  # the whole sample set once (LHS and Sobol are not chunk-separable)
+                if self._points is None:
+                    self._points = plan.sweep_points(s)
+                inputs = {f: v[start:start + count] for f, v in self._points.items()}
+            return work.sweep_chunk, (s["analysis"], s["group"], s["base"], s["options"],
+                                      s["outputs"], inputs, start, settings)
+        if self._psis is None:
+            self._psis = basin_psis(s)
+        return work.basins_chunk, (s["model_used"], s, self._psis[start:start + count].tolist(),
+                                   start)
+
+
+def basin_psis(spec: dict) -> np.ndarray:
+    """Initial Psi of every row of a basins job (the grid of :func:`solver.simulate.basins`)."""
+    from solver.model import Model
+    from solver.simulate_system import ShaftSystem
+
+    rng = spec["psi_range"]
+    if rng is None:
+        vr = ShaftSystem.from_model(Model(**spec["model_used"])).reference_velocity
+        rng = (-4 * vr, 4 * vr)
+    return np.linspace(float(rng[0]), float(rng[1]), spec["n_psi"])
+
+
+class Runner:
+    """Runs the jobs of one store in a background thread."""
+
+    def __init__(self, store: JobStore, settings: Settings) -> None:
+        self.store = store
+        self.settings = settings
+        self._stop = threading.Event()
+        self._done: queue.Queue = queue.Queue()
+        self._thread = threading.Thread(target=self._main, name="gear-rattle-jobs", daemon=True)
+        self._executor = None
+        self._jobs: dict[str, _Job] = {}
+        self._futures: dict[Future, tuple[str, int]] = {}
+        self._lock_file = None
+        self.holds_lock = False
+
+    # ---------------------------------------------------------------------------------------
+    def start(self) -> None:
+        self._thread.start()
+
+    def stop(self, timeout: float = 10.0) -> None:
+        self._stop.set()
+        self._done.put(None)
+        self._thread.join(timeout)
+        for fut in list(self._futures):
+            self._cancel(fut)
+        if self._executor is not None:
+            self._executor.close()
+        if self._lock_file is not None:
+            self._lock_file.close()
+
+    def notify(self) -> None:
+        """A job was submitted or cancelled: look now rather than at the next poll."""
+        self._done.put(None)
+
+    # ---------------------------------------------------------------------------------------
+    def _acquire(self) -> bool:
+        if self._lock_file is None:
+            self._lock_file = open(self.store.path + ".runner", "a+")
+        try:
+            fcntl.flock(self._lock_file.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            return False
+        return True
+
+    def _main(self) -> None:
+        while not self._stop.is_set() and not self._acquire():
+            self._stop.wait(1.0)
+        if self._stop.is_set():
+            return
+        self.holds_lock = True
+        log.info("job runner started on %s (pid %d)", self.store.path, os.getpid())
+        last_purge = 0.0
+        retention = self.settings.jobs_retention_days * 86400.0
+        purge_every = min(60.0, max(0.2, retention / 4))
+        while not self._stop.is_set():
+            try:
+                now = time.time()
+                if now - last_purge >= purge_every:
+                    self.store.purge(now - retention)
+                    last_purge = now
+                self._activate()
+                self._drop_cancelled()
+                self._submit()
+                self._drain(0.2)
+            except Exception:  # noqa: BLE001 - the runner must survive a bad job or a busy DB
+                log.exception("job runner iteration failed")
+                self._stop.wait(0.5)
+
+    def _activate(self) -> None:
+        running = sum(1 for _ in self._jobs)
+        for row in self.store.unfinished():
+            if row["id"] in self._jobs:
+                continue
+            if row["status"] == "queued" and running >= self.settings.jobs_max_running:
+                continue
+            if self.store.start(row["id"]):
+                self._jobs[row["id"]] = _Job(self.store, row["id"])
+                running += 1
+
+    def _drop_cancelled(self) -> None:
+        statuses = self.store.statuses(list(self._jobs))
+        for job_id in list(self._jobs):
+            if statuses.get(job_id) != "running":
+                self._drop(job_id)
+
+    def _drop(self, job_id: str) -> None:
+        job = self._jobs.pop(job_id, None)
+        if job is not None:
+            for fut in list(job.inflight):
+                self._cancel(fut)
+
+    def _cancel(self, fut: Future) -> None:
+        if self._executor is not None:
+            self._executor.cancel(fut)
+
+    def _submit(self) -> None:
+        if not any(j.pending for j in self._jobs.values()):
+            return
+        if self._executor is None:
+            self._executor = make_executor(self.settings)
+        cap = self._executor.capacity
+        while len(self._futures) < cap:
+            progressed = False
+            for job in list(self._jobs.values()):  # round robin: one chunk per job per pass
+                if len(self._futures) >= cap or not job.pending:
+                    continue
+                idx = job.pending.popleft()
+                try:
+                    fn, args = job.task(idx, self.settings)
+                    fut = self._executor.submit(fn, *args)
+                except BrokenProcessPool:
+                    job.pending.appendleft(idx)
+                    self._executor.reset()
+                    return
+                except Exception as exc:  # noqa: BLE001 - a bad spec fails its job only
+                    self._fail(job.id, exc)
+                    continue
+                job.inflight.add(fut)
+                self._futures[fut] = (job.id, idx)
+                fut.add_done_callback(self._done.put)
+                progressed = True
+            if not progressed:
+                return
+
+    def _drain(self, timeout: float) -> None:
+        try:
+            item = self._done.get(timeout=timeout)
+        except queue.Empty:
+            return
+        while True:
+            if item is not None:  # None: a wake-up from notify() or stop()
+                self._finish(item)
+            try:
+                item = self._done.get_nowait()
+            except queue.Empty:
+                return
+
+    def _finish(self, fut: Future) -> None:
+        job_id, idx = self._futures.pop(fut, (None, None))
+        job = self._jobs.get(job_id)
+        if job is None:
+            return  # cancelled or failed meanwhile: the result is discarded
+        job.inflight.discard(fut)
+        if fut.cancelled():
+            job.pending.appendleft(idx)
+            return
+        exc = fut.exception()
+        if exc is not None:
+            if isinstance(exc, BrokenProcessPool) and job.attempts.get(idx, 0) + 1 < CHUNK_ATTEMPTS:
+                job.attempts[idx] = job.attempts.get(idx, 0) + 1
+                job.pending.appendleft(idx)
+                self._executor.reset()
+                return
+            self._fail(job_id, exc)
+            return
+        data, count, failed = fut.result()
+        start, n = job.bounds[idx]
+        status = self.store.finish_chunk(job_id, idx, start, n, data, failed)
+        if status != "running":
+            self._drop(job_id)
+
+    def _fail(self, job_id: str, exc: BaseException) -> None:
+        log.error("job %s failed: %s", job_id,
+                  "".join(traceback.format_exception(type(exc), exc, exc.__traceback__)))
+        self.store.fail(job_id, f"{type(exc).__name__}: {exc}")
+        self._drop(job_id)

@@ -1,0 +1,143 @@
+"""What the /v1/jobs routes do: submit, look up, page and stream results, summarise, cancel.
+
+One :class:`Jobs` per app (``app.state.jobs``), created on the first jobs request or at
+startup when the store already exists (so that jobs left unfinished by a crash resume at
+once); the runner thread stops with the app.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+from typing import Iterator
+
+import orjson
+
+from ..settings import Settings
+from . import plan, work
+from .runner import Runner
+from .store import FINISHED, JobStore
+
+_create_lock = threading.Lock()
+
+
+class Jobs:
+    """The job store and its runner for one app."""
+
+    def __init__(self, settings: Settings) -> None:
+        self.settings = settings
+        self.store = JobStore(settings.db_path)
+        self.runner = Runner(self.store, settings)
+        self.runner.start()
+
+    def close(self) -> None:
+        self.runner.stop()
+        self.store.close()
+
+
+def jobs_of(app, create: bool = True) -> Jobs | None:
+    """The app's :class:`Jobs`, created on first use."""
+    jobs = getattr(app.state, "jobs", None)
+    if jobs is None and create:
+        with _create_lock:
+            jobs = getattr(app.state, "jobs", None)
+            if jobs is None:
+                jobs = app.state.jobs = Jobs(app.state.settings)
+    return jobs
+
+
+def start_if_store_exists(app) -> None:
+    """App startup: resume unfinished jobs when there is a store to resume from."""
+    if os.path.exists(app.state.settings.db_path):
+        jobs_of(app)
+
+
+def stop(app) -> None:
+    jobs = getattr(app.state, "jobs", None)
+    if jobs is not None:
+        jobs.close()
+        app.state.jobs = None
+
+
+# --------------------------------------------------------------------------------------------
+# Shaping
+
+
+def job_out(row: dict, settings: Settings) -> dict:
+    """A stored job row as the JobOut body."""
+    done, total = row["done"], row["total"]
+    status = row["status"]
+    eta = None
+    if status == "done":
+        eta = 0.0
+    elif status == "running" and row["run_started_at"] and done > row["run_done0"]:
+        rate = (done - row["run_done0"]) / max(time.time() - row["run_started_at"], 1e-9)
+        eta = (total - done) / rate
+    finished = row["finished_at"]
+    return {
+        "id": row["id"], "kind": row["kind"], "analysis": row["analysis"], "status": status,
+        "progress": {"done": done, "total": total, "chunks_done": row["chunks_done"],
+                     "chunks_total": row["chunks_total"],
+                     "fraction": done / total if total else 1.0, "eta_seconds": eta},
+        "failed_items": row["failed_items"], "error": row["error"],
+        "created_at": row["created_at"], "started_at": row["started_at"],
+        "finished_at": finished,
+        "expires_at": None if finished is None else
+        finished + settings.jobs_retention_days * 86400.0,
+        "seed": row["seed"], "results_url": f"/v1/jobs/{row['id']}/results",
+    }
+
+
+def submit(jobs: Jobs, owner: str, spec, idempotency_key: str | None) -> tuple[dict, bool]:
+    """Resolve and store a spec (raises :class:`plan.SpecError`); (job row, created)."""
+    s = jobs.settings
+    resolved = plan.resolve(spec, s)
+    if jobs.store.count_unfinished(owner) >= s.jobs_max_queued:
+        raise plan.SpecError(429, [plan.detail(
+            "too_many_jobs", ["body"], s.jobs_max_queued,
+            f"at most {s.jobs_max_queued} unfinished jobs per API key "
+            "(GEAR_RATTLE_JOBS_MAX_QUEUED); wait for one to finish or cancel one")])
+    n_chunks = len(plan.chunk_bounds(resolved["total"], resolved["chunk_size"]))
+    job_id, created = jobs.store.create(owner, resolved, n_chunks, idempotency_key)
+    jobs.runner.notify()
+    return jobs.store.get(job_id), created
+
+
+def _contiguous(index: list[tuple[int, int, int]]) -> tuple[list[tuple[int, int, int]], int]:
+    """The stored chunks that form a gap-free prefix from item 0, and its length."""
+    out, end = [], 0
+    for idx, start, count in index:
+        if start != end:
+            break
+        out.append((idx, start, count))
+        end = start + count
+    return out, end
+
+
+def results_page(jobs: Jobs, row: dict, offset: int, limit: int) -> dict:
+    index, available = _contiguous(jobs.store.chunk_index(row["id"]))
+    results: list[dict] = []
+    stop = min(offset + limit, available)
+    for idx, start, count in index:
+        if start + count <= offset or start >= stop:
+            continue
+        rows = work.rows_of(jobs.store.chunk_data(row["id"], idx))
+        results += rows[max(offset - start, 0):stop - start]
+    nxt = stop if stop < available or (stop < row["total"] and row["status"] not in FINISHED) \
+        else None
+    return {"id": row["id"], "status": row["status"], "offset": offset, "limit": limit,
+            "count": len(results), "available": available, "total": row["total"],
+            "next_offset": nxt, "results": results}
+
+
+def results_ndjson(jobs: Jobs, row: dict, offset: int, limit: int | None) -> Iterator[bytes]:
+    """One JSON line per result, from ``offset`` (the finished prefix; one chunk in memory)."""
+    index, available = _contiguous(jobs.store.chunk_index(row["id"]))
+    stop = available if limit is None else min(offset + limit, available)
+    for idx, start, count in index:
+        if start + count <= offset or start >= stop:
+            continue
+        rows = work.rows_of(jobs.store.chunk_data(row["id"], idx))
+        rows = rows[max(offset - start, 0):stop - start]
+        yield b"".join(orjson.dumps(r) + b"\n" for r in rows)

@@ -1,0 +1,249 @@
+"""The job store: SQLite (stdlib sqlite3) in WAL mode at ``settings.db_path``.
+
+Two tables: ``jobs`` (spec, status, progress, owner, times) and ``chunks`` (one row per finished
+chunk: its results as JSON bytes). A chunk's results and the job's progress are written in one
+transaction (:meth:`JobStore.finish_chunk`), so after a crash (kill -9) the store holds exactly
+the chunks that finished, and a resumed job runs only the missing ones: no item is lost or
+duplicated. ``synchronous=NORMAL`` in WAL mode keeps every committed transaction across a
+crash of the process (only an OS crash or power loss can drop the last ones).
+
+Each thread uses its own connection; SQLite serialises the writers.
+"""
+
+from __future__ import annotations
+
+import sqlite3
+import threading
+import time
+import uuid
+from typing import Any, Iterator
+
+import orjson
+
+_SCHEMA = """
+CREATE TABLE IF NOT EXISTS jobs (
+    id TEXT PRIMARY KEY,
+    owner TEXT NOT NULL,
+    kind TEXT NOT NULL,
+    analysis TEXT NOT NULL,
+    spec BLOB NOT NULL,
+    status TEXT NOT NULL,
+    total INTEGER NOT NULL,
+    done INTEGER NOT NULL DEFAULT 0,
+    chunks_total INTEGER NOT NULL,
+    chunks_done INTEGER NOT NULL DEFAULT 0,
+    failed_items INTEGER NOT NULL DEFAULT 0,
+    error TEXT,
+    created_at REAL NOT NULL,
+    started_at REAL,
+    finished_at REAL,
+    run_started_at REAL,
+    run_done0 INTEGER NOT NULL DEFAULT 0,
+    seed INTEGER,
+    idempotency_key TEXT
+);
+CREATE UNIQUE INDEX IF NOT EXISTS jobs_idempotency ON jobs (owner, idempotency_key);
+CREATE INDEX IF NOT EXISTS jobs_status ON jobs (status, created_at);
+CREATE INDEX IF NOT EXISTS jobs_owner ON jobs (owner, created_at);
+CREATE TABLE IF NOT EXISTS chunks (
+    job_id TEXT NOT NULL,
+    idx INTEGER NOT NULL,
+    start INTEGER NOT NULL,
+    count INTEGER NOT NULL,
+    data BLOB NOT NULL,
+    PRIMARY KEY (job_id, idx)
+);
+"""
+
+UNFINISHED = ("queued", "running")
+FINISHED = ("done", "failed", "cancelled")
+_COLUMNS = ("id", "owner", "kind", "analysis", "status", "total", "done", "chunks_total",
+            "chunks_done", "failed_items", "error", "created_at", "started_at", "finished_at",
+            "run_started_at", "run_done0", "seed")
+
+
+class JobStore:
+    """Jobs and their chunked results in one SQLite file."""
+
+    def __init__(self, path: str) -> None:
+        self.path = path
+        self._local = threading.local()
+        self._db().executescript(_SCHEMA)
+
+    def _db(self) -> sqlite3.Connection:
+        db = getattr(self._local, "db", None)
+        if db is None:
+            db = sqlite3.connect(self.path, timeout=60, isolation_level=None,
+                                 check_same_thread=False)
+            db.execute("PRAGMA journal_mode=WAL")
+            db.execute("PRAGMA synchronous=NORMAL")
+            db.row_factory = sqlite3.Row
+            self._local.db = db
+        return db
+
+    class _Tx:
+        def __init__(self, db: sqlite3.Connection):
+            self.db = db
+
+        def __enter__(self) -> sqlite3.Connection:
+            self.db.execute("BEGIN IMMEDIATE")
+            return self.db
+
+        def __exit__(self, exc_type, exc, tb) -> None:
+            self.db.execute("COMMIT" if exc_type is None else "ROLLBACK")
+
+    def _tx(self) -> "JobStore._Tx":
+        return JobStore._Tx(self._db())
+
+    # ----------------------------------------------------------------------------------------
+    # jobs
+
+    def create(self, owner: str, spec: dict, chunks_total: int,
+               idempotency_key: str | None = None) -> tuple[str, bool]:
+        """(job id, created): an ``idempotency_key`` already used by ``owner`` gives that job."""
+        job_id = "j_" + uuid.uuid4().hex[:16]
+        with self._tx() as db:
+            if idempotency_key is not None:
+                row = db.execute("SELECT id FROM jobs WHERE owner = ? AND idempotency_key = ?",
+                                 (owner, idempotency_key)).fetchone()
+                if row is not None:
+                    return row[0], False
+            db.execute("INSERT INTO jobs (id, owner, kind, analysis, spec, status, total, "
+                       "chunks_total, created_at, seed, idempotency_key) "
+                       "VALUES (?, ?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?)",
+                       (job_id, owner, spec["kind"], spec["analysis"], orjson.dumps(spec),
+                        spec["total"], chunks_total, time.time(), spec.get("seed"),
+                        idempotency_key))
+        return job_id, True
+
+    def get(self, job_id: str, owner: str | None = None) -> dict | None:
+        q = f"SELECT {', '.join(_COLUMNS)} FROM jobs WHERE id = ?"
+        args: tuple = (job_id,)
+        if owner is not None:
+            q += " AND owner = ?"
+            args += (owner,)
+        row = self._db().execute(q, args).fetchone()
+        return dict(row) if row else None
+
+    def spec(self, job_id: str) -> dict:
+        row = self._db().execute("SELECT spec FROM jobs WHERE id = ?", (job_id,)).fetchone()
+        return orjson.loads(row[0])
+
+    def list(self, owner: str | None = None, status: str | None = None, limit: int = 100,
+             offset: int = 0) -> list[dict]:
+        q, args = f"SELECT {', '.join(_COLUMNS)} FROM jobs WHERE 1 = 1", []
+        if owner is not None:
+            q += " AND owner = ?"
+            args.append(owner)
+        if status is not None:
+            q += " AND status = ?"
+            args.append(status)
+        q += " ORDER BY created_at DESC, id LIMIT ? OFFSET ?"
+        return [dict(r) for r in self._db().execute(q, (*args, limit, offset))]
+
+    def count_unfinished(self, owner: str) -> int:
+        return self._db().execute("SELECT COUNT(*) FROM jobs WHERE owner = ? AND status IN "
+                                  "('queued', 'running')", (owner,)).fetchone()[0]
+
+    def statuses(self, ids: list[str]) -> dict[str, str]:
+        if not ids:
+            return {}
+        q = f"SELECT id, status FROM jobs WHERE id IN ({', '.join('?' * len(ids))})"
+        return {r[0]: r[1] for r in self._db().execute(q, ids)}
+
+    def unfinished(self) -> list[dict]:
+        """Queued and running jobs, oldest first (running first)."""
+        return [dict(r) for r in self._db().execute(
+            f"SELECT {', '.join(_COLUMNS)} FROM jobs WHERE status IN ('queued', 'running') "
+            "ORDER BY status = 'queued', created_at, id")]
+
+    def start(self, job_id: str) -> bool:
+        """queued/running -> running for this run (the ETA counts from here)."""
+        now = time.time()
+        with self._tx() as db:
+            cur = db.execute("UPDATE jobs SET status = 'running', started_at = COALESCE("
+                             "started_at, ?), run_started_at = ?, run_done0 = done WHERE id = ? "
+                             "AND status IN ('queued', 'running')", (now, now, job_id))
+            return cur.rowcount == 1
+
+    def cancel(self, job_id: str) -> bool:
+        with self._tx() as db:
+            cur = db.execute("UPDATE jobs SET status = 'cancelled', finished_at = ? WHERE id = ? "
+                             "AND status IN ('queued', 'running')", (time.time(), job_id))
+            return cur.rowcount == 1
+
+    def fail(self, job_id: str, error: str) -> None:
+        with self._tx() as db:
+            db.execute("UPDATE jobs SET status = 'failed', error = ?, finished_at = ? WHERE id = ? "
+                       "AND status IN ('queued', 'running')", (error[:2000], time.time(), job_id))
+
+    def delete(self, job_id: str) -> None:
+        with self._tx() as db:
+            db.execute("DELETE FROM chunks WHERE job_id = ?", (job_id,))
+            db.execute("DELETE FROM jobs WHERE id = ?", (job_id,))
+
+    def purge(self, older_than: float) -> int:
+        """Delete finished jobs that ended before ``older_than`` [s since epoch]."""
+        with self._tx() as db:
+            ids = [r[0] for r in db.execute(
+                "SELECT id FROM jobs WHERE status IN ('done', 'failed', 'cancelled') AND "
+                "finished_at < ?", (older_than,))]
+            for job_id in ids:
+                db.execute("DELETE FROM chunks WHERE job_id = ?", (job_id,))
+                db.execute("DELETE FROM jobs WHERE id = ?", (job_id,))
+        return len(ids)
+
+    # ----------------------------------------------------------------------------------------
+    # chunks
+
+    def done_chunks(self, job_id: str) -> set[int]:
+        return {r[0] for r in self._db().execute("SELECT idx FROM chunks WHERE job_id = ?",
+                                                 (job_id,))}
+
+    def finish_chunk(self, job_id: str, idx: int, start: int, count: int, data: bytes,
+                     failed: int) -> str | None:
+        """Store one chunk and advance the progress in one transaction.
+
+        Returns the job's new status, or None when the job is no longer running (cancelled or
+        deleted meanwhile: nothing is written).
+        """
+        with self._tx() as db:
+            row = db.execute("SELECT status, chunks_done, chunks_total FROM jobs WHERE id = ?",
+                             (job_id,)).fetchone()
+            if row is None or row[0] != "running":
+                return None
+            cur = db.execute("INSERT OR IGNORE INTO chunks (job_id, idx, start, count, data) "
+                             "VALUES (?, ?, ?, ?, ?)", (job_id, idx, start, count, data))
+            if cur.rowcount == 0:  # already stored (cannot happen in one runner; stay exact)
+                return row[0]
+            done = row[1] + 1 == row[2]
+            db.execute("UPDATE jobs SET done = done + ?, chunks_done = chunks_done + 1, "
+                       "failed_items = failed_items + ?, status = ?, finished_at = ? WHERE id = ?",
+                       (count, failed, "done" if done else "running",
+                        time.time() if done else None, job_id))
+            return "done" if done else "running"
+
+    def chunk_index(self, job_id: str) -> list[tuple[int, int, int]]:
+        """(idx, start, count) of the stored chunks, in item order."""
+        return [tuple(r) for r in self._db().execute(
+            "SELECT idx, start, count FROM chunks WHERE job_id = ? ORDER BY start", (job_id,))]
+
+    def chunk_data(self, job_id: str, idx: int) -> bytes:
+        return self._db().execute("SELECT data FROM chunks WHERE job_id = ? AND idx = ?",
+                                  (job_id, idx)).fetchone()[0]
+
+    def iter_chunks(self, job_id: str) -> Iterator[tuple[int, int, bytes]]:
+        """(start, count, data) of the stored chunks in item order (one chunk in memory at a time)."""
+        for idx, start, count in self.chunk_index(job_id):
+            yield start, count, self.chunk_data(job_id, idx)
+
+    def close(self) -> None:
+        db = getattr(self._local, "db", None)
+        if db is not None:
+            db.close()
+            self._local.db = None
+
+
+def job_row_public(row: dict[str, Any]) -> dict[str, Any]:
+    """The stored row without its owner."""
+    return {k: v for k, v in row.items() if k != "owner"}
