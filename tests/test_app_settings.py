@@ -41,3 +41,13 @@ def test_cors_origins_are_honoured():
     assert r.headers["access-control-allow-origin"] == "https://cad.example"
     r = c.get("/healthz", headers={"Origin": "https://evil.example"})
     assert "access-control-allow-origin" not in r.headers
+
+
+def test_oversized_body_413_still_carries_cors_headers():
+    from fastapi.testclient import TestClient
+
+    c = TestClient(create_app(Settings(cors_origins=["https://cad.example"], max_body_bytes=1024)))
+    r = c.post("/v1/plc", content=b"{" + b" " * 2000 + b"}",
+               headers={"Origin": "https://cad.example", "content-type": "application/json"})
+    assert r.status_code == 413
+    assert r.headers["access-control-allow-origin"] == "https://cad.example"
