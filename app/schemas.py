@@ -380,10 +380,11 @@ class OrbitOut(BaseModel):
     multipliers: list[Multiplier] = Field(
         description="Floquet multipliers of the impact-to-impact map [-]; empty if not applicable."
     )
-    asymptotic: dict[str, float | bool | str | None] = Field(
+    asymptotic: dict[str, Any] = Field(
         default_factory=dict,
-        examples=[{"sigma_19": 0.5}],
-        description="The paper's asymptotic values ((19), (22)/(23)) beside the exact ones "
+        examples=[{"sigma_eq19": 0.50001, "admissible_eq22_23": True}],
+        description="The paper's asymptotic values ((19), (22)/(23)) beside the exact ones, keyed "
+        "by quantity and equation "
         "[units as the matching exact field].",
     )
 
