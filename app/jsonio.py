@@ -28,7 +28,10 @@ def loads(data: bytes | str) -> Any:
                 data = bytes(data).decode("utf-8")
             except UnicodeDecodeError as exc:
                 raise json.JSONDecodeError("body is not valid UTF-8", "", exc.start) from exc
-        return json.loads(data)
+        try:
+            return json.loads(data)
+        except RecursionError as exc:  # orjson stops at depth 1024, the stdlib at the C stack
+            raise json.JSONDecodeError("nesting too deep", "", 0) from exc
 
 
 def dumps(obj: Any, *, indent: bool = False) -> bytes:

@@ -35,6 +35,11 @@ def test_malformed_json_is_422(client, text):
     assert d["type"] == "json_invalid" and d["rule"].startswith("malformed JSON")
 
 
+def test_absurdly_deep_nesting_is_422(client):
+    d = _one(_post_raw(client, "/v1/plc", "[" * 100_000 + "]" * 100_000), "body")
+    assert d["type"] == "json_invalid"
+
+
 def test_invalid_utf8_is_422(client):
     assert _one(_post_raw(client, "/v1/plc", b'{"model": "\xff"}'), "body")["type"] == "json_invalid"
 
