@@ -14,6 +14,7 @@ import atexit
 import multiprocessing
 import os
 import threading
+import time
 from concurrent.futures import Future, ProcessPoolExecutor
 from typing import Any, Callable
 
@@ -23,13 +24,27 @@ _pools: dict[int, ProcessPoolExecutor] = {}
 _pools_lock = threading.Lock()
 
 
+def _exit_with_parent() -> None:
+    """Worker initializer: leave when the fork server (hence the server process) is gone, so
+    that a killed server (kill -9) leaves no idle workers behind."""
+    parent = os.getppid()
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(0)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
 def _shared_pool(workers: int) -> ProcessPoolExecutor:
     with _pools_lock:
         pool = _pools.get(workers)
         if pool is None:
             ctx = multiprocessing.get_context("forkserver")
             ctx.set_forkserver_preload(["app.jobs.work"])
-            pool = _pools[workers] = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+            pool = _pools[workers] = ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
+                                                          initializer=_exit_with_parent)
         return pool
 
 

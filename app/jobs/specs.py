@@ -209,7 +209,8 @@ class ResultsPage(BaseModel):
     count: int = _f("Items in this page [-].", 1000)
     available: int = _f("Items finished so far, contiguous from 0 [-].", 1000000)
     total: int = _f("Items in the job [-].", 1000000)
-    next_offset: int | None = _f("Offset of the next page; null when none is available yet.", 1000)
+    next_offset: int | None = _f("Offset of the next page [-]; null when none is available yet.",
+                                 1000)
     results: list[dict[str, Any]] = _f(
         "batch: each item's single-analysis response (or its `error`); sweep: {index, inputs "
         "(swept values, [unit of each field]), result (the response restricted to `outputs`)}; "
