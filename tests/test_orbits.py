@@ -463,3 +463,20 @@ def test_flight_extremes_do_not_depend_on_the_bracketing_grid():
     fin = np.isfinite(b.max_phi)
     np.testing.assert_array_equal(np.isfinite(a.max_phi), fin)
     np.testing.assert_allclose(a.max_phi[fin], b.max_phi[fin], rtol=0, atol=1e-15)
+
+
+def test_p111_search_finds_the_orbits_a_finer_search_finds():
+    """P(1,1,1) root finding (sign-change cells, then deflation around each root for its twin):
+    on 5 random models it finds every admissible orbit that a 2x finer grid finds."""
+    rng = np.random.default_rng(4)
+    missed = total = 0
+    for _ in range(5):
+        b = 10 ** rng.uniform(-3, -1.5)
+        mod = Model(10 ** rng.uniform(-4, -2), 1e3, b, b * 10 ** rng.uniform(-1.5, 0.3),
+                    rng.uniform(-0.5, 0.5), rng.uniform(-0.3, 0.3))
+        key = lambda o: (round(o["sigma_a"], 6), round(o["sigma_b"], 6))  # noqa: E731
+        found = {key(o) for o in orbits.p111_orbits(mod)}
+        ref = {key(o) for o in orbits.p111_orbits(mod, n_starts=128) if o["admissible"]}
+        total += len(ref)
+        missed += len(ref - found)
+    assert total >= 6 and missed == 0
