@@ -37,6 +37,9 @@ from .simulate_system import TWO_PI, ContactRegime, ShaftSystem
 __all__ = ["simulate", "basins", "SimulationResult", "Attractor", "Series", "BasinResult",
            "classify_impacts", "initial_state", "WallClockExceeded", "CAPS"]
 
+#: A basin start retires early once its impacts repeat to this fraction of period_tol.
+SETTLE_FRACTION = 1e-2
+
 #: Input caps (every request beyond them is a DomainError).
 CAPS = {
     "revolutions": 100_000,          # transient_periods + periods
@@ -378,23 +381,28 @@ class BasinResult:
 
 def _basin_chunk(args):
     sys, phis, psis, z, tau0, t_stat, t_end, r, stick_velocity, chatter_cap, tol, wall = args
+    # settled starts retire early (simulate_impact._retire_settled): same verdict, less work
     run = integrate_impact(sys, tau0, phis, psis, np.full(phis.shape, z), 0, t_end, t_stat,
                            restitution=r, stick_velocity=stick_velocity, chatter_cap=chatter_cap,
-                           ring=64, wall_seconds=wall)
+                           ring=64, wall_seconds=wall, settle_tol=SETTLE_FRACTION * tol,
+                           m_max=CAPS["m_max"])
     window = t_end - t_stat
     types = []
+    vmax = np.where(run.settled > 0, np.max(run.ring_v, axis=1), run.v_max)
     for i in range(phis.size):
         rt = run.ring_t[i]
-        keep = np.isfinite(rt) & (rt >= t_stat)
+        # a settled start is classified on its converged orbit, wherever it retired
+        keep = np.isfinite(rt) & ((rt >= t_stat) | (run.settled[i] > 0))
         plc = (run.final_mode[i] == STUCK_PLUS and run.stuck_since[i] <= t_stat and not run.chatter[i])
         n_win = int(run.n_plus[i] + run.n_minus[i])
         if plc and n_win == 0:
             types.append("PLC")
             continue
         per = None if run.chatter[i] else classify_impacts(rt[keep], run.ring_face[i][keep],
-                                                           run.ring_v[i][keep], t_end, window, tol)
+                                                           run.ring_v[i][keep], run.end_time[i],
+                                                           window, tol)
         types.append("other" if per is None else f"P({per[0]},{per[1]},{per[2]})")
-    return np.array(types, dtype=object), run.v_max, run.chatter
+    return np.array(types, dtype=object), vmax, run.chatter
 
 
 def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int = 100,
@@ -405,7 +413,9 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     """Classify the impacting model's attractor from a grid of initial (Phi, Psi) at tau0.
 
     All starts are propagated in lockstep with numpy (:func:`solver.simulate_impact.integrate_impact`);
-    ``workers`` > 1 splits the grid over that many processes.
+    ``workers`` > 1 splits the grid over that many processes. A start whose impact sequence has
+    converged (repeats over three periods to 1e-2 period_tol) retires early with that orbit's
+    class; stuck starts whose contact force can no longer change sign retire as PLC.
 
     Parameters
     ----------

@@ -11,6 +11,13 @@ and the kinetic energy lost is (1 - eta^2)(1 - r^2) Psi_pre^2 / 4 (derived: Carn
 the reduced inertia (1 - eta^2)/2 at relative speed Psi; see
 tests/test_simulate.py::test_impact_energy_loss_matches_formula).
 
+Events are located by a safe-step iteration that cannot step over a crossing: with a bound
+M >= |g''| on the exit function g (negative inside; g = +-Phi - beta in flight, g = -side F while
+stuck), Taylor's theorem gives g(s + x) <= g + g' x + M x^2 / 2, so the step to the first zero of
+that parabola contains no crossing, simple or double (grazing). Far from a face the steps are
+long; near a transversal crossing they converge to it quadratically from below, and the event is
+taken when the step falls below 1e-13 revolutions.
+
 Sticking. With r < 1, and with r = 1 under damping, impacts can accumulate at a face (chatter).
 An impact slower than ``stick_velocity`` (default: the speed omega_c * mean_gap below which a
 mesh of the model's kappa, rebounding with amplitude v / omega_c, cannot open its static
@@ -31,7 +38,6 @@ reached while the force would pull the teeth apart, the start is stopped and fla
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass
 
@@ -41,7 +47,8 @@ from .simulate_finite import ROOT_TOL, WallClockExceeded
 from .simulate_system import OMEGA, TWO_PI, ShaftSystem
 
 FLIGHT, STUCK_PLUS, STUCK_MINUS = 0, 1, -1
-SCAN_SAMPLES = 8
+#: longest step of the safe-step iteration [rev]; the curvature bounds hold over it
+STEP_MAX = 0.5
 
 
 def default_stick_velocity(sys: ShaftSystem) -> float:
@@ -68,6 +75,7 @@ class ImpactRun:
     end_time : time reached (t_end unless chatter)
     final_state : (Phi, Psi, Z) at end_time, shape (n_starts, 3)
     events : for a single start, list of (t, mode, Phi, u, v) after each event (else None)
+    settled : period m of a start stopped early as settled (``settle_tol``), else 0
     """
 
     ring_t: np.ndarray
@@ -85,6 +93,7 @@ class ImpactRun:
     end_time: np.ndarray
     final_state: np.ndarray
     events: list | None
+    settled: np.ndarray
 
 
 class _Coefs:
@@ -144,6 +153,33 @@ class _Coefs:
             dd = dd + np.real(1j * self.wn * self.U * en)
         return p, d, dd
 
+    def flight_curvature_bound(self, t0, cu, v0, s):
+        """M >= |Phi''| on [s, s + STEP_MAX] of a flight (derived from the free solution:
+        Phi'' = -a cu e^{-a s} + b v0 e^{-b s} + e'' + ripple; the decaying part is bounded by
+        its value at s plus its Lipschitz growth over the step)."""
+        ea, eb = np.exp(-self.a * s), np.exp(-self.b * s)
+        dec = np.abs(-self.a * cu * ea + self.b * v0 * eb)
+        lip = (self.a**2 * np.abs(cu) * ea + self.b**2 * np.abs(v0) * eb) * STEP_MAX
+        return dec + lip + TWO_PI**2 * self.eps + self.wn * abs(self.U) + 1e-300
+
+    def flight_third(self, t0, cu, v0, s):
+        """Third derivative of Phi in a flight at s, and M4 bounding the fourth for all later times (derived as above)."""
+        t = t0 + s
+        ph = TWO_PI * np.mod(t, 1.0)
+        ea, eb = np.exp(-self.a * s), np.exp(-self.b * s)
+        d3 = self.a**2 * cu * ea - self.b**2 * v0 * eb + TWO_PI**3 * self.eps * np.sin(ph)
+        if self.ripple:
+            d3 = d3 + np.real(-self.wn**2 * self.U * np.exp(1j * self.wn * np.mod(t, 1.0)))
+        m4 = (self.a**3 * np.abs(cu) + self.b**3 * np.abs(v0) + TWO_PI**4 * self.eps
+              + self.wn**3 * abs(self.U) + 1e-300)
+        return d3, m4
+
+    def stuck_curvature_bound(self, cz, s):
+        """M >= |F''| for all later times of a stuck phase (derived from the stuck solution)."""
+        d = self.sys.delta
+        return (OMEGA**2 * abs(self.Fw1) + self.wn**2 * abs(self.Fn1)
+                + d * d * np.abs(self.fz * cz) * np.exp(-d * s) + 1e-300)
+
     # ---- stuck -------------------------------------------------------------------------------
     def stuck_init(self, t0, z0):
         e, en = np.exp(1j * OMEGA * np.mod(t0, 1.0)), np.exp(1j * self.wn * np.mod(t0, 1.0))
@@ -170,27 +206,51 @@ class _Coefs:
         return np.real(self.W * np.exp(1j * OMEGA * np.mod(t, 1.0)))
 
 
-def _first_brackets(g, dg, sf):
-    """Per row: index k of the first interval (k-1, k] with a crossing of g, and whether it
-    came from the grazing guard (needs refinement). k = 0 means none."""
-    pos = g[:, 1:] > 0.0
-    has = pos.any(axis=1)
-    k_cross = np.where(has, pos.argmax(axis=1) + 1, 0)
-    d0, d1 = dg[:, :-1], dg[:, 1:]
-    h = np.diff(sf, axis=1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        peak = g[:, :-1] + 0.5 * d0 * (h * d0 / (d0 - d1))
-    guard = (d0 > 0.0) & (d1 < 0.0) & (peak > -(d0 - d1) * h)
-    gh = guard.any(axis=1)
-    k_guard = np.where(gh, guard.argmax(axis=1) + 1, 0)
-    use_guard = gh & ((k_cross == 0) | (k_guard < k_cross))
-    return k_cross, k_guard, use_guard
+def _retire_settled(active, settled, n_imp, ring_t, ring_face, ring_v, t_org, t_stat, ring,
+                    tol, m_max, end_time):
+    """Stop the active starts whose last impacts repeat with a period m <= m_max: for N impacts
+    per period, the last 3 N impacts each recur m revolutions after the one N before (times to
+    tol, same face, speeds to tol relative). Used with tol well below the classification
+    tolerance, so that only converged orbits retire (possibly during the transient): a stable
+    orbit only gets closer, so its classification cannot change."""
+    cand = np.flatnonzero(active & (n_imp >= 8))
+    if cand.size == 0:
+        return
+    k = n_imp[cand]
+    pos = lambda back: (k - back) % ring  # noqa: E731
+    for m in range(1, m_max + 1):
+        for nper in range(1, min(ring // 4, 16) + 1):
+            ok = (k >= 4 * nper) & (settled[cand] == 0) & active[cand]
+            if not ok.any():
+                continue
+            for j in range(1, 3 * nper + 1):
+                a, b = pos(j), pos(j + nper)
+                ta, tb = ring_t[cand, a], ring_t[cand, b]
+                ok &= (np.abs(ta - tb - m) < tol) & (ring_face[cand, a] == ring_face[cand, b])
+                ok &= np.abs(ring_v[cand, a] - ring_v[cand, b]) < tol * np.maximum(ring_v[cand, a], 1e-300)
+                if not ok.any():
+                    break
+            rows = cand[ok]
+            settled[rows] = m
+            active[rows] = False
+            end_time[rows] = t_org[rows]
+
+
+def _safe_step(g, d, m):
+    """Largest x >= 0 with g + d x + m x^2 / 2 <= 0 (g <= 0 up to rounding, m > 0), evaluated
+    without cancellation; 0 when g is at 0 and rising, inf when g = -inf (no such exit)."""
+    g = np.minimum(g, 0.0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        sq = np.sqrt(d * d - 2.0 * m * g)
+        x = np.where(d < 0, (sq - d) / m, -2.0 * g / (d + sq))
+    return np.where(np.isnan(x), np.inf, x)
 
 
 def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: float,
                      t_stat: float, restitution: float = 1.0, stick_velocity: float | None = None,
                      chatter_cap: int = 200, ring: int = 64, record_events: bool = False,
-                     max_events: int = 10**6, wall_seconds: float = 60.0) -> ImpactRun:
+                     max_events: int = 10**6, wall_seconds: float = 60.0,
+                     settle_tol: float | None = None, m_max: int = 8) -> ImpactRun:
     """Integrate the impacting model for an array of starts (Phi0, Psi0, Z0) at t0, to t_end.
 
     Parameters
@@ -206,12 +266,14 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
     record_events : keep the full event list (single start only; for the series)
     max_events : cap on recorded events (single start)
     wall_seconds : wall-clock budget, beyond it :class:`WallClockExceeded`
+    settle_tol : if given, a start stops once its last impacts repeat with a period m <= m_max
+        to settle_tol (``_retire_settled``); its ring then holds the settled orbit and its
+        window statistics are incomplete
     """
     clock = time.monotonic()
     c = _Coefs(sys)
     beta, eta, r = sys.beta, sys.eta, float(restitution)
     v_stick = default_stick_velocity(sys) if stick_velocity is None else float(stick_velocity)
-    h = min(1.0, TWO_PI / (sys.ripple_omega if sys.gamma else TWO_PI)) / 16.0
     phi0, psi0, z0 = (np.atleast_1d(np.asarray(x, float)).ravel() for x in (phi0, psi0, z0))
     n = phi0.size
     t_org = np.full(n, float(t0))
@@ -233,24 +295,13 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
     rev_index = np.full(n, -1, np.int64)
     rev_count = np.zeros(n, int)
     stuck_since = np.where(mode != 0, float(t0), np.nan)
+    mode_sep = np.zeros(n, int)          # face each flight separated from (for its first step)
+    ev_rev = np.full(n, -1, np.int64)    # events (impacts and separations) per revolution:
+    ev_count = np.zeros(n, int)          # a guard against any Zeno-like accumulation
     events = [(float(t0), int(mode[0]), float(phi_o[0]), float(u_o[0]), float(v_o[0]))] if record_events else None
-    ks = h * np.arange(1, SCAN_SAMPLES + 1)
-
-    def lo_values(idx):
-        """Exit functions and slopes at s_scan for the starts idx: rows (g_plus, g_minus) or (g,)."""
-        s = s_scan[idx]
-        fl = mode[idx] == FLIGHT
-        g1, g2, d1 = np.zeros(idx.size), np.full(idx.size, -1.0), np.zeros(idx.size)
-        if fl.any():
-            i = idx[fl]
-            p, d, _, _ = c.flight(t_org[i], base[i], cu[i], v_o[i], s[fl])
-            g1[fl], g2[fl], d1[fl] = p - beta, -beta - p, d
-        if (~fl).any():
-            i = idx[~fl]
-            f, df, _ = c.stuck(t_org[i], cz[i], s[~fl])
-            sd = mode[i]
-            g1[~fl], d1[~fl] = -sd * f, -sd * df
-        return np.minimum(g1, 0.0), np.minimum(g2, 0.0), d1
+    settled = np.zeros(n, int)  # period m of a start retired as settled (0: not retired)
+    it = 0
+    fresh = np.zeros(n, bool)  # flights that left a stuck phase: g = g' = g'' = 0 at their origin
 
     def flight_time_add(i, s_end):
         lo = np.maximum(t_org[i], t_stat)
@@ -258,93 +309,76 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
         flight_time[i] += np.maximum(hi - lo, 0.0)
 
     while True:
+        if settle_tol is not None and (it := it + 1) % 64 == 0:
+            _retire_settled(active, settled, n_imp, ring_t, ring_face, ring_v, t_org, t_stat,
+                            ring, settle_tol, m_max, end_time)
         idx = np.flatnonzero(active)
         if idx.size == 0:
             break
         if time.monotonic() - clock > wall_seconds:
             raise WallClockExceeded(wall_seconds, float(np.min(t_org[idx])))
+        s = s_scan[idx]
         s_max = t_end - t_org[idx]
-        g1lo, g2lo, dlo = lo_values(idx)
-        ss = np.minimum(s_scan[idx, None] + ks[None, :], s_max[:, None])
-        sf = np.concatenate((s_scan[idx, None], ss), axis=1)
         fl = mode[idx] == FLIGHT
-        # exit functions on the samples: flight g+ = Phi - beta, g- = -beta - Phi; stuck g = -side F
-        G1 = np.empty_like(sf)
-        G2 = np.full_like(sf, -1.0)
-        D1 = np.empty_like(sf)
+        # exit functions g (negative inside), slopes, and a bound M >= |g''| on [s, s + STEP_MAX]
+        g1 = np.empty(idx.size)
+        g2 = np.full(idx.size, -np.inf)
+        d1 = np.empty(idx.size)
+        mb = np.empty(idx.size)
         if fl.any():
             i = idx[fl]
-            p, d, _, _ = c.flight(t_org[i, None], base[i, None], cu[i, None], v_o[i, None], ss[fl])
-            G1[fl, 1:], G2[fl, 1:], D1[fl, 1:] = p - beta, -beta - p, d
+            sf = s[fl]
+            p, d, _, _ = c.flight(t_org[i], base[i], cu[i], v_o[i], sf)
+            g1[fl], g2[fl], d1[fl] = p - beta, -beta - p, d
+            mb[fl] = c.flight_curvature_bound(t_org[i], cu[i], v_o[i], sf)
         if (~fl).any():
             i = idx[~fl]
-            f, df, _ = c.stuck(t_org[i, None], cz[i, None], ss[~fl])
-            sd = mode[i, None]
-            G1[~fl, 1:], D1[~fl, 1:] = -sd * f, -sd * df
-        G1[:, 0], G2[:, 0], D1[:, 0] = g1lo, g2lo, dlo
-        D2 = np.where(fl[:, None], -D1, 0.0)
-        kc1, kg1, ug1 = _first_brackets(G1, D1, sf)
-        kc2, kg2, ug2 = _first_brackets(G2, D2, sf)
-        # candidate brackets: (row, exit j, k, guarded)
-        found_s = np.full(idx.size, np.inf)
-        found_j = np.zeros(idx.size, int)
-        adv = ss[:, -1].copy()
-        for j, (kc, kg, ug) in enumerate(((kc1, kg1, ug1), (kc2, kg2, ug2))):
-            sg = 1.0 if j == 0 else -1.0
-            G, D = (G1, D1) if j == 0 else (G2, D2)
-            sign_rows = np.flatnonzero((kc > 0) & ~ug)
-            if sign_rows.size:
-                k = kc[sign_rows]
-                i = idx[sign_rows]
-                root = _vector_root(c, beta, mode[i], sg, t_org[i], base[i], cu[i], v_o[i], cz[i],
-                                    sf[sign_rows, k - 1], sf[sign_rows, k],
-                                    G[sign_rows, k - 1], G[sign_rows, k])
-                better = root < found_s[sign_rows]
-                found_s[sign_rows[better]] = root[better]
-                found_j[sign_rows[better]] = j
-            grows = np.flatnonzero(ug)
-            if grows.size:
-                # grazing guard: locate the interior maximum of g, then the crossing if it is >= 0
-                k = kg[grows]
-                i = idx[grows]
-                args = (c, beta, mode[i], sg, t_org[i], base[i], cu[i], v_o[i], cz[i])
-                a, b = sf[grows, k - 1], sf[grows, k]
-                s_pk = _vector_root(*args, a, b, -D[grows, k - 1], -D[grows, k], order=1)
-                g_pk = _exit_values(*args, s_pk, 0)[0]
-                hit = g_pk >= 0.0
-                miss = grows[~hit]
-                adv[miss] = np.minimum(adv[miss], b[~hit])
-                if hit.any():
-                    ih = i[hit]
-                    root = _vector_root(c, beta, mode[ih], sg, t_org[ih], base[ih], cu[ih], v_o[ih],
-                                        cz[ih], a[hit], s_pk[hit], np.minimum(G[grows[hit], k[hit] - 1], 0.0),
-                                        g_pk[hit])
-                    rows_h = grows[hit]
-                    better = root < found_s[rows_h]
-                    found_s[rows_h[better]] = root[better]
-                    found_j[rows_h[better]] = j
-        # an event beyond a partly checked stretch waits for the rescan
-        found_s[found_s > adv] = np.inf
-        # rows with no event: advance the scan, or finish at the horizon
-        none = ~np.isfinite(found_s)
-        if none.any():
-            rows = idx[none]
-            s_scan[rows] = adv[none]
-            done = s_scan[rows] >= s_max[none]
-            fin = rows[done]
-            flight_time_add(fin[mode[fin] == FLIGHT], s_scan[fin[mode[fin] == FLIGHT]])
-            active[fin] = False
-            # a stuck start whose force keeps its sign forever can stop scanning (module doc)
-            st = rows[~done & (mode[rows] != FLIGHT)]
+            f, df, _ = c.stuck(t_org[i], cz[i], s[~fl])
+            g1[~fl], d1[~fl] = -mode[i] * f, -mode[i] * df
+            mb[~fl] = c.stuck_curvature_bound(cz[i], s[~fl])
+        # the largest step over which the quadratic bound g + g' x + M x^2/2 stays <= 0: no
+        # crossing, simple or double (grazing), can lie inside it (derived: Taylor's theorem
+        # with |g''| <= M); near a crossing the steps converge to it quadratically from below
+        step1 = _safe_step(g1, d1, mb)
+        step2 = _safe_step(g2, -d1, mb)
+        step = np.minimum(np.minimum(step1, step2), STEP_MAX)
+        # a flight that has just left a stuck phase starts with g = g' = g'' = 0 (the contact
+        # force vanished): its first step comes from g <= g3 x^3/6 + M4 x^4/24 instead
+        fr = fresh[idx] & fl
+        if fr.any():
+            i = idx[fr]
+            d3, m4 = c.flight_third(t_org[i], cu[i], v_o[i], s[fr])
+            g3 = mode_sep[i] * d3
+            step[fr] = np.minimum(np.where(g3 < 0, -2.0 * g3 / m4, 0.0), STEP_MAX)
+            fresh[i] = False
+        hit = step < ROOT_TOL
+        s_new = s + step
+        over = ~hit & (s_new >= s_max)
+        if over.any():
+            rows = idx[over]
+            isf = mode[rows] == FLIGHT
+            flight_time_add(rows[isf], s_max[over][isf])
+            s_scan[rows] = s_max[over]
+            active[rows] = False
+        go = ~hit & ~over
+        if go.any():
+            s_scan[idx[go]] = s_new[go]
+            st = idx[go & ~fl]
             if st.size:
+                # a stuck start whose force keeps its sign forever can stop (module doc)
                 margin = mode[st] * c.F0 - c.Famp
                 trans = np.abs(c.fz * cz[st]) * np.exp(-sys.delta * s_scan[st])
                 forever = (margin > 0) & (trans < 0.5 * margin)
                 active[st[forever]] = False
-        ev = np.flatnonzero(~none)
+        ev = np.flatnonzero(hit)
         if ev.size == 0:
             continue
-        rows, s_ev = idx[ev], found_s[ev]
+        rows = idx[ev]
+        s_ev = s[ev] + step[ev]
+        found_j = np.where(step1[ev] <= step2[ev], 0, 1)
+        evc = np.floor(t_org[rows] + s_ev).astype(np.int64)
+        ev_count[rows] = np.where(evc == ev_rev[rows], ev_count[rows] + 1, 1)
+        ev_rev[rows] = evc
         t_ev = t_org[rows] + s_ev
         fl_ev = mode[rows] == FLIGHT
         # ---- separation from a stuck phase: start a flight from (side beta, Psi = 0)
@@ -356,6 +390,8 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
             t_org[sep] = t_org[sep] + s_sep
             phi_o[sep] = mode[sep] * beta
             u_o[sep], v_o[sep] = 0.5 * (z + w), 0.5 * (z - w)
+            mode_sep[sep] = mode[sep]
+            fresh[sep] = True
             mode[sep] = FLIGHT
             stuck_since[sep] = np.nan
             base[sep], cu[sep] = c.flight_init(t_org[sep], phi_o[sep], u_o[sep], v_o[sep])
@@ -364,7 +400,7 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
         imp = rows[fl_ev]
         if imp.size:
             s_i = s_ev[fl_ev]
-            face = np.where(found_j[ev][fl_ev] == 0, 1, -1)
+            face = np.where(found_j[fl_ev] == 0, 1, -1)
             p, d, u, v = c.flight(t_org[imp], base[imp], cu[imp], v_o[imp], s_i)
             flight_time_add(imp, s_i)
             t_i = t_org[imp] + s_i
@@ -382,7 +418,7 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
                 zp = u[sl] + v[sl] + eta * psi[sl]                            # Z + eta Psi kept, (28)
                 f_trial, _, _ = c.stuck(t_i[sl], c.stuck_init(t_i[sl], zp), 0.0)
                 stick[sl] = face[sl] * f_trial > 0
-            stop = capped & ~stick
+            stop = (capped & ~stick) | (ev_count[imp] > 2 * chatter_cap)
             rr = np.where(stick, 0.0, r)
             dpsi = -(1 + rr) * psi
             u_new, v_new = u + (1 - eta) * dpsi / 2, v - (1 + eta) * dpsi / 2   # (16), (28), (29)
@@ -426,66 +462,5 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
     order = (np.arange(ring)[None, :] + np.where(n_imp >= ring, shift, 0)[:, None]) % ring
     take = lambda arr: np.take_along_axis(arr, order, axis=1)  # noqa: E731
     return ImpactRun(take(ring_t), take(ring_face), take(ring_v), n_plus, n_minus, v_max, v_sumsq,
-                     dissipated, flight_time, mode, stuck_since, chatter, end_time, fs, events)
-
-
-def _exit_values(c: _Coefs, beta, md, sg, t0, base, cu, v0, cz, s, order):
-    """Exit function and its next derivative (orders ``order``, ``order + 1``) of rows in mode md.
-
-    Flight: g = sg Phi - beta (sg = +1 for +beta, -1 for -beta); stuck: g = -side F.
-    """
-    fl = md == FLIGHT
-    lo, hi = np.empty(np.shape(s)), np.empty(np.shape(s))
-    if fl.any():
-        if order == 0:
-            p, d, _, _ = c.flight(t0[fl], base[fl], cu[fl], v0[fl], s[fl])
-            lo[fl], hi[fl] = sg * p - beta, sg * d
-        else:
-            _, d, dd = c.flight(t0[fl], base[fl], cu[fl], v0[fl], s[fl], derivs=2)
-            lo[fl], hi[fl] = sg * d, sg * dd
-    if (~fl).any():
-        vals = c.stuck(t0[~fl], cz[~fl], s[~fl], derivs=2)
-        lo[~fl], hi[~fl] = -md[~fl] * vals[order], -md[~fl] * vals[order + 1]
-    return lo, hi
-
-
-def _vector_root(c, beta, md, sg, t0, base, cu, v0, cz, a, b, ga, gb, order=0):
-    """Safeguarded Newton on many brackets [a, b] at once, for the exit function's derivative
-    of the given order (0: the crossing; 1: the extremum of the grazing guard, where the
-    function solved is -g' so that it rises through 0). Bisection whenever Newton leaves the
-    bracket; converged when the step or the bracket is below ROOT_TOL."""
-    flip = -1.0 if order == 1 else 1.0
-
-    def ev(x):
-        g, dg = _exit_values(c, beta, md, sg, t0, base, cu, v0, cz, x, order)
-        return flip * g, flip * dg
-
-    a, b, ga, gb = a.copy(), b.copy(), ga.copy(), gb.copy()
-    if order == 0:
-        # brackets opening at a segment origin, where g = 0 up to rounding: step off that root
-        z0 = a == 0.0
-        if z0.any():
-            a1 = 1e-6 * b[z0]
-            g1 = flip * _exit_values(c, beta, md[z0], sg, t0[z0], base[z0], cu[z0], v0[z0], cz[z0], a1, 0)[0]
-            neg = g1 < 0.0
-            zi = np.flatnonzero(z0)
-            a[zi[neg]], ga[zi[neg]] = a1[neg], g1[neg]
-            b[zi[~neg]], gb[zi[~neg]] = a1[~neg], g1[~neg]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        x = np.where(gb != ga, a - ga * (b - a) / (gb - ga), 0.5 * (a + b))
-    x = np.where((x > a) & (x < b), x, 0.5 * (a + b))
-    done = np.zeros(x.size, bool)
-    for _ in range(100):
-        g, dg = ev(x)
-        b = np.where(g > 0, x, b)
-        a = np.where(g < 0, x, a)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            xn = np.where(dg != 0, x - g / dg, 0.5 * (a + b))
-        xn = np.where((xn > a) & (xn < b), xn, 0.5 * (a + b))
-        conv = (np.abs(xn - x) < ROOT_TOL) | (b - a < ROOT_TOL) | (g == 0)
-        xn = np.where(g == 0, x, xn)
-        x = np.where(done, x, xn)
-        done |= conv
-        if done.all():
-            break
-    return x
+                     dissipated, flight_time, mode, stuck_since, chatter, end_time, fs, events,
+                     settled)

@@ -216,7 +216,8 @@ def test_classification_p110_p210():
         assert att.type == f"P({m_per},1,0)" and att.m == m_per
         assert (att.impacts_per_period_plus, att.impacts_per_period_minus) == (1, 0)
         np.testing.assert_allclose(att.max_impact_velocity, v, rtol=1e-8)
-        np.testing.assert_allclose(att.impacts_per_revolution, 1.0 / m_per, rtol=0.2)
+        # 8 / m impacts in the 8 revolutions, the last one on the window's end (either side)
+        assert round(att.impacts_per_revolution * 8) in (8 // m_per - 1, 8 // m_per)
 
 
 def test_classification_p111_constructed():
