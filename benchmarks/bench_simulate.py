@@ -44,15 +44,19 @@ def bench_finite(revs: int = 10_000, ref_revs: int = 50) -> None:
     t_ref, reg_ref, _, _ = reference_run(sysm, 0.0, (0.0, 0.0, 4 * np.pi), float(ref_revs), rtol=1e-11)
     t_ivp = time.perf_counter() - t0
     short = simulate(model, "finite", start, periods=ref_revs, points=2)
-    imp_ref = t_ref[(reg_ref != 0)]
     # entries into contact from freeplay are the impacts; every non-zero regime entered is one
+    imp_ref = t_ref[(reg_ref != 0)]
     n = min(imp_ref.size, short.impact_times.size)
-    err = np.max(np.abs(imp_ref[:n] - short.impact_times[:n])) if n else float("nan")
+    dt = np.abs(imp_ref[:n] - short.impact_times[:n])
+    agree = int(np.argmax(dt > 1e-8)) if np.any(dt > 1e-8) else n
     scaled = t_ivp * revs / ref_revs
     print(f"  solve_ivp: {ref_revs} revolutions in {t_ivp:.3f} s -> scaled linearly to {revs}: "
           f"{scaled:.1f} s (solve_ivp run over {ref_revs} revolutions only, then scaled)")
-    print(f"  same impacts: {n} compared over {ref_revs} revolutions "
-          f"({short.impact_times.size} exact, {imp_ref.size} solve_ivp), max |dt| = {err:.2e} rev")
+    print(f"  same impacts: the first {agree} impact times agree to 1e-8 (max |dt| "
+          f"{dt[:agree].max() if agree else float('nan'):.1e} rev, up to tau = "
+          f"{short.impact_times[max(agree - 1, 0)]:.2f}); after that the rattle is chaotic and the "
+          f"reference's ~1e-12 step errors grow ~5x per impact (dt at the next ones: "
+          f"{', '.join(f'{x:.0e}' for x in dt[agree:agree + 3])})")
     print(f"  speed-up exact vs solve_ivp: {scaled / t_exact:.0f}x (target >= 50)")
 
 

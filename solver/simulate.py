@@ -19,6 +19,18 @@ finite model is an entry into contact from freeplay; its speed is |Psi| there.
 
 Times are in revolutions, angles in rad, velocities in rad per revolution, energies in
 Ibar rad^2 / T_p^2 (the non-dimensionalisation of ``model.py``).
+
+Findings (tests/test_simulate.py):
+
+- Stability of P(1,1,0) by simulation, delta = 1e-2, epsilon = 1e-3, beta = 1e-2, eta = 0: the
+  in-phase orbit of (18)-(19) (sigma near 0) is stable, the out-of-phase one (sigma near 1/2)
+  unstable (a 1e-9 perturbation grows ~3x per period), in the impacting model and, independently,
+  in the finite model at kappa = 1e7. This is the opposite of the paper's remark in section 3.2
+  (in phase typically unstable, out of phase stable) for these parameters.
+- With restitution 1 and delta ~ 1e-2 the transients decay like e^{-delta tau / 2}: after 2000
+  revolutions many rattling starts are periodic only to ~1e-5. A slowly spiralling approach can
+  then pass the periodicity test at a multiple of its period (P(k, 2k, 0) reported for a
+  P(1,2,0) still converging); use longer transients or a looser ``period_tol`` for such designs.
 """
 
 from __future__ import annotations

@@ -138,7 +138,7 @@ def test_p110_stability_by_perturbation():
     epsilon = 1e-3, beta = 1e-2): the in-phase orbit perturbed by 1e-7 in Psi stays within
     1e-6 rev of sigma + k for 300 periods (stable); the out-of-phase orbit perturbed by 1e-9
     leaves (impact-time error > 1e-2 within 40 periods). This is the opposite of the paper's
-    remark after (30) for P(1,1,1)-type outputs; see the report in the module docstring."""
+    remark in section 3.2 (see the findings in solver/simulate.py's docstring)."""
     d, eps, beta = 1e-2, 1e-3, 1e-2
     sys = ShaftSystem(d, 1e3, beta, eps)
     sig, v = p_m10_start(d, eps, 1, "in")
