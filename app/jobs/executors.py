@@ -11,8 +11,10 @@ workers cheap. One pool per process is shared by every app (tests build many app
 from __future__ import annotations
 
 import atexit
+from contextlib import contextmanager
 import multiprocessing
 import os
+import sys
 import threading
 import time
 from concurrent.futures import Future, ProcessPoolExecutor
@@ -24,17 +26,35 @@ _pools: dict[int, ProcessPoolExecutor] = {}
 _pools_lock = threading.Lock()
 
 
-def _exit_with_parent() -> None:
-    """Worker initializer: leave when the fork server (hence the server process) is gone, so
-    that a killed server (kill -9) leaves no idle workers behind."""
-    parent = os.getppid()
+def _exit_with_server(server_pid: int) -> None:
+    """Worker initializer: leave when the server process is gone (even after kill -9), so that
+    no idle worker, and hence no fork server (the workers hold its liveness pipe), stays behind."""
 
     def watch() -> None:
-        while os.getppid() == parent:
+        while True:
             time.sleep(1.0)
-        os._exit(0)
+            try:
+                os.kill(server_pid, 0)
+            except ProcessLookupError:
+                os._exit(0)
 
     threading.Thread(target=watch, daemon=True).start()
+
+
+@contextmanager
+def _main_module_hidden():
+    """Start workers without re-running the ``__main__`` module in them (multiprocessing does
+    that by default): the chunk functions live in app.jobs.work, and a main script without an
+    ``if __name__ == "__main__"`` guard, or stdin, must not break the pool."""
+    main = sys.modules.get("__main__")
+    saved = {k: main.__dict__[k] for k in ("__file__", "__spec__") if k in main.__dict__}
+    main.__dict__.pop("__file__", None)
+    main.__spec__ = None
+    try:
+        yield
+    finally:
+        main.__dict__.pop("__spec__", None)
+        main.__dict__.update(saved)
 
 
 def _shared_pool(workers: int) -> ProcessPoolExecutor:
@@ -43,8 +63,13 @@ def _shared_pool(workers: int) -> ProcessPoolExecutor:
         if pool is None:
             ctx = multiprocessing.get_context("forkserver")
             ctx.set_forkserver_preload(["app.jobs.work"])
-            pool = _pools[workers] = ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
-                                                          initializer=_exit_with_parent)
+            pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
+                                       initializer=_exit_with_server,
+                                       initargs=(os.getpid(),))
+            with _main_module_hidden():  # all workers now (the pool spawns one per submit)
+                for f in [pool.submit(time.sleep, 0.1) for _ in range(workers)]:
+                    f.result()
+            _pools[workers] = pool
         return pool
 
 

@@ -15,7 +15,6 @@ from typing import Any
 
 import numpy as np
 from pydantic import ValidationError
-from scipy.stats import qmc
 
 from solver.model import DESIGN_FIELDS, MODEL_FIELDS
 
@@ -226,6 +225,8 @@ def grid_values(spec: dict) -> dict[str, np.ndarray]:
 
 def unit_samples(sampling: str, n: int, d: int, seed: int) -> np.ndarray:
     """n points in [0, 1)^d: plain random, Latin hypercube or scrambled Sobol."""
+    from scipy.stats import qmc  # ~1 s to import: only when a sweep samples randomly
+
     if sampling == "random":
         return np.random.default_rng(seed).random((n, d))
     if sampling == "lhs":

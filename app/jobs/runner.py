@@ -37,14 +37,13 @@ log = logging.getLogger("gear_rattle.jobs")
 CHUNK_ATTEMPTS = 2
 
 
-class _Job:
+class Job:
     """A running job as the runner sees it."""
 
-    def __init__(self, store: JobStore, job_id: str) -> None:
+    def __init__(self, job_id: str, spec: dict, done: set[int]) -> None:
         self.id = job_id
-        self.spec = store.spec(job_id)
+        self.spec = spec
         self.bounds = plan.chunk_bounds(self.spec["total"], self.spec["chunk_size"])
-        done = store.done_chunks(job_id)
         self.pending = deque(i for i in range(len(self.bounds)) if i not in done)
         self.inflight: set[Future] = set()
         self.attempts: dict[int, int] = {}
@@ -94,7 +93,7 @@ class Runner:
         self._done: queue.Queue = queue.Queue()
         self._thread = threading.Thread(target=self._main, name="gear-rattle-jobs", daemon=True)
         self._executor = None
-        self._jobs: dict[str, _Job] = {}
+        self._jobs: dict[str, Job] = {}
         self._futures: dict[Future, tuple[str, int]] = {}
         self._lock_file = None
         self.holds_lock = False
@@ -160,7 +159,8 @@ class Runner:
             if row["status"] == "queued" and running >= self.settings.jobs_max_running:
                 continue
             if self.store.start(row["id"]):
-                self._jobs[row["id"]] = _Job(self.store, row["id"])
+                self._jobs[row["id"]] = Job(row["id"], self.store.spec(row["id"]),
+                                             self.store.done_chunks(row["id"]))
                 running += 1
 
     def _drop_cancelled(self) -> None:
