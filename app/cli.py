@@ -20,6 +20,7 @@ from solver.errors import SolverError
 from . import service
 from .errors import error_body, pydantic_details, solver_detail
 from .jsonio import dumps, loads
+from .jobs import cli as jobs_cli
 from .schemas import (
     BatchRequest,
     PlcRequest,
@@ -92,6 +93,8 @@ def main(argv: list[str] | None = None) -> int:
     for name in ANALYSES:
         p = sub.add_parser(name, help=f"run POST /v1/{name} on a JSON file and print the response")
         p.add_argument("file", help="request JSON file, or - for stdin")
+        if name == "batch":  # a job spec (with `kind`) runs as a job: app/jobs/cli.py
+            jobs_cli.add_arguments(p)
     p = sub.add_parser(
         "export-openapi", help="write the OpenAPI spec (default openapi/openapi.json)"
     )
@@ -111,6 +114,8 @@ def main(argv: list[str] | None = None) -> int:
             Path(args.output).write_text(text, encoding="utf-8")
             print(f"wrote {args.output}", file=sys.stderr)
         return 0
+    if args.command == "batch" and jobs_cli.wants(args):
+        return jobs_cli.run(args, settings)
     text = sys.stdin.buffer.read() if args.file == "-" else Path(args.file).read_bytes()
     status, body = run_analysis(args.command, text, settings)
     sys.stdout.buffer.write(body + b"\n")
