@@ -207,14 +207,32 @@ def initial_state(sys: ShaftSystem, stiffness: str, initial, tau0: float = 0.0):
     return vals, 0
 
 
+def _recurs(t, face, v, t_end, m, tol, vs):
+    """Impacts per period n if the record recurs with period m to tol (see classify_impacts).
+
+    The period counted is (t_end - m + 10 tol, t_end]: when t_end is itself an impact (a start
+    retired on one), its image one period back must not be counted with it.
+    """
+    n = int(np.count_nonzero(t > t_end - m + 10 * tol))
+    if n == 0 or t.size < 2 * n:
+        return None
+    k = np.arange(t.size - (2 * n if t.size >= 3 * n else n), t.size)
+    ok = (np.all(np.abs(t[k] - t[k - n] - m) < tol) and np.all(face[k] == face[k - n])
+          and np.all(np.abs(v[k] - v[k - n]) < tol * vs))
+    return n if ok else None
+
+
 def classify_impacts(t, face, v, t_end: float, window: float, tol: float = 1e-6,
-                     m_max: int = 8):
+                     m_max: int = 8, spiral_factor: float = 1e3):
     """Smallest period m <= m_max of an impact sequence, and impacts per period on each face.
 
     The sequence is P(m, n+, n-) when, for the N impacts of the last m revolutions and the N
     before them, each impact recurs m revolutions later (|t_k - t_{k-N} - m| < tol) on the same
     face with the same speed (|v_k - v_{k-N}| < tol max v); two periods of recurrences are
-    required when the record holds them. Returns (m, n_plus, n_minus) or None.
+    required when the record holds them. A slow spiral onto a period-d orbit (complex
+    multipliers near a root of unity) can recur after m = k d revolutions first: a divisor d of
+    the m found that recurs to ``spiral_factor`` tol (at most 1e-2) is reported instead.
+    Returns (m, n_plus, n_minus) or None.
     """
     t, face, v = np.asarray(t, float), np.asarray(face), np.asarray(v, float)
     if t.size == 0:
@@ -223,15 +241,13 @@ def classify_impacts(t, face, v, t_end: float, window: float, tol: float = 1e-6,
     for m in range(1, m_max + 1):
         if 2 * m > window + 1e-12:
             break
-        n = int(np.count_nonzero(t > t_end - m))
-        if n == 0 or t.size < 2 * n:
+        if _recurs(t, face, v, t_end, m, tol, vs) is None:
             continue
-        k = np.arange(t.size - (2 * n if t.size >= 3 * n else n), t.size)
-        ok = (np.all(np.abs(t[k] - t[k - n] - m) < tol) and np.all(face[k] == face[k - n])
-              and np.all(np.abs(v[k] - v[k - n]) < tol * vs))
-        if ok:
-            last = face[t.size - n:]
-            return m, int(np.count_nonzero(last > 0)), int(np.count_nonzero(last < 0))
+        loose = min(spiral_factor * tol, 1e-2)
+        for d in range(1, m + 1):
+            if m % d == 0 and (d == m or _recurs(t, face, v, t_end, d, loose, vs) is not None):
+                last = face[t > t_end - d + 10 * tol]
+                return d, int(np.count_nonzero(last > 0)), int(np.count_nonzero(last < 0))
     return None
 
 
