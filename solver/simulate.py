@@ -207,13 +207,13 @@ def initial_state(sys: ShaftSystem, stiffness: str, initial, tau0: float = 0.0):
     return vals, 0
 
 
-def _recurs(t, face, v, t_end, m, tol, vs):
+def _recurs(t, face, v, m, tol, vs):
     """Impacts per period n if the record recurs with period m to tol (see classify_impacts).
 
-    The period counted is (t_end - m + 10 tol, t_end]: when t_end is itself an impact (a start
-    retired on one), its image one period back must not be counted with it.
+    The period counted is (t_last - m + 10 tol, t_last], t_last the last impact: its own image
+    one period back is then never counted with it, wherever the run ended.
     """
-    n = int(np.count_nonzero(t > t_end - m + 10 * tol))
+    n = int(np.count_nonzero(t > t[-1] - m + 10 * tol))
     if n == 0 or t.size < 2 * n:
         return None
     k = np.arange(t.size - (2 * n if t.size >= 3 * n else n), t.size)
@@ -222,12 +222,12 @@ def _recurs(t, face, v, t_end, m, tol, vs):
     return n if ok else None
 
 
-def classify_impacts(t, face, v, t_end: float, window: float, tol: float = 1e-6,
+def classify_impacts(t, face, v, window: float, tol: float = 1e-6,
                      m_max: int = 8, spiral_factor: float = 1e3):
     """Smallest period m <= m_max of an impact sequence, and impacts per period on each face.
 
-    The sequence is P(m, n+, n-) when, for the N impacts of the last m revolutions and the N
-    before them, each impact recurs m revolutions later (|t_k - t_{k-N} - m| < tol) on the same
+    The sequence is P(m, n+, n-) when, for the N impacts of the m revolutions up to the last
+    impact and the N before them, each impact recurs m revolutions later (|t_k - t_{k-N} - m| < tol) on the same
     face with the same speed (|v_k - v_{k-N}| < tol max v); two periods of recurrences are
     required when the record holds them. A slow spiral onto a period-d orbit (complex
     multipliers near a root of unity) can recur after m = k d revolutions first: a divisor d of
@@ -241,17 +241,17 @@ def classify_impacts(t, face, v, t_end: float, window: float, tol: float = 1e-6,
     for m in range(1, m_max + 1):
         if 2 * m > window + 1e-12:
             break
-        if _recurs(t, face, v, t_end, m, tol, vs) is None:
+        if _recurs(t, face, v, m, tol, vs) is None:
             continue
         loose = min(spiral_factor * tol, 1e-2)
         for d in range(1, m + 1):
-            if m % d == 0 and (d == m or _recurs(t, face, v, t_end, d, loose, vs) is not None):
-                last = face[t > t_end - d + 10 * tol]
+            if m % d == 0 and (d == m or _recurs(t, face, v, d, loose, vs) is not None):
+                last = face[t > t[-1] - d + 10 * tol]
                 return d, int(np.count_nonzero(last > 0)), int(np.count_nonzero(last < 0))
     return None
 
 
-def _attractor(plc: bool, t, face, v, t_end, window, tol, out_frac, dissipated, chatter=False):
+def _attractor(plc: bool, t, face, v, window, tol, out_frac, dissipated, chatter=False):
     n_imp = int(np.size(t))
     stats = dict(
         impacts_per_revolution=n_imp / window,
@@ -263,7 +263,7 @@ def _attractor(plc: bool, t, face, v, t_end, window, tol, out_frac, dissipated, 
     )
     if plc and n_imp == 0 and not chatter:
         return Attractor("PLC", None, 0, 0, **stats)
-    per = None if chatter else classify_impacts(t, face, v, t_end, window, tol, CAPS["m_max"])
+    per = None if chatter else classify_impacts(t, face, v, window, tol, CAPS["m_max"])
     if per is None:
         return Attractor("other", None, 0, 0, **stats)
     m, npl, nmi = per
@@ -335,7 +335,7 @@ def _finite_result(sys, run: FiniteRun, state0, tau0, t_stat, t_end, probes, tol
     window = t_end - t_stat
     reg_at_stat = regs[int(np.searchsorted(edges[1:], t_stat, side="right"))] if len(regs) else 1
     plc = (not np.any(win)) and reg_at_stat == 1
-    att = _attractor(plc, t, face, v, t_end, window, tol, free / window, None)
+    att = _attractor(plc, t, face, v, window, tol, free / window, None)
     ps = run.probe_states
     series = Series(probes, ps[:, 0], ps[:, 1], ps[:, 2], run.probe_regimes)
     return SimulationResult(att, series, t, v, face, "finite", 1.0, (tau0, *state0),
@@ -376,7 +376,7 @@ def _impact_result(sys, run, state0, tau0, t_stat, t_end, probes, tol, r):
     window = t_end - t_stat
     end = float(run.end_time[0])
     plc = (run.final_mode[0] == STUCK_PLUS and run.stuck_since[0] <= t_stat and not run.chatter[0])
-    att = _attractor(plc, t, face, v, t_end, window, tol, run.flight_time[0] / window,
+    att = _attractor(plc, t, face, v, window, tol, run.flight_time[0] / window,
                      run.dissipated[0], bool(run.chatter[0]))
     series = _impact_series(sys, events, probes)
     return SimulationResult(att, series, t, v, face, "impact", r, (tau0, *state0),
@@ -427,8 +427,7 @@ def _basin_chunk(args):
             types.append("PLC")
             continue
         per = None if run.chatter[i] else classify_impacts(rt[keep], run.ring_face[i][keep],
-                                                           run.ring_v[i][keep], run.end_time[i],
-                                                           window, tol)
+                                                           run.ring_v[i][keep], window, tol)
         types.append("other" if per is None else f"P({per[0]},{per[1]},{per[2]})")
     return np.array(types, dtype=object), vmax, run.chatter
 

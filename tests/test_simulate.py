@@ -239,13 +239,13 @@ def test_classification_p111_constructed():
 def test_classify_impacts_synthetic():
     """Periodicity detection: P(2,1,0), P(1,2,1), and an aperiodic sequence -> None."""
     t = 0.3 + 2.0 * np.arange(10)
-    assert classify_impacts(t, np.ones(10), np.ones(10), 20.0, 20.0) == (2, 1, 0)
+    assert classify_impacts(t, np.ones(10), np.ones(10), 20.0) == (2, 1, 0)
     t = np.sort(np.concatenate([k + np.array([0.1, 0.2, 0.7]) for k in range(10)]))
     f = np.tile([1, 1, -1], 10)
-    assert classify_impacts(t, f, np.ones(30), 10.0, 10.0) == (1, 2, 1)
+    assert classify_impacts(t, f, np.ones(30), 10.0) == (1, 2, 1)
     rng = np.random.default_rng(1)
     t = np.sort(rng.uniform(0, 20, 40))
-    assert classify_impacts(t, np.ones(40), rng.uniform(size=40), 20.0, 20.0) is None
+    assert classify_impacts(t, np.ones(40), rng.uniform(size=40), 20.0) is None
 
 
 # ------------------------------------------------------------------------------------------
