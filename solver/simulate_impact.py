@@ -49,6 +49,8 @@ from .simulate_system import OMEGA, TWO_PI, ShaftSystem
 FLIGHT, STUCK_PLUS, STUCK_MINUS = 0, 1, -1
 #: longest step of the safe-step iteration [rev]; the curvature bounds hold over it
 STEP_MAX = 0.5
+#: safe steps a flight takes per lockstep round before the round's event bookkeeping
+INNER_STEPS = 6
 
 
 def default_stick_velocity(sys: ShaftSystem) -> float:
@@ -208,32 +210,58 @@ class _Coefs:
 
 def _retire_settled(active, settled, n_imp, ring_t, ring_face, ring_v, t_org, t_stat, ring,
                     tol, m_max, end_time):
-    """Stop the active starts whose last impacts repeat with a period m <= m_max: for N impacts
-    per period, the last 3 N impacts each recur m revolutions after the one N before (times to
-    tol, same face, speeds to tol relative). Used with tol well below the classification
-    tolerance, so that only converged orbits retire (possibly during the transient): a stable
-    orbit only gets closer, so its classification cannot change."""
+    """Stop the active starts whose last impacts repeat with a period m <= m_max: with N the
+    impacts in the m revolutions up to the last one, the last 3 N impacts each recur m
+    revolutions after the one N before (times to tol, same face, speeds to tol relative). Used
+    with tol well below the classification tolerance, so that only converged orbits retire
+    (possibly during the transient): a stable orbit only gets closer, so its classification
+    cannot change."""
     cand = np.flatnonzero(active & (n_imp >= 8))
     if cand.size == 0:
         return
     k = n_imp[cand]
-    pos = lambda back: (k - back) % ring  # noqa: E731
+    last = ring_t[cand, (k - 1) % ring]
     for m in range(1, m_max + 1):
-        for nper in range(1, min(ring // 4, 16) + 1):
-            ok = (k >= 4 * nper) & (settled[cand] == 0) & active[cand]
-            if not ok.any():
-                continue
-            for j in range(1, 3 * nper + 1):
-                a, b = pos(j), pos(j + nper)
-                ta, tb = ring_t[cand, a], ring_t[cand, b]
-                ok &= (np.abs(ta - tb - m) < tol) & (ring_face[cand, a] == ring_face[cand, b])
-                ok &= np.abs(ring_v[cand, a] - ring_v[cand, b]) < tol * np.maximum(ring_v[cand, a], 1e-300)
-                if not ok.any():
-                    break
-            rows = cand[ok]
-            settled[rows] = m
-            active[rows] = False
-            end_time[rows] = t_org[rows]
+        live = settled[cand] == 0
+        # N per row: ring entries within the period before the last impact (its image excluded)
+        nper = np.sum(ring_t[cand] > (last - m + 10 * tol)[:, None], axis=1)
+        ok = live & (nper >= 1) & (4 * nper <= np.minimum(k, ring))
+        if not ok.any():
+            continue
+        rows = np.flatnonzero(ok)
+        j = np.arange(1, 3 * int(nper[rows].max()) + 1)
+        use = j[None, :] <= 3 * nper[rows, None]
+        a = (k[rows, None] - j[None, :]) % ring
+        b = (k[rows, None] - j[None, :] - nper[rows, None]) % ring
+        r = cand[rows, None]
+        ta, tb = ring_t[r, a], ring_t[r, b]
+        va, vb = ring_v[r, a], ring_v[r, b]
+        good = ((np.abs(ta - tb - m) < tol) & (ring_face[r, a] == ring_face[r, b])
+                & (np.abs(va - vb) < tol * np.maximum(va, 1e-300)))
+        fine = np.all(good | ~use, axis=1)
+        done = cand[rows[fine]]
+        settled[done] = m
+        active[done] = False
+        end_time[done] = t_org[done]
+
+
+def _advance_flights(c: _Coefs, beta, t0, base, cu, v0, s, s_max, steps: int = INNER_STEPS):
+    """Up to ``steps`` safe steps (see the module docstring) of flights; a flight stops short of
+    a step that would reach an event or its horizon, which the caller then takes."""
+    s = s.copy()
+    live = np.ones(s.size, bool)
+    for _ in range(steps):
+        i = np.flatnonzero(live)
+        if i.size == 0:
+            break
+        p, d, _, _ = c.flight(t0[i], base[i], cu[i], v0[i], s[i])
+        mb = c.flight_curvature_bound(t0[i], cu[i], v0[i], s[i])
+        step = np.minimum(np.minimum(_safe_step(p - beta, d, mb), _safe_step(-beta - p, -d, mb)),
+                          STEP_MAX)
+        move = (step >= 1e3 * ROOT_TOL) & (s[i] + step < s_max[i])
+        s[i[move]] += step[move]
+        live[i[~move]] = False
+    return s
 
 
 def _safe_step(g, d, m):
@@ -309,7 +337,7 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
         flight_time[i] += np.maximum(hi - lo, 0.0)
 
     while True:
-        if settle_tol is not None and (it := it + 1) % 64 == 0:
+        if settle_tol is not None and (it := it + 1) % 128 == 0:
             _retire_settled(active, settled, n_imp, ring_t, ring_face, ring_v, t_org, t_stat,
                             ring, settle_tol, m_max, end_time)
         idx = np.flatnonzero(active)
@@ -317,9 +345,14 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
             break
         if time.monotonic() - clock > wall_seconds:
             raise WallClockExceeded(wall_seconds, float(np.min(t_org[idx])))
+        fl = mode[idx] == FLIGHT
+        pre = idx[fl & ~fresh[idx]]
+        if pre.size:
+            # several safe steps on the flying starts alone, before the full bookkeeping below
+            s_scan[pre] = _advance_flights(c, beta, t_org[pre], base[pre], cu[pre], v_o[pre],
+                                           s_scan[pre], t_end - t_org[pre])
         s = s_scan[idx]
         s_max = t_end - t_org[idx]
-        fl = mode[idx] == FLIGHT
         # exit functions g (negative inside), slopes, and a bound M >= |g''| on [s, s + STEP_MAX]
         g1 = np.empty(idx.size)
         g2 = np.full(idx.size, -np.inf)
