@@ -19,6 +19,7 @@ ROUTERS = [
     analyses.router,
     batch.router,
     __import__("app.routes.optimise", fromlist=["router"]).router,
+    __import__("app.routes.simulate", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
 ]
 

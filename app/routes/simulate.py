@@ -1,0 +1,147 @@
+"""POST /v1/simulate: time simulation of one pump (thin over solver.simulate.simulate).
+
+Sync on purpose: a run takes milliseconds to seconds of GIL-bound numpy and plain Python, so
+FastAPI runs it in its thread pool; the solver's wall-clock guard bounds it.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from fastapi import APIRouter
+from pydantic import BaseModel, BeforeValidator, Field
+
+from solver.simulate import CAPS, simulate
+
+from ..jsonio import JSONRoute
+from ..schemas import (ERROR_RESPONSES, STRICT, ModelOut, PumpRequest, Reduction, finite_or_none,
+                       model_out, to_solver_model)
+
+router = APIRouter(prefix="/v1", tags=["simulate"], route_class=JSONRoute,
+                   responses=ERROR_RESPONSES)
+
+# JSON Schema counts 3.0 as an integer; strict mode would not
+JSONInt = Annotated[int, BeforeValidator(
+    lambda v: int(v) if isinstance(v, float) and v.is_integer() else v)]
+
+#: wall-clock budget of one request [s]
+WALL_SECONDS = 30.0
+#: impacts listed in a response (the last ones of the window)
+MAX_LISTED_IMPACTS = 10_000
+
+
+def _f(description: str, example: Any, **kw) -> Any:
+    return Field(description=description, examples=[example], **kw)
+
+
+class InitialState(BaseModel):
+    """An explicit initial state in the (Phi, Psi, Z) coordinates of eq. (6), at tau = 0."""
+
+    model_config = STRICT
+
+    phi: float = _f("Relative displacement Phi = theta_X - theta_Y + e(0) [rad]; within "
+                    "[-beta, beta] for the impacting model.", 0.0)
+    psi: float = _f("Relative velocity Psi = Phi' [rad/rev].", 1.0e-3)
+    z: float = _f("Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev]; 4 pi (both shafts "
+                  "at one revolution per revolution) if absent.", 12.566370614359172,
+                  default=12.566370614359172)
+
+
+class SimulateRequest(PumpRequest):
+    """One pump, one initial state: simulate and classify where the motion ends up."""
+
+    stiffness: Literal["finite", "impact"] = _f(
+        "Mesh model: `finite` (stiffness kappa, eqs. (1), (6)) or `impact` (the impacting limit "
+        "kappa -> infinity of section 3).", "finite", default="finite")
+    initial: Literal["plc"] | InitialState = _f(
+        "`plc` (the exact silent steady state; its rigid limit for `impact`) or an explicit "
+        "state {phi, psi, z}.", "plc", default="plc")
+    periods: JSONInt = _f("Revolutions in the statistics window [rev].", 100, default=100, ge=1,
+                          le=CAPS["revolutions"])
+    transient_periods: JSONInt = _f("Revolutions discarded before the window [rev].", 0, default=0,
+                                    ge=0, le=CAPS["revolutions"])
+    points: JSONInt = _f("Samples of the returned series over the window [-].", 500, default=500,
+                         ge=2, le=CAPS["points"])
+    restitution: float = _f("Impact restitution r in (0, 1] (impacting model) [-].", 1.0,
+                            default=1.0, gt=0, le=1)
+
+
+class AttractorOut(BaseModel):
+    """Classification and statistics of the motion in the statistics window."""
+
+    type: str = _f("`PLC` (silent), `P(m,n+,n-)` (period m revolutions, n+- impacts per period "
+                   "on +-beta), or `other` [-].", "P(1,1,0)")
+    m: int | None = _f("Period in revolutions; null for PLC and other [rev].", 1)
+    impacts_per_period_plus: int = _f("Impacts per period on the +beta face [-].", 1)
+    impacts_per_period_minus: int = _f("Impacts per period on the -beta face (torque reversal) "
+                                       "[-].", 0)
+    impacts_per_revolution: float = _f("Impacts in the window per revolution [1/rev].", 1.0)
+    max_impact_velocity: float = _f("Largest impact speed |Psi| [rad/rev].", 6.3e-4)
+    rms_impact_velocity: float = _f("RMS impact speed [rad/rev].", 6.3e-4)
+    fraction_out_of_contact: float = _f("Share of the window spent in freeplay [-].", 0.9)
+    energy_dissipated_per_revolution: float | None = _f(
+        "Kinetic energy lost in impacts per revolution [Ibar rad^2/T_p^2]; null for the finite "
+        "model.", 0.0)
+    chatter: bool = _f("Impacts accumulated past the chatter cap with the teeth pulling apart "
+                       "(run stopped) [-].", False)
+
+
+class SeriesOut(BaseModel):
+    """The motion at equally spaced times over the statistics window."""
+
+    tau: list[float] = _f("Times [rev].", [0.0, 0.5])
+    phi: list[float] = _f("Relative displacement Phi [rad].", [1e-4, 1e-4])
+    psi: list[float] = _f("Relative velocity Psi [rad/rev].", [0.0, 0.0])
+    z: list[float] = _f("Sum of the shaft speeds Z [rad/rev].", [12.57, 12.57])
+    regime: list[int] = _f("+1 X drives Y (or stuck at +beta), 0 freeplay, -1 Y drives X [-].",
+                           [1, 1])
+
+
+class SimulateResponse(BaseModel):
+    """Attractor, impacts and the downsampled motion of one simulation."""
+
+    model: ModelOut = Field(description="The non-dimensional model used.")
+    reduction: Reduction = _f("Which reduction is exact: 1-dof (4), 2-dof (6) or general [-].",
+                              "2dof")
+    stiffness: Literal["finite", "impact"] = _f("Mesh model used [-].", "finite")
+    window: list[float] = _f("Start and end of the statistics window [rev].", [0.0, 100.0])
+    attractor: AttractorOut = Field(description="Classification and statistics.")
+    impact_times: list[float] = _f("Impact times in the window, the last 10000 at most [rev].",
+                                   [0.99])
+    impact_velocities: list[float] = _f("Impact speeds |Psi| [rad/rev].", [6.3e-4])
+    impact_faces: list[int] = _f("Face of each impact, +1 or -1 [-].", [1])
+    truncated: bool = _f("The run stopped early (chatter) [-].", False)
+    series: SeriesOut = Field(description="Downsampled motion over the window.")
+
+
+def _floats(a) -> list:
+    return [finite_or_none(x) for x in a]
+
+
+@router.post("/simulate", response_model=SimulateResponse, operation_id="simulate",
+             summary="Time simulation: attractor and motion of one pump")
+def simulate_route(req: SimulateRequest) -> dict:
+    """Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then
+    the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact
+    statistics and a `series` of `points` samples over the window."""
+    m = to_solver_model(req)
+    initial = req.initial if isinstance(req.initial, str) else req.initial.model_dump()
+    res = simulate(m, req.stiffness, initial, periods=req.periods,
+                   transient_periods=req.transient_periods, points=req.points,
+                   restitution=req.restitution, wall_seconds=WALL_SECONDS)
+    a = res.attractor
+    att = {k: getattr(a, k) for k in AttractorOut.model_fields}
+    for k in ("impacts_per_revolution", "max_impact_velocity", "rms_impact_velocity",
+              "fraction_out_of_contact", "energy_dissipated_per_revolution"):
+        att[k] = None if att[k] is None else finite_or_none(att[k])
+    s = res.series
+    last = slice(-MAX_LISTED_IMPACTS, None)
+    return {
+        "model": model_out(m), "reduction": m.reduction, "stiffness": res.stiffness,
+        "window": [float(x) for x in res.window], "attractor": att,
+        "impact_times": _floats(res.impact_times[last]),
+        "impact_velocities": _floats(res.impact_velocities[last]),
+        "impact_faces": [int(x) for x in res.impact_faces[last]], "truncated": bool(res.truncated),
+        "series": {"tau": _floats(s.tau), "phi": _floats(s.phi), "psi": _floats(s.psi),
+                   "z": _floats(s.z), "regime": [int(x) for x in s.regime]},
+    }
