@@ -212,8 +212,8 @@ def test_unknown_job_is_404(client):
     ({"kind": "batch", "items": []}, "batch.items", "at least 1 item"),
     ({"kind": "nope", "items": [{}]}, "body", "using 'kind'"),
     ({"kind": "batch", "items": [{}], "bogus": 1}, "batch.bogus", "Extra inputs"),
-    ({"kind": "basins", "model": EXAMPLE_MODEL, "phi_range": [-1.0, 1.0], "n_phi": 2, "n_psi": 2,
-      "periods": 1, "transient_periods": 0}, "phi_range", "within [-beta, beta]"),
+    ({"kind": "basins", "model": EXAMPLE_MODEL, "phi_range": [-2.0, 1.0], "n_phi": 2, "n_psi": 2,
+      "periods": 1, "transient_periods": 0}, "basins.phi_range.0", "greater than or equal to -1"),
 ])
 def test_bad_spec_is_422_naming_field_value_and_rule(client, spec, field, rule):
     r = client.post("/v1/jobs", json=spec)
@@ -227,9 +227,11 @@ def test_simulate_is_422_until_its_route_exists(client):
 
     r = client.post("/v1/jobs", json={"kind": "batch", "analysis": "simulate",
                                       "items": [{"model": EXAMPLE_MODEL}]})
-    if analyses.get("simulate") is None:
-        assert r.status_code == 422 and r.json()["detail"][0]["field"] == "analysis"
-        assert "not available" in r.json()["detail"][0]["rule"]
+    if analyses.get("simulate") is None:  # not in this build's schema: the enum names it
+        assert r.status_code == 422 and r.json()["detail"][0]["field"] == "batch.analysis"
+        assert "'plc'" in r.json()["detail"][0]["rule"]
+        with pytest.raises(plan.SpecError, match="not available"):
+            plan._analysis("simulate")
     else:
         assert r.status_code == 202
 

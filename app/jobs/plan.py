@@ -110,12 +110,9 @@ def _resolve_sweep(spec: SweepJobSpec, settings: Settings) -> dict:
     names = DESIGN_FIELDS if group == "design" else MODEL_FIELDS
     axes = {}
     for key, axis in spec.axes.items():
-        field = key.removeprefix(f"{group}.")
-        loc = ("axes", key)
+        field, loc = key, ("axes", key)
         if field not in names:
             raise _bad(loc, key, f"not a field of the base {group}; one of {', '.join(names)}")
-        if field in axes:
-            raise _bad(loc, key, "field swept twice")
         lo, hi, open_ = _field_range(group, field)
         if axis.values is not None:
             checks = [(("values", i), v) for i, v in enumerate(axis.values)]
@@ -191,8 +188,11 @@ def _resolve_basins(spec: BasinsJobSpec, settings: Settings) -> dict:
     out = spec.model_dump()
     try:
         m = to_solver_model(spec)
+        frac = sorted(spec.phi_range or (-1.0, 1.0))
+        out["phi_range"] = [frac[0] * float(m.beta), frac[1] * float(m.beta)]
+        out["psi_range"] = None if spec.psi_range is None else sorted(spec.psi_range)
         # one start over one revolution checks the ranges and the model with the solver's rules
-        basins(m, spec.phi_range, spec.psi_range, n_phi=1, n_psi=1, periods=1,
+        basins(m, out["phi_range"], out["psi_range"], n_phi=1, n_psi=1, periods=1,
                transient_periods=0, z=spec.z, restitution=spec.restitution)
     except RequestDomainError as exc:
         raise SpecError(422, [domain_detail(exc)]) from None

@@ -12,12 +12,24 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..schemas import EXAMPLE_DESIGN, EXAMPLE_MODEL, STRICT, DesignIn, JSONInt, ModelIn
 
-AnalysisName = Literal["plc", "rattle", "report", "optimise", "simulate"]
+def _available() -> tuple[str, ...]:
+    from . import analyses
+
+    return tuple(n for n in analyses.NAMES if analyses.get(n) is not None)
+
+
+#: The analyses of this build (simulate joins once its single-analysis endpoint exists).
+AnalysisName = Literal[_available()]  # type: ignore[valid-type]
 Status = Literal["queued", "running", "done", "failed", "cancelled"]
 
 
 def _f(description: str, example: Any, **kw) -> Any:
     return Field(description=description, examples=[example], **kw)
+
+
+#: exactly one of design / model, as JSON Schema states it
+ONE_PUMP = [{"required": ["design"], "not": {"required": ["model"]}},
+            {"required": ["model"], "not": {"required": ["design"]}}]
 
 
 _CHUNK = ("Items per chunk [-] (the unit of progress, persistence and cancellation); default "
@@ -45,14 +57,18 @@ class Axis(BaseModel):
     """One swept field: explicit `values`, or `start`, `stop` (and `num` for a grid), in the
     field's own unit."""
 
-    model_config = STRICT
+    model_config = ConfigDict(**STRICT, json_schema_extra={"oneOf": [
+        {"required": ["values"], "not": {"anyOf": [{"required": ["start"]}, {"required": ["stop"]},
+                                                   {"required": ["num"]}]}},
+        {"required": ["start", "stop"], "not": {"required": ["values"]}}]})
 
     values: list[float] = _f("Explicit values [unit of the field].", [1e-6, 2e-6], default=None,
                              min_length=1)
     start: float = _f("First value of the range [unit of the field].", 1e-7, default=None)
     stop: float = _f("Last value of the range (included in a grid) [unit of the field].", 2e-6,
                      default=None)
-    num: JSONInt = _f("Grid points on the range [-] (grid sampling).", 20, default=None, ge=1)
+    num: JSONInt = _f("Grid points on the range [-] (grid sampling).", 20, default=None, ge=1,
+                      le=10_000_000)
     scale: Literal["linear", "log"] = _f(
         "Spacing of grid points or of samples: linear, or log (uniform in log10; start, stop > 0).",
         "linear", default="linear")
@@ -72,7 +88,7 @@ class Axis(BaseModel):
 class SweepBase(BaseModel):
     """The design (or model) every sample starts from: exactly one of `design` or `model`."""
 
-    model_config = STRICT
+    model_config = ConfigDict(**STRICT, json_schema_extra={"oneOf": ONE_PUMP})
 
     design: DesignIn = Field(None, description="Base pump in SI units; give this or `model`.")
     model: ModelIn = Field(None, description="Base non-dimensional model; give this or `design`.")
@@ -85,27 +101,101 @@ class SweepBase(BaseModel):
         return self
 
 
+def _axis_rules(group: str) -> dict:
+    """JSON Schema of the axes of a base ``group``: which fields, and each one's accepted range."""
+    from solver.model import DESIGN_FIELDS, MODEL_FIELDS
+
+    from ..schemas import DESIGN_RANGE, MODEL_RANGE
+
+    names, ranges = (DESIGN_FIELDS, DESIGN_RANGE) if group == "design" else (MODEL_FIELDS,
+                                                                             MODEL_RANGE)
+    props = {}
+    for f in names:
+        if f in ("eta", "zeta"):
+            bound = {"exclusiveMinimum": -1.0, "exclusiveMaximum": 1.0}
+        else:
+            bound = {"minimum": ranges[f][0], "maximum": ranges[f][1]}
+        rule: dict = {"properties": {"values": {"items": bound}, "start": bound, "stop": bound}}
+        positive = {"exclusiveMinimum": 0}
+        rule["if"] = {"properties": {"scale": {"const": "log"}}, "required": ["scale"]}
+        rule["then"] = {"properties": {"values": {"items": positive}, "start": positive,
+                                       "stop": positive}}
+        props[f] = rule
+    return {"propertyNames": {"enum": list(props)}, "properties": props}
+
+
+def _inline(node: Any, defs: dict) -> Any:
+    """``node`` with every local ``$ref`` replaced by its definition (options are inlined)."""
+    if isinstance(node, dict):
+        if "$ref" in node:
+            return _inline(defs[node["$ref"].rsplit("/", 1)[-1]], defs)
+        return {k: _inline(v, defs) for k, v in node.items()}
+    if isinstance(node, list):
+        return [_inline(v, defs) for v in node]
+    return node
+
+
+def _sweep_schema(schema: dict, cls=None) -> None:
+    """The rules of a sweep that JSON Schema can state (others are 422s naming the field)."""
+    from . import analyses
+
+    rules = [
+        {"if": {"properties": {"base": {"required": ["design"]}}},
+         "then": {"properties": {"axes": _axis_rules("design")}},
+         "else": {"properties": {"axes": _axis_rules("model")}}},
+        {"if": {"properties": {"sampling": {"enum": ["random", "lhs", "sobol"]}},
+                "required": ["sampling"]},
+         "then": {"required": ["samples"]},
+         "else": {"not": {"required": ["samples"]}, "properties": {"axes": {
+             "additionalProperties": {"anyOf": [{"required": ["values"]}, {"required": ["num"]}]}}}}},
+    ]
+    for name in analyses.NAMES:
+        a = analyses.get(name)
+        if a is None:
+            continue
+        req = a.request.model_json_schema()
+        req = _inline(req, req.pop("$defs", {}))
+        opts = {k: v for k, v in req.get("properties", {}).items() if k not in ("design", "model")}
+        options: dict = {"type": "object", "properties": opts, "additionalProperties": False}
+        then: dict = {"properties": {"outputs": {"items": {"enum": list(a.response.model_fields)}},
+                                     "options": options}}
+        if req.get("allOf"):
+            options["allOf"] = req["allOf"]
+        if a.groups == ("design",):
+            then["properties"]["base"] = {"required": ["design"]}
+        cond = {"properties": {"analysis": {"const": name}}}
+        if name != "plc":
+            cond["required"] = ["analysis"]
+        rules.append({"if": cond, "then": then})
+    schema["allOf"] = rules
+    schema["examples"] = SWEEP_EXAMPLES
+
+
+SWEEP_EXAMPLES = [
+        {"kind": "sweep", "base": {"design": EXAMPLE_DESIGN},
+         "axes": {"eccentricity": {"start": 1e-7, "stop": 3e-6, "num": 30},
+                  "inertia_x": {"values": [0.04, 0.06, 0.08]}},
+         "sampling": "grid", "analysis": "plc", "outputs": ["epsilon_crit", "margin", "silent"]}]
+
+
+
 class SweepJobSpec(BaseModel):
     """A design-space study: a base pump plus axes over any of its fields, sampled on a grid or
     randomly (plain, Latin hypercube or scrambled Sobol), one analysis per sample."""
 
-    model_config = ConfigDict(**STRICT, json_schema_extra={"examples": [
-        {"kind": "sweep", "base": {"design": EXAMPLE_DESIGN},
-         "axes": {"eccentricity": {"start": 1e-7, "stop": 3e-6, "num": 30},
-                  "inertia_x": {"values": [0.04, 0.06, 0.08]}},
-         "sampling": "grid", "analysis": "plc", "outputs": ["epsilon_crit", "margin", "silent"]}]})
-
+    model_config = ConfigDict(**STRICT, json_schema_extra=_sweep_schema)
     kind: Literal["sweep"] = _f("Job kind.", "sweep")
     base: SweepBase = Field(description="The pump every sample starts from.")
     axes: dict[str, Axis] = _f(
-        "Swept fields of `base` (keys of its `design` or `model`) and their values or ranges "
+        "Swept fields: keys of the base `design` or `model`, and their values or ranges "
         "[unit of each field].", {"eccentricity": {"start": 1e-7, "stop": 3e-6, "num": 30}},
         min_length=1)
     sampling: Literal["grid", "random", "lhs", "sobol"] = _f(
         "grid: every combination (axis order as given, the last axis fastest); random, lhs "
         "(Latin hypercube) or sobol (scrambled, scipy.stats.qmc): `samples` points over the ranges "
         "(a `values` axis picks among its values).", "grid", default="grid")
-    samples: JSONInt = _f("Number of samples [-] (random, lhs, sobol).", 1000, default=None, ge=1)
+    samples: JSONInt = _f("Number of samples [-] (random, lhs, sobol); see the items limits.", 1000,
+                          default=None, ge=1, le=10_000_000)
     seed: JSONInt = _f("Random seed [-] (random, lhs, sobol); chosen and echoed when omitted.", 7,
                        default=None, ge=0)
     analysis: AnalysisName = _f("Analysis run on every sample.", "plc", default="plc")
@@ -122,29 +212,32 @@ class BasinsJobSpec(BaseModel):
     """Basins of attraction of one pump (impacting model) over a grid of initial (Phi, Psi); one
     result per row of initial Psi."""
 
-    model_config = ConfigDict(**STRICT, json_schema_extra={"examples": [
+    model_config = ConfigDict(**STRICT, json_schema_extra={"oneOf": ONE_PUMP, "examples": [
         {"kind": "basins", "model": EXAMPLE_MODEL, "n_phi": 20, "n_psi": 20, "periods": 50,
          "transient_periods": 200}]})
 
     kind: Literal["basins"] = _f("Job kind.", "basins")
     design: DesignIn = Field(None, description="The pump in SI units; give this or `model`.")
     model: ModelIn = Field(None, description="The non-dimensional model; give this or `design`.")
-    n_phi: JSONInt = _f("Grid points in initial Phi [-].", 50, default=50, ge=1, le=40_000)
+    n_phi: JSONInt = _f("Grid points in initial Phi [-].", 50, default=50, ge=1, le=200)
     n_psi: JSONInt = _f("Grid points in initial Psi [-] (one result row each).", 50, default=50,
-                        ge=1, le=40_000)
-    phi_range: list[float] = _f("(lo, hi) of initial Phi [rad] within [-beta, beta]; default "
-                                "(-beta, beta).", [-1e-4, 1e-4], default=None, min_length=2,
-                                max_length=2)
-    psi_range: list[float] = _f("(lo, hi) of initial Psi [rad/rev]; default +-4 x the P(1,1,0) "
-                                "impact velocity.", [-0.01, 0.01], default=None, min_length=2,
-                                max_length=2)
-    periods: JSONInt = _f("Statistics window [rev].", 100, default=100, ge=1)
-    transient_periods: JSONInt = _f("Discarded transient [rev].", 1900, default=1900, ge=0)
+                        ge=1, le=200)
+    phi_range: list[Annotated[float, Field(ge=-1, le=1)]] = _f(
+        "Range of initial Phi as fractions of the half backlash beta [-], both ends in [-1, 1] "
+        "(in either order); default [-1, 1], the whole freeplay band.", [-1.0, 1.0],
+        default=None, min_length=2, max_length=2)
+    psi_range: list[float] = _f("Range of initial Psi [rad/rev] (in either order); default "
+                                "+-4 x the P(1,1,0) impact velocity.", [-0.01, 0.01],
+                                default=None, min_length=2, max_length=2)
+    # with these caps every grid stays within the solver's work limit (40000 starts x 2500 rev)
+    periods: JSONInt = _f("Statistics window [rev].", 100, default=100, ge=1, le=500)
+    transient_periods: JSONInt = _f("Discarded transient [rev].", 1900, default=1900, ge=0,
+                                    le=2000)
     restitution: float = _f("Impact restitution r in (0, 1] [-].", 1.0, default=1.0, gt=0, le=1)
     z: float = _f("Initial Z = theta_X' + theta_Y' of every start [rad/rev].", 12.566,
                   default=12.566370614359172)
     chunk_size: JSONInt = _f("Rows of initial Psi per chunk [-]; default 1.", 1, default=None,
-                             ge=1, le=40_000)
+                             ge=1, le=200)
 
     @model_validator(mode="after")
     def _exactly_one(self):

@@ -99,7 +99,7 @@ def list_jobs(request: Request, who: Owner,
               status: Annotated[Literal["queued", "running", "done", "failed", "cancelled"] | None,
                                 Query(description="Only jobs with this status.")] = None,
               limit: Annotated[int, Query(ge=1, le=1000, description="Most jobs listed [-].")] = 100,
-              offset: Annotated[int, Query(ge=0, description="Jobs skipped [-].")] = 0
+              offset: Annotated[int, Query(ge=0, le=10**9, description="Jobs skipped [-].")] = 0
               ) -> Response:
     """The caller's jobs, newest first."""
     jobs = service.jobs_of(request.app)
@@ -123,7 +123,7 @@ def get_job(request: Request, job_id: str, who: Owner) -> Response:
                 "description": "A page of results (JSON), or every finished result as NDJSON "
                                "(Accept: application/x-ndjson or format=ndjson)."}})
 def job_results(request: Request, job_id: str, who: Owner,
-                offset: Annotated[int, Query(ge=0, description="First item [-].")] = 0,
+                offset: Annotated[int, Query(ge=0, le=10**9, description="First item [-].")] = 0,
                 limit: Annotated[int | None, Query(
                     ge=1, le=100_000, description="Page size [-] (JSON default 1000; NDJSON "
                                                   "default: everything finished).")] = None,
@@ -171,3 +171,14 @@ def cancel_job(request: Request, job_id: str, who: Owner,
     if purge:
         jobs.store.delete(job_id)
     return _json(out)
+
+
+# Two operations share /v1/jobs and /v1/jobs/{job_id}; Starlette's own 405 would name only the
+# first route's method in `Allow`, so the other methods get a 405 listing both.
+_OTHER_METHODS = ("GET", "POST", "PUT", "PATCH", "DELETE", "OPTIONS", "HEAD", "TRACE")
+for _path, _allowed in (("/jobs", ("GET", "POST")), ("/jobs/{job_id}", ("GET", "DELETE"))):
+    def _not_allowed(request: Request, _allowed=_allowed) -> Response:
+        raise HTTPException(405, "Method Not Allowed", headers={"Allow": ", ".join(_allowed)})
+
+    router.add_api_route(_path, _not_allowed, include_in_schema=False,
+                         methods=[m for m in _OTHER_METHODS if m not in _allowed + ("HEAD",)])
