@@ -131,8 +131,8 @@ class _Coefs:
         base = phi0 - np.real(self.U * e0 / (1j * self.wn)) - self.eps * np.cos(TWO_PI * np.mod(t0, 1.0))
         return base, cu
 
-    def flight(self, t0, base, cu, v0, s, derivs: int = 1):
-        """Phi and its derivatives (up to ``derivs``) at local times s (broadcasting), and u, v."""
+    def flight(self, t0, base, cu, v0, s):
+        """Phi, Phi' and the shaft speeds u, v at local times s (broadcasting)."""
         t = t0 + s
         ph = TWO_PI * np.mod(t, 1.0)
         cph = np.cos(ph)
@@ -148,14 +148,9 @@ class _Coefs:
             u = u + np.real(self.U * en)
         v = v0 * eb
         d = u - v - TWO_PI * self.eps * np.sin(ph)
-        if derivs == 1:
-            return p, d, u, v
-        dd = -self.a * cu * ea + self.b * v0 * eb - TWO_PI**2 * self.eps * cph
-        if self.ripple:
-            dd = dd + np.real(1j * self.wn * self.U * en)
-        return p, d, dd
+        return p, d, u, v
 
-    def flight_curvature_bound(self, t0, cu, v0, s):
+    def flight_curvature_bound(self, cu, v0, s):
         """M >= |Phi''| on [s, s + STEP_MAX] of a flight (derived from the free solution:
         Phi'' = -a cu e^{-a s} + b v0 e^{-b s} + e'' + ripple; the decaying part is bounded by
         its value at s plus its Lipschitz growth over the step)."""
@@ -187,8 +182,8 @@ class _Coefs:
         e, en = np.exp(1j * OMEGA * np.mod(t0, 1.0)), np.exp(1j * self.wn * np.mod(t0, 1.0))
         return z0 - self.zinf - np.real(self.Zh * e) - np.real(self.Zr * en)
 
-    def stuck(self, t0, cz, s, derivs: int = 1):
-        """Contact force F, F' (and F'') of the stuck motion, and Z, at local times s."""
+    def stuck(self, t0, cz, s):
+        """Contact force F, F' of the stuck motion, and Z, at local times s."""
         t = t0 + s
         e, en = np.exp(1j * OMEGA * np.mod(t, 1.0)), np.exp(1j * self.wn * np.mod(t, 1.0))
         d = self.sys.delta
@@ -197,11 +192,7 @@ class _Coefs:
         f = self.F0 + np.real(self.Fw1 * e) + np.real(self.Fn1 * en) + self.fz * cz * ed
         df = (np.real(1j * OMEGA * self.Fw1 * e) + np.real(1j * self.wn * self.Fn1 * en)
               - d * self.fz * cz * ed)
-        if derivs == 1:
-            return f, df, z
-        ddf = (np.real(-OMEGA**2 * self.Fw1 * e) - np.real(self.wn**2 * self.Fn1 * en)
-               + d * d * self.fz * cz * ed)
-        return f, df, ddf
+        return f, df, z
 
     def w(self, t):
         """w = u - v = -e'(tau) while stuck."""
@@ -255,7 +246,7 @@ def _advance_flights(c: _Coefs, beta, t0, base, cu, v0, s, s_max, steps: int = I
         if i.size == 0:
             break
         p, d, _, _ = c.flight(t0[i], base[i], cu[i], v0[i], s[i])
-        mb = c.flight_curvature_bound(t0[i], cu[i], v0[i], s[i])
+        mb = c.flight_curvature_bound(cu[i], v0[i], s[i])
         step = np.minimum(np.minimum(_safe_step(p - beta, d, mb), _safe_step(-beta - p, -d, mb)),
                           STEP_MAX)
         move = (step >= 1e3 * ROOT_TOL) & (s[i] + step < s_max[i])
@@ -363,7 +354,7 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
             sf = s[fl]
             p, d, _, _ = c.flight(t_org[i], base[i], cu[i], v_o[i], sf)
             g1[fl], g2[fl], d1[fl] = p - beta, -beta - p, d
-            mb[fl] = c.flight_curvature_bound(t_org[i], cu[i], v_o[i], sf)
+            mb[fl] = c.flight_curvature_bound(cu[i], v_o[i], sf)
         if (~fl).any():
             i = idx[~fl]
             f, df, _ = c.stuck(t_org[i], cz[i], s[~fl])

@@ -237,7 +237,7 @@ class ContactRegime:
 class ContactSegment:
     """One contact phase from (t0, y0): y(t0 + s) = y_p(t0 + s) + Re{V (q e^{lam s})}."""
 
-    __slots__ = ("reg", "t0", "q", "a0", "lam_l", "a0_l", "la0_l", "hw", "hn", "c0", "wn", "rip")
+    __slots__ = ("reg", "t0", "q", "lam_l", "a0_l", "la0_l", "hw", "hn", "c0", "wn", "rip")
 
     def __init__(self, reg: ContactRegime, t0: float, q):
         self.reg, self.t0 = reg, t0
@@ -246,7 +246,6 @@ class ContactSegment:
         self.lam_l = lam
         self.a0_l = [V[0][j] * q[j] for j in range(3)]
         self.la0_l = [lam[j] * self.a0_l[j] for j in range(3)]
-        self.a0 = np.array(self.a0_l)
         self.hw, self.hn = complex(reg.Yw[0]), complex(reg.Yn[0])
         self.c0, self.wn, self.rip = float(reg.yc[0]), reg.wn, reg.py[6]
 
@@ -269,20 +268,6 @@ class ContactSegment:
         yp = self.reg.particular_py(self.t0 + s)
         qe = [self.q[j] * cmath.exp(lam[j] * s) for j in range(3)]
         return [yp[k] + (V[k][0] * qe[0] + V[k][1] * qe[1] + V[k][2] * qe[2]).real for k in range(3)]
-
-    def phi_derivs(self, s):
-        """Phi, Phi', Phi'' at local times s (array)."""
-        s = np.asarray(s, float)
-        t = self.t0 + s
-        ew, en = phase(OMEGA, t), phase(self.wn, t)
-        ex = np.exp(np.multiply.outer(s, self.reg.lam))            # (..., 3)
-        lam = self.reg.lam
-        m0, m1, m2 = ex @ self.a0, ex @ (lam * self.a0), ex @ (lam**2 * self.a0)
-        hw, hn = self.hw * ew, self.hn * en
-        p = self.c0 + np.real(hw + hn + m0)
-        d = np.real(1j * OMEGA * hw + 1j * self.wn * hn + m1)
-        dd = np.real(-OMEGA**2 * hw - self.wn**2 * hn + m2)
-        return p, d, dd
 
     def phi_scalar(self, s: float, order: int):
         """Scalar Phi^(order)(t0 + s) with cmath (the root finder's inner loop)."""
