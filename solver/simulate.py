@@ -50,7 +50,7 @@ __all__ = ["simulate", "basins", "SimulationResult", "Attractor", "Series", "Bas
            "classify_impacts", "initial_state", "WallClockExceeded", "CAPS"]
 
 #: A basin start retires early once its impacts repeat to this fraction of period_tol.
-SETTLE_FRACTION = 1e-2
+SETTLE_FRACTION = 1e-1
 
 #: Input caps (every request beyond them is a DomainError).
 CAPS = {
@@ -441,7 +441,7 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
 
     All starts are propagated in lockstep with numpy (:func:`solver.simulate_impact.integrate_impact`);
     ``workers`` > 1 splits the grid over that many processes. A start whose impact sequence has
-    converged (repeats over three periods to 1e-2 period_tol) retires early with that orbit's
+    converged (repeats over three periods to 0.1 period_tol) retires early with that orbit's
     class; stuck starts whose contact force can no longer change sign retire as PLC.
 
     Parameters
