@@ -77,13 +77,14 @@ def run_local(spec: dict, out: BinaryIO, settings: Settings, progress) -> int:
     pending: dict[int, object] = {}
     nxt, written, done = 0, 0, 0
     n = len(job.bounds)
+    reader = plan.inputs_reader(spec) if spec["kind"] == "sweep" else None
     while written < n:
         while nxt < n and len(pending) < ex.capacity:
             fn, args = job.task(nxt, settings)
             pending[nxt] = ex.submit(fn, *args)
             nxt += 1
         data, count, _ = pending.pop(written).result()
-        out.write(b"".join(orjson.dumps(r) + b"\n" for r in work.rows_of(data)))
+        out.write(b"".join(orjson.dumps(r) + b"\n" for r in work.rows_of(data, reader)))
         written += 1
         done += count
         progress(done, final=written == n)

@@ -260,3 +260,18 @@ def sweep_points(spec: dict, start: int = 0, count: int | None = None) -> dict[s
         return {f: v[i] for (f, v), i in zip(vals.items(), idx)}
     u = unit_samples(spec["sampling"], total, len(axes), spec["seed"])[start:start + count]
     return {f: _map_unit(ax, u[:, k]) for k, (f, ax) in enumerate(axes.items())}
+
+
+def inputs_reader(spec: dict):
+    """``(start, count) -> swept values`` of a sweep, for reading its stored chunks (the random
+    sample set is generated once per reader)."""
+    if spec["sampling"] == "grid":
+        return lambda start, count: sweep_points(spec, start, count)
+    points: dict[str, np.ndarray] = {}
+
+    def read(start: int, count: int) -> dict[str, np.ndarray]:
+        if not points:
+            points.update(sweep_points(spec))
+        return {f: v[start:start + count] for f, v in points.items()}
+
+    return read

@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 import threading
 import time
+from collections import OrderedDict
 from typing import Iterator
 
 import orjson
@@ -104,6 +105,25 @@ def submit(jobs: Jobs, owner: str, spec, idempotency_key: str | None) -> tuple[d
     return jobs.store.get(job_id), created
 
 
+_READERS: "OrderedDict[str, object]" = OrderedDict()
+_READERS_LOCK = threading.Lock()
+
+
+def inputs_of(jobs: Jobs, row: dict):
+    """The swept-values reader of a sweep job (a few cached: random samples are generated once)."""
+    if row["kind"] != "sweep":
+        return None
+    with _READERS_LOCK:
+        reader = _READERS.get(row["id"])
+        if reader is None:
+            reader = _READERS[row["id"]] = plan.inputs_reader(jobs.store.spec(row["id"]))
+            while len(_READERS) > 8:
+                _READERS.popitem(last=False)
+        else:
+            _READERS.move_to_end(row["id"])
+        return reader
+
+
 def _contiguous(index: list[tuple[int, int, int]]) -> tuple[list[tuple[int, int, int]], int]:
     """The stored chunks that form a gap-free prefix from item 0, and its length."""
     out, end = [], 0
@@ -117,12 +137,13 @@ def _contiguous(index: list[tuple[int, int, int]]) -> tuple[list[tuple[int, int,
 
 def results_page(jobs: Jobs, row: dict, offset: int, limit: int) -> dict:
     index, available = _contiguous(jobs.store.chunk_index(row["id"]))
+    reader = inputs_of(jobs, row)
     results: list[dict] = []
     stop = min(offset + limit, available)
     for idx, start, count in index:
         if start + count <= offset or start >= stop:
             continue
-        rows = work.rows_of(jobs.store.chunk_data(row["id"], idx))
+        rows = work.rows_of(jobs.store.chunk_data(row["id"], idx), reader)
         results += rows[max(offset - start, 0):stop - start]
     nxt = stop if stop < available or (stop < row["total"] and row["status"] not in FINISHED) \
         else None
@@ -134,10 +155,14 @@ def results_page(jobs: Jobs, row: dict, offset: int, limit: int) -> dict:
 def results_ndjson(jobs: Jobs, row: dict, offset: int, limit: int | None) -> Iterator[bytes]:
     """One JSON line per result, from ``offset`` (the finished prefix; one chunk in memory)."""
     index, available = _contiguous(jobs.store.chunk_index(row["id"]))
+    reader = inputs_of(jobs, row)
     stop = available if limit is None else min(offset + limit, available)
     for idx, start, count in index:
         if start + count <= offset or start >= stop:
             continue
-        rows = work.rows_of(jobs.store.chunk_data(row["id"], idx))
+        rows = work.rows_of(jobs.store.chunk_data(row["id"], idx), reader)
         rows = rows[max(offset - start, 0):stop - start]
-        yield b"".join(orjson.dumps(r) + b"\n" for r in rows)
+        with work.no_cyclic_gc():
+            lines = b"".join(orjson.dumps(r) + b"\n" for r in rows)
+        del rows
+        yield lines

@@ -77,6 +77,8 @@ class JobStore:
                                  check_same_thread=False)
             db.execute("PRAGMA journal_mode=WAL")
             db.execute("PRAGMA synchronous=NORMAL")
+            # checkpoint every ~40 MB of WAL rather than 4 MB: a 10^5-design chunk is ~2 MB
+            db.execute("PRAGMA wal_autocheckpoint=10000")
             db.row_factory = sqlite3.Row
             self._local.db = db
         return db

@@ -67,19 +67,21 @@ def _bin_edges(ax: dict, bins: int) -> np.ndarray:
 
 def summarise(store: JobStore, job: dict, spec: dict, bins: int = DEFAULT_BINS) -> dict:
     """The summary of the finished chunks of a sweep job (SweepSummary shape)."""
+    reader = plan.inputs_reader(spec)
     inputs: dict[str, list] = {f: [] for f in spec["axes"]}
     result: dict[str, list] = {}
     errors: list[bool] = []
     for _, count, data in store.iter_chunks(job["id"]):
-        cols = work.columns_of(data)
+        cols = work.columns_of(data, reader)
         for f in inputs:
-            inputs[f] += cols["inputs"].get(f, [])
+            inputs[f] += np.asarray(cols["inputs"][f], dtype=float).tolist()
         for k in ("verdict", "silent", "epsilon_crit"):
             if k in cols["result"]:
                 result.setdefault(k, [None] * len(errors))
         for k in result:
-            result[k] += cols["result"].get(k, [None] * count)
-        errors += cols["error"]
+            v = cols["result"].get(k, [None] * count)
+            result[k] += v.tolist() if isinstance(v, np.ndarray) else list(v)
+        errors += np.asarray(cols["error"], dtype=bool).tolist()
     n = len(errors)
     err = np.array(errors, dtype=bool)
     v = _Verdicts(result, n, err)

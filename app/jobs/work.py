@@ -10,13 +10,19 @@ the slower analyses goes through the same request model and service function as 
 
 Two encodings of a chunk (see :func:`rows_of`):
 
-- ``{"rows": [...]}``: one result dict per item;
-- ``{"start", "n", "inputs": {field: [...]}, "columns": {key: [...] or {sub: [...]}}}``: a PLC
-  sweep chunk as columns, turned into rows when read.
+- JSON ``{"rows": [...]}``: one result dict per item;
+- a PLC sweep chunk as binary columns (``GRC1``, :func:`encode_columns`): the response fields
+  as raw float64 / bool arrays (closed_forms.* and model.* flattened), 8 bytes a number instead
+  of ~20 as JSON text, and without the swept values, which :func:`app.jobs.plan.sweep_points`
+  regenerates exactly from the stored spec. Turned into rows when read.
 """
 
 from __future__ import annotations
 
+import gc
+import math
+import threading
+from contextlib import contextmanager
 from typing import Any
 
 import numpy as np
@@ -93,7 +99,6 @@ def _plc_columns(group: str, base: dict, inputs: dict, n: int) -> dict | None:
                                arrays["pitch_radius"] if group == "design" else None)
     if not np.all(np.isfinite(cols["epsilon_crit"])):
         return None  # overflow: those items get the single route's error
-    cols["reduction"] = cols["reduction"].tolist()  # orjson encodes no numpy str arrays
     return cols
 
 
@@ -102,17 +107,15 @@ def sweep_chunk(analysis: str, group: str, base: dict, options: dict, outputs: l
                 ) -> tuple[bytes, int, int]:
     """A chunk of a sweep: samples ``start ..`` with swept values ``inputs`` (one array per axis).
 
-    PLC: one vectorised solver call on the whole chunk, stored as columns; its rows equal
-    ``POST /v1/plc`` of each sample. Other analyses: one request per sample through the route's
-    code path.
+    PLC: one vectorised solver call on the whole chunk, stored as binary columns; its rows
+    equal ``POST /v1/plc`` of each sample. Other analyses: one request per sample through the
+    route's code path.
     """
     n = len(next(iter(inputs.values())))
     if analysis == "plc" and not options:
         cols = _plc_columns(group, base, inputs, n)
         if cols is not None:
-            keep = outputs or list(cols)
-            return _encode({"start": start, "n": n, "inputs": inputs,
-                            "columns": {k: cols[k] for k in keep}}), n, 0
+            return encode_columns(start, n, {k: cols[k] for k in (outputs or list(cols))}), n, 0
     rows = _sweep_rows(analysis, group, base, options, outputs, inputs, start, settings)
     return _encode({"rows": rows}), n, sum(1 for r in rows if "error" in r["result"])
 
@@ -141,46 +144,136 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
 
 
 # --------------------------------------------------------------------------------------------
+# Binary columns
+
+
+MAGIC = b"GRC1"
+
+
+def encode_columns(start: int, n: int, cols: dict) -> bytes:
+    """``MAGIC``, header length (4 bytes LE), JSON header, then each column's raw bytes.
+
+    Nested columns (dicts of arrays) are flattened to ``key.sub``; string columns (reduction)
+    are stored as uint8 codes into their categories.
+    """
+    flat: list[tuple[str, np.ndarray]] = []
+    for k, v in cols.items():
+        if isinstance(v, dict):
+            flat += [(f"{k}.{sub}", np.asarray(a)) for sub, a in v.items()]
+        else:
+            flat.append((k, np.asarray(v)))
+    meta, parts, offset = [], [], 0
+    for key, arr in flat:
+        entry: dict = {"key": key}
+        if arr.dtype.kind in "US":
+            cats, codes = np.unique(arr, return_inverse=True)
+            entry["categories"] = cats.tolist()
+            arr = codes.astype(np.uint8)
+        elif arr.dtype.kind == "b":
+            arr = arr.astype(np.bool_)
+        else:
+            arr = arr.astype("<f8")
+        buf = np.ascontiguousarray(arr).tobytes()
+        entry.update(dtype=arr.dtype.str, offset=offset, nbytes=len(buf))
+        meta.append(entry)
+        parts.append(buf)
+        offset += len(buf)
+    header = orjson.dumps({"start": start, "n": n, "columns": meta})
+    return b"".join([MAGIC, len(header).to_bytes(4, "little"), header, *parts])
+
+
+def decode_columns(data: bytes) -> tuple[dict, dict[str, np.ndarray]]:
+    """(header, {flattened key: array}) of a chunk from :func:`encode_columns`."""
+    hlen = int.from_bytes(data[4:8], "little")
+    header = orjson.loads(data[8:8 + hlen])
+    body = memoryview(data)[8 + hlen:]
+    out = {}
+    for c in header["columns"]:
+        arr = np.frombuffer(body[c["offset"]:c["offset"] + c["nbytes"]], dtype=c["dtype"])
+        if "categories" in c:
+            arr = np.asarray(c["categories"], dtype=object)[arr]
+        out[c["key"]] = arr
+    return header, out
+
+
+def _py(arr: np.ndarray) -> list:
+    """Python values of a column, NaN as None (as the single routes answer)."""
+    out = arr.tolist()
+    if arr.dtype.kind == "f" and not np.all(np.isfinite(arr)):
+        out = [x if math.isfinite(x) else None for x in out]
+    return out
+
+
+# --------------------------------------------------------------------------------------------
 # Reading stored chunks
 
 
-def _column_rows(obj: dict) -> list[dict]:
-    start, n = obj["start"], obj["n"]
-    inputs, cols = obj["inputs"], obj["columns"]
-    flat = {k: v for k, v in cols.items() if not isinstance(v, dict)}
-    nested = {k: v for k, v in cols.items() if isinstance(v, dict)}
+_gc_lock = threading.Lock()
+_gc_state = {"holders": 0, "was_enabled": True}
+
+
+@contextmanager
+def no_cyclic_gc():
+    """Pause the cycle collector while building 10^5 acyclic row dicts: its full passes over
+    the growing list halve the speed, and plain reference counting frees these rows anyway."""
+    with _gc_lock:
+        if _gc_state["holders"] == 0:
+            _gc_state["was_enabled"] = gc.isenabled()
+        _gc_state["holders"] += 1
+        gc.disable()
+    try:
+        yield
+    finally:
+        with _gc_lock:
+            _gc_state["holders"] -= 1
+            if _gc_state["holders"] == 0 and _gc_state["was_enabled"]:
+                gc.enable()
+
+
+def _column_rows(data: bytes, inputs_of) -> list[dict]:
+    header, flat = decode_columns(data)
+    start, n = header["start"], header["n"]
+    inputs = inputs_of(start, n)
     fields = list(inputs)
-    rows = []
-    for j in range(n):
-        result = {}
-        for k in cols:  # keep the stored key order (the response's field order)
-            if k in flat:
-                result[k] = flat[k][j]
-            else:
-                result[k] = {s: c[j] for s, c in nested[k].items()}
-        rows.append({"index": start + j, "inputs": {f: inputs[f][j] for f in fields},
-                     "result": result})
-    return rows
+    groups: dict[str, list[str]] = {}
+    for k in flat:  # the response's key order; nested keys grouped under their parent
+        groups.setdefault(k.split(".", 1)[0], []).append(k)
+    tops, cols = list(groups), []
+    for top, keys in groups.items():
+        if keys == [top]:
+            cols.append(_py(flat[top]))
+        else:
+            subs = [k.split(".", 1)[1] for k in keys]
+            cols.append([dict(zip(subs, v)) for v in zip(*(_py(flat[k]) for k in keys))])
+    with no_cyclic_gc():
+        return [{"index": i, "inputs": dict(zip(fields, iv)), "result": dict(zip(tops, rv))}
+                for i, iv, rv in zip(range(start, start + n),
+                                     zip(*(inputs[f].tolist() for f in fields)), zip(*cols))]
 
 
-def rows_of(data: bytes) -> list[dict]:
-    """The result rows of one stored chunk."""
-    obj = orjson.loads(data)
-    return obj["rows"] if "rows" in obj else _column_rows(obj)
+def is_columns(data: bytes) -> bool:
+    return data[:4] == MAGIC
 
 
-def columns_of(data: bytes) -> dict:
-    """One stored chunk as columns: ``{"inputs": {field: list}, "result": {key: list},
-    "error": [bool]}`` (what the sweep summary reads)."""
-    obj = orjson.loads(data)
-    if "rows" not in obj:
-        cols = obj["columns"]
-        return {"inputs": obj["inputs"], "result": {k: v for k, v in cols.items()
-                                                    if not isinstance(v, dict)},
-                "error": [False] * obj["n"]}
-    rows = obj["rows"]
+def rows_of(data: bytes, inputs_of=None) -> list[dict]:
+    """The result rows of one stored chunk; ``inputs_of(start, count)`` gives the swept values
+    of a column chunk (:func:`app.jobs.plan.sweep_points` of its spec)."""
+    if is_columns(data):
+        return _column_rows(data, inputs_of)
+    return orjson.loads(data)["rows"]
+
+
+def columns_of(data: bytes, inputs_of=None) -> dict:
+    """One stored chunk as columns: ``{"inputs": {field: array}, "result": {key: array or
+    list}, "error": bool array}`` (what the sweep summary reads)."""
+    if is_columns(data):
+        header, flat = decode_columns(data)
+        return {"inputs": inputs_of(header["start"], header["n"]),
+                "result": {k: v for k, v in flat.items() if "." not in k},
+                "error": np.zeros(header["n"], dtype=bool)}
+    rows = orjson.loads(data)["rows"]
     fields = list(rows[0]["inputs"]) if rows else []
     keys = sorted({k for r in rows if "error" not in r["result"] for k in r["result"]})
-    return {"inputs": {f: [r["inputs"][f] for r in rows] for f in fields},
+    return {"inputs": {f: np.array([r["inputs"][f] for r in rows], dtype=float) for f in fields},
             "result": {k: [r["result"].get(k) for r in rows] for k in keys},
-            "error": ["error" in r["result"] for r in rows]}
+            "error": np.array(["error" in r["result"] for r in rows], dtype=bool)}
