@@ -848,3 +848,46 @@ def rattle_orbits(model, m_max: int = 4, p111: bool = True) -> list[Orbit]:
                 multipliers=tuple(complex(z) for z in o["multipliers"]),
             ))
     return out
+
+
+def orbit_start(model, orbit: str = "P(m,1,0)", m: int = 1, phase: str = "in", index: int = 0):
+    """State (phi, psi, z) at an integer time on a rattle orbit, to start a simulation on it.
+
+    The orbit's post-impact state is carried along its exact flight to the first integer time
+    at or after its impact (the forcing has period 1, so that state is the orbit's state at
+    tau = 0 too). ``orbit`` is "P(m,1,0)" (with ``m`` and ``phase``) or "P(1,1,1)" (``index``
+    into :func:`p111_orbits`, in its order). Z = theta_X' + theta_Y' = M - eta w (derived from
+    the definitions of w and M). Raises DomainError when the orbit does not exist.
+    """
+    mod = as_model(model)
+    par = _Par.of(mod)
+    if orbit == "P(m,1,0)":
+        if not (isinstance(m, (int, np.integer)) and 1 <= m <= M_MAX_LIMIT):
+            raise DomainError("initial.m", m, f"must be an integer in [1, {M_MAX_LIMIT}]")
+        if phase not in ("in", "out"):
+            raise DomainError("initial.phase", phase, 'must be "in" or "out"')
+        try:
+            st = pm10_initial_state(mod, m, phase)
+        except DomainError as exc:
+            raise DomainError("initial", f"P({m},1,0) {phase}", exc.rule) from exc
+        tau, phi0 = st["tau"], float(mod.beta)
+        w = st["theta_x_dot"] - st["theta_y_dot"]
+        mom = (1 + mod.eta) * st["theta_x_dot"] + (1 - mod.eta) * st["theta_y_dot"]
+    elif orbit == "P(1,1,1)":
+        found = p111_orbits(mod)
+        if not (isinstance(index, (int, np.integer)) and 0 <= index < len(found)):
+            raise DomainError("initial.index", index,
+                              f"must index one of the {len(found)} P(1,1,1) orbits of this model")
+        sa = found[index]["state_a"]
+        tau, phi0, w, mom = sa["tau"], float(mod.beta), sa["w"], sa["mom"]
+        ua = (found[index]["sigma_b"] - found[index]["sigma_a"]) % 1.0
+        if np.ceil(tau) - tau > ua:   # the -beta impact comes first: carry on from it
+            _, thd, _, mom_b = flight(par, tau, w, mom, ua)
+            tau, phi0 = tau + ua, -float(mod.beta)
+            w, mom = float(impact(par, tau, thd)), float(mom_b)
+    else:
+        raise DomainError("initial.orbit", orbit, 'must be "P(m,1,0)" or "P(1,1,1)"')
+    u = float(np.ceil(tau) - tau)
+    phi, psi, _ = phi_psi(par, phi0, tau, w, mom, u)
+    _, thd, _, mom_u = flight(par, tau, w, mom, u)
+    return {"phi": float(phi), "psi": float(psi), "z": float(mom_u - mod.eta * thd)}

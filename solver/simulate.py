@@ -42,6 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import DomainError
+from .model import Model
 from .simulate_finite import FiniteRun, WallClockExceeded, integrate_finite
 from .simulate_impact import STUCK_PLUS, _Coefs, integrate_impact
 from .simulate_system import TWO_PI, ContactRegime, ShaftSystem
@@ -183,7 +184,9 @@ def initial_state(sys: ShaftSystem, stiffness: str, initial, tau0: float = 0.0):
     ``"plc"``: the exact PLC steady state at tau0 (finite model: the linear contact solution,
     Phi = beta + mean_gap + Re{U e^{2 pi i tau}} of ``plc.py``; impacting model: its rigid limit,
     stuck at +beta with Z on the stuck steady state). A dict {"phi", "psi", "z"} (z defaults to
-    4 pi, both shafts at one revolution per revolution) is used as given.
+    4 pi, both shafts at one revolution per revolution) is used as given. A dict with "orbit"
+    ("P(m,1,0)" with "m", "phase", or "P(1,1,1)" with "index") starts on that rattle orbit of
+    :mod:`solver.orbits` (:func:`solver.orbits.orbit_start`).
     """
     if isinstance(initial, str):
         if initial != "plc":
@@ -195,6 +198,14 @@ def initial_state(sys: ShaftSystem, stiffness: str, initial, tau0: float = 0.0):
         z = c.zinf + np.real(c.Zh * np.exp(1j * TWO_PI * (tau0 % 1.0))) \
             + np.real(c.Zr * np.exp(1j * c.wn * (tau0 % 1.0)))
         return (sys.beta, 0.0, float(z)), STUCK_PLUS
+    if isinstance(initial, dict) and "orbit" in initial:
+        # a rattle orbit of the impacting model (solver.orbits), carried to an integer time
+        from .orbits import orbit_start
+        model = Model(sys.delta, sys.kappa, sys.beta, sys.epsilon, sys.eta, sys.zeta)
+        try:
+            initial = orbit_start(model, **initial)
+        except TypeError as exc:   # unknown keys
+            raise DomainError("initial", initial, "orbit start takes orbit, m, phase, index") from exc
     if not isinstance(initial, dict) or not {"phi", "psi"} <= set(initial) \
             or not set(initial) <= {"phi", "psi", "z"}:
         raise DomainError("initial", initial, 'must be "plc" or a dict with phi, psi and optional z')

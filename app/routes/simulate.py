@@ -47,15 +47,31 @@ class InitialState(BaseModel):
                   default=12.566370614359172)
 
 
+class OrbitStart(BaseModel):
+    """Start on a rattle orbit of the impacting model, as listed by POST /v1/rattle."""
+
+    model_config = STRICT
+
+    orbit: Literal["P(m,1,0)", "P(1,1,1)"] = _f(
+        "Orbit family: `P(m,1,0)` (one +beta impact every m revolutions) or `P(1,1,1)` (one impact "
+        "on each face per revolution) [-].", "P(m,1,0)")
+    m: JSONInt = _f("Period of a P(m,1,0) orbit [rev].", 1, default=1, ge=1, le=CAPS["m_max"])
+    phase: Literal["in", "out"] = _f("P(m,1,0) phase: `in` (impact near sigma = 0) or `out` "
+                                     "(near sigma = 1/2) [-].", "in", default="in")
+    index: JSONInt = _f("Which P(1,1,1) orbit, in the order of POST /v1/rattle [-].", 0,
+                        default=0, ge=0, le=1000)
+
+
 class SimulateRequest(PumpRequest):
     """One pump, one initial state: simulate and classify where the motion ends up."""
 
     stiffness: Literal["finite", "impact"] = _f(
         "Mesh model: `finite` (stiffness kappa, eqs. (1), (6)) or `impact` (the impacting limit "
         "kappa -> infinity of section 3).", "finite", default="finite")
-    initial: Literal["plc"] | InitialState = _f(
-        "`plc` (the exact silent steady state; its rigid limit for `impact`) or an explicit "
-        "state {phi, psi, z}.", "plc", default="plc")
+    initial: Literal["plc"] | InitialState | OrbitStart = _f(
+        "`plc` (the exact silent steady state; its rigid limit for `impact`), an explicit "
+        "state {phi, psi, z}, or a rattle orbit {orbit, m, phase | index} (its state carried "
+        "along the exact flight to an integer time).", "plc", default="plc")
     periods: JSONInt = _f("Revolutions in the statistics window [rev].", 100, default=100, ge=1,
                           le=CAPS["revolutions"])
     transient_periods: JSONInt = _f("Revolutions discarded before the window [rev].", 0, default=0,
@@ -125,7 +141,14 @@ def simulate_route(req: SimulateRequest) -> dict:
     the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact
     statistics and a `series` of `points` samples over the window."""
     m = to_solver_model(req)
-    initial = req.initial if isinstance(req.initial, str) else req.initial.model_dump()
+    if isinstance(req.initial, str):
+        initial = req.initial
+    elif isinstance(req.initial, OrbitStart):
+        o = req.initial
+        initial = ({"orbit": o.orbit, "m": o.m, "phase": o.phase} if o.orbit == "P(m,1,0)"
+                   else {"orbit": o.orbit, "index": o.index})
+    else:
+        initial = req.initial.model_dump()
     res = simulate(m, req.stiffness, initial, periods=req.periods,
                    transient_periods=req.transient_periods, points=req.points,
                    restitution=req.restitution, wall_seconds=WALL_SECONDS)
