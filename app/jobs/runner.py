@@ -1,6 +1,6 @@
 """The background runner: a thread in the server process that feeds chunks to the executor.
 
-One runner per job store: the process holding an exclusive ``flock`` on ``<db_path>.runner``
+One runner per job store: the process holding an exclusive ``flock`` on ``<db_path>-runner``
 runs the jobs (other server processes on the same store only answer requests, and take over
 when the runner's process dies: the kernel drops its lock at once, even on kill -9). On start
 the runner picks up every job left ``running`` (a crash) and runs only its missing chunks.
@@ -120,7 +120,7 @@ class Runner:
     # ---------------------------------------------------------------------------------------
     def _acquire(self) -> bool:
         if self._lock_file is None:
-            self._lock_file = open(self.store.path + ".runner", "a+")
+            self._lock_file = open(self.store.path + "-runner", "a+")  # *.sqlite3-* is ignored
         try:
             fcntl.flock(self._lock_file.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:
