@@ -222,18 +222,18 @@ def test_bad_spec_is_422_naming_field_value_and_rule(client, spec, field, rule):
     assert d["field"] == field and rule in d["rule"] and "value" in d, d
 
 
-def test_simulate_is_422_until_its_route_exists(client):
+def test_simulate_batch_equals_single_route(client):
     from app.jobs import analyses
 
-    r = client.post("/v1/jobs", json={"kind": "batch", "analysis": "simulate",
-                                      "items": [{"model": EXAMPLE_MODEL}]})
-    if analyses.get("simulate") is None:  # not in this build's schema: the enum names it
-        assert r.status_code == 422 and r.json()["detail"][0]["field"] == "batch.analysis"
-        assert "'plc'" in r.json()["detail"][0]["rule"]
-        with pytest.raises(plan.SpecError, match="not available"):
-            plan._analysis("simulate")
-    else:
-        assert r.status_code == 202
+    if analyses.get("simulate") is None:
+        pytest.skip("no /v1/simulate in this build")
+    items = [{"model": EXAMPLE_MODEL, "stiffness": "impact", "periods": 4, "points": 8},
+             {"model": EXAMPLE_MODEL, "periods": 0}]
+    job = wait(client, client.post("/v1/jobs", json={"kind": "batch", "analysis": "simulate",
+                                                     "items": items}).json()["id"])
+    results = all_results(client, job["id"])
+    assert results[0] == client.post("/v1/simulate", json=items[0]).json()
+    assert results[1]["error"]["field"] == "periods" and job["failed_items"] == 1
 
 
 def test_limits_413_and_429(make):

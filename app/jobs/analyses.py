@@ -4,9 +4,8 @@ Each entry names the request model, the response model and the service function 
 single-analysis endpoint, so that a job item is validated, computed and shaped exactly like
 ``POST /v1/<analysis>`` (and like an item of ``POST /v1/batch``).
 
-``simulate`` is looked up lazily: it is available once ``app.service.simulate(req, settings)``
-and ``app.schemas.SimulateRequest`` / ``SimulateResponse`` exist (the /v1/simulate route);
-until then a job asking for it is a 422 naming ``analysis``.
+``simulate`` comes from app/routes/simulate.py (its request and response models and the route
+function); a build without it answers a job asking for it with a 422 naming ``analysis``.
 """
 
 from __future__ import annotations
@@ -41,6 +40,12 @@ def _optimise(req, settings) -> dict:
     return optimise(req)
 
 
+def _simulate(req, settings) -> dict:
+    from ..routes.simulate import simulate_route
+
+    return simulate_route(req)
+
+
 def get(name: str) -> Analysis | None:
     """The analysis called ``name``, or None when it is not available in this build."""
     if name == "plc":
@@ -57,12 +62,12 @@ def get(name: str) -> Analysis | None:
         return Analysis("optimise", OptimiseMassRequest, OptimiseMassResponse, _optimise,
                         orbit=True, groups=("design",))
     if name == "simulate":
-        run = getattr(service, "simulate", None)
-        req = getattr(schemas, "SimulateRequest", None)
-        resp = getattr(schemas, "SimulateResponse", None)
-        if run is None or req is None or resp is None:
+        try:
+            from ..routes import simulate as route
+        except ImportError:
             return None
-        return Analysis("simulate", req, resp, run, orbit=True)
+        return Analysis("simulate", route.SimulateRequest, route.SimulateResponse,
+                        _simulate, orbit=True)
     return None
 
 
