@@ -57,8 +57,8 @@ class Job:
         if s["kind"] == "batch":
             return work.batch_chunk, (s["analysis"], s["items"][start:start + count], settings)
         if s["kind"] == "sweep":
-            if s["sampling"] == "grid":
-                inputs = plan.sweep_points(s, start, count)
+            if s["sampling"] == "grid":  # the worker computes its grid points itself
+                inputs = {"grid": s, "start": start, "count": count}
             else:  # the whole sample set once (LHS and Sobol are not chunk-separable)
                 if self._points is None:
                     self._points = plan.sweep_points(s)

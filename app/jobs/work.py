@@ -105,12 +105,17 @@ def _plc_columns(group: str, base: dict, inputs: dict, n: int) -> dict | None:
 def sweep_chunk(analysis: str, group: str, base: dict, options: dict, outputs: list[str] | None,
                 inputs: dict[str, np.ndarray], start: int, settings: Settings
                 ) -> tuple[bytes, int, int]:
-    """A chunk of a sweep: samples ``start ..`` with swept values ``inputs`` (one array per axis).
+    """A chunk of a sweep: samples ``start ..`` with swept values ``inputs`` (one array per axis,
+    or ``{"grid": spec, "start", "count"}`` for a grid, whose points the worker computes).
 
     PLC: one vectorised solver call on the whole chunk, stored as binary columns; its rows
     equal ``POST /v1/plc`` of each sample. Other analyses: one request per sample through the
     route's code path.
     """
+    if "grid" in inputs:  # a grid chunk: its points from the spec (no arrays shipped)
+        from .plan import sweep_points
+
+        inputs = sweep_points(inputs["grid"], inputs["start"], inputs["count"])
     n = len(next(iter(inputs.values())))
     if analysis == "plc" and not options:
         cols = _plc_columns(group, base, inputs, n)
