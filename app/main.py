@@ -19,6 +19,8 @@ ROUTERS = [
     analyses.router,
     batch.router,
     __import__("app.routes.optimise", fromlist=["router"]).router,
+    __import__("app.routes.plots", fromlist=["router"]).router,
+    __import__("app.routes.web", fromlist=["router"]).router,
     __import__("app.routes.simulate", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
 ]
@@ -27,6 +29,8 @@ TAGS = [
     {"name": "service", "description": "Liveness."},
     {"name": "analyses", "description": "One pump per request: silent margin, rattle orbits, report."},
     {"name": "batch", "description": "Many pumps per request, vectorised."},
+    {"name": "plots", "description": "Figures (PNG or SVG): existence diagram, time series, "
+                                     "basins, sweep heat map."},
 ]
 
 DESCRIPTION = """\

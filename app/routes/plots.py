@@ -1,0 +1,307 @@
+"""POST /v1/plots/*: figures of one pump (existence diagram, time series, basins) and of a sweep.
+
+Every route answers an image: PNG by default, SVG when ``?format=svg`` or when the ``Accept``
+header prefers ``image/svg+xml``. The pump's own point, where the figure marks it, is reported
+in the ``X-Pump-Point`` header as ``x,y`` fractions of the image width and height from the
+top-left corner (one pair per panel, separated by ``;``), so that a client can annotate it.
+
+Data come from the solver through :mod:`app.plots` (one solver call per figure); drawing is
+serialised by one lock because matplotlib's text and font caches are shared by all figures.
+"""
+
+from __future__ import annotations
+
+import threading
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from fastapi import APIRouter, Header, Query, Response
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+
+from .. import plots
+from ..jsonio import JSONRoute
+from ..schemas import (ERROR_RESPONSES, EXAMPLE_MODEL, STRICT, JSONInt, PumpRequest,
+                       _integral_float, to_solver_model)
+
+router = APIRouter(prefix="/v1/plots", tags=["plots"], route_class=JSONRoute,
+                   responses=ERROR_RESPONSES)
+
+_DRAW_LOCK = threading.Lock()
+
+Format = Literal["png", "svg"]
+
+POINT_HEADER = "X-Pump-Point"
+
+IMAGE_RESPONSE: dict[int | str, dict[str, Any]] = {
+    200: {
+        "description": "The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`).",
+        "content": {"image/png": {"schema": {"type": "string", "format": "binary"}},
+                    "image/svg+xml": {"schema": {"type": "string", "format": "binary"}}},
+        "headers": {POINT_HEADER: {
+            "description": "Where the pump's point is drawn: `x,y` fractions [-] of the image "
+                           "width and height from the top-left corner, one pair per panel "
+                           "separated by `;`; empty when the figure marks no point.",
+            "schema": {"type": "string"}}},
+    },
+}
+
+FormatQuery = Annotated[Format | None, Query(
+    description="Image format; overrides the Accept header. Default png.")]
+AcceptHeader = Annotated[str | None, Header(
+    description="image/png or image/svg+xml (used when `format` is not given).")]
+
+
+def _pump_config(example: dict) -> ConfigDict:
+    """STRICT plus PumpRequest's exactly-one-of rule (json_schema_extra is replaced, not merged,
+    by a subclass's model_config) and this request's example."""
+    one_of = PumpRequest.model_config["json_schema_extra"]["oneOf"]
+    return ConfigDict(**STRICT, json_schema_extra={"oneOf": one_of, "examples": [example]})
+
+
+def _width() -> Any:
+    return Field(800, ge=400, le=2400, examples=[800],
+                 description="Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).")
+
+
+def choose_format(fmt: str | None, accept: str | None) -> str:
+    """``format`` if given, else the first of image/png, image/svg+xml the Accept header lists."""
+    if fmt:
+        return fmt
+    accept = (accept or "").lower()
+    svg, png = accept.find("image/svg+xml"), accept.find("image/png")
+    return "svg" if svg >= 0 and (png < 0 or svg < png) else "png"
+
+
+def _draw(fn, data, width: int, fmt: str) -> Response:
+    """Build the figure with ``fn(data, width)`` and answer it as an image."""
+    with _DRAW_LOCK:
+        body, points = plots.render(fn(data, width), fmt)
+    header = ";".join(f"{x:.5f},{y:.5f}" for x, y in points)
+    return Response(body, media_type=plots.MEDIA_TYPES[fmt], headers={POINT_HEADER: header})
+
+
+# constraints before the validator: after it, pydantic writes them into the schema as "ge"/"le"
+Period = Annotated[int, Field(ge=1, le=8), BeforeValidator(_integral_float)]
+DeltaValue = Annotated[float, Field(ge=1e-12, le=1e6)]
+EpsilonValue = Annotated[float, Field(ge=1e-18, le=1.0)]
+
+
+def _axis_range(value: list[float] | None) -> tuple[float, float] | None:
+    """[lo, hi] in either order; a single value is widened to one decade either side."""
+    if value is None:
+        return None
+    lo, hi = sorted(value)
+    return (lo / 10, hi * 10) if lo == hi else (lo, hi)
+
+
+# ---------------------------------------------------------------------------------------------
+# Existence diagram
+
+
+class ExistencePlotRequest(PumpRequest):
+    """The existence diagram (the paper's Figure 4) of one pump: epsilon against delta at the
+    pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked."""
+
+    model_config = _pump_config({"model": EXAMPLE_MODEL, "periods": [1, 2]})
+
+    periods: list[Period] = Field(
+        [1, 2], min_length=1, max_length=4, examples=[[1, 2]],
+        description="Periods m [revolutions] of the P(m,1,0) orbits, one panel each (1 to 4 "
+                    "panels, m in 1..8).")
+    delta_range: list[DeltaValue] = Field(
+        None, min_length=2, max_length=2, examples=[[3e-6, 3e-3]],
+        description="[lo, hi] of the damping axis delta [-], each in 1e-12 to 1e6 (either "
+                    "order; lo = hi widens to a decade either side); default 1.5 decades either "
+                    "side of the pump.")
+    epsilon_range: list[EpsilonValue] = Field(
+        None, min_length=2, max_length=2, examples=[[1e-12, 1e-3]],
+        description="[lo, hi] of the eccentricity axis epsilon [rad], each in 1e-18 to 1 "
+                    "(either order); default from below the lowest existence bound to above "
+                    "beta.")
+    grid: JSONInt = Field(60, ge=10, le=100, examples=[60],
+                          description="Grid points per axis [-] of the exact admissibility map.")
+    width: JSONInt = _width()
+
+
+@router.post("/existence", operation_id="plotExistence", response_class=Response,
+             responses=IMAGE_RESPONSE, summary="Existence diagram epsilon vs delta (Figure 4)")
+def plot_existence(req: ExistencePlotRequest, format: FormatQuery = None,
+                   accept: AcceptHeader = None) -> Response:
+    """Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
+    bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
+    |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
+    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    pump is the star (at the bottom edge, a triangle, when epsilon = 0)."""
+    m = to_solver_model(req)
+    data = plots.existence_data(m, tuple(sorted(set(req.periods))), _axis_range(req.delta_range),
+                                _axis_range(req.epsilon_range), req.grid)
+    return _draw(plots.existence_figure, data, req.width, choose_format(format, accept))
+
+
+# ---------------------------------------------------------------------------------------------
+# Time series
+
+
+class StateIn(BaseModel):
+    """An initial state of the simulation."""
+
+    model_config = STRICT
+
+    phi: float = Field(description="Relative angle Phi [rad] (within +-beta for the impacting "
+                                   "model).", examples=[0.0])
+    psi: float = Field(description="Relative velocity Psi = Phi' [rad/rev].", examples=[0.0])
+    z: float = Field(4 * 3.141592653589793, examples=[12.566],
+                     description="Z = theta_X' + theta_Y' [rad/rev]; default 4 pi.")
+    tau: float = Field(0.0, ge=0, le=1e4, examples=[0.0], description="Start time tau [rev].")
+
+
+class SeriesPlotRequest(PumpRequest):
+    """A time series of Phi with the +-beta lines (the paper's Figure 5)."""
+
+    model_config = _pump_config({"model": EXAMPLE_MODEL, "initial": "orbit", "m": 1,
+                                 "periods": 4})
+
+    initial: Literal["orbit", "plc", "state"] = Field(
+        "orbit", examples=["orbit"],
+        description="orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless "
+                    "`phase` is given; the stable one grey and thick, the other black, as in "
+                    "Figure 5); plc: the silent steady state; state: `state`.")
+    m: JSONInt = Field(1, ge=1, le=8, examples=[1], description="Period m [revolutions] of the "
+                                                                "orbit to start on.")
+    phase: Literal["in", "out"] = Field(None, examples=["out"],
+                                        description="Only this P(m,1,0) phase; default both.")
+    state: StateIn = Field(None, description="Initial state for initial = state (default: "
+                                             "Phi = 0, Psi = 0, Z = 4 pi at tau = 0); ignored "
+                                             "otherwise.")
+    stiffness: Literal["impact", "finite"] = Field(
+        "impact", examples=["impact"],
+        description="impact: the impacting model (kappa -> infinity, section 3); finite: the "
+                    "finite mesh stiffness kappa.")
+    periods: JSONInt = Field(4, ge=1, le=200, examples=[4],
+                             description="Revolutions shown [rev].")
+    transient_periods: JSONInt = Field(0, ge=0, le=2000, examples=[0],
+                                       description="Revolutions simulated before those shown [rev].")
+    points: JSONInt = Field(1500, ge=50, le=5000, examples=[1500],
+                            description="Samples of Phi over the revolutions shown [-].")
+    width: JSONInt = _width()
+
+
+@router.post("/time-series", operation_id="plotTimeSeries", response_class=Response,
+             responses=IMAGE_RESPONSE, summary="Time series of Phi with +-beta (Figure 5)")
+def plot_time_series(req: SeriesPlotRequest, format: FormatQuery = None,
+                     accept: AcceptHeader = None) -> Response:
+    """Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
+    boundaries +-beta, each run labelled with the attractor it settled on."""
+    m = to_solver_model(req)
+    state = (req.state or StateIn(phi=0.0, psi=0.0)).model_dump()
+    data = plots.series_data(m, req.initial, req.m, req.phase, req.stiffness, req.periods,
+                             req.transient_periods, req.points, state)
+    return _draw(plots.series_figure, data, req.width, choose_format(format, accept))
+
+
+# ---------------------------------------------------------------------------------------------
+# Basins
+
+
+class BasinPlotRequest(PumpRequest):
+    """A basin-of-attraction map of the impacting model over initial (Phi, Psi). The grid and
+    run lengths are capped so that one map takes seconds (at most ~30000 start-revolutions);
+    finer maps belong in a job."""
+
+    model_config = _pump_config({"model": EXAMPLE_MODEL, "n_phi": 12, "n_psi": 12,
+                                 "periods": 10, "transient_periods": 60})
+
+    n_phi: JSONInt = Field(12, ge=2, le=16, examples=[12],
+                           description="Initial Phi values across [-beta, beta] [-].")
+    n_psi: JSONInt = Field(12, ge=2, le=16, examples=[12],
+                           description="Initial Psi values [-] (range +-4 P(1,1,0) impact "
+                                       "velocities).")
+    periods: JSONInt = Field(10, ge=1, le=20, examples=[10],
+                             description="Revolutions classified [rev].")
+    transient_periods: JSONInt = Field(60, ge=0, le=100, examples=[60],
+                                       description="Revolutions discarded first [rev].")
+    width: JSONInt = _width()
+
+
+@router.post("/basins", operation_id="plotBasins", response_class=Response,
+             responses=IMAGE_RESPONSE, summary="Basins of attraction")
+def plot_basins(req: BasinPlotRequest, format: FormatQuery = None,
+                accept: AcceptHeader = None) -> Response:
+    """Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
+    on, from solver.simulate.basins, one colour per attractor with its count of starts."""
+    m = to_solver_model(req)
+    data = plots.basin_data(m, req.n_phi, req.n_psi, req.periods, req.transient_periods)
+    return _draw(plots.basin_figure, data, req.width, choose_format(format, accept))
+
+
+# ---------------------------------------------------------------------------------------------
+# Sweep heat map
+
+
+class SweepAxisIn(BaseModel):
+    """How one quantity of a sweep is shown: its symbol or name, unit and scale."""
+
+    model_config = STRICT
+
+    name: str = Field(max_length=60, examples=["delta"], description="Quantity shown (symbol "
+                                                                     "or name).")
+    unit: str = Field("-", max_length=30, examples=["-"], description="Its unit, e.g. rad, "
+                                                                      "kg m^2, - for none.")
+    log: bool = Field(False, examples=[False],
+                      description="Logarithmic scale; values <= 0 are then left out.")
+
+
+class SweepPointIn(BaseModel):
+    """One sweep result: where (x, y) and the value z there."""
+
+    model_config = STRICT
+
+    x: float = Field(examples=[2e-4], description="x value [in x_axis.unit].")
+    y: float = Field(examples=[2e-5], description="y value [in y_axis.unit].")
+    z: float | None = Field(examples=[3.2], description="The swept quantity [in z_axis.unit]; "
+                                                        "null for a failed point.")
+
+
+class SweepPlotRequest(BaseModel):
+    """A heat map of sweep results given as (x, y, z) points, e.g. from POST /v1/batch or a
+    sweep job. Points on a full grid (every x with every y) are drawn as cells with optional
+    contour lines; scattered points (random, LHS, Sobol sampling) as coloured markers."""
+
+    model_config = ConfigDict(**STRICT, json_schema_extra={"examples": [{
+        "x_axis": {"name": "delta", "unit": "-"}, "y_axis": {"name": "epsilon", "unit": "rad"},
+        "z_axis": {"name": "margin", "unit": "-"},
+        "points": [{"x": 1e-4, "y": 1e-5, "z": 3.2}, {"x": 2e-4, "y": 1e-5, "z": 6.4},
+                   {"x": 1e-4, "y": 2e-5, "z": 1.6}, {"x": 2e-4, "y": 2e-5, "z": 3.2}],
+        "contours": [2.0], "point": [1.5e-4, 1.5e-5]}]})
+
+    x_axis: SweepAxisIn = Field(description="Horizontal axis.")
+    y_axis: SweepAxisIn = Field(description="Vertical axis.")
+    z_axis: SweepAxisIn = Field(description="Colour: the swept quantity.")
+    points: list[SweepPointIn] = Field(min_length=1, max_length=100_000,
+                                       description="The sweep results, in any order.")
+    contours: list[float] = Field(None, max_length=10, examples=[[1.0]],
+                                  description="Contour levels of z [in z_axis.unit] (grid "
+                                              "sweeps), e.g. margin 1, the silent boundary.")
+    point: list[float] = Field(None, min_length=2, max_length=2, examples=[[2e-4, 2e-5]],
+                               description="A point to mark, [x, y] [in the axes' units].")
+    title: str = Field("", max_length=120, examples=["margin over delta and epsilon"],
+                       description="Figure title.")
+    width: JSONInt = _width()
+
+
+def _label(a: SweepAxisIn) -> str:
+    return f"{a.name} [{a.unit}]"
+
+
+@router.post("/sweep", operation_id="plotSweep", response_class=Response,
+             responses=IMAGE_RESPONSE, summary="Heat map of a sweep")
+def plot_sweep(req: SweepPlotRequest, format: FormatQuery = None,
+               accept: AcceptHeader = None) -> Response:
+    """Colour map of z over (x, y) with a colour bar, optional contour levels (for example
+    margin = 1, the silent boundary) and an optional marked point."""
+    pts = np.array([(p.x, p.y, np.nan if p.z is None else p.z) for p in req.points], float)
+    data = plots.sweep_data(pts, _label(req.x_axis), _label(req.y_axis), _label(req.z_axis),
+                            req.x_axis.log, req.y_axis.log, req.z_axis.log,
+                            tuple(req.contours or ()), tuple(req.point) if req.point else None,
+                            req.title)
+    return _draw(plots.sweep_figure, data, req.width, choose_format(format, accept))

@@ -1,0 +1,231 @@
+"""Plots: content types, non-trivial images that follow the input, the pump's point where it
+belongs, and the plotted data against direct solver calls (app/plots.py, app/routes/plots.py)."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from app import plots
+from app.routes.plots import choose_format
+from solver.model import Model
+from solver.orbits import eq20_bound, pm10_orbits, pm10_rhs
+from solver.plc import epsilon_crit
+
+MODEL = {"delta": 1.0e-4, "kappa": 1.0e3, "beta": 1.0e-4, "epsilon": 2.0e-5, "eta": 0.2,
+         "zeta": 0.0}
+PUMP_RGB = np.array([0xD5, 0x5E, 0x00])
+
+
+def _png(content: bytes) -> np.ndarray:
+    img = Image.open(io.BytesIO(content))
+    assert img.format == "PNG"
+    return np.asarray(img.convert("RGB")).astype(int)
+
+
+def _colours(rgb: np.ndarray) -> int:
+    return len(np.unique(rgb.reshape(-1, 3), axis=0))
+
+
+def _points(header: str) -> list[tuple[float, float]]:
+    return [tuple(map(float, p.split(","))) for p in header.split(";") if p]
+
+
+def _near_pump_colour(rgb: np.ndarray, fx: float, fy: float, r: int = 3) -> bool:
+    h, w, _ = rgb.shape
+    x, y = int(round(fx * w)), int(round(fy * h))
+    patch = rgb[max(0, y - r):y + r + 1, max(0, x - r):x + r + 1].reshape(-1, 3)
+    return bool(np.any(np.abs(patch - PUMP_RGB).max(axis=1) <= 12))
+
+
+@pytest.fixture(scope="module")
+def existence(client_module):
+    return client_module.post("/v1/plots/existence", json={"model": MODEL, "grid": 40})
+
+
+@pytest.fixture(scope="module")
+def client_module():
+    from tests.conftest import make_client
+
+    with make_client() as c:
+        yield c
+
+
+def test_existence_png_is_800px_wide_many_colours_and_marks_the_pump(existence):
+    assert existence.status_code == 200
+    assert existence.headers["content-type"] == "image/png"
+    rgb = _png(existence.content)
+    assert rgb.shape[1] == 800 and rgb.shape[0] >= 400
+    assert _colours(rgb) > 50
+    pts = _points(existence.headers["x-pump-point"])
+    assert len(pts) == 2  # one star per panel (m = 1, 2)
+    for fx, fy in pts:
+        assert 0 < fx < 1 and 0 < fy < 1
+        assert _near_pump_colour(rgb, fx, fy), (fx, fy)
+    assert pts[0][0] < 0.5 < pts[1][0]
+
+
+def test_existence_point_moves_with_epsilon_and_image_changes_with_beta(client_module, existence):
+    up = client_module.post("/v1/plots/existence", json={
+        "model": {**MODEL, "epsilon": 2.0e-4}, "grid": 40, "periods": [1, 2],
+        "epsilon_range": [1e-13, 1e-3]})
+    base = client_module.post("/v1/plots/existence", json={
+        "model": MODEL, "grid": 40, "epsilon_range": [1e-13, 1e-3]})
+    (x_up, y_up), (x_b, y_b) = _points(up.headers["x-pump-point"])[0], \
+        _points(base.headers["x-pump-point"])[0]
+    assert x_up == pytest.approx(x_b, abs=1e-4)
+    # one decade of epsilon on a 10-decade log axis: the star moves up by a tenth of the axes
+    assert y_up < y_b
+    other = client_module.post("/v1/plots/existence", json={
+        "model": {**MODEL, "beta": 3.0e-4}, "grid": 40})
+    a, b = _png(existence.content), _png(other.content)
+    assert a.shape == b.shape and np.mean(np.any(a != b, axis=2)) > 0.01
+
+
+def test_existence_point_fraction_matches_log_axes():
+    m = Model(**MODEL)
+    data = plots.existence_data(m, (1,), (1e-6, 1e-2), (1e-12, 1e-2), grid=20)
+    r = plots.existence_figure(data)
+    (fx, fy), = plots.point_fractions(r)
+    ax = r.figure.axes[0]
+    box = ax.get_window_extent()
+    w, h = r.figure.canvas.get_width_height()
+    # the pump at delta = 1e-4 (half way on 1e-6..1e-2), epsilon = 2e-5 on 1e-12..1e-2
+    assert fx * w == pytest.approx(box.x0 + 0.5 * box.width, abs=0.5)
+    frac_y = (np.log10(2e-5) + 12) / 10
+    assert (1 - fy) * h == pytest.approx(box.y0 + frac_y * box.height, abs=0.5)
+
+
+def test_existence_data_are_the_exact_solver_values():
+    m = Model(**MODEL)
+    data = plots.existence_data(m, (1, 3), grid=24)
+    line = Model(data.delta, m.kappa, m.beta, 0.0, m.eta, m.zeta)
+    np.testing.assert_allclose(data.eps_crit, epsilon_crit(line), rtol=1e-14)
+    for mm in (1, 3):
+        np.testing.assert_allclose(data.exist_bound[mm], np.abs(pm10_rhs(line, mm)), rtol=1e-14)
+        # (20) corrected is its leading order: agreement to O(delta^2) relative
+        np.testing.assert_allclose(data.exist_bound[mm], eq20_bound(line, mm), rtol=1e-3)
+    dd, ee = np.meshgrid(data.delta, data.epsilon)
+    ref = pm10_orbits(Model(dd, m.kappa, m.beta, ee, m.eta, m.zeta), m_max=3, stability=False)
+    np.testing.assert_array_equal(data.adm_in[3], ref.admissible[:, :, 2, 0])
+    np.testing.assert_array_equal(data.adm_out[1], ref.admissible[:, :, 0, 1])
+    # an admissible orbit exists, i.e. lies above the existence bound ((18))
+    for mm in (1, 3):
+        assert np.all(~data.adm_in[mm] | (ee >= 0.999 * data.exist_bound[mm][None, :]))
+    # (22) for odd m: eps < beta - pi m^2 delta / (4 (1 - eta^2))
+    c = np.pi * data.delta / (4 * (1 - m.eta**2))
+    np.testing.assert_allclose(np.nan_to_num(data.eq22[1]), np.clip(m.beta - c, 0, None),
+                               rtol=1e-12, atol=0)
+
+
+def test_svg_by_format_or_accept_header(client_module):
+    r = client_module.post("/v1/plots/existence?format=svg", json={"model": MODEL, "grid": 20})
+    assert r.status_code == 200 and r.headers["content-type"] == "image/svg+xml"
+    assert r.content.lstrip().startswith(b"<?xml") and b"<svg" in r.content[:2000]
+    r2 = client_module.post("/v1/plots/existence", json={"model": MODEL, "grid": 20},
+                            headers={"Accept": "image/svg+xml"})
+    assert r2.headers["content-type"] == "image/svg+xml"
+    assert choose_format(None, "image/png, image/svg+xml") == "png"
+    assert choose_format(None, "image/svg+xml;q=0.9, */*") == "svg"
+    assert choose_format("png", "image/svg+xml") == "png"
+    assert choose_format(None, None) == "png"
+
+
+def test_time_series_plots_phi_inside_the_band_with_beta_lines(client_module):
+    m = Model(**MODEL)
+    data = plots.series_data(m, "orbit", m=1, periods=3, points=600)
+    assert len(data.runs) == 2  # both P(1,1,0) phases exist for this pump
+    for run in data.runs:
+        assert np.all(np.abs(run.phi) <= m.beta * (1 + 1e-9))  # impacting model: |Phi| <= beta
+        assert run.phi.max() == pytest.approx(m.beta, rel=1e-6)  # it impacts +beta
+    fig = plots.series_figure(data).figure
+    ys = {round(float(np.asarray(line.get_ydata())[0]) / m.beta, 9)
+          for line in fig.axes[0].lines if len(line.get_ydata()) == 2}
+    assert {1.0, -1.0} <= ys
+    r = client_module.post("/v1/plots/time-series", json={"model": MODEL, "periods": 3,
+                                                          "points": 600})
+    assert r.status_code == 200 and r.headers["content-type"] == "image/png"
+    rgb = _png(r.content)
+    assert rgb.shape[1] == 800 and _colours(rgb) > 20
+    plc = client_module.post("/v1/plots/time-series", json={"model": MODEL, "initial": "plc",
+                                                            "stiffness": "finite", "periods": 2})
+    assert plc.status_code == 200 and plc.content != r.content
+
+
+def test_time_series_of_a_missing_orbit_is_422(client_module):
+    # P(1,1,0) needs epsilon above ~delta^2/6 (18): with epsilon = 0 no orbit exists
+    r = client_module.post("/v1/plots/time-series", json={"model": {**MODEL, "epsilon": 0.0}})
+    assert r.status_code == 422
+    assert "phase" not in r.text or r.json()["detail"][0]["field"] in ("m", "phase")
+
+
+def test_basin_map_counts_every_start(client_module):
+    m = Model(**MODEL)
+    data = plots.basin_data(m, 5, 4, periods=4, transient_periods=10)
+    assert data.types.shape == (4, 5)
+    assert sum(data.counts.values()) == 20
+    assert np.all(np.abs(data.phi) <= m.beta)
+    r = client_module.post("/v1/plots/basins", json={"model": MODEL, "n_phi": 5, "n_psi": 4,
+                                                     "periods": 4, "transient_periods": 10})
+    assert r.status_code == 200 and r.headers["content-type"] == "image/png"
+    assert _colours(_png(r.content)) > 10
+
+
+def _sweep_points(flip=False):
+    xs, ys = [1e-4, 2e-4, 3e-4, 4e-4], [1e-5, 2e-5, 3e-5]
+    return [{"x": x, "y": y, "z": (x if not flip else 5e-4 - x) / y / 3.0}
+            for y in ys for x in xs]
+
+
+SWEEP = {"x_axis": {"name": "delta", "unit": "-"}, "y_axis": {"name": "epsilon", "unit": "rad"},
+         "z_axis": {"name": "margin", "unit": "-"}, "points": _sweep_points(),
+         "contours": [2.0], "point": [2e-4, 2e-5], "title": "margin"}
+
+
+def test_sweep_heat_map_marks_the_point_and_follows_the_values(client_module):
+    r = client_module.post("/v1/plots/sweep", json=SWEEP)
+    assert r.status_code == 200 and r.headers["content-type"] == "image/png"
+    rgb = _png(r.content)
+    assert _colours(rgb) > 50
+    (fx, fy), = _points(r.headers["x-pump-point"])
+    assert _near_pump_colour(rgb, fx, fy)
+    r2 = client_module.post("/v1/plots/sweep", json={**SWEEP, "points": _sweep_points(True)})
+    assert np.mean(np.any(_png(r2.content) != rgb, axis=2)) > 0.05
+
+
+def test_sweep_grid_is_recognised_and_scattered_points_are_kept():
+    pts = np.array([(p["x"], p["y"], p["z"]) for p in _sweep_points()])
+    data = plots.sweep_data(pts[::-1], "x", "y", "z")   # order does not matter
+    assert data.grid and data.z.shape == (3, 4)
+    np.testing.assert_allclose(data.z[1, 2], 3e-4 / 2e-5 / 3.0)
+    scattered = plots.sweep_data(pts[:-1], "x", "y", "z")   # one cell missing: not a full grid
+    assert not scattered.grid and scattered.z.shape == (11,)
+    logged = plots.sweep_data(np.vstack([pts, [[-1.0, 1e-5, 2.0]]]), "x", "y", "z", log_x=True)
+    assert logged.grid  # the point off the log axis is left out
+    r = plots.sweep_figure(scattered)
+    assert r.figure.axes[0].collections  # drawn as markers
+
+
+def test_plot_requests_are_strict(client_module):
+    r = client_module.post("/v1/plots/existence", json={"model": MODEL, "colour": "red"})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "colour"
+    r = client_module.post("/v1/plots/existence", json={"model": MODEL, "design": {}})
+    assert r.status_code == 422
+    r = client_module.post("/v1/plots/sweep", json={**SWEEP, "points": []})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "points"
+    r = client_module.post("/v1/plots/basins", json={"model": MODEL, "n_phi": 100})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "n_phi"
+
+
+def test_plot_routes_are_documented_as_images(client_module):
+    spec = client_module.get("/openapi.json").json()
+    for path in ("existence", "time-series", "basins", "sweep"):
+        op = spec["paths"][f"/v1/plots/{path}"]["post"]
+        content = op["responses"]["200"]["content"]
+        assert set(content) == {"image/png", "image/svg+xml"}
+        assert "X-Pump-Point" in op["responses"]["200"]["headers"]
+        assert {"422", "413"} <= set(op["responses"])
+        assert any(p["name"] == "format" for p in op["parameters"])
