@@ -6,13 +6,13 @@ accepted. One rule JSON Schema cannot state is exempted where it applies: the co
 columnar batch must have equal lengths (a 422 naming the lengths, tested in test_app_batch.py).
 Runs are derandomised (the same cases every run) and the example counts kept modest: the fast
 operations get 40 examples, the solver-heavy ones (rattle orbits take 0.1-5 s; optimisation,
-simulation, plots) 6, so the file stays well under two minutes on two cores.
+simulation, plots, jobs) 5, so the file stays within a few minutes on two cores.
 """
 
 from __future__ import annotations
 
 import schemathesis
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, Phase, settings
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 from app.main import create_app
@@ -20,8 +20,10 @@ from app.settings import Settings
 
 schema = schemathesis.openapi.from_asgi("/openapi.json", create_app(Settings()))
 SLOW = r"^/v1/(rattle|report|optimise|simulate|jobs|plots)"
+# no shrink phase: minimising a failing case through slow operations took minutes; the first
+# failing case is reported as found
 COMMON = dict(deadline=None, derandomize=True, suppress_health_check=list(HealthCheck),
-              database=None)
+              database=None, phases=[Phase.explicit, Phase.reuse, Phase.generate])
 
 
 def _unequal_columns(case) -> bool:
@@ -46,6 +48,6 @@ def test_fast_operations_conform_to_the_spec(case):
 
 
 @schema.include(path_regex=SLOW).parametrize()
-@settings(max_examples=6, **COMMON)
+@settings(max_examples=5, **COMMON)
 def test_solver_heavy_operations_conform_to_the_spec(case):
     _check(case)
