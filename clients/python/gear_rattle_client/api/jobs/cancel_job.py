@@ -1,0 +1,261 @@
+from http import HTTPStatus
+from typing import Any, Optional, Union, cast
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.error_response import ErrorResponse
+from ...models.job_out import JobOut
+from ...types import UNSET, Unset
+from typing import cast
+from typing import cast, Union
+from typing import Union
+
+
+
+def _get_kwargs(
+    job_id: str,
+    *,
+    purge: Union[Unset, bool] = False,
+    x_api_key: Union[None, Unset, str] = UNSET,
+
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+    if not isinstance(x_api_key, Unset):
+        headers["x-api-key"] = x_api_key
+
+
+
+    
+
+    params: dict[str, Any] = {}
+
+    params["purge"] = purge
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+
+    _kwargs: dict[str, Any] = {
+        "method": "delete",
+        "url": "/v1/jobs/{job_id}".format(job_id=job_id,),
+        "params": params,
+    }
+
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+
+def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, JobOut]]:
+    if response.status_code == 200:
+        response_200 = JobOut.from_dict(response.json())
+
+
+
+        return response_200
+
+    if response.status_code == 401:
+        response_401 = ErrorResponse.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 404:
+        response_404 = ErrorResponse.from_dict(response.json())
+
+
+
+        return response_404
+
+    if response.status_code == 413:
+        response_413 = ErrorResponse.from_dict(response.json())
+
+
+
+        return response_413
+
+    if response.status_code == 422:
+        response_422 = ErrorResponse.from_dict(response.json())
+
+
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, JobOut]]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    job_id: str,
+    *,
+    client: Union[AuthenticatedClient, Client],
+    purge: Union[Unset, bool] = False,
+    x_api_key: Union[None, Unset, str] = UNSET,
+
+) -> Response[Union[ErrorResponse, JobOut]]:
+    """ Cancel a job
+
+     A queued or running job becomes `cancelled`: running work stops at the next chunk, the
+    chunks finished so far stay readable. A finished job is unchanged (unless `purge`).
+
+    Args:
+        job_id (str):
+        purge (Union[Unset, bool]): Also delete the job and its results now (any status). Default:
+            False.
+        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+            visible only to the key that created it.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Union[ErrorResponse, JobOut]]
+     """
+
+
+    kwargs = _get_kwargs(
+        job_id=job_id,
+purge=purge,
+x_api_key=x_api_key,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    job_id: str,
+    *,
+    client: Union[AuthenticatedClient, Client],
+    purge: Union[Unset, bool] = False,
+    x_api_key: Union[None, Unset, str] = UNSET,
+
+) -> Optional[Union[ErrorResponse, JobOut]]:
+    """ Cancel a job
+
+     A queued or running job becomes `cancelled`: running work stops at the next chunk, the
+    chunks finished so far stay readable. A finished job is unchanged (unless `purge`).
+
+    Args:
+        job_id (str):
+        purge (Union[Unset, bool]): Also delete the job and its results now (any status). Default:
+            False.
+        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+            visible only to the key that created it.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Union[ErrorResponse, JobOut]
+     """
+
+
+    return sync_detailed(
+        job_id=job_id,
+client=client,
+purge=purge,
+x_api_key=x_api_key,
+
+    ).parsed
+
+async def asyncio_detailed(
+    job_id: str,
+    *,
+    client: Union[AuthenticatedClient, Client],
+    purge: Union[Unset, bool] = False,
+    x_api_key: Union[None, Unset, str] = UNSET,
+
+) -> Response[Union[ErrorResponse, JobOut]]:
+    """ Cancel a job
+
+     A queued or running job becomes `cancelled`: running work stops at the next chunk, the
+    chunks finished so far stay readable. A finished job is unchanged (unless `purge`).
+
+    Args:
+        job_id (str):
+        purge (Union[Unset, bool]): Also delete the job and its results now (any status). Default:
+            False.
+        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+            visible only to the key that created it.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Union[ErrorResponse, JobOut]]
+     """
+
+
+    kwargs = _get_kwargs(
+        job_id=job_id,
+purge=purge,
+x_api_key=x_api_key,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    job_id: str,
+    *,
+    client: Union[AuthenticatedClient, Client],
+    purge: Union[Unset, bool] = False,
+    x_api_key: Union[None, Unset, str] = UNSET,
+
+) -> Optional[Union[ErrorResponse, JobOut]]:
+    """ Cancel a job
+
+     A queued or running job becomes `cancelled`: running work stops at the next chunk, the
+    chunks finished so far stay readable. A finished job is unchanged (unless `purge`).
+
+    Args:
+        job_id (str):
+        purge (Union[Unset, bool]): Also delete the job and its results now (any status). Default:
+            False.
+        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+            visible only to the key that created it.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Union[ErrorResponse, JobOut]
+     """
+
+
+    return (await asyncio_detailed(
+        job_id=job_id,
+client=client,
+purge=purge,
+x_api_key=x_api_key,
+
+    )).parsed

@@ -1,0 +1,283 @@
+from http import HTTPStatus
+from typing import Any, Optional, Union, cast
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.error_response import ErrorResponse
+from ...models.plot_existence_format_type_0 import PlotExistenceFormatType0
+from ...types import File, FileTypes
+from ...types import UNSET, Unset
+from io import BytesIO
+from typing import cast
+from typing import cast, Union
+from typing import Union
+
+
+
+def _get_kwargs(
+    *,
+    body: Any,
+    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
+    accept: Union[None, Unset, str] = UNSET,
+
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+    if not isinstance(accept, Unset):
+        headers["accept"] = accept
+
+
+
+    
+
+    params: dict[str, Any] = {}
+
+    json_format_: Union[None, Unset, str]
+    if isinstance(format_, Unset):
+        json_format_ = UNSET
+    elif isinstance(format_, PlotExistenceFormatType0):
+        json_format_ = format_.value
+    else:
+        json_format_ = format_
+    params["format"] = json_format_
+
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/plots/existence",
+        "params": params,
+    }
+
+    _kwargs["json"]: Any
+    _kwargs["json"] = body
+
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+
+def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, File]]:
+    if response.status_code == 200:
+        response_200 = File(
+             payload = BytesIO(response.content)
+        )
+
+
+
+        return response_200
+
+    if response.status_code == 413:
+        response_413 = ErrorResponse.from_dict(response.json())
+
+
+
+        return response_413
+
+    if response.status_code == 422:
+        response_422 = ErrorResponse.from_dict(response.json())
+
+
+
+        return response_422
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, File]]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: Union[AuthenticatedClient, Client],
+    body: Any,
+    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
+    accept: Union[None, Unset, str] = UNSET,
+
+) -> Response[Union[ErrorResponse, File]]:
+    """ Existence diagram epsilon vs delta (Figure 4)
+
+     Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
+    bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
+    |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
+    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    pump is the star (at the bottom edge, a triangle, when epsilon = 0).
+
+    Args:
+        format_ (Union[None, PlotExistenceFormatType0, Unset]): Image format; overrides the Accept
+            header. Default png.
+        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
+            given).
+        body (Any): The existence diagram (the paper's Figure 4) of one pump: epsilon against
+            delta at the
+            pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Union[ErrorResponse, File]]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+format_=format_,
+accept=accept,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    *,
+    client: Union[AuthenticatedClient, Client],
+    body: Any,
+    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
+    accept: Union[None, Unset, str] = UNSET,
+
+) -> Optional[Union[ErrorResponse, File]]:
+    """ Existence diagram epsilon vs delta (Figure 4)
+
+     Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
+    bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
+    |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
+    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    pump is the star (at the bottom edge, a triangle, when epsilon = 0).
+
+    Args:
+        format_ (Union[None, PlotExistenceFormatType0, Unset]): Image format; overrides the Accept
+            header. Default png.
+        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
+            given).
+        body (Any): The existence diagram (the paper's Figure 4) of one pump: epsilon against
+            delta at the
+            pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Union[ErrorResponse, File]
+     """
+
+
+    return sync_detailed(
+        client=client,
+body=body,
+format_=format_,
+accept=accept,
+
+    ).parsed
+
+async def asyncio_detailed(
+    *,
+    client: Union[AuthenticatedClient, Client],
+    body: Any,
+    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
+    accept: Union[None, Unset, str] = UNSET,
+
+) -> Response[Union[ErrorResponse, File]]:
+    """ Existence diagram epsilon vs delta (Figure 4)
+
+     Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
+    bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
+    |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
+    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    pump is the star (at the bottom edge, a triangle, when epsilon = 0).
+
+    Args:
+        format_ (Union[None, PlotExistenceFormatType0, Unset]): Image format; overrides the Accept
+            header. Default png.
+        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
+            given).
+        body (Any): The existence diagram (the paper's Figure 4) of one pump: epsilon against
+            delta at the
+            pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Union[ErrorResponse, File]]
+     """
+
+
+    kwargs = _get_kwargs(
+        body=body,
+format_=format_,
+accept=accept,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    *,
+    client: Union[AuthenticatedClient, Client],
+    body: Any,
+    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
+    accept: Union[None, Unset, str] = UNSET,
+
+) -> Optional[Union[ErrorResponse, File]]:
+    """ Existence diagram epsilon vs delta (Figure 4)
+
+     Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
+    bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
+    |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
+    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    pump is the star (at the bottom edge, a triangle, when epsilon = 0).
+
+    Args:
+        format_ (Union[None, PlotExistenceFormatType0, Unset]): Image format; overrides the Accept
+            header. Default png.
+        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
+            given).
+        body (Any): The existence diagram (the paper's Figure 4) of one pump: epsilon against
+            delta at the
+            pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Union[ErrorResponse, File]
+     """
+
+
+    return (await asyncio_detailed(
+        client=client,
+body=body,
+format_=format_,
+accept=accept,
+
+    )).parsed

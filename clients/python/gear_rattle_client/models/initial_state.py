@@ -1,0 +1,78 @@
+from collections.abc import Mapping
+from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..types import UNSET, Unset
+from typing import Union
+
+
+
+
+
+
+T = TypeVar("T", bound="InitialState")
+
+
+
+@_attrs_define
+class InitialState:
+    """ An explicit initial state in the (Phi, Psi, Z) coordinates of eq. (6), at tau = 0.
+
+        Attributes:
+            phi (float): Relative displacement Phi = theta_X - theta_Y + e(0) [rad]; within [-beta, beta] for the impacting
+                model.
+            psi (float): Relative velocity Psi = Phi' [rad/rev].
+            z (Union[Unset, float]): Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev]; 4 pi (both shafts at one
+                revolution per revolution) if absent. Default: 12.566370614359172.
+     """
+
+    phi: float
+    psi: float
+    z: Union[Unset, float] = 12.566370614359172
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        phi = self.phi
+
+        psi = self.psi
+
+        z = self.z
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "phi": phi,
+            "psi": psi,
+        })
+        if z is not UNSET:
+            field_dict["z"] = z
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        phi = d.pop("phi")
+
+        psi = d.pop("psi")
+
+        z = d.pop("z", UNSET)
+
+        initial_state = cls(
+            phi=phi,
+            psi=psi,
+            z=z,
+        )
+
+        return initial_state
+

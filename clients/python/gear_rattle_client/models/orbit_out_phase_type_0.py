@@ -1,0 +1,8 @@
+from enum import Enum
+
+class OrbitOutPhaseType0(str, Enum):
+    IN = "in"
+    OUT = "out"
+
+    def __str__(self) -> str:
+        return str(self.value)

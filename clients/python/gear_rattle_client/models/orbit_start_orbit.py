@@ -1,0 +1,8 @@
+from enum import Enum
+
+class OrbitStartOrbit(str, Enum):
+    P111 = "P(1,1,1)"
+    PM10 = "P(m,1,0)"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,8 @@
+from enum import Enum
+
+class OrbitStartPhase(str, Enum):
+    IN = "in"
+    OUT = "out"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,8 @@
+from enum import Enum
+
+class SimulateResponseStiffness(str, Enum):
+    FINITE = "finite"
+    IMPACT = "impact"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,85 @@
+from collections.abc import Mapping
+from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..types import UNSET, Unset
+from typing import Union
+
+
+
+
+
+
+T = TypeVar("T", bound="StateIn")
+
+
+
+@_attrs_define
+class StateIn:
+    """ An initial state of the simulation.
+
+        Attributes:
+            phi (float): Relative angle Phi [rad] (within +-beta for the impacting model).
+            psi (float): Relative velocity Psi = Phi' [rad/rev].
+            z (Union[Unset, float]): Z = theta_X' + theta_Y' [rad/rev]; default 4 pi. Default: 12.566370614359172.
+            tau (Union[Unset, float]): Start time tau [rev]. Default: 0.0.
+     """
+
+    phi: float
+    psi: float
+    z: Union[Unset, float] = 12.566370614359172
+    tau: Union[Unset, float] = 0.0
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        phi = self.phi
+
+        psi = self.psi
+
+        z = self.z
+
+        tau = self.tau
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "phi": phi,
+            "psi": psi,
+        })
+        if z is not UNSET:
+            field_dict["z"] = z
+        if tau is not UNSET:
+            field_dict["tau"] = tau
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        phi = d.pop("phi")
+
+        psi = d.pop("psi")
+
+        z = d.pop("z", UNSET)
+
+        tau = d.pop("tau", UNSET)
+
+        state_in = cls(
+            phi=phi,
+            psi=psi,
+            z=z,
+            tau=tau,
+        )
+
+        return state_in
+

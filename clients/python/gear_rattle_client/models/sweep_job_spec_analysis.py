@@ -1,0 +1,11 @@
+from enum import Enum
+
+class SweepJobSpecAnalysis(str, Enum):
+    OPTIMISE = "optimise"
+    PLC = "plc"
+    RATTLE = "rattle"
+    REPORT = "report"
+    SIMULATE = "simulate"
+
+    def __str__(self) -> str:
+        return str(self.value)

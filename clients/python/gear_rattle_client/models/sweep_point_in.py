@@ -1,0 +1,81 @@
+from collections.abc import Mapping
+from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from typing import cast, Union
+
+
+
+
+
+
+T = TypeVar("T", bound="SweepPointIn")
+
+
+
+@_attrs_define
+class SweepPointIn:
+    """ One sweep result: where (x, y) and the value z there.
+
+        Attributes:
+            x (float): x value [in x_axis.unit].
+            y (float): y value [in y_axis.unit].
+            z (Union[None, float]): The swept quantity [in z_axis.unit]; null for a failed point.
+     """
+
+    x: float
+    y: float
+    z: Union[None, float]
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        x = self.x
+
+        y = self.y
+
+        z: Union[None, float]
+        z = self.z
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "x": x,
+            "y": y,
+            "z": z,
+        })
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        x = d.pop("x")
+
+        y = d.pop("y")
+
+        def _parse_z(data: object) -> Union[None, float]:
+            if data is None:
+                return data
+            return cast(Union[None, float], data)
+
+        z = _parse_z(d.pop("z"))
+
+
+        sweep_point_in = cls(
+            x=x,
+            y=y,
+            z=z,
+        )
+
+        return sweep_point_in
+

@@ -1,0 +1,147 @@
+"""The generated Python client (clients/python, openapi-python-client) against a live uvicorn:
+plc, report, optimise, batch, a job and a plot, with the values checked against direct solver
+calls. The generated package is used as committed (on sys.path, not installed); its runtime
+dependencies attrs, httpx and python-dateutil are in the dev dependency group."""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from solver.model import Design, Model
+from solver.optimise import MassConstraints, optimise_mass
+from solver.orbits import pm10_orbits
+from solver.plc import analyse_plc, epsilon_crit
+
+CLIENT_DIR = Path(__file__).resolve().parent.parent / "clients" / "python"
+sys.path.insert(0, str(CLIENT_DIR))
+
+gen = pytest.importorskip("gear_rattle_client")  # committed: present in every checkout
+from gear_rattle_client.api.analyses import analyse_plc as api_plc, analyse_report  # noqa: E402
+from gear_rattle_client.api.batch import analyse_batch  # noqa: E402
+from gear_rattle_client.api.optimise import optimise_mass as api_optimise  # noqa: E402
+from gear_rattle_client.api.plots import plot_existence  # noqa: E402
+from gear_rattle_client.models import (ErrorResponse, OptimiseMassRequest, PlcResponse,  # noqa: E402
+                                       ReportResponse)
+
+MODEL = {"delta": 1.0e-4, "kappa": 1.0e3, "beta": 1.0e-4, "epsilon": 2.0e-5, "eta": 0.2,
+         "zeta": 0.0}
+
+
+@pytest.fixture(scope="module")
+def client(live_server):
+    with gen.Client(base_url=live_server, timeout=120.0, raise_on_unexpected_status=True) as c:
+        yield c
+
+
+def test_plc_through_the_client_equals_the_solver(client):
+    res = api_plc.sync(client=client, body={"model": MODEL})
+    assert isinstance(res, PlcResponse)
+    ref = analyse_plc(Model(**MODEL))
+    assert res.epsilon_crit == pytest.approx(ref.epsilon_crit, rel=1e-13)
+    assert res.margin == pytest.approx(ref.epsilon_crit / MODEL["epsilon"], rel=1e-13)
+    assert res.silent is bool(ref.silent)
+    assert res.model.eta == MODEL["eta"]
+
+
+def test_a_422_comes_back_as_the_error_model(client):
+    resp = api_plc.sync_detailed(client=client, body={"model": {**MODEL, "delta": -1.0}})
+    assert resp.status_code == 422 and isinstance(resp.parsed, ErrorResponse)
+    assert resp.parsed.detail[0].field == "model.delta"
+
+
+def test_report_through_the_client_equals_the_solver(client, design):
+    res = analyse_report.sync(client=client, body={"design": design, "m_max": 2})
+    assert isinstance(res, ReportResponse)
+    m = Design(**design).to_model()
+    assert res.epsilon_crit == pytest.approx(float(epsilon_crit(m)), rel=1e-13)
+    assert res.eccentricity_crit == pytest.approx(float(epsilon_crit(m)) * design["pitch_radius"],
+                                                  rel=1e-13)
+    ref = pm10_orbits(m, m_max=2)
+    pm10 = [o for o in res.orbits if o.type_.value == "P(m,1,0)"]
+    assert len(pm10) == 4
+    for o in pm10:
+        k = 0 if o.phase.value == "in" else 1
+        assert o.exists is bool(ref.exists[o.m - 1, k])
+        assert o.admissible is bool(ref.admissible[o.m - 1, k])
+        if o.exists:
+            assert o.sigma == pytest.approx(float(ref.sigma[o.m - 1, k]), abs=1e-12)
+    assert res.verdict.value in ("silent", "coexisting", "rattle")
+    assert (res.verdict.value == "rattle") is (not res.silent)
+
+
+def test_optimise_mass_through_the_client_equals_the_solver(client, design):
+    cons = {"max_removal_fraction_x": 0.2, "max_removal_fraction_y": 0.2,
+            "total_change_min": 0.0, "total_change_max": 0.0}
+    body = OptimiseMassRequest.from_dict({"design": design, "objective": "max_epsilon_crit",
+                                          "constraints": cons})
+    res = api_optimise.sync(client=client, body=body)
+    ref = optimise_mass(Design(**design), MassConstraints(**cons), "max_epsilon_crit")
+    assert res.status.value == ref.status == "optimal"
+    assert res.epsilon_crit_after == pytest.approx(ref.epsilon_crit_after, rel=1e-9)
+    assert res.epsilon_crit_after > res.epsilon_crit_before
+    opt = res.design_optimised
+    # a pure redistribution: the total inertia is unchanged
+    assert opt.inertia_x + opt.inertia_y == pytest.approx(design["inertia_x"] + design["inertia_y"],
+                                                          rel=1e-9)
+    assert float(epsilon_crit(Design(**opt.to_dict()).to_model())) == pytest.approx(
+        res.epsilon_crit_after, rel=1e-12)
+
+
+def test_batch_through_the_client_equals_the_vectorised_solver(client):
+    eps = [1e-5, 2e-5, 4e-5]
+    items = [{"model": {**MODEL, "epsilon": e}} for e in eps] + [{"model": {"delta": 1.0}}]
+    res = analyse_batch.sync(client=client, body={"analysis": "plc", "items": items})
+    assert res.count == 4 and res.failed == 1
+    # epsilon_crit does not depend on epsilon: one value, three verdicts
+    ref = np.broadcast_to(epsilon_crit(Model(MODEL["delta"], MODEL["kappa"], MODEL["beta"],
+                                             np.array(eps), MODEL["eta"])), (3,))
+    got = [r.epsilon_crit for r in res.results[:3]]
+    np.testing.assert_allclose(got, ref, rtol=1e-13)
+    assert [r.silent for r in res.results[:3]] == [e < ref[0] for e in eps]
+    assert res.results[3].error.field.startswith("model")
+
+
+def test_existence_plot_through_the_client(client):
+    resp = plot_existence.sync_detailed(client=client, body={"model": MODEL, "grid": 20})
+    assert resp.status_code == 200
+    assert resp.headers["content-type"] == "image/png"
+    png = resp.parsed.payload.read()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 10_000
+    assert len(resp.headers["x-pump-point"].split(";")) == 2
+
+
+def _jobs_api():
+    try:
+        from gear_rattle_client.api.jobs import get_job, get_job_results, submit_job
+        from gear_rattle_client.models import BatchJobSpec
+    except ImportError:  # the committed client predates /v1/jobs
+        pytest.skip("the generated client has no jobs API: run clients/generate.sh")
+    return get_job, get_job_results, submit_job, BatchJobSpec
+
+
+def test_batch_job_through_the_client_equals_the_solver(client):
+    get_job, get_job_results, submit_job, BatchJobSpec = _jobs_api()
+    eps = [1e-5, 3e-5, 5e-5]
+    spec = BatchJobSpec.from_dict({"kind": "batch", "analysis": "plc",
+                                   "items": [{"model": {**MODEL, "epsilon": e}} for e in eps]})
+    job = submit_job.sync(client=client, body=spec)
+    assert job.status.value in ("queued", "running", "done")
+    deadline = time.monotonic() + 60
+    while job.status.value in ("queued", "running"):
+        assert time.monotonic() < deadline, "job did not finish in 60 s"
+        time.sleep(0.2)
+        job = get_job.sync(job.id, client=client)
+    assert job.status.value == "done" and job.progress.done == job.progress.total
+    page = get_job_results.sync(job.id, client=client)
+    assert page.total == 3 and page.count == 3
+    # epsilon_crit does not depend on epsilon: one value, three verdicts
+    ref = np.broadcast_to(epsilon_crit(Model(MODEL["delta"], MODEL["kappa"], MODEL["beta"],
+                                             np.array(eps), MODEL["eta"])), (3,))
+    got = [r.to_dict()["epsilon_crit"] for r in page.results]
+    np.testing.assert_allclose(got, ref, rtol=1e-13)
+    assert [r.to_dict()["silent"] for r in page.results] == [e < ref[0] for e in eps]
