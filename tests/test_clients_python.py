@@ -145,3 +145,21 @@ def test_batch_job_through_the_client_equals_the_solver(client):
     got = [r.to_dict()["epsilon_crit"] for r in page.results]
     np.testing.assert_allclose(got, ref, rtol=1e-13)
     assert [r.to_dict()["silent"] for r in page.results] == [e < ref[0] for e in eps]
+
+
+def test_design_tool_example_makes_the_pump_silent_and_saves_the_plots(live_server, tmp_path,
+                                                                         capsys):
+    import importlib.util
+
+    path = Path(__file__).resolve().parent.parent / "examples" / "design_tool.py"
+    spec = importlib.util.spec_from_file_location("design_tool", path)
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    assert tool.main(["--url", live_server, "--out", str(tmp_path), "--margin", "1.1"]) == 0
+    text = capsys.readouterr().out
+    assert "as designed: verdict rattle" in text and "margin 1.100" in text
+    before = float(epsilon_crit(Design(**tool.PUMP).to_model()))
+    assert tool.PUMP["eccentricity"] / tool.PUMP["pitch_radius"] > before  # it rattled
+    for name in ("existence_before", "existence_after", "time_series_before", "time_series_after"):
+        data = (tmp_path / f"{name}.png").read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
