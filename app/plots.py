@@ -178,10 +178,10 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
     """Simulate the pump (solver.simulate) for the time-series plot.
 
     ``initial="orbit"``: start on the P(m,1,0) orbit(s) (``phase`` "in", "out", or None for both
-    that exist: the stable one in grey, the other in black, as in the paper's Figure 5);
+    that exist: the stable one in grey, the other in black, as in the paper's Figure 5; when
+    none exists, the run from the PLC state, labelled so);
     ``"plc"``: the silent steady state; ``"state"``: ``state`` = {"phi", "psi", "z", "tau"}.
     """
-    from solver.errors import DomainError
     from solver.orbits import pm10_initial_state, pm10_orbits
     from solver.simulate import simulate
 
@@ -204,9 +204,6 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
         for ph in phases:
             k = 0 if ph == "in" else 1
             if not bool(orb.exists[m - 1, k]):
-                if phase:
-                    raise DomainError("phase", ph, f"P({m},1,0) {ph} of phase does not exist "
-                                                   "for this pump ((18))")
                 continue
             s = pm10_initial_state(model, m, ph)
             stable = bool(orb.stable[m - 1, k])
@@ -218,8 +215,12 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
                 res.attractor.type, "#999999" if stable else "#000000",
                 2.6 if stable else 1.2))
         if not runs:
-            raise DomainError("m", m, f"no P({m},1,0) orbit exists for this pump ((18)): "
-                                      "use initial 'plc' or 'state'")
+            # a figure is still useful: say so, and show where the silent start goes instead
+            which = f"P({m},1,0) {phase} of phase" if phase else f"P({m},1,0)"
+            res = simulate(model, initial="plc", **kw)
+            runs.append(SeriesRun(res.series.tau, res.series.phi,
+                                  f"no {which} orbit exists ((18)); from the PLC state",
+                                  res.attractor.type, "#0072B2"))
     return SeriesData(runs, float(model.beta), stiffness)
 
 

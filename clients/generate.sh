@@ -9,6 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")"
 SPEC=../openapi/openapi.json
 OPENAPI_PYTHON_CLIENT=openapi-python-client==0.26.1
+# the generator orders some imports by set iteration: a fixed hash seed makes its output stable
+export PYTHONHASHSEED=0
 
 python3 -m uv tool run --from "$OPENAPI_PYTHON_CLIENT" openapi-python-client generate \
   --path "$SPEC" --output-path python --overwrite --config python-config.yaml

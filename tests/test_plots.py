@@ -155,11 +155,13 @@ def test_time_series_plots_phi_inside_the_band_with_beta_lines(client_module):
     assert plc.status_code == 200 and plc.content != r.content
 
 
-def test_time_series_of_a_missing_orbit_is_422(client_module):
+def test_time_series_without_the_orbit_says_so_and_starts_silent():
     # P(1,1,0) needs epsilon above ~delta^2/6 (18): with epsilon = 0 no orbit exists
-    r = client_module.post("/v1/plots/time-series", json={"model": {**MODEL, "epsilon": 0.0}})
-    assert r.status_code == 422
-    assert "phase" not in r.text or r.json()["detail"][0]["field"] in ("m", "phase")
+    data = plots.series_data(Model(**{**MODEL, "epsilon": 0.0}), "orbit", m=1, periods=2,
+                             points=200)
+    (run,) = data.runs
+    assert run.label.startswith("no P(1,1,0) orbit exists")
+    assert run.attractor == "PLC"
 
 
 def test_basin_map_counts_every_start(client_module):

@@ -165,7 +165,8 @@ class SeriesPlotRequest(PumpRequest):
         "orbit", examples=["orbit"],
         description="orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless "
                     "`phase` is given; the stable one grey and thick, the other black, as in "
-                    "Figure 5); plc: the silent steady state; state: `state`.")
+                    "Figure 5; when none exists, the run from the silent state, labelled so); "
+                    "plc: the silent steady state; state: `state`.")
     m: JSONInt = Field(1, ge=1, le=8, examples=[1], description="Period m [revolutions] of the "
                                                                 "orbit to start on.")
     phase: Literal["in", "out"] = Field(None, examples=["out"],

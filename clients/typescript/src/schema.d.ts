@@ -1996,7 +1996,7 @@ export interface components {
             model?: components["schemas"]["ModelIn"];
             /**
              * Initial
-             * @description orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless `phase` is given; the stable one grey and thick, the other black, as in Figure 5); plc: the silent steady state; state: `state`.
+             * @description orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless `phase` is given; the stable one grey and thick, the other black, as in Figure 5; when none exists, the run from the silent state, labelled so); plc: the silent steady state; state: `state`.
              * @default orbit
              * @enum {string}
              */

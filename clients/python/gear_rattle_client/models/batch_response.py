@@ -13,11 +13,11 @@ from typing import cast, Union
 from typing import Union
 
 if TYPE_CHECKING:
-  from ..models.report_response import ReportResponse
-  from ..models.rattle_response import RattleResponse
-  from ..models.plc_response import PlcResponse
   from ..models.item_error import ItemError
+  from ..models.report_response import ReportResponse
   from ..models.batch_response_columns_type_0 import BatchResponseColumnsType0
+  from ..models.plc_response import PlcResponse
+  from ..models.rattle_response import RattleResponse
 
 
 
@@ -54,11 +54,11 @@ class BatchResponse:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.report_response import ReportResponse
-        from ..models.rattle_response import RattleResponse
-        from ..models.plc_response import PlcResponse
         from ..models.item_error import ItemError
+        from ..models.report_response import ReportResponse
         from ..models.batch_response_columns_type_0 import BatchResponseColumnsType0
+        from ..models.plc_response import PlcResponse
+        from ..models.rattle_response import RattleResponse
         analysis = self.analysis.value
 
         count = self.count
@@ -114,11 +114,11 @@ class BatchResponse:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.report_response import ReportResponse
-        from ..models.rattle_response import RattleResponse
-        from ..models.plc_response import PlcResponse
         from ..models.item_error import ItemError
+        from ..models.report_response import ReportResponse
         from ..models.batch_response_columns_type_0 import BatchResponseColumnsType0
+        from ..models.plc_response import PlcResponse
+        from ..models.rattle_response import RattleResponse
         d = dict(src_dict)
         analysis = BatchResponseAnalysis(d.pop("analysis"))
 

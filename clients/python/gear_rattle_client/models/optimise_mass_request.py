@@ -12,8 +12,8 @@ from typing import cast
 from typing import Union
 
 if TYPE_CHECKING:
-  from ..models.mass_constraints_in import MassConstraintsIn
   from ..models.design_in import DesignIn
+  from ..models.mass_constraints_in import MassConstraintsIn
 
 
 
@@ -57,8 +57,8 @@ class OptimiseMassRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.mass_constraints_in import MassConstraintsIn
         from ..models.design_in import DesignIn
+        from ..models.mass_constraints_in import MassConstraintsIn
         design = self.design.to_dict()
 
         objective: Union[Unset, str] = UNSET
@@ -103,8 +103,8 @@ class OptimiseMassRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.mass_constraints_in import MassConstraintsIn
         from ..models.design_in import DesignIn
+        from ..models.mass_constraints_in import MassConstraintsIn
         d = dict(src_dict)
         design = DesignIn.from_dict(d.pop("design"))
 

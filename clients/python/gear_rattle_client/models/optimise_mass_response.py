@@ -15,11 +15,11 @@ from typing import cast, Union
 from typing import Union
 
 if TYPE_CHECKING:
-  from ..models.model_out import ModelOut
-  from ..models.solver_info_out import SolverInfoOut
-  from ..models.design_out import DesignOut
   from ..models.active_constraint_out import ActiveConstraintOut
   from ..models.optimise_mass_response_rattle_check_type_0 import OptimiseMassResponseRattleCheckType0
+  from ..models.model_out import ModelOut
+  from ..models.design_out import DesignOut
+  from ..models.solver_info_out import SolverInfoOut
 
 
 
@@ -92,11 +92,11 @@ class OptimiseMassResponse:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.model_out import ModelOut
-        from ..models.solver_info_out import SolverInfoOut
-        from ..models.design_out import DesignOut
         from ..models.active_constraint_out import ActiveConstraintOut
         from ..models.optimise_mass_response_rattle_check_type_0 import OptimiseMassResponseRattleCheckType0
+        from ..models.model_out import ModelOut
+        from ..models.design_out import DesignOut
+        from ..models.solver_info_out import SolverInfoOut
         status = self.status.value
 
         objective = self.objective.value
@@ -203,11 +203,11 @@ class OptimiseMassResponse:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.model_out import ModelOut
-        from ..models.solver_info_out import SolverInfoOut
-        from ..models.design_out import DesignOut
         from ..models.active_constraint_out import ActiveConstraintOut
         from ..models.optimise_mass_response_rattle_check_type_0 import OptimiseMassResponseRattleCheckType0
+        from ..models.model_out import ModelOut
+        from ..models.design_out import DesignOut
+        from ..models.solver_info_out import SolverInfoOut
         d = dict(src_dict)
         status = OptimiseMassResponseStatus(d.pop("status"))
 

@@ -11,8 +11,8 @@ from typing import cast
 from typing import cast, Union
 
 if TYPE_CHECKING:
-  from ..models.model_out import ModelOut
   from ..models.closed_forms import ClosedForms
+  from ..models.model_out import ModelOut
 
 
 
@@ -64,8 +64,8 @@ class PlcResponse:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.model_out import ModelOut
         from ..models.closed_forms import ClosedForms
+        from ..models.model_out import ModelOut
         epsilon_crit: Union[None, float]
         epsilon_crit = self.epsilon_crit
 
@@ -117,8 +117,8 @@ class PlcResponse:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.model_out import ModelOut
         from ..models.closed_forms import ClosedForms
+        from ..models.model_out import ModelOut
         d = dict(src_dict)
         def _parse_epsilon_crit(data: object) -> Union[None, float]:
             if data is None:

@@ -12,9 +12,9 @@ from typing import cast
 from typing import cast, Union
 
 if TYPE_CHECKING:
-  from ..models.model_out import ModelOut
-  from ..models.orbit_out import OrbitOut
   from ..models.closed_forms import ClosedForms
+  from ..models.orbit_out import OrbitOut
+  from ..models.model_out import ModelOut
 
 
 
@@ -76,9 +76,9 @@ class ReportResponse:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.model_out import ModelOut
-        from ..models.orbit_out import OrbitOut
         from ..models.closed_forms import ClosedForms
+        from ..models.orbit_out import OrbitOut
+        from ..models.model_out import ModelOut
         epsilon_crit: Union[None, float]
         epsilon_crit = self.epsilon_crit
 
@@ -147,9 +147,9 @@ class ReportResponse:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.model_out import ModelOut
-        from ..models.orbit_out import OrbitOut
         from ..models.closed_forms import ClosedForms
+        from ..models.orbit_out import OrbitOut
+        from ..models.model_out import ModelOut
         d = dict(src_dict)
         def _parse_epsilon_crit(data: object) -> Union[None, float]:
             if data is None:

@@ -12,8 +12,8 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.model_out import ModelOut
-  from ..models.series_out import SeriesOut
   from ..models.attractor_out import AttractorOut
+  from ..models.series_out import SeriesOut
 
 
 
@@ -58,8 +58,8 @@ class SimulateResponse:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.model_out import ModelOut
-        from ..models.series_out import SeriesOut
         from ..models.attractor_out import AttractorOut
+        from ..models.series_out import SeriesOut
         model = self.model.to_dict()
 
         reduction = self.reduction.value
@@ -111,8 +111,8 @@ class SimulateResponse:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.model_out import ModelOut
-        from ..models.series_out import SeriesOut
         from ..models.attractor_out import AttractorOut
+        from ..models.series_out import SeriesOut
         d = dict(src_dict)
         model = ModelOut.from_dict(d.pop("model"))
 

@@ -15,8 +15,8 @@ from typing import Literal, cast
 from typing import Union
 
 if TYPE_CHECKING:
-  from ..models.sweep_job_spec_options import SweepJobSpecOptions
   from ..models.sweep_job_spec_axes import SweepJobSpecAxes
+  from ..models.sweep_job_spec_options import SweepJobSpecOptions
 
 
 
@@ -65,8 +65,8 @@ class SweepJobSpec:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.sweep_job_spec_options import SweepJobSpecOptions
         from ..models.sweep_job_spec_axes import SweepJobSpecAxes
+        from ..models.sweep_job_spec_options import SweepJobSpecOptions
         kind = self.kind
 
         base: Any
@@ -129,8 +129,8 @@ class SweepJobSpec:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.sweep_job_spec_options import SweepJobSpecOptions
         from ..models.sweep_job_spec_axes import SweepJobSpecAxes
+        from ..models.sweep_job_spec_options import SweepJobSpecOptions
         d = dict(src_dict)
         kind = cast(Literal['sweep'] , d.pop("kind"))
         if kind != 'sweep':

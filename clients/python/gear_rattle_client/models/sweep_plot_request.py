@@ -11,8 +11,8 @@ from typing import cast
 from typing import Union
 
 if TYPE_CHECKING:
-  from ..models.sweep_axis_in import SweepAxisIn
   from ..models.sweep_point_in import SweepPointIn
+  from ..models.sweep_axis_in import SweepAxisIn
 
 
 
@@ -54,8 +54,8 @@ class SweepPlotRequest:
 
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.sweep_axis_in import SweepAxisIn
         from ..models.sweep_point_in import SweepPointIn
+        from ..models.sweep_axis_in import SweepAxisIn
         x_axis = self.x_axis.to_dict()
 
         y_axis = self.y_axis.to_dict()
@@ -109,8 +109,8 @@ class SweepPlotRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.sweep_axis_in import SweepAxisIn
         from ..models.sweep_point_in import SweepPointIn
+        from ..models.sweep_axis_in import SweepAxisIn
         d = dict(src_dict)
         x_axis = SweepAxisIn.from_dict(d.pop("x_axis"))
 

@@ -11,8 +11,8 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.fractions import Fractions
-  from ..models.epsilon_stats import EpsilonStats
   from ..models.axis_summary import AxisSummary
+  from ..models.epsilon_stats import EpsilonStats
 
 
 
@@ -53,8 +53,8 @@ class SweepSummary:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.fractions import Fractions
-        from ..models.epsilon_stats import EpsilonStats
         from ..models.axis_summary import AxisSummary
+        from ..models.epsilon_stats import EpsilonStats
         id = self.id
 
         status = self.status.value
@@ -97,8 +97,8 @@ class SweepSummary:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.fractions import Fractions
-        from ..models.epsilon_stats import EpsilonStats
         from ..models.axis_summary import AxisSummary
+        from ..models.epsilon_stats import EpsilonStats
         d = dict(src_dict)
         id = d.pop("id")
 
