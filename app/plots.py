@@ -182,8 +182,27 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
     none exists, the run from the PLC state, labelled so);
     ``"plc"``: the silent steady state; ``"state"``: ``state`` = {"phi", "psi", "z", "tau"}.
     """
+    from solver.errors import DomainError
     from solver.orbits import pm10_initial_state, pm10_orbits
-    from solver.simulate import simulate
+    from solver.simulate import simulate as _simulate
+
+    notes = []
+
+    def simulate(model, initial, tau0=0.0, **kw):
+        # the impacting model starts inside the freeplay band |Phi| <= beta
+        if kw["stiffness"] == "impact" and isinstance(initial, dict) \
+                and abs(initial["phi"]) > float(model.beta):
+            initial = {**initial, "phi": float(np.clip(initial["phi"], -model.beta, model.beta))}
+            notes.append("initial Phi clipped to the band")
+        try:
+            return _simulate(model, initial=initial, tau0=tau0, **kw)
+        except DomainError as exc:
+            # a mesh this stiff has more contact cycles than the finite model may integrate
+            # (its cap): it is then the impacting limit kappa -> infinity, drawn instead
+            if kw["stiffness"] != "finite" or exc.quantity != "periods":
+                raise
+            notes.append("finite model beyond its mesh-cycle cap: impacting limit shown")
+            return simulate(model, initial, tau0, **{**kw, "stiffness": "impact"})
 
     kw = dict(stiffness=stiffness, periods=periods, transient_periods=transient_periods,
               points=points)
@@ -221,7 +240,8 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
             runs.append(SeriesRun(res.series.tau, res.series.phi,
                                   f"no {which} orbit exists ((18)); from the PLC state",
                                   res.attractor.type, "#0072B2"))
-    return SeriesData(runs, float(model.beta), stiffness)
+    title = "; ".join(dict.fromkeys(notes))
+    return SeriesData(runs, float(model.beta), stiffness, title)
 
 
 @dataclass(frozen=True)
@@ -337,7 +357,8 @@ def series_figure(data: SeriesData, width_px: int = 800) -> Rendered:
     ax.ticklabel_format(axis="y", style="sci", scilimits=(-2, 3))
     ax.set_xlabel(r"time $\tau$ [rev]")
     ax.set_ylabel(r"relative angle $\Phi$ [rad]")
-    ax.set_title(f"Time series ({data.stiffness} stiffness model)", fontsize="medium")
+    ax.set_title(f"Time series ({data.stiffness} stiffness model)"
+                 + (f"\n{data.title}" if data.title else ""), fontsize="medium")
     ax.legend(loc="best", fontsize="small")
     ax.grid(True, alpha=0.3)
     return Rendered(fig)
