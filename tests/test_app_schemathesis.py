@@ -2,8 +2,14 @@
 
 Every default check runs on every operation: no 5xx, status codes, content types and bodies
 conform to the documented schema, schema-invalid requests are rejected, schema-valid ones
-accepted. One rule JSON Schema cannot state is exempted where it applies: the columns of a
-columnar batch must have equal lengths (a 422 naming the lengths, tested in test_app_batch.py).
+accepted. "Schema-valid ones accepted" is waived only where the contract (api.md) itself says a
+schema-valid request is refused and JSON Schema cannot state the rule:
+
+- a 422 whose every entry is a ``domain_error`` (a valid request outside the model's domain,
+  e.g. a cross-field rule such as periods + transient_periods, or no orbit to start from);
+- a 413 from a size limit the deployment configures (items per job);
+- a columnar batch whose columns have unequal lengths (tested in test_app_batch.py).
+
 Runs are derandomised (the same cases every run) and the example counts kept modest: the fast
 operations get 40 examples, the solver-heavy ones (rattle orbits take 0.1-5 s; optimisation,
 simulation, plots, jobs) 5, so the file stays within a few minutes on two cores.
@@ -36,9 +42,22 @@ def _unequal_columns(case) -> bool:
     return False
 
 
+def _refused_by_contract(response) -> bool:
+    if response.status_code == 413:
+        return True
+    if response.status_code != 422:
+        return False
+    try:
+        detail = response.json()["detail"]
+    except (ValueError, KeyError, TypeError):
+        return False
+    return bool(detail) and all(d.get("type") == "domain_error" for d in detail)
+
+
 def _check(case) -> None:
-    excluded = [positive_data_acceptance] if _unequal_columns(case) else None
-    case.call_and_validate(excluded_checks=excluded)
+    response = case.call()
+    waive = _unequal_columns(case) or _refused_by_contract(response)
+    case.validate_response(response, excluded_checks=[positive_data_acceptance] if waive else None)
 
 
 @schema.exclude(path_regex=SLOW).parametrize()
