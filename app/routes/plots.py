@@ -206,20 +206,20 @@ def plot_time_series(req: SeriesPlotRequest, format: FormatQuery = None,
 
 class BasinPlotRequest(PumpRequest):
     """A basin-of-attraction map of the impacting model over initial (Phi, Psi). The grid and
-    run lengths are capped so that one map takes seconds (at most ~30000 start-revolutions);
-    finer maps belong in a job."""
+    run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
+    finer maps belong in a basins job (POST /v1/jobs)."""
 
-    model_config = _pump_config({"model": EXAMPLE_MODEL, "n_phi": 12, "n_psi": 12,
-                                 "periods": 10, "transient_periods": 60})
+    model_config = _pump_config({"model": EXAMPLE_MODEL, "n_phi": 8, "n_psi": 8,
+                                 "periods": 10, "transient_periods": 40})
 
-    n_phi: JSONInt = Field(12, ge=2, le=16, examples=[12],
+    n_phi: JSONInt = Field(8, ge=2, le=12, examples=[8],
                            description="Initial Phi values across [-beta, beta] [-].")
-    n_psi: JSONInt = Field(12, ge=2, le=16, examples=[12],
+    n_psi: JSONInt = Field(8, ge=2, le=12, examples=[8],
                            description="Initial Psi values [-] (range +-4 P(1,1,0) impact "
                                        "velocities).")
     periods: JSONInt = Field(10, ge=1, le=20, examples=[10],
                              description="Revolutions classified [rev].")
-    transient_periods: JSONInt = Field(60, ge=0, le=100, examples=[60],
+    transient_periods: JSONInt = Field(40, ge=0, le=60, examples=[40],
                                        description="Revolutions discarded first [rev].")
     width: JSONInt = _width()
 

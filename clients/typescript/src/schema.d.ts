@@ -520,8 +520,8 @@ export interface components {
         /**
          * BasinPlotRequest
          * @description A basin-of-attraction map of the impacting model over initial (Phi, Psi). The grid and
-         *     run lengths are capped so that one map takes seconds (at most ~30000 start-revolutions);
-         *     finer maps belong in a job.
+         *     run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
+         *     finer maps belong in a basins job (POST /v1/jobs).
          */
         BasinPlotRequest: {
             /** @description The pump in SI units; give this or `model`. */
@@ -531,13 +531,13 @@ export interface components {
             /**
              * N Phi
              * @description Initial Phi values across [-beta, beta] [-].
-             * @default 12
+             * @default 8
              */
             n_phi?: number;
             /**
              * N Psi
              * @description Initial Psi values [-] (range +-4 P(1,1,0) impact velocities).
-             * @default 12
+             * @default 8
              */
             n_psi?: number;
             /**
@@ -549,7 +549,7 @@ export interface components {
             /**
              * Transient Periods
              * @description Revolutions discarded first [rev].
-             * @default 60
+             * @default 40
              */
             transient_periods?: number;
             /**

@@ -124,8 +124,8 @@ def sync_detailed(
             given).
         body (Any): A basin-of-attraction map of the impacting model over initial (Phi, Psi). The
             grid and
-            run lengths are capped so that one map takes seconds (at most ~30000 start-revolutions);
-            finer maps belong in a job.
+            run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
+            finer maps belong in a basins job (POST /v1/jobs).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -169,8 +169,8 @@ def sync(
             given).
         body (Any): A basin-of-attraction map of the impacting model over initial (Phi, Psi). The
             grid and
-            run lengths are capped so that one map takes seconds (at most ~30000 start-revolutions);
-            finer maps belong in a job.
+            run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
+            finer maps belong in a basins job (POST /v1/jobs).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -209,8 +209,8 @@ async def asyncio_detailed(
             given).
         body (Any): A basin-of-attraction map of the impacting model over initial (Phi, Psi). The
             grid and
-            run lengths are capped so that one map takes seconds (at most ~30000 start-revolutions);
-            finer maps belong in a job.
+            run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
+            finer maps belong in a basins job (POST /v1/jobs).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -254,8 +254,8 @@ async def asyncio(
             given).
         body (Any): A basin-of-attraction map of the impacting model over initial (Phi, Psi). The
             grid and
-            run lengths are capped so that one map takes seconds (at most ~30000 start-revolutions);
-            finer maps belong in a job.
+            run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
+            finer maps belong in a basins job (POST /v1/jobs).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
