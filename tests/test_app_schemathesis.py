@@ -10,9 +10,10 @@ schema-valid request is refused and JSON Schema cannot state the rule:
 - a 413 from a size limit the deployment configures (items per job);
 - a columnar batch whose columns have unequal lengths (tested in test_app_batch.py).
 
-Runs are derandomised (the same cases every run) and the example counts kept modest: the fast
-operations get 40 examples, the solver-heavy ones (rattle orbits take 0.1-5 s; optimisation,
-simulation, plots, jobs) 5, so the file stays within a few minutes on two cores.
+Runs are derandomised (the same cases every run) and bounded in time: the fast operations get
+40 generated examples; rattle, report and optimisation (0.1-5 s a call) 3; simulation, plots
+and jobs, whose schemas still admit runs of minutes (e.g. 10^5 periods), are checked on their
+documented examples only, until their schemas bound the work.
 """
 
 from __future__ import annotations
@@ -25,7 +26,8 @@ from app.main import create_app
 from app.settings import Settings
 
 schema = schemathesis.openapi.from_asgi("/openapi.json", create_app(Settings()))
-SLOW = r"^/v1/(rattle|report|optimise|simulate|jobs|plots)"
+SLOW = r"^/v1/(rattle|report|optimise)"
+UNBOUNDED = r"^/v1/(simulate|jobs|plots)"
 # no shrink phase: minimising a failing case through slow operations took minutes; the first
 # failing case is reported as found
 COMMON = dict(deadline=None, derandomize=True, suppress_health_check=list(HealthCheck),
@@ -60,13 +62,19 @@ def _check(case) -> None:
     case.validate_response(response, excluded_checks=[positive_data_acceptance] if waive else None)
 
 
-@schema.exclude(path_regex=SLOW).parametrize()
+@schema.exclude(path_regex=SLOW).exclude(path_regex=UNBOUNDED).parametrize()
 @settings(max_examples=40, **COMMON)
 def test_fast_operations_conform_to_the_spec(case):
     _check(case)
 
 
 @schema.include(path_regex=SLOW).parametrize()
-@settings(max_examples=5, **COMMON)
+@settings(max_examples=3, **{**COMMON, "phases": [Phase.explicit, Phase.generate]})
 def test_solver_heavy_operations_conform_to_the_spec(case):
+    _check(case)
+
+
+@schema.include(path_regex=UNBOUNDED).parametrize()
+@settings(max_examples=5, **{**COMMON, "phases": [Phase.explicit]})
+def test_long_running_operations_conform_on_their_examples(case):
     _check(case)
