@@ -31,6 +31,7 @@ for eta = 0 this is (4) exactly as printed.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 from typing import Any
 
@@ -53,8 +54,20 @@ def _first_bad(values: np.ndarray, bad: np.ndarray) -> float:
 
 
 def _check(name: str, value: Any, *, positive: bool = False, nonnegative: bool = False,
-           open_unit: bool = False) -> np.ndarray:
-    """Validate one quantity (scalar or array) and return it as a float array."""
+           open_unit: bool = False):
+    """Validate one quantity (scalar or array); return a float or a float array."""
+    if isinstance(value, (float, int)) and not isinstance(value, bool):
+        # plain numbers (one design per HTTP request): the same rules without numpy's overhead
+        v = float(value)
+        if not math.isfinite(v):
+            raise DomainError(name, v, "must be a finite number")
+        if positive and not v > 0:
+            raise DomainError(name, v, "must be > 0")
+        if nonnegative and not v >= 0:
+            raise DomainError(name, v, "must be >= 0")
+        if open_unit and not abs(v) < 1:
+            raise DomainError(name, v, "must lie in the open interval (-1, 1)")
+        return v
     arr = np.asarray(value, dtype=float)
     bad = ~np.isfinite(arr)
     if np.any(bad):
@@ -95,7 +108,7 @@ class Model:
                      "beta": {"positive": True}, "epsilon": {"nonnegative": True},
                      "eta": {"open_unit": True}, "zeta": {"open_unit": True}}[f.name]
             arr = _check(f.name, getattr(self, f.name), **rules)
-            object.__setattr__(self, f.name, arr if arr.ndim else float(arr))
+            object.__setattr__(self, f.name, arr if np.ndim(arr) else float(arr))
 
     @property
     def delta_x(self):
@@ -157,7 +170,7 @@ class Design:
         for name in DESIGN_FIELDS:
             arr = _check(name, getattr(self, name), nonnegative=(name == "eccentricity"),
                          positive=(name != "eccentricity"))
-            object.__setattr__(self, name, arr if arr.ndim else float(arr))
+            object.__setattr__(self, name, arr if np.ndim(arr) else float(arr))
 
     @property
     def period(self):
