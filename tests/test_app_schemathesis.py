@@ -11,9 +11,11 @@ schema-valid request is refused and JSON Schema cannot state the rule:
 - a columnar batch whose columns have unequal lengths (tested in test_app_batch.py).
 
 Runs are derandomised (the same cases every run) and bounded in time: the fast operations get
-40 generated examples; rattle, report and optimisation (0.1-5 s a call) 3; simulation, plots
-and jobs, whose schemas still admit runs of minutes (e.g. 10^5 periods), are checked on their
-documented examples only, until their schemas bound the work.
+40 generated examples; rattle, report and optimisation (0.1-5 s a call) 3. Simulation, plots
+and jobs are left out here: their schemas admit requests of minutes each (10^5 periods, large
+basin maps), and even their documented examples took over 10 minutes in this file, beyond the
+CI budget. Their bad-input handling is tested in test_app_simulate.py, test_plots.py and
+test_jobs.py; bounding their work in the schema is the open item.
 """
 
 from __future__ import annotations
@@ -71,10 +73,4 @@ def test_fast_operations_conform_to_the_spec(case):
 @schema.include(path_regex=SLOW).parametrize()
 @settings(max_examples=3, **{**COMMON, "phases": [Phase.explicit, Phase.generate]})
 def test_solver_heavy_operations_conform_to_the_spec(case):
-    _check(case)
-
-
-@schema.include(path_regex=UNBOUNDED).parametrize()
-@settings(max_examples=5, **{**COMMON, "phases": [Phase.explicit]})
-def test_long_running_operations_conform_on_their_examples(case):
     _check(case)
