@@ -29,10 +29,7 @@ def _orbit(**kw) -> Orbit:
 
 
 def _solver_orbits(m: Model, m_max: int):
-    try:
-        return rattle_orbits(m, m_max=m_max)
-    except NotImplementedError:
-        pytest.skip("solver.orbits.rattle_orbits is not implemented yet")
+    return rattle_orbits(m, m_max=m_max)
 
 
 def _same(a, b) -> bool:

@@ -668,8 +668,7 @@ def test_rattle_optimum_checked_with_exact_orbits_when_available():
     res = optimise_mass(d, cons)
     assert res.status == "optimal"
     assert [a.name for a in res.active_constraints] == ["rattle_m1"]
-    if res.rattle_check is None:
-        pytest.skip("solver.orbits.rattle_orbits not implemented yet")
+    assert res.rattle_check is not None
     assert "error" not in res.rattle_check, res.rattle_check
     delta = res.design_optimised.to_model().delta
     assert res.rattle_check["min_clearance"] >= -10 * delta**2
@@ -728,8 +727,6 @@ def test_flight_depth_bound_contains_eq22(m_max, eps):
     assert c_star == pytest.approx(Reference.c_star(beta, eps, m_max), rel=1e-9)
     from solver import orbits
     from solver.model import Model
-    if not hasattr(orbits, "min_phi_leading_order"):
-        pytest.skip("solver.orbits.min_phi_leading_order not available")
     # a model with 2 pi delta_Y / (1 - eta^2) = c*: eta = zeta = 0, delta = c* / (2 pi)
     lo_in, _ = orbits.min_phi_leading_order(Model(c_star / (2 * math.pi), 1e3, beta, eps),
                                             m_max)
@@ -744,8 +741,7 @@ def test_leading_order_rattle_row_is_one_sided_where_eq22_23_is_not():
     lead = optimise_mass(d, cons)
     printed = optimise_mass(d, cons.replace(rattle_form="eq22_23"))
     assert lead.status == printed.status == "optimal"
-    if lead.rattle_check is None:
-        pytest.skip("solver.orbits.rattle_orbits not implemented yet")
+    assert lead.rattle_check is not None
     m = lead.design_optimised.to_model()
     assert lead.rattle_check["min_clearance"] >= -2 * (m.delta**2 + m.epsilon * m.delta)
     assert printed.rattle_check["min_clearance"] < -0.1 * m.beta
