@@ -116,11 +116,9 @@ def test_existence_plot_through_the_client(client):
 
 
 def _jobs_api():
-    try:
-        from gear_rattle_client.api.jobs import get_job, get_job_results, submit_job
-        from gear_rattle_client.models import BatchJobSpec
-    except ImportError:  # the committed client predates /v1/jobs
-        pytest.skip("the generated client has no jobs API: run clients/generate.sh")
+    from gear_rattle_client.api.jobs import get_job, get_job_results, submit_job
+    from gear_rattle_client.models import BatchJobSpec
+
     return get_job, get_job_results, submit_job, BatchJobSpec
 
 

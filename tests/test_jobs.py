@@ -225,8 +225,7 @@ def test_bad_spec_is_422_naming_field_value_and_rule(client, spec, field, rule):
 def test_simulate_batch_equals_single_route(client):
     from app.jobs import analyses
 
-    if analyses.get("simulate") is None:
-        pytest.skip("no /v1/simulate in this build")
+    assert analyses.get("simulate") is not None
     items = [{"model": EXAMPLE_MODEL, "stiffness": "impact", "periods": 4, "points": 8},
              {"model": EXAMPLE_MODEL, "periods": 0}]
     job = wait(client, client.post("/v1/jobs", json={"kind": "batch", "analysis": "simulate",
