@@ -9,6 +9,10 @@ between two samples needs a local maximum of g there: every interval where g' ch
 + to - and the quadratic estimate of the peak comes within the interval's curvature scale of 0 is
 refined (peak located by Newton on g'), so a grazing excursion is not missed either. Each crossing
 is then polished by safeguarded Newton (bisection fallback) to |ds| < 1e-13.
+
+The event loop runs compiled (:mod:`solver._nb_finite`, numba, about 2 us per contact change);
+:func:`integrate_finite_python` is the same loop in plain Python (about 60 us per change), kept as
+the reference the compiled loop is tested against (identical contact changes, to rounding).
 """
 
 from __future__ import annotations
@@ -159,9 +163,42 @@ def regime_of(sys: ShaftSystem, phi: float, psi: float) -> int:
     return 0
 
 
+#: contact changes recorded per compiled chunk, and scan steps per chunk (about 10-50 ms):
+#: the wall-clock guard is checked between chunks
+CHUNK_CHANGES = 8192
+CHUNK_STEPS = 1 << 19
+
+
+def _steps(sys: ShaftSystem, regs):
+    """Scan step of each regime: 1/SAMPLES_PER_PERIOD of the shortest local period."""
+    steps = {r: TWO_PI / reg.fastest / SAMPLES_PER_PERIOD for r, reg in regs.items()}
+    fast_free = max(TWO_PI, sys.ripple_omega if sys.gamma else 0.0, sys.a, sys.b)
+    steps[0] = TWO_PI / fast_free / SAMPLES_PER_PERIOD
+    return steps
+
+
+def _run(sys, state0, t, y, times, regimes, states, pstate, preg, probes):
+    """FiniteRun from the change lists (states in (Phi, u, v)) and the final (t, y)."""
+    to_pz = lambda arr, tt: np.column_stack(sys.to_psiz(tt, arr[:, 0], arr[:, 1], arr[:, 2])) \
+        if len(arr) else np.empty((0, 3))  # noqa: E731
+    states = np.asarray(states, float).reshape(-1, 3)
+    tt = np.asarray(times, float)
+    return FiniteRun(
+        change_times=tt, change_regimes=np.asarray(regimes, int),
+        change_states=to_pz(states, tt),
+        probe_states=to_pz(pstate, probes), probe_regimes=preg,
+        final_time=t, final_state=np.array(sys.to_psiz(t, *y), float),
+        initial_regime=regime_of(sys, float(state0[0]), float(state0[1])),
+    )
+
+
 def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(),
                      max_changes: int = 10**7, wall_seconds: float = 60.0) -> FiniteRun:
     """Integrate the finite-stiffness system exactly from (Phi, Psi, Z) = state0 at t0 to t_end.
+
+    The event loop is compiled (:func:`solver._nb_finite.finite_chunk`, the same mathematics as
+    :func:`integrate_finite_python`) and runs in chunks of at most CHUNK_CHANGES contact changes
+    and CHUNK_STEPS scan steps; the wall clock and the chatter cap are checked between chunks.
 
     Parameters
     ----------
@@ -172,12 +209,62 @@ def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(
     max_changes : cap on contact changes (chatter guard); beyond it a SolverError is raised
     wall_seconds : wall-clock budget; beyond it :class:`WallClockExceeded` is raised
     """
+    from ._nb_finite import DONE, finite_chunk
+
+    start_clock = time.monotonic()
+    probes = np.ascontiguousarray(probes, float).reshape(-1)
+    regs = {1: ContactRegime(sys, 1), -1: ContactRegime(sys, -1)}
+    steps = _steps(sys, regs)
+    pair = (regs[1], regs[-1])
+    LAM = np.array([r.lam for r in pair], np.complex128)
+    VV = np.array([r.V for r in pair], np.complex128)
+    VI = np.array([r.Vinv for r in pair], np.complex128)
+    YC = np.array([r.yc for r in pair], float)
+    YW = np.array([r.Yw for r in pair], np.complex128)
+    YN = np.array([r.Yn for r in pair], np.complex128)
+    fseg = FreeSegment(sys, 0.0, (0.0, 0.0, 0.0))
+    fpar = np.array([fseg.a, fseg.b, fseg.uinf, fseg.eps, fseg.wn, 1.0 if sys.gamma else 0.0,
+                     sys.beta, fseg.U.real, fseg.U.imag, steps[1], steps[0], steps[-1]])
+    phi, psi, z = (float(x) for x in state0)
+    y = sys.to_uv(float(t0), phi, psi, z)
+    st = np.array([float(t0), float(y[0]), float(y[1]), float(y[2]), 0.0])
+    ist = np.array([regime_of(sys, phi, psi), 0, 0], np.int64)
+    pstate = np.empty((len(probes), 3))
+    preg = np.empty(len(probes), np.int64)
+    times, regimes, states = [], [], []
+    total = 0
+    while True:
+        cap = max(1, min(CHUNK_CHANGES, max_changes + 1 - total))
+        out_t, out_reg, out_y = np.empty(cap), np.empty(cap, np.int64), np.empty((cap, 3))
+        ist[2] = 0
+        status = finite_chunk(LAM, VV, VI, YC, YW, YN, fpar, st, ist, float(t_end), probes,
+                              pstate, preg, out_t, out_reg, out_y, CHUNK_STEPS, ROOT_TOL)
+        k = int(ist[2])
+        if k:
+            times.append(out_t[:k])
+            regimes.append(out_reg[:k])
+            states.append(out_y[:k])
+            total += k
+        if status == DONE:
+            break
+        if total > max_changes:
+            raise SolverError(f"more than {max_changes} contact changes before tau = {st[0]:.6g} (chatter)")
+        if time.monotonic() - start_clock > wall_seconds:
+            raise WallClockExceeded(wall_seconds, float(st[0]))
+    cat = lambda parts, shape: np.concatenate(parts) if parts else np.empty(shape)  # noqa: E731
+    return _run(sys, state0, float(st[0]), st[1:4].copy(), cat(times, 0), cat(regimes, 0),
+                cat(states, (0, 3)), pstate, preg, probes)
+
+
+def integrate_finite_python(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(),
+                            max_changes: int = 10**7, wall_seconds: float = 60.0) -> FiniteRun:
+    """Plain-Python reference of :func:`integrate_finite` (same mathematics, same arguments,
+    ~60 us per contact change): kept to check the compiled loop against, see
+    tests/test_simulate.py::test_compiled_finite_matches_python_reference."""
     start_clock = time.monotonic()
     probes = np.asarray(probes, float)
     regs = {1: ContactRegime(sys, 1), -1: ContactRegime(sys, -1)}
-    steps = {r: TWO_PI / reg.fastest / SAMPLES_PER_PERIOD for r, reg in regs.items()}
-    fast_free = max(TWO_PI, sys.ripple_omega if sys.gamma else 0.0, sys.a, sys.b)
-    steps[0] = TWO_PI / fast_free / SAMPLES_PER_PERIOD
+    steps = _steps(sys, regs)
     beta = sys.beta
     exits = {1: [(-1.0, beta, 0)], -1: [(1.0, beta, 0)],
              0: [(1.0, -beta, 1), (-1.0, -beta, -1)]}
@@ -210,14 +297,4 @@ def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(
             raise SolverError(f"more than {max_changes} contact changes before tau = {t:.6g} (chatter)")
         if len(times) % 256 == 0 and time.monotonic() - start_clock > wall_seconds:
             raise WallClockExceeded(wall_seconds, t)
-    to_pz = lambda arr, tt: np.column_stack(sys.to_psiz(tt, arr[:, 0], arr[:, 1], arr[:, 2])) \
-        if len(arr) else np.empty((0, 3))  # noqa: E731
-    states = np.array(states).reshape(-1, 3)
-    tt = np.array(times)
-    return FiniteRun(
-        change_times=tt, change_regimes=np.array(regimes, int),
-        change_states=to_pz(states, tt),
-        probe_states=to_pz(pstate, probes), probe_regimes=preg,
-        final_time=t, final_state=np.array(sys.to_psiz(t, *y), float),
-        initial_regime=regime_of(sys, float(state0[0]), float(state0[1])),
-    )
+    return _run(sys, state0, t, y, times, regimes, states, pstate, preg, probes)

@@ -353,6 +353,10 @@ def test_wall_clock_guard():
     m = Model(1e-2, 1e3, 1e-2, 1e-2)
     with pytest.raises(WallClockExceeded):
         simulate(m, "finite", {"phi": 0.0, "psi": 0.0}, periods=50_000, wall_seconds=0.05)
+    # one contact segment without any contact change (silent, stiff mesh: ~1e8 scan steps): the
+    # compiled loop returns after each chunk of scan steps, so the guard still fires
+    with pytest.raises(WallClockExceeded):
+        simulate(Model(1e-2, 1e6, 1e-2, 1e-4), "finite", "plc", periods=50_000, wall_seconds=0.05)
     with pytest.raises(WallClockExceeded):
         basins(m, n_phi=50, n_psi=50, periods=100, transient_periods=5000, wall_seconds=0.05)
 
@@ -377,3 +381,45 @@ def test_initial_state_validation_and_plc_rigid_state():
     (phi, psi, z), mode = initial_state(sys, "impact", "plc")
     assert (phi, psi, mode) == (sys.beta, 0.0, 1)
     np.testing.assert_allclose(z, 4 * np.pi, rtol=1e-3)
+
+
+# ------------------------------------------------------------------------------------------
+# 6. compiled loops against their plain-Python / numpy references
+
+@pytest.mark.parametrize("label", ["2dof negative eta", "ripple", "start Y drives X"])
+def test_compiled_finite_matches_python_reference(label):
+    """The compiled event loop (solver._nb_finite) reproduces the plain-Python loop it replaced
+    (same mathematics): contact changes, their states, probes and the final state to 1e-12."""
+    from solver.simulate_finite import integrate_finite_python
+
+    _, kw, start, revs = next(c for c in SOLVE_IVP_CASES if c[0] == label)
+    sys = ShaftSystem(**kw)
+    state0 = (start[0] * sys.beta, start[1], start[2])
+    probes = np.linspace(0.0, revs, 41)
+    a = integrate_finite(sys, 0.0, state0, revs, probes)
+    b = integrate_finite_python(sys, 0.0, state0, revs, probes)
+    scale = np.array([sys.beta, sys.reference_velocity, 1.0])
+    np.testing.assert_array_equal(a.change_regimes, b.change_regimes)
+    np.testing.assert_array_equal(a.probe_regimes, b.probe_regimes)
+    np.testing.assert_allclose(a.change_times, b.change_times, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(a.change_states / scale, b.change_states / scale, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(a.probe_states / scale, b.probe_states / scale, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(a.final_state / scale, b.final_state / scale, rtol=0, atol=1e-12)
+
+
+def test_compiled_finite_chunks_resume_exactly(monkeypatch):
+    """Chunking (the wall-clock guard's granularity) does not change the run: with chunks of 3
+    contact changes and 7 scan steps the changes are bit-identical to one long chunk."""
+    import solver.simulate_finite as sf
+
+    sys = ShaftSystem(delta=1e-2, kappa=1e3, beta=1e-3, epsilon=2e-3)
+    state0 = (0.5e-3, -0.01, 4 * np.pi)
+    whole = integrate_finite(sys, 0.0, state0, 3.0, np.linspace(0, 3, 11))
+    monkeypatch.setattr(sf, "CHUNK_CHANGES", 3)
+    monkeypatch.setattr(sf, "CHUNK_STEPS", 7)
+    parts = integrate_finite(sys, 0.0, state0, 3.0, np.linspace(0, 3, 11))
+    assert whole.change_times.size > 10
+    np.testing.assert_array_equal(parts.change_times, whole.change_times)
+    np.testing.assert_array_equal(parts.change_states, whole.change_states)
+    np.testing.assert_array_equal(parts.probe_states, whole.probe_states)
+    np.testing.assert_array_equal(parts.final_state, whole.final_state)
