@@ -4,17 +4,26 @@ Both take the same top-level chunk functions of :mod:`app.jobs.work` and return
 :class:`concurrent.futures.Future` objects, so the runner does not care which one it has.
 
 The local pool uses the ``forkserver`` start method: forking the threaded server process
-itself is unsafe, and the fork server (started clean, with the solver preloaded) makes new
-workers cheap. One pool per process is shared by every app (tests build many apps).
+itself is unsafe, and the fork server (started clean, with the solver and the chunk planning
+preloaded) makes new workers cheap. One pool per process is shared by every app (tests build
+many apps).
+
+Each local worker keeps the memory it has used (:func:`_keep_heap`): a PLC chunk of 10^5
+designs allocates and frees some hundred 0.8 MB arrays, and with glibc's default settings the
+freed heap goes back to the OS after each chunk and every page is faulted in again by the next
+one (about 10^4 page faults per chunk, half the chunk's time). Measured with
+``benchmarks/bench_jobs.py``, which runs its direct baseline under the same settings.
 """
 
 from __future__ import annotations
 
 import atexit
-from contextlib import contextmanager
+import ctypes
+import ctypes.util
 import multiprocessing
 import os
 import sys
+from contextlib import contextmanager
 import threading
 import time
 from concurrent.futures import Future, ProcessPoolExecutor
@@ -26,9 +35,34 @@ _pools: dict[int, ProcessPoolExecutor] = {}
 _pools_lock = threading.Lock()
 
 
-def _exit_with_server(server_pid: int) -> None:
-    """Worker initializer: leave when the server process is gone (even after kill -9), so that
-    no idle worker, and hence no fork server (the workers hold its liveness pipe), stays behind."""
+#: glibc mallopt parameters (malloc.h)
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
+#: Blocks up to this size come from the heap (glibc's largest allowed threshold on 64 bits).
+_MMAP_THRESHOLD = 32 * 1024 * 1024
+#: Free heap above this stays with the process instead of going back to the OS.
+_TRIM_THRESHOLD = 1024 * 1024 * 1024
+
+
+def _keep_heap() -> bool:
+    """Let this process reuse freed memory instead of returning it to the OS (glibc only; a
+    no-op elsewhere). A worker's footprint stays at its largest chunk's peak, about 0.2 GB for
+    10^5 PLC designs. Returns whether the allocator was tuned."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        libc.gnu_get_libc_version  # glibc, not musl: mallopt with these parameters
+    except (OSError, AttributeError):
+        return False
+    return bool(libc.mallopt(_M_MMAP_THRESHOLD, _MMAP_THRESHOLD)) and \
+        bool(libc.mallopt(_M_TRIM_THRESHOLD, _TRIM_THRESHOLD))
+
+
+def _init_worker(server_pid: int) -> None:
+    """Worker initializer: keep the heap (:func:`_keep_heap`), and leave when the server
+    process is gone (even after kill -9), so that no idle worker, and hence no fork server (the
+    workers hold its liveness pipe), stays behind."""
+    _keep_heap()
 
     def watch() -> None:
         while True:
@@ -62,9 +96,9 @@ def _shared_pool(workers: int) -> ProcessPoolExecutor:
         pool = _pools.get(workers)
         if pool is None:
             ctx = multiprocessing.get_context("forkserver")
-            ctx.set_forkserver_preload(["app.jobs.work"])
+            ctx.set_forkserver_preload(["app.jobs.work", "app.jobs.plan"])
             pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
-                                       initializer=_exit_with_server,
+                                       initializer=_init_worker,
                                        initargs=(os.getpid(),))
             with _main_module_hidden():  # all workers now (the pool spawns one per submit)
                 for f in [pool.submit(time.sleep, 0.1) for _ in range(workers)]:
