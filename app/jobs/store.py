@@ -7,6 +7,9 @@ the chunks that finished, and a resumed job runs only the missing ones: no item 
 duplicated. ``synchronous=NORMAL`` in WAL mode keeps every committed transaction across a
 crash of the process (only an OS crash or power loss can drop the last ones).
 
+New stores use 64 KiB pages: a chunk's results are one large BLOB, and committing one of
+10^5 PLC designs (1.7 MB) as 27 WAL frames instead of 415 halves the commit's cost.
+
 Each thread uses its own connection; SQLite serialises the writers.
 """
 
@@ -55,6 +58,11 @@ CREATE TABLE IF NOT EXISTS chunks (
 );
 """
 
+#: Page size of a new store [bytes] (an existing store keeps its own).
+PAGE_SIZE = 65536
+#: WAL size that triggers a checkpoint [bytes]: well above one large chunk.
+CHECKPOINT_BYTES = 40 * 1024 * 1024
+
 UNFINISHED = ("queued", "running")
 FINISHED = ("done", "failed", "cancelled")
 _COLUMNS = ("id", "owner", "kind", "analysis", "status", "total", "done", "chunks_total",
@@ -75,10 +83,12 @@ class JobStore:
         if db is None:
             db = sqlite3.connect(self.path, timeout=60, isolation_level=None,
                                  check_same_thread=False)
+            db.execute(f"PRAGMA page_size={PAGE_SIZE}")  # before WAL; a no-op on an old file
             db.execute("PRAGMA journal_mode=WAL")
             db.execute("PRAGMA synchronous=NORMAL")
-            # checkpoint every ~40 MB of WAL rather than 4 MB: a 10^5-design chunk is ~2 MB
-            db.execute("PRAGMA wal_autocheckpoint=10000")
+            # checkpoint every ~40 MB of WAL rather than 1000 pages: a 10^5-design chunk is ~2 MB
+            page = db.execute("PRAGMA page_size").fetchone()[0]
+            db.execute(f"PRAGMA wal_autocheckpoint={CHECKPOINT_BYTES // page}")
             db.row_factory = sqlite3.Row
             self._local.db = db
         return db
