@@ -155,11 +155,12 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
 MAGIC = b"GRC1"
 
 
-def encode_columns(start: int, n: int, cols: dict) -> bytes:
+def encode_columns(start: int, n: int, cols: dict) -> bytearray:
     """``MAGIC``, header length (4 bytes LE), JSON header, then each column's raw bytes.
 
     Nested columns (dicts of arrays) are flattened to ``key.sub``; string columns (reduction)
-    are stored as uint8 codes into their categories.
+    are stored as uint8 codes into their categories. Each column is converted straight into
+    its place in the one output buffer (a single copy of the data).
     """
     flat: list[tuple[str, np.ndarray]] = []
     for k, v in cols.items():
@@ -167,24 +168,29 @@ def encode_columns(start: int, n: int, cols: dict) -> bytes:
             flat += [(f"{k}.{sub}", np.asarray(a)) for sub, a in v.items()]
         else:
             flat.append((k, np.asarray(v)))
-    meta, parts, offset = [], [], 0
+    meta, arrays, offset = [], [], 0
     for key, arr in flat:
         entry: dict = {"key": key}
         if arr.dtype.kind in "US":
             cats, codes = np.unique(arr, return_inverse=True)
             entry["categories"] = cats.tolist()
-            arr = codes.astype(np.uint8)
-        elif arr.dtype.kind == "b":
-            arr = arr.astype(np.bool_)
+            arr, dtype = codes, np.dtype(np.uint8)
         else:
-            arr = arr.astype("<f8")
-        buf = np.ascontiguousarray(arr).tobytes()
-        entry.update(dtype=arr.dtype.str, offset=offset, nbytes=len(buf))
+            dtype = np.dtype(np.bool_) if arr.dtype.kind == "b" else np.dtype("<f8")
+        nbytes = arr.size * dtype.itemsize
+        entry.update(dtype=dtype.str, offset=offset, nbytes=nbytes)
         meta.append(entry)
-        parts.append(buf)
-        offset += len(buf)
+        arrays.append((arr.ravel(), dtype))
+        offset += nbytes
     header = orjson.dumps({"start": start, "n": n, "columns": meta})
-    return b"".join([MAGIC, len(header).to_bytes(4, "little"), header, *parts])
+    body = 8 + len(header)
+    out = bytearray(body + offset)
+    out[:4] = MAGIC
+    out[4:8] = len(header).to_bytes(4, "little")
+    out[8:body] = header
+    for entry, (arr, dtype) in zip(meta, arrays):
+        np.frombuffer(out, dtype=dtype, count=arr.size, offset=body + entry["offset"])[:] = arr
+    return out
 
 
 def decode_columns(data: bytes) -> tuple[dict, dict[str, np.ndarray]]:
