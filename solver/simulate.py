@@ -31,6 +31,13 @@ Findings (tests/test_simulate.py):
   revolutions many rattling starts are periodic only to ~1e-5. A slowly spiralling approach can
   then pass the periodicity test at a multiple of its period (P(k, 2k, 0) reported for a
   P(1,2,0) still converging); use longer transients or a looser ``period_tol`` for such designs.
+- Many rattling starts have long chaotic transients before they settle (benchmark design,
+  delta = beta = 0.02, epsilon = 2e-3: differences of 1e-14 grow ~1.3x per impact and reach
+  1e-3 after ~100 impacts). Which attractor such a start ends on is not determined by the
+  model to rounding: the compiled loop and the earlier numpy loop (whose exp/sin differ in the
+  last bit) give different classes for ~30% of a 30 x 30 grid, while the class fractions
+  agree to a few per cent (silent fraction 0.40 vs 0.42). Basin maps are meaningful as
+  fractions and regions, not start by start near their fractal boundaries.
 """
 
 from __future__ import annotations
@@ -52,6 +59,10 @@ __all__ = ["simulate", "basins", "SimulationResult", "Attractor", "Series", "Bas
 
 #: A basin start retires early once its impacts repeat to this fraction of period_tol.
 SETTLE_FRACTION = 1e-1
+
+#: How basins() uses workers > 1: "threads" (numba prange over the starts in this process) or
+#: "processes" (interleaved parts of the grid in a process pool).
+BASIN_PARALLEL = "threads"
 
 #: Input caps (every request beyond them is a DomainError).
 CAPS = {
@@ -419,12 +430,12 @@ class BasinResult:
 
 
 def _basin_chunk(args):
-    sys, phis, psis, z, tau0, t_stat, t_end, r, stick_velocity, chatter_cap, tol, wall = args
+    sys, phis, psis, z, tau0, t_stat, t_end, r, stick_velocity, chatter_cap, tol, wall, threads = args
     # settled starts retire early (simulate_impact._retire_settled): same verdict, less work
     run = integrate_impact(sys, tau0, phis, psis, np.full(phis.shape, z), 0, t_end, t_stat,
                            restitution=r, stick_velocity=stick_velocity, chatter_cap=chatter_cap,
                            ring=64, wall_seconds=wall, settle_tol=SETTLE_FRACTION * tol,
-                           m_max=CAPS["m_max"])
+                           m_max=CAPS["m_max"], threads=threads)
     window = t_end - t_stat
     types = []
     vmax = np.where(run.settled > 0, np.max(run.ring_v, axis=1), run.v_max)
@@ -450,8 +461,10 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
            chatter_cap: int = 200, workers: int = 1, wall_seconds: float = 600.0) -> BasinResult:
     """Classify the impacting model's attractor from a grid of initial (Phi, Psi) at tau0.
 
-    All starts are propagated in lockstep with numpy (:func:`solver.simulate_impact.integrate_impact`);
-    ``workers`` > 1 splits the grid over that many processes. A start whose impact sequence has
+    Every start runs the compiled event loop of :func:`solver.simulate_impact.integrate_impact`;
+    ``workers`` > 1 shares the starts among that many threads (numba ``prange``, the default
+    ``BASIN_PARALLEL = "threads"``) or, with ``BASIN_PARALLEL = "processes"``, among that many
+    processes (interleaved parts of the grid). A start whose impact sequence has
     converged (repeats over three periods to 0.1 period_tol) retires early with that orbit's
     class; stuck starts whose contact force can no longer change sign retire as PLC.
 
@@ -463,7 +476,7 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     n_phi, n_psi : grid size (n_phi n_psi <= 40000)
     periods, transient_periods : statistics window and discarded transient [rev]
     z : initial Z = theta_X' + theta_Y' [rad/rev] of every start
-    workers : processes (1 or 2 on this machine)
+    workers : threads or processes (1 or 2 on this machine)
 
     Returns
     -------
@@ -496,17 +509,22 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     flat_phi, flat_psi = pp.ravel(), ss.ravel()
     t_stat = tau0 + transient_periods
     t_end = t_stat + periods
-    parts = np.array_split(np.arange(flat_phi.size), workers)
+    n_all = flat_phi.size
+    by_threads = workers > 1 and BASIN_PARALLEL == "threads"
+    # interleaved parts: neighbouring starts tend to cost alike
+    parts = [np.arange(n_all)] if workers == 1 or by_threads else \
+        [np.arange(k, n_all, workers) for k in range(workers)]
     jobs = [(sys, flat_phi[p], flat_psi[p], float(z), float(tau0), t_stat, t_end, r, stick_velocity,
-             chatter_cap, period_tol, wall) for p in parts]
-    if workers == 1:
+             chatter_cap, period_tol, wall, workers if by_threads else 1) for p in parts]
+    if len(jobs) == 1:
         outs = [_basin_chunk(jobs[0])]
     else:
         with ProcessPoolExecutor(max_workers=workers) as pool:
             outs = list(pool.map(_basin_chunk, jobs))
-    types = np.concatenate([o[0] for o in outs]).reshape(n_psi, n_phi)
-    vmax = np.concatenate([o[1] for o in outs]).reshape(n_psi, n_phi)
-    chat = np.concatenate([o[2] for o in outs]).reshape(n_psi, n_phi)
+    types, vmax, chat = np.empty(n_all, object), np.empty(n_all), np.empty(n_all, bool)
+    for p, o in zip(parts, outs):
+        types[p], vmax[p], chat[p] = o
+    types, vmax, chat = (a.reshape(n_psi, n_phi) for a in (types, vmax, chat))
     labels, counts = np.unique(types.astype(str), return_counts=True)
     return BasinResult(phi, psi, types, float(np.mean(types == "PLC")),
                        {str(k): int(v) for k, v in zip(labels, counts)}, vmax, chat)

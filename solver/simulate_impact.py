@@ -1,7 +1,11 @@
-"""The impacting model (kappa -> infinity), integrated for many starts in lockstep with numpy.
+"""The impacting model (kappa -> infinity), integrated for many starts.
+
+Each start runs its own compiled event loop (:mod:`solver._nb_impact`, numba; optionally shared
+among threads); :func:`integrate_impact_numpy` is the earlier numpy version that advanced all
+starts in lockstep, kept as the test reference. The formulas below are those of both.
 
 Flight (|Phi| < beta, B = 0) is the analytic free solution of :class:`FreeSegment`, written here
-for arrays of starts. At Phi = +-beta an impact (Newton's law with restitution r, (27) for r = 1)
+for arrays of starts (:class:`_Coefs`, and as scalars in :mod:`solver._nb_impact`). At Phi = +-beta an impact (Newton's law with restitution r, (27) for r = 1)
 reverses the relative velocity, Psi_post = -r Psi_pre, and conserves angular momentum
 (1+eta) u + (1-eta) v, i.e. Z + eta Psi ((16), (28), (29)); so, with dPsi = -(1+r) Psi_pre::
 
@@ -38,9 +42,12 @@ reached while the force would pull the teeth apart, the start is stopped and fla
 
 from __future__ import annotations
 
+import contextlib
+import threading
 import time
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from .simulate_finite import ROOT_TOL, WallClockExceeded
@@ -49,8 +56,10 @@ from .simulate_system import OMEGA, TWO_PI, ShaftSystem
 FLIGHT, STUCK_PLUS, STUCK_MINUS = 0, 1, -1
 #: longest step of the safe-step iteration [rev]; the curvature bounds hold over it
 STEP_MAX = 0.5
-#: safe steps a flight takes per lockstep round before the round's event bookkeeping
+#: safe steps a flight takes per lockstep round before the round's event bookkeeping (numpy reference)
 INNER_STEPS = 6
+#: serialises prange calls (numba's workqueue layer aborts on concurrent parallel launches)
+_PRANGE_LOCK = threading.Lock()
 
 
 def default_stick_velocity(sys: ShaftSystem) -> float:
@@ -265,12 +274,43 @@ def _safe_step(g, d, m):
     return np.where(np.isnan(x), np.inf, x)
 
 
+#: iterations (safe steps or events) of all active starts per compiled call; the wall clock is
+#: checked between calls (about 0.1 s of work each)
+ITERATIONS_PER_CALL = 1 << 21
+#: events recorded per compiled call (single start)
+EVENT_CHUNK = 1 << 16
+
+
+def _params(c: _Coefs, sys: ShaftSystem, r, v_stick, t_end, t_stat, chatter_cap, settle_tol,
+            m_max):
+    """Real and complex parameter vectors of the compiled loop (solver._nb_impact)."""
+    from . import _nb_impact as nb
+
+    P = np.zeros(nb.NP)
+    P[nb.P_A], P[nb.P_B], P[nb.P_WN], P[nb.P_EPS], P[nb.P_BETA] = c.a, c.b, c.wn, c.eps, c.beta
+    P[nb.P_UINF], P[nb.P_RIPPLE], P[nb.P_DELTA], P[nb.P_ZINF] = c.uinf, float(c.ripple), sys.delta, c.zinf
+    P[nb.P_FZ], P[nb.P_F0], P[nb.P_FAMP], P[nb.P_ETA] = c.fz, c.F0, c.Famp, sys.eta
+    P[nb.P_R], P[nb.P_VSTICK], P[nb.P_TEND], P[nb.P_TSTAT] = r, v_stick, t_end, t_stat
+    P[nb.P_ROOT_TOL], P[nb.P_STEP_MAX], P[nb.P_CHATTER_CAP] = ROOT_TOL, STEP_MAX, chatter_cap
+    P[nb.P_SETTLE_TOL], P[nb.P_M_MAX] = (0.0 if settle_tol is None else settle_tol), m_max
+    C = np.zeros(nb.NC, np.complex128)
+    C[nb.C_U], C[nb.C_ZH], C[nb.C_ZR], C[nb.C_FW1], C[nb.C_FN1], C[nb.C_W] = \
+        c.U, c.Zh, c.Zr, c.Fw1, c.Fn1, c.W
+    return P, C
+
+
 def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: float,
                      t_stat: float, restitution: float = 1.0, stick_velocity: float | None = None,
                      chatter_cap: int = 200, ring: int = 64, record_events: bool = False,
                      max_events: int = 10**6, wall_seconds: float = 60.0,
-                     settle_tol: float | None = None, m_max: int = 8) -> ImpactRun:
+                     settle_tol: float | None = None, m_max: int = 8,
+                     threads: int = 1) -> ImpactRun:
     """Integrate the impacting model for an array of starts (Phi0, Psi0, Z0) at t0, to t_end.
+
+    Each start runs the compiled event loop :func:`solver._nb_impact.advance_one` (the
+    mathematics of this module; :func:`integrate_impact_numpy` is the numpy lockstep version it
+    replaced, kept as the test reference), in calls of about ITERATIONS_PER_CALL iterations in
+    all, between which the wall clock is checked.
 
     Parameters
     ----------
@@ -286,8 +326,122 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
     max_events : cap on recorded events (single start)
     wall_seconds : wall-clock budget, beyond it :class:`WallClockExceeded`
     settle_tol : if given, a start stops once its last impacts repeat with a period m <= m_max
-        to settle_tol (``_retire_settled``); its ring then holds the settled orbit and its
+        to settle_tol (checked every 16 impacts); its ring then holds the settled orbit and its
         window statistics are incomplete
+    threads : > 1 shares the starts among that many numba threads (``prange``; calls are
+        serialised by a lock, as numba's workqueue threading layer is not thread-safe)
+    """
+    from . import _nb_impact as nb
+
+    clock = time.monotonic()
+    c = _Coefs(sys)
+    r = float(restitution)
+    v_stick = default_stick_velocity(sys) if stick_velocity is None else float(stick_velocity)
+    phi0, psi0, z0 = (np.atleast_1d(np.asarray(x, float)).ravel() for x in (phi0, psi0, z0))
+    n = phi0.size
+    if record_events and n != 1:
+        raise ValueError("record_events needs a single start")
+    t_org = np.full(n, float(t0))
+    phi_o, u_o, v_o = sys.to_uv(t_org, phi0, psi0, z0)
+    mode = np.broadcast_to(np.asarray(mode0, int), (n,)).copy()
+    F = np.zeros((n, nb.NF))
+    I = np.zeros((n, nb.NI), np.int64)
+    F[:, nb.T_ORG], F[:, nb.PHI], F[:, nb.U], F[:, nb.V] = t_org, phi_o, u_o, v_o
+    F[:, nb.BASE], F[:, nb.CU] = c.flight_init(t_org, F[:, nb.PHI], F[:, nb.U], F[:, nb.V])
+    F[:, nb.CZ] = c.stuck_init(t_org, F[:, nb.U] + F[:, nb.V])
+    F[:, nb.END] = float(t_end)
+    F[:, nb.STUCK_SINCE] = np.where(mode != 0, float(t0), np.nan)
+    I[:, nb.MODE], I[:, nb.ACTIVE] = mode, 1
+    I[:, nb.REV_INDEX], I[:, nb.EV_REV] = -1, -1
+    ring_t = np.full((n, ring), np.nan)
+    ring_face = np.zeros((n, ring), np.int64)
+    ring_v = np.zeros((n, ring))
+    P, C = _params(c, sys, r, v_stick, float(t_end), float(t_stat), int(chatter_cap), settle_tol,
+                   int(m_max))
+    events = [(float(t0), int(mode[0]), float(F[0, nb.PHI]), float(F[0, nb.U]), float(F[0, nb.V]))] \
+        if record_events else None
+    # a fixed shuffle of the starts: neighbouring starts tend to cost alike, and prange gives
+    # each thread one contiguous block
+    parallel = threads > 1 and not record_events
+    order = np.random.default_rng(0).permutation(n) if parallel else np.arange(n)
+    kernel = nb.advance_parallel if parallel else nb.advance
+    with _PRANGE_LOCK if parallel else contextlib.nullcontext():
+        if parallel:
+            numba.set_num_threads(min(int(threads), numba.config.NUMBA_NUM_THREADS))
+        _drive(kernel, order, clock, wall_seconds, P, C, F, I, ring_t, ring_face, ring_v,
+               events, max_events)
+    mode = I[:, nb.MODE].copy()
+    t_org, end_time = F[:, nb.T_ORG], F[:, nb.END]
+    base, cu, v_o, cz = F[:, nb.BASE], F[:, nb.CU], F[:, nb.V], F[:, nb.CZ]
+    fs = _final_states(c, sys, mode, t_org, end_time, base, cu, v_o, cz)
+    n_imp = I[:, nb.NIMP]
+    rt, rf, rv = _ordered_rings(n_imp, ring, ring_t, ring_face, ring_v)
+    return ImpactRun(rt, rf, rv, I[:, nb.NPLUS].copy(), I[:, nb.NMINUS].copy(),
+                     F[:, nb.VMAX].copy(), F[:, nb.VSUMSQ].copy(), F[:, nb.DISS].copy(),
+                     F[:, nb.FTIME].copy(), mode, F[:, nb.STUCK_SINCE].copy(),
+                     I[:, nb.CHATTER].astype(bool), end_time.copy(), fs, events,
+                     I[:, nb.SETTLED].copy())
+
+
+def _drive(kernel, order, clock, wall_seconds, P, C, F, I, ring_t, ring_face, ring_v, events,
+           max_events):
+    """Call the compiled loop until no start is active, checking the wall clock in between."""
+    from . import _nb_impact as nb
+
+    ev_n = np.zeros(1, np.int64)
+    no_events = np.empty((0, 5))
+    while True:
+        idx = order[I[order, nb.ACTIVE] != 0]
+        if idx.size == 0:
+            break
+        if time.monotonic() - clock > wall_seconds:
+            raise WallClockExceeded(wall_seconds, float(np.min(F[idx, nb.T_ORG])))
+        budget = max(64, ITERATIONS_PER_CALL // idx.size)
+        if events is not None:
+            ev_buf = np.empty((max(1, min(EVENT_CHUNK, max_events + 1 - len(events))), 5))
+            ev_n[0] = 0
+            kernel(idx, P, C, F, I, ring_t, ring_face, ring_v, budget, ev_buf, ev_n)
+            events.extend((float(e[0]), int(e[1]), float(e[2]), float(e[3]), float(e[4]))
+                          for e in ev_buf[:ev_n[0]])
+            if len(events) > max_events:
+                from .errors import DomainError
+                raise DomainError("max_impacts", max_events, "the run needs more impacts than the cap")
+        else:
+            kernel(idx, P, C, F, I, ring_t, ring_face, ring_v, budget, no_events, ev_n)
+
+
+def _final_states(c, sys, mode, t_org, end_time, base, cu, v_o, cz):
+    """(Phi, Psi, Z) of every start at its end time."""
+    fs = np.empty((mode.size, 3))
+    fl = mode == FLIGHT
+    s_end = end_time - t_org
+    if fl.any():
+        p, d, u, v = c.flight(t_org[fl], base[fl], cu[fl], v_o[fl], s_end[fl])
+        fs[fl] = np.column_stack(sys.to_psiz(end_time[fl], p, u, v))
+    if (~fl).any():
+        _, _, z = c.stuck(t_org[~fl], cz[~fl], s_end[~fl])
+        fs[~fl] = np.column_stack((mode[~fl] * sys.beta, np.zeros((~fl).sum()), z))
+    return fs
+
+
+def _ordered_rings(n_imp, ring, ring_t, ring_face, ring_v):
+    """The rings of last impacts, oldest first."""
+    shift = n_imp % ring
+    order = (np.arange(ring)[None, :] + np.where(n_imp >= ring, shift, 0)[:, None]) % ring
+    take = lambda arr: np.take_along_axis(arr, order, axis=1)  # noqa: E731
+    return take(ring_t), take(ring_face), take(ring_v)
+
+
+def integrate_impact_numpy(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: float,
+                           t_stat: float, restitution: float = 1.0,
+                           stick_velocity: float | None = None, chatter_cap: int = 200,
+                           ring: int = 64, record_events: bool = False,
+                           max_events: int = 10**6, wall_seconds: float = 60.0,
+                           settle_tol: float | None = None, m_max: int = 8) -> ImpactRun:
+    """Numpy reference of :func:`integrate_impact`: all starts advanced in lockstep (the
+    implementation before the compiled loop; same mathematics, settled starts checked every 128
+    lockstep rounds), kept to test the compiled loop against
+    (tests/test_simulate.py::test_compiled_impact_matches_numpy_reference).
     """
     clock = time.monotonic()
     c = _Coefs(sys)
@@ -471,20 +625,7 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
             if len(events) > max_events:
                 from .errors import DomainError
                 raise DomainError("max_impacts", max_events, "the run needs more impacts than the cap")
-    # final states
-    fs = np.empty((n, 3))
-    fl = mode == FLIGHT
-    s_end = end_time - t_org
-    if fl.any():
-        p, d, u, v = c.flight(t_org[fl], base[fl], cu[fl], v_o[fl], s_end[fl])
-        fs[fl] = np.column_stack(sys.to_psiz(end_time[fl], p, u, v))
-    if (~fl).any():
-        _, _, z = c.stuck(t_org[~fl], cz[~fl], s_end[~fl])
-        fs[~fl] = np.column_stack((mode[~fl] * beta, np.zeros((~fl).sum()), z))
-    # order the rings oldest first
-    shift = n_imp % ring
-    order = (np.arange(ring)[None, :] + np.where(n_imp >= ring, shift, 0)[:, None]) % ring
-    take = lambda arr: np.take_along_axis(arr, order, axis=1)  # noqa: E731
-    return ImpactRun(take(ring_t), take(ring_face), take(ring_v), n_plus, n_minus, v_max, v_sumsq,
-                     dissipated, flight_time, mode, stuck_since, chatter, end_time, fs, events,
-                     settled)
+    fs = _final_states(c, sys, mode, t_org, end_time, base, cu, v_o, cz)
+    rt, rf, rv = _ordered_rings(n_imp, ring, ring_t, ring_face, ring_v)
+    return ImpactRun(rt, rf, rv, n_plus, n_minus, v_max, v_sumsq, dissipated, flight_time, mode,
+                     stuck_since, chatter, end_time, fs, events, settled)

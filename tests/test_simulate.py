@@ -423,3 +423,49 @@ def test_compiled_finite_chunks_resume_exactly(monkeypatch):
     np.testing.assert_array_equal(parts.change_states, whole.change_states)
     np.testing.assert_array_equal(parts.probe_states, whole.probe_states)
     np.testing.assert_array_equal(parts.final_state, whole.final_state)
+
+
+IMPACT_REFERENCE_CASES = [
+    # (label, ShaftSystem kwargs, integrate_impact kwargs, initial mode)
+    ("rattle r=1", dict(delta=2e-2, kappa=1e3, beta=2e-2, epsilon=2e-3), {}, 0),
+    ("restitution, sticking", dict(delta=1e-2, kappa=1e3, beta=1e-2, epsilon=1e-3, eta=0.3),
+     dict(restitution=0.6), 0),
+    ("ripple, asymmetry", dict(delta=1e-2, kappa=1e3, beta=1e-2, epsilon=3e-3, eta=-0.2, zeta=0.3,
+                               gamma=0.02, n=2, xi=0.4), dict(restitution=0.9), 0),
+    ("stuck starts, separation", dict(delta=1e-2, kappa=1e3, beta=1e-2, epsilon=2.5e-2), {}, 1),
+    ("chatter cap", dict(delta=1e-2, kappa=1e3, beta=1e-2, epsilon=1e-3),
+     dict(restitution=0.5, stick_velocity=1e-12, chatter_cap=20), 0),
+]
+
+
+@pytest.mark.parametrize("label, kw, run_kw, mode0", IMPACT_REFERENCE_CASES,
+                         ids=[c[0] for c in IMPACT_REFERENCE_CASES])
+def test_compiled_impact_matches_numpy_reference(label, kw, run_kw, mode0):
+    """The compiled per-start loop (solver._nb_impact) reproduces the numpy lockstep loop it
+    replaced (same mathematics) on 40 starts over 6 revolutions: every impact (time, face,
+    speed), the window statistics, modes, chatter flags and final states, to 1e-9. Both stop an
+    event's safe-step iteration within ROOT_TOL = 1e-13, and rounding (numpy's and LLVM's
+    exp/sin differ in the last bit) moves that stop by ~1e-13; slow impacts and chatter
+    sequences amplify it (seen: 3e-11 after a 0.007 rad/rev impact). Over long runs rattling
+    starts are chaotic and the two part completely (see the basin notes in solver/simulate.py)."""
+    from solver.simulate_impact import integrate_impact_numpy
+
+    sys = ShaftSystem(**kw)
+    rng = np.random.default_rng(7)
+    phi = rng.uniform(-sys.beta, sys.beta, 40) if mode0 == 0 else np.full(40, sys.beta)
+    psi = rng.uniform(-0.3, 0.3, 40) if mode0 == 0 else np.zeros(40)
+    z = 4 * np.pi + rng.uniform(-0.01, 0.01, 40)
+    tau0 = 0.0 if mode0 == 0 else rng.uniform(0, 1, 1)[0]
+    args = (sys, tau0, phi, psi, z, mode0, tau0 + 6.0, tau0 + 2.0)
+    a = integrate_impact(*args, ring=400, **run_kw)
+    b = integrate_impact_numpy(*args, ring=400, **run_kw)
+    assert np.sum(a.n_plus + a.n_minus) > 40
+    for f in ("ring_face", "n_plus", "n_minus", "final_mode", "chatter"):
+        np.testing.assert_array_equal(getattr(a, f), getattr(b, f), err_msg=f)
+    for f in ("ring_t", "ring_v", "v_max", "v_sumsq", "dissipated", "flight_time", "end_time",
+              "stuck_since", "final_state"):
+        np.testing.assert_allclose(getattr(a, f), getattr(b, f), rtol=0, atol=1e-9, err_msg=f)
+    if label == "chatter cap":
+        assert a.chatter.any() or np.any(a.final_mode != 0)
+    if label == "stuck starts, separation":
+        assert np.all(np.isfinite(a.ring_t[:, 0]))   # every stuck start separated and impacted
