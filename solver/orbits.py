@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import optimize
 
+from . import flight_scan
 from .errors import DomainError
 from .model import Model, as_model
 
@@ -378,8 +379,10 @@ def _refine_roots(f, lo, hi, iters=60, f_lo=None, f_hi=None):
         # converged: the Newton correction just applied is below 1e-9 in time (Newton is
         # quadratic here, so the remaining error is ~1e-18; an extremum's value is moreover
         # second-order insensitive to its location), or the bracket is that narrow
-        done = (np.abs(step) <= 1e-9) | (hi_b - lo_b <= 1e-13) | (fx == 0)
         bad = ~np.isfinite(xn) | (xn < lo_b) | (xn > hi_b)
+        # a Newton step that leaves the bracket is replaced by bisection: not converged then
+        done = ((np.abs(step) <= 1e-9) & ~bad) | (hi_b - lo_b <= 1e-13) | (fx == 0)
+        xn = np.where(fx == 0, xa, xn)
         xn = np.where(bad, 0.5 * (la + ha), np.clip(xn, lo_b, hi_b))
         x[act], lo[act], hi[act], flo[act] = xn, la, ha, fla
         act = act[~done]
@@ -511,69 +514,49 @@ def pm10_orbits(model, m_max: int = 4, stability: bool = True) -> PM10:
     flat = Model(*(np.ravel(getattr(mod, f)) for f in ("delta", "kappa", "beta", "epsilon", "eta", "zeta")))
     nmod = flat.delta.size
     ms = np.arange(1, m_max + 1)
-    # broadcast to (nmod, m_max, 2)
-    full = lambda a: np.broadcast_to(np.asarray(a, float)[:, None, None], (nmod, m_max, 2))  # noqa: E731
-    par = _Par.of(flat)
-    P = par.map(full)
-    mm = np.broadcast_to(ms[None, :, None], (nmod, m_max, 2)).astype(float)
-    rhs = pm10_rhs(Model(P.delta, 1.0, P.beta, P.eps, P.eta, P.zeta), mm)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        arg = np.where(P.eps > 0, rhs / np.where(P.eps > 0, P.eps, 1.0), -np.inf)
+    c = lambda a: np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), (nmod,)))  # noqa: E731
+    # one compiled pass (solver.flight_scan.pm10_table): the generalised (18), the post-impact
+    # state and the exact flight extremes of every orbit; tested against the numpy forms here
+    arg, sigma, v, w_post, mom_post, min_phi, max_phi = flight_scan.pm10_table(
+        c(flat.delta), c(flat.beta), c(flat.epsilon), c(flat.eta), c(flat.zeta), int(m_max),
+        int(GRID_PER_REV))
     exists = np.abs(arg) <= 1.0
-    asn = np.arcsin(np.clip(arg, -1, 1)) / TWO_PI
-    phase_out = np.zeros((nmod, m_max, 2), bool)
-    phase_out[..., 1] = True
-    sigma = np.where(phase_out, 0.5 - asn, np.mod(asn, 1.0))
-    sigma = np.where(sigma >= 1.0, sigma - 1.0, sigma)
-    v = TWO_PI * mm * P.delta * (1 - P.zeta) / (1 - P.eta**2)
-    # post-impact state: w = Theta' = Psi - e' = -v + 2 pi eps sin(2 pi sigma) = -v + 2 pi rhs
-    w_post = -v + TWO_PI * rhs
-    # momentum after the impact, from the periodic shaft speeds (derived: q = -K/((1-eta)(1-E_Y)),
-    # p = w0_X + K/((1-E_X)(1+eta)), K = -2 pi m delta (1 - zeta))
-    kk = -TWO_PI * mm * P.delta * (1 - P.zeta)
-    one_mx = -np.expm1(-P.lam_x * mm)
-    one_my = -np.expm1(-P.lam_y * mm)
-    p_post = P.w0x + kk / (one_mx * (1 + P.eta))
-    q_post = -kk / ((1 - P.eta) * one_my)
-    mom_post = (1 + P.eta) * p_post + (1 - P.eta) * q_post
-
-    nanf = np.full((nmod, m_max, 2), np.nan)
-    min_phi, max_phi = nanf.copy(), nanf.copy()
-    idx = np.nonzero(exists.ravel())[0]
-    if idx.size:
-        sub = lambda a: np.ravel(a)[idx]  # noqa: E731
-        ps = P.map(sub)
-        mflat = sub(mm)
-        for mval in np.unique(mflat):  # one grid length per period keeps short flights cheap
-            g = np.nonzero(mflat == mval)[0]
-            pg = ps.map(lambda a, g=g: a[g])
-            mn, mx, _, _ = flight_extremes(pg, pg.beta, sub(sigma)[g], sub(w_post)[g],
-                                           sub(mom_post)[g], mflat[g])
-            min_phi.ravel()[idx[g]] = mn
-            max_phi.ravel()[idx[g]] = mx
+    beta = np.asarray(flat.beta, float).reshape(-1, 1, 1)
     # no interior maximum (max_phi = -inf) means Phi stays below beta inside the flight
-    admissible = exists & (min_phi > -P.beta) & (max_phi < P.beta)
-    max_phi = np.where(exists & ~np.isfinite(max_phi), P.beta, max_phi)
+    ex2 = exists[..., None]
+    admissible = ex2 & (min_phi > -beta) & (max_phi < beta)
+    max_phi = np.where(ex2 & ~np.isfinite(max_phi), beta, max_phi)
 
     mult = np.full((nmod, m_max, 2, 3), np.nan + 0j)
-    if stability and idx.size:
-        jac = map_jacobian(ps, sub(sigma), sub(w_post), sub(mom_post), sub(mm))
-        ev = np.linalg.eigvals(jac)
-        ev = ev[np.arange(len(ev))[:, None], np.argsort(-np.abs(ev), axis=-1)]
-        mult.reshape(-1, 3)[idx] = ev
+    if stability and exists.any():
+        ii, jj = np.nonzero(exists)
+        par = _Par.of(flat).map(lambda a: np.broadcast_to(a, (nmod,))[ii])
+        mj = ms[jj].astype(float)
+        for k in range(2):
+            jac = map_jacobian(par, sigma[ii, jj, k], w_post[ii, jj], mom_post[ii, jj], mj)
+            ev = np.linalg.eigvals(jac)
+            mult[ii, jj, k] = ev[np.arange(len(ev))[:, None], np.argsort(-np.abs(ev), axis=-1)]
     stable = admissible & np.all(np.abs(mult) < 1.0, axis=-1)
 
-    s_in, s_out = eq19_sigma(Model(P.delta, 1.0, P.beta, np.where(P.eps > 0, P.eps, 1.0), P.eta, P.zeta), mm)
-    sig_as = np.where(phase_out, s_out, s_in)
-    asym_model = Model(P.delta, 1.0, P.beta, P.eps, P.eta, P.zeta)
-    mn_in, mn_out = eq22_23_min_phi(asym_model, mm.astype(int))
-    min_as = np.where(phase_out, mn_out, mn_in)
-    adm_as = exists & (min_as > -P.beta)
+    # the paper's asymptotic forms beside the exact values (per model and m: no phase axis)
+    mm = ms[None, :].astype(float)
+    asym_model = Model(flat.delta[:, None], 1.0, flat.beta[:, None], flat.epsilon[:, None],
+                       flat.eta[:, None], flat.zeta[:, None])
+    eps_safe = np.where(flat.epsilon > 0, flat.epsilon, 1.0)[:, None]
+    s_in, s_out = eq19_sigma(Model(flat.delta[:, None], 1.0, flat.beta[:, None], eps_safe,
+                                   flat.eta[:, None], flat.zeta[:, None]), mm)
+    sig_as = np.stack(np.broadcast_arrays(s_in, s_out), axis=-1)
+    mn_in, mn_out = eq22_23_min_phi(asym_model, ms[None, :])
+    min_as = np.stack(np.broadcast_arrays(mn_in, mn_out), axis=-1)
+    adm_as = ex2 & (min_as > -beta)
+    v2 = np.broadcast_to(v[..., None], (nmod, m_max, 2))
+    ex2 = np.broadcast_to(ex2, (nmod, m_max, 2))
+    arg2 = np.broadcast_to(arg[..., None], (nmod, m_max, 2))
+    mm = np.broadcast_to(ms[None, :, None], (nmod, m_max, 2))
 
     rs = lambda a: a.reshape(shape + a.shape[1:])  # noqa: E731
     return PM10(
-        m=rs(np.broadcast_to(mm, (nmod, m_max, 2)).astype(int)), arg=rs(arg), exists=rs(exists),
-        sigma=rs(np.where(exists, sigma, np.nan)), impact_velocity=rs(v),
+        m=rs(mm), arg=rs(arg2), exists=rs(ex2), sigma=rs(sigma), impact_velocity=rs(v2),
         min_phi=rs(min_phi), max_phi=rs(max_phi), admissible=rs(admissible), multipliers=rs(mult),
         stable=rs(stable), sigma_asymptotic=rs(sig_as), admissible_asymptotic=rs(adm_as),
         min_phi_asymptotic=rs(min_as),

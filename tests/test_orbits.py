@@ -440,22 +440,18 @@ def test_flight_extremes_extended_precision(model, m, phase):
         assert res.max_phi[m - 1, k] == pytest.approx(float(max(maxs)), abs=1e-9 * excursion)
 
 
-def test_flight_extremes_do_not_depend_on_the_bracketing_grid():
-    """Hidden root pairs are split (flight_extremes): 4 and 48 grid points per revolution give the
-    same interior minima and maxima to 1e-15 on 3000 random designs, m <= 4, including the shallow
-    interior maxima that a plain sign-change scan at 16 points per revolution misses."""
+def test_flight_extremes_do_not_depend_on_the_bracketing_grid(monkeypatch):
+    """Hidden root pairs are split (solver.flight_scan): 4 and 48 grid points per revolution give
+    the same interior minima and maxima to 1e-15 on 3000 random designs, m <= 4, including the
+    shallow interior maxima that a plain sign-change scan at 16 points per revolution misses."""
     rng = np.random.default_rng(9)
     n = 3000
     mod = Model(10 ** rng.uniform(-5, -2, n), 1e3, 10 ** rng.uniform(-5, -2, n),
                 10 ** rng.uniform(-6, -2, n), rng.uniform(-0.8, 0.8, n), rng.uniform(-0.8, 0.8, n))
-    default = orbits.flight_extremes.__defaults__
-    try:
-        results = []
-        for k in (4, 48):
-            orbits.flight_extremes.__defaults__ = (k,)
-            results.append(orbits.pm10_orbits(mod, m_max=4, stability=False))
-    finally:
-        orbits.flight_extremes.__defaults__ = default
+    results = []
+    for k in (4, 48):
+        monkeypatch.setattr(orbits, "GRID_PER_REV", k)
+        results.append(orbits.pm10_orbits(mod, m_max=4, stability=False))
     a, b = results
     np.testing.assert_array_equal(a.admissible, b.admissible)
     both = np.isfinite(b.min_phi)
@@ -463,6 +459,62 @@ def test_flight_extremes_do_not_depend_on_the_bracketing_grid():
     fin = np.isfinite(b.max_phi)
     np.testing.assert_array_equal(np.isfinite(a.max_phi), fin)
     np.testing.assert_allclose(a.max_phi[fin], b.max_phi[fin], rtol=0, atol=1e-15)
+
+
+def _pm10_numpy_reference(mod, m_max):
+    """P(m,1,0) by the vectorised numpy forms only: (18) through pm10_rhs, the post-impact state
+    of pm10_initial_state's derivation, and flight_extremes, which refines every bracket (no
+    pruning, no Hermite start, its own grid arithmetic). Independent of solver.flight_scan."""
+    par = orbits._Par.of(mod)
+    n = np.size(mod.delta)
+    out = {k: np.full((n, m_max, 2), np.nan) for k in ("arg", "sigma", "min_phi", "max_phi", "max_raw")}
+    for m in range(1, m_max + 1):
+        rhs = orbits.pm10_rhs(mod, float(m))
+        arg = rhs / mod.epsilon
+        out["arg"][:, m - 1, :] = arg[:, None]
+        ok = np.abs(arg) <= 1
+        asn = np.arcsin(np.clip(arg, -1, 1)) / (2 * np.pi)
+        kk = -2 * np.pi * m * par.delta * (1 - par.zeta)
+        p = par.w0x + kk / (-np.expm1(-par.lam_x * m) * (1 + par.eta))
+        q = -kk / ((1 - par.eta) * -np.expm1(-par.lam_y * m))
+        w_post = -2 * np.pi * m * par.delta * (1 - par.zeta) / (1 - par.eta**2) + 2 * np.pi * rhs
+        mom = (1 + par.eta) * p + (1 - par.eta) * q
+        for k, sig in enumerate((np.mod(asn, 1.0), 0.5 - asn)):
+            sel = np.nonzero(ok)[0]
+            pk = par.map(lambda a: np.broadcast_to(a, (n,))[sel])
+            mn, mx, _, _ = orbits.flight_extremes(pk, pk.beta, sig[sel], w_post[sel], mom[sel],
+                                                  np.full(sel.size, float(m)))
+            out["sigma"][sel, m - 1, k] = sig[sel]
+            out["min_phi"][sel, m - 1, k] = mn
+            out["max_raw"][sel, m - 1, k] = mx
+            out["max_phi"][sel, m - 1, k] = np.where(np.isfinite(mx), mx, pk.beta)
+    return out
+
+
+def test_compiled_pm10_table_equals_the_numpy_reference():
+    """solver.flight_scan (compiled, pruned, Hermite-started) against the numpy path that
+    refines every extremum: 4000 random designs over wide ranges (delta, beta 1e-5..1e-2,
+    epsilon 1e-6..1e-2, |eta|, |zeta| < 0.8), m <= 6: arg, sigma to 1e-15 and the flight
+    extremes to 1e-15 absolute (the values are 1e-6..1e-1), the same admissibility."""
+    rng = np.random.default_rng(31)
+    n = 4000
+    mod = Model(10 ** rng.uniform(-5, -2, n), 1e3, 10 ** rng.uniform(-5, -2, n),
+                10 ** rng.uniform(-6, -2, n), rng.uniform(-0.8, 0.8, n), rng.uniform(-0.8, 0.8, n))
+    res = orbits.pm10_orbits(mod, m_max=6, stability=False)
+    ref = _pm10_numpy_reference(mod, 6)
+    np.testing.assert_allclose(res.arg, ref["arg"], rtol=1e-13, atol=0)
+    np.testing.assert_array_equal(np.isnan(res.sigma), np.isnan(ref["sigma"]))
+    ok = ~np.isnan(ref["sigma"])
+    assert 0.3 < ok.mean() < 0.99  # both existing and non-existing orbits are exercised
+    np.testing.assert_allclose(res.sigma[ok], ref["sigma"][ok], rtol=0, atol=1e-15)
+    fin = ok & np.isfinite(ref["min_phi"])
+    np.testing.assert_array_equal(np.isfinite(res.min_phi[ok]), np.isfinite(ref["min_phi"][ok]))
+    np.testing.assert_allclose(res.min_phi[fin], ref["min_phi"][fin], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(res.max_phi[ok], ref["max_phi"][ok], rtol=0, atol=1e-15)
+    beta = mod.beta[:, None, None]
+    adm = ok & (ref["min_phi"] > -beta) & (ref["max_raw"] < beta)  # no interior maximum: fine
+    np.testing.assert_array_equal(res.admissible, adm)
+    assert 0.05 < adm[ok].mean() < 0.95
 
 
 def test_p111_search_finds_the_orbits_a_finer_search_finds():
