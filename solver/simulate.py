@@ -385,16 +385,15 @@ def _impact_series(sys, events, probes):
 def _impact_result(sys, run, state0, tau0, t_stat, t_end, probes, tol, r):
     events = run.events
     # the impacts are the events that land on a face from flight: rebuild them from the list
-    t_list, f_list, v_list = [], [], []
+    # (the pre-impact speed from the flight that ends there)
     c = _Coefs(sys)
-    for (ta, ma, pa, ua, va), (tb, mb, pb, _, _) in zip(events[:-1], events[1:]):
-        if ma == 0 and tb >= t_stat:
-            base, cu = c.flight_init(ta, pa, ua, va)
-            _, d, _, _ = c.flight(ta, base, cu, va, tb - ta)
-            t_list.append(tb)
-            f_list.append(1 if pb > 0 else -1)
-            v_list.append(abs(float(d)))
-    t, face, v = np.array(t_list), np.array(f_list, int), np.array(v_list)
+    ev = np.array(events, float).reshape(-1, 5)
+    a, b = ev[:-1], ev[1:]
+    sel = (a[:, 1] == 0) & (b[:, 0] >= t_stat)
+    ta, pa, ua, va, tb = a[sel, 0], a[sel, 2], a[sel, 3], a[sel, 4], b[sel, 0]
+    base, cu = c.flight_init(ta, pa, ua, va)
+    _, d, _, _ = c.flight(ta, base, cu, va, tb - ta)
+    t, face, v = tb, np.where(b[sel, 2] > 0, 1, -1), np.abs(d)
     window = t_end - t_stat
     end = float(run.end_time[0])
     plc = (run.final_mode[0] == STUCK_PLUS and run.stuck_since[0] <= t_stat and not run.chatter[0])
