@@ -348,3 +348,70 @@ def pm10_table(delta, beta, eps, eta, zeta, m_max, grid_per_rev):
                     et, lx, ly, w0x, ep, b, sigma[i, j, k], w_post[i, j], mom_post[i, j], m,
                     ns[j], stx, sty, ch, sh, us, ps, ds, fs, cos_, kind, lbm, ubm)
     return arg, sigma, vel, w_post, mom_post, mn, mx
+
+
+# ------------------------------------------------------------------------------------------
+# P(1,1,1): the cycle of solver.orbits._p111_cycle, compiled (that numpy form is the reference).
+
+@nb.njit(cache=True)
+def _flight(eta, lx, ly, w0x, w, mom, u):
+    """solver.orbits.flight, scalar: (dTheta, Theta', M) at time u after an impact."""
+    p = 0.5 * (mom + (1 - eta) * w)
+    q = 0.5 * (mom - (1 + eta) * w)
+    a = w0x - p
+    zx, zy = lx * u, ly * u
+    ex, ey = math.exp(-zx), math.exp(-zy)
+    dth = w * u + (a * lx * _phi2(zx) + q * ly * _phi2(zy)) * u * u
+    # (1 - e^-z) / z with its limit 1 at z = 0 (solver.orbits.phi1)
+    p1x = -math.expm1(-zx) / zx if zx != 0.0 else 1.0
+    p1y = -math.expm1(-zy) / zy if zy != 0.0 else 1.0
+    thd = w + (a * lx * p1x + q * ly * p1y) * u
+    mom_u = (1 + eta) * (w0x - a * ex) + (1 - eta) * q * ey
+    return dth, thd, mom_u
+
+
+@nb.njit(cache=True)
+def _impact(eps, tau, w_pre, r):
+    """solver.orbits.impact: Psi_post = -r Psi_pre, in the relative shaft speed."""
+    edot = -TWO_PI * eps * math.sin(TWO_PI * tau)
+    return -r * w_pre - (1 + r) * edot
+
+
+@nb.njit(cache=True)
+def _cycle(eta, lx, ly, w0x, eps, sa, ua, w, mom, r):
+    sb, ub = sa + ua, 1.0 - ua
+    _, thd, mb = _flight(eta, lx, ly, w0x, w, mom, ua)
+    wb = _impact(eps, sb, thd, r)
+    _, thd2, ma = _flight(eta, lx, ly, w0x, wb, mb, ub)
+    return _impact(eps, sa + 1.0, thd2, r), ma
+
+
+@nb.njit(cache=True)
+def p111_cycle(eta, lx, ly, w0x, eps, beta, sa, ua, r):
+    """solver.orbits._p111_cycle for one model (scalars) over arrays sa, ua: the periodic
+    post-impact states (w_a, m_a, w_b, m_b) and the residuals of (25), (26), shape (n, 2)."""
+    n = sa.size
+    st = np.empty((4, n))
+    res = np.empty((n, 2))
+    for i in range(n):
+        s, u = sa[i], ua[i]
+        w00, m00 = 0.0, 4 * math.pi
+        c_w, c_m = _cycle(eta, lx, ly, w0x, eps, s, u, w00, m00, r)
+        x_w, x_m = _cycle(eta, lx, ly, w0x, eps, s, u, w00 + 1.0, m00, r)
+        y_w, y_m = _cycle(eta, lx, ly, w0x, eps, s, u, w00, m00 + 1.0, r)
+        a_ww, a_mw = x_w - c_w, x_m - c_m
+        a_wm, a_mm = y_w - c_w, y_m - c_m
+        rw = c_w - a_wm * m00
+        rm = c_m - a_mm * m00
+        det = (1 - a_ww) * (1 - a_mm) - a_wm * a_mw
+        w_a = ((1 - a_mm) * rw + a_wm * rm) / det
+        m_a = (a_mw * rw + (1 - a_ww) * rm) / det
+        sb = s + u
+        dth_a, thd_a, m_b = _flight(eta, lx, ly, w0x, w_a, m_a, u)
+        w_b = _impact(eps, sb, thd_a, r)
+        dth_b, _, _ = _flight(eta, lx, ly, w0x, w_b, m_b, 1.0 - u)
+        dc = math.cos(TWO_PI * sb) - math.cos(TWO_PI * s)
+        st[0, i], st[1, i], st[2, i], st[3, i] = w_a, m_a, w_b, m_b
+        res[i, 0] = 2 * beta + dth_a + eps * dc
+        res[i, 1] = -2 * beta + dth_b - eps * dc
+    return st, res

@@ -663,7 +663,13 @@ def p111_orbits(model, n_starts: int = 64) -> list[dict]:
     mod = as_model(model)
     par = _Par.of(mod)
     scale = float(par.beta + par.eps)
-    resid = lambda x: _p111_cycle(par, x[:, 0], x[:, 1])[1] / scale  # noqa: E731
+    consts = tuple(float(getattr(par, f)) for f in ("eta", "lam_x", "lam_y", "w0x", "eps", "beta"))
+
+    def resid(x):
+        # compiled _p111_cycle (solver.flight_scan.p111_cycle; equal to it, tested)
+        x = np.asarray(x, float)
+        return flight_scan.p111_cycle(*consts, np.ascontiguousarray(x[:, 0]),
+                                      np.ascontiguousarray(x[:, 1]), 1.0)[1] / scale
     # Candidate cells of a (sigma_A, u_A) grid where both residuals change sign at the corners
     # (robust where the zero curves are steep), u_A also log-spaced towards 0 and 1; Newton from
     # each candidate cell's centre and corners.

@@ -9,7 +9,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 
-from solver import orbits
+from solver import flight_scan, orbits
 from solver.errors import DomainError
 from solver.model import Model
 from tests.support.impacting_ivp import simulate_impacts
@@ -515,6 +515,39 @@ def test_compiled_pm10_table_equals_the_numpy_reference():
     adm = ok & (ref["min_phi"] > -beta) & (ref["max_raw"] < beta)  # no interior maximum: fine
     np.testing.assert_array_equal(res.admissible, adm)
     assert 0.05 < adm[ok].mean() < 0.95
+
+
+def _both_cycles(mod, sa, ua):
+    par = orbits._Par.of(mod)
+    states, res = orbits._p111_cycle(par, sa, ua)
+    c = tuple(float(getattr(par, f)) for f in ("eta", "lam_x", "lam_y", "w0x", "eps", "beta"))
+    st2, res2 = flight_scan.p111_cycle(*c, np.asarray(sa, float), np.asarray(ua, float), 1.0)
+    return np.array(states), st2, res, res2
+
+
+def test_compiled_p111_cycle_equals_the_numpy_cycle():
+    """solver.flight_scan.p111_cycle (compiled, used by the root search) against the vectorised
+    numpy _p111_cycle. At 20 random models x 500 random (sigma_A, u_A), far from any orbit, the
+    periodic states and residuals of (25), (26) agree to 1e-8 relative (a wrong term would be
+    O(1); the two forms round differently and the fixed point of the affine cycle map amplifies
+    rounding by 1/det(I - A) there). Around the P(1,1,1) orbits of P111_MODEL, where the search
+    converges, the residuals agree to 1e-11 of beta + epsilon (the search accepts 1e-10)."""
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        mod = Model(10 ** rng.uniform(-5, -2), 1e3, 10 ** rng.uniform(-5, -2),
+                    10 ** rng.uniform(-6, -2), rng.uniform(-0.8, 0.8), rng.uniform(-0.8, 0.8))
+        st, st2, res, res2 = _both_cycles(mod, rng.uniform(0, 1, 500), rng.uniform(1e-6, 1 - 1e-6, 500))
+        np.testing.assert_allclose(st2, st, rtol=1e-8, atol=1e-8 * np.abs(st).max())
+        np.testing.assert_allclose(res2, res, rtol=1e-8, atol=1e-8 * np.abs(res).max())
+    orbs = orbits.p111_orbits(P111_MODEL)
+    assert len(orbs) >= 2
+    for o in orbs:
+        off = rng.normal(0, 1e-4, (50, 2))
+        ua = np.mod(o["sigma_b"] - o["sigma_a"], 1.0)
+        st, st2, res, res2 = _both_cycles(P111_MODEL, o["sigma_a"] + off[:, 0], ua + off[:, 1])
+        np.testing.assert_allclose(st2, st, rtol=1e-11)
+        np.testing.assert_allclose(res2, res, rtol=0,
+                                   atol=1e-11 * (P111_MODEL.beta + P111_MODEL.epsilon))
 
 
 def test_p111_search_finds_the_orbits_a_finer_search_finds():
