@@ -67,6 +67,21 @@ def main():
     print(f"  per-design loop over the same solver: {k2 / cl:.3g} designs/s "
           f"(vectorised is {(n2 / cpu) / (k2 / cl):.0f}x faster)")
 
+    # the whole rattle analysis of one design (P(m,1,0) m <= 4 and the P(1,1,1) root search),
+    # as /v1/rattle and /v1/report run it, beside the numpy cycle it replaced in the search
+    one_model = Model(1e-4, 1e3, 2e-4, 2e-5, 0.2)
+    orbits.rattle_orbits(one_model)
+    _, wl, cl = timed(orbits.rattle_orbits, one_model, repeat=5)
+    par = orbits._Par.of(one_model)
+    pts = np.random.default_rng(1).uniform(0.01, 0.99, (20000, 2))
+    consts = tuple(float(getattr(par, f)) for f in ("eta", "lam_x", "lam_y", "w0x", "eps", "beta"))
+    _, _, c_nb = timed(orbits.flight_scan.p111_cycle, *consts, pts[:, 0].copy(), pts[:, 1].copy(), 1.0,
+                       repeat=3)
+    _, _, c_np = timed(orbits._p111_cycle, par, pts[:, 0], pts[:, 1], repeat=3)
+    print(f"rattle analysis of one design (P(m,1,0), m <= 4, and the P(1,1,1) search): cpu {cl * 1e3:.0f} ms; "
+          f"P(1,1,1) cycle residuals at 2e4 points: compiled {c_nb * 1e3:.1f} ms, numpy {c_np * 1e3:.1f} ms "
+          f"({c_np / c_nb:.1f}x)")
+
 
 if __name__ == "__main__":
     main()
