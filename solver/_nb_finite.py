@@ -39,7 +39,7 @@ TWO_PI = 2.0 * math.pi
 OMEGA = TWO_PI
 
 #: status codes of :func:`finite_chunk`
-DONE, FULL, BUDGET = 0, 1, 2
+DONE, FULL, BUDGET, SILENT = 0, 1, 2, 3
 
 
 @numba.njit(cache=True)
@@ -216,9 +216,9 @@ def _state(regime, sf, sc, q, VV, YC, YW, YN, s, out, row):
     out[row, 2] = v0 * math.exp(-b * s)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def finite_chunk(LAM, VV, VI, YC, YW, YN, fpar, st, ist, t_end, probes, pstate, preg,
-                 out_t, out_reg, out_y, max_steps, tol):
+                 out_t, out_reg, out_y, max_steps, tol, stop_silent):
     """Advance the finite-stiffness run from its saved state, in place, for one chunk.
 
     Parameters
@@ -232,8 +232,16 @@ def finite_chunk(LAM, VV, VI, YC, YW, YN, fpar, st, ist, t_end, probes, pstate, 
     t_end : end of the run; probes : sorted probe times; pstate (n, 3), preg (n,) : their states
     out_t, out_reg, out_y : buffers of contact changes (time, regime entered, (Phi, u, v))
     max_steps : scan steps allowed in this call; tol : root tolerance
+    stop_silent : stop (status SILENT) once an X-drives-Y contact provably never ends (below)
 
-    Returns DONE (t_end reached; st holds the final state), FULL (out_* full) or BUDGET.
+    Returns DONE (t_end reached; st holds the final state), FULL (out_* full), BUDGET, or SILENT.
+
+    Silent for ever (derived here): in X-drives-Y contact Phi(t0 + s) = Phi_p(t0 + s)
+    + Re sum_j a0_j e^{lam_j s} with Phi_p >= c0 - |hw| - |hn| (the constant and the two
+    harmonics of the particular solution) and |Re sum| <= sum_j |a0_j| e^{Re(lam_j) s}, which
+    never grows (Re lam_j <= 0 for delta >= 0). So once c0 - |hw| - |hn| - beta exceeds that sum,
+    Phi > beta for all later times: the teeth never separate. (c0 - |hw| - |hn| > beta is the
+    existence of the silent state, epsilon < epsilon_crit.)
     """
     beta = fpar[6]
     sf = np.zeros(12)
@@ -251,6 +259,7 @@ def finite_chunk(LAM, VV, VI, YC, YW, YN, fpar, st, ist, t_end, probes, pstate, 
     n_out = ist[2]
     cap = out_t.shape[0]
     nprobe = probes.shape[0]
+    plc_margin = YC[0, 0] - abs(YW[0, 0]) - abs(YN[0, 0]) - beta
     while True:
         regime = ist[0]
         t = st[0]
@@ -282,6 +291,14 @@ def finite_chunk(LAM, VV, VI, YC, YW, YN, fpar, st, ist, t_end, probes, pstate, 
                 st[4] = s_lo
                 ist[2] = n_out
                 return BUDGET
+            if stop_silent and regime == 1 and steps % 64 == 0 and plc_margin > 0:
+                rem = 0.0
+                for j in range(3):
+                    rem += abs(sc[3 + j]) * math.exp(sc[j].real * s_lo)
+                if plc_margin > rem:
+                    st[4] = s_lo
+                    ist[2] = n_out
+                    return SILENT
             steps += 1
             s_hi = min(s_lo + h, s_max)
             p, d = phi_pair(kind, sf, sc, s_hi)

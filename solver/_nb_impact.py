@@ -316,7 +316,7 @@ def advance_one(i, P, C, F, I, ring_t, ring_face, ring_v, budget, ev_buf, ev_n):
     return it
 
 
-@numba.njit(**_opts)
+@numba.njit(nogil=True, **_opts)
 def advance(idx, P, C, F, I, ring_t, ring_face, ring_v, budget, ev_buf, ev_n):
     """Advance the starts idx one after the other (see :func:`advance_one`)."""
     for k in range(idx.shape[0]):

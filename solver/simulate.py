@@ -43,14 +43,15 @@ Findings (tests/test_simulate.py):
 from __future__ import annotations
 
 import math
-from concurrent.futures import ProcessPoolExecutor
+import time
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 
 from .errors import DomainError
 from .model import Model
-from .simulate_finite import FiniteRun, WallClockExceeded, integrate_finite
+from .simulate_finite import FiniteRun, WallClockExceeded, basin_start, integrate_finite, kernel_inputs
 from .simulate_impact import STUCK_PLUS, _Coefs, integrate_impact
 from .simulate_system import TWO_PI, ContactRegime, ShaftSystem
 
@@ -72,6 +73,7 @@ CAPS = {
     "grid": 40_000,                  # n_phi x n_psi
     "basin_revolutions": 20_000,
     "basin_work": 100_000_000,       # starts x revolutions
+    "basin_contact_cycles": 5e8,     # starts x revolutions x mesh cycles per revolution (finite)
     "impacts": 1_000_000,            # recorded impacts of one simulation
     "wall_seconds": 3600.0,
     "m_max": 8,
@@ -343,20 +345,28 @@ def simulate(model, stiffness: str = "finite", initial="plc", periods: int = 100
     return _impact_result(sys, run, state0, tau0, t_stat, t_end, probes, period_tol, r)
 
 
-def _finite_result(sys, run: FiniteRun, state0, tau0, t_stat, t_end, probes, tol):
-    ct, cr = run.change_times, run.change_regimes
-    entry = (cr != 0) & (np.concatenate(([run.initial_regime], cr[:-1])) == 0)
+def _finite_impacts(ct, cr, speeds, initial_regime, t_stat):
+    """Impacts of the finite model in the window (entries into contact from freeplay: times,
+    faces, speeds |Psi|), and whether the window is silent: no contact change in it, and X
+    driving Y at its start."""
+    entry = (cr != 0) & (np.concatenate(([initial_regime], cr[:-1])) == 0)
     win = ct >= t_stat
     imp = entry & win
-    t, face, v = ct[imp], cr[imp], np.abs(run.change_states[imp, 1])
+    regs = np.concatenate(([initial_regime], cr))
+    reg_at_stat = regs[int(np.searchsorted(ct, t_stat, side="right"))]
+    return ct[imp], cr[imp], speeds[imp], (not np.any(win)) and reg_at_stat == 1
+
+
+def _finite_result(sys, run: FiniteRun, state0, tau0, t_stat, t_end, probes, tol):
+    ct, cr = run.change_times, run.change_regimes
+    t, face, v, plc = _finite_impacts(ct, cr, np.abs(run.change_states[:, 1]), run.initial_regime,
+                                      t_stat)
     # freeplay time in the window from the regime timeline
     edges = np.concatenate(([tau0], ct, [run.final_time]))
     regs = np.concatenate(([run.initial_regime], cr))
     lo, hi = np.maximum(edges[:-1], t_stat), np.minimum(edges[1:], t_end)
     free = float(np.sum(np.where(regs == 0, np.maximum(hi - lo, 0.0), 0.0)))
     window = t_end - t_stat
-    reg_at_stat = regs[int(np.searchsorted(edges[1:], t_stat, side="right"))] if len(regs) else 1
-    plc = (not np.any(win)) and reg_at_stat == 1
     att = _attractor(plc, t, face, v, window, tol, free / window, None)
     ps = run.probe_states
     series = Series(probes, ps[:, 0], ps[:, 1], ps[:, 2], run.probe_regimes)
@@ -453,12 +463,40 @@ def _basin_chunk(args):
     return np.array(types, dtype=object), vmax, run.chatter
 
 
+def _basin_chunk_finite(args):
+    """Finite-stiffness basin starts, one compiled run each (simulate_finite.basin_start)."""
+    sys, kin, phis, psis, z, tau0, t_stat, t_end, tol, deadline, wall = args
+    window = t_end - t_stat
+    types = np.empty(phis.size, object)
+    vmax = np.zeros(phis.size)
+    for i in range(phis.size):
+        ct, cr, sp, reg0, settled, _ = basin_start(sys, kin, tau0, (phis[i], psis[i], z), t_end,
+                                                   SETTLE_FRACTION * tol, CAPS["m_max"],
+                                                   deadline, wall, max_changes=2 * CAPS["impacts"])
+        if settled:
+            # classified on its converged orbit (its last impacts), wherever it stopped
+            entry = (cr != 0) & (np.concatenate(([reg0], cr[:-1])) == 0)
+            t, face, v = ct[entry][-64:], cr[entry][-64:], sp[entry][-64:]
+            per = classify_impacts(t, face, v, window, tol, CAPS["m_max"])
+        else:
+            t, face, v, plc = _finite_impacts(ct, cr, sp, reg0, t_stat)
+            if plc:
+                types[i] = "PLC"
+                continue
+            per = classify_impacts(t, face, v, window, tol, CAPS["m_max"])
+        vmax[i] = float(np.max(v)) if v.size else 0.0
+        types[i] = "other" if per is None else f"P({per[0]},{per[1]},{per[2]})"
+    return types, vmax, np.zeros(phis.size, bool)
+
+
 def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int = 100,
            periods: int = 100, transient_periods: int = 1900, z: float = 4 * np.pi,
            restitution: float = 1.0, gamma: float = 0.0, n: int = 1, xi: float = 0.0,
            tau0: float = 0.0, period_tol: float = 1e-6, stick_velocity: float | None = None,
-           chatter_cap: int = 200, workers: int = 1, wall_seconds: float = 600.0) -> BasinResult:
-    """Classify the impacting model's attractor from a grid of initial (Phi, Psi) at tau0.
+           chatter_cap: int = 200, workers: int = 1, wall_seconds: float = 600.0,
+           stiffness: str = "impact") -> BasinResult:
+    """Classify the attractor from a grid of initial (Phi, Psi) at tau0 (impacting model, or
+    with ``stiffness="finite"`` the finite-stiffness model).
 
     Every start runs the compiled event loop of :func:`solver.simulate_impact.integrate_impact`;
     ``workers`` > 1 shares the starts among that many threads (numba ``prange``, the default
@@ -466,6 +504,16 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     processes (interleaved parts of the grid). A start whose impact sequence has
     converged (repeats over three periods to 0.1 period_tol) retires early with that orbit's
     class; stuck starts whose contact force can no longer change sign retire as PLC.
+
+    ``stiffness="finite"``: every start is a compiled finite-model run
+    (:func:`solver.simulate_finite.basin_start`, classified as :func:`simulate` classifies a
+    finite run; impacts are entries into contact from freeplay), retiring early once its impacts
+    have settled as above or once an X-drives-Y contact provably never ends (then the rest of
+    the run has no contact change, so the class is that of the full run); ``workers`` > 1
+    shares the starts among threads (the compiled loop releases the GIL). ``restitution``,
+    ``stick_velocity`` and ``chatter_cap`` belong to the impacting model and are ignored;
+    ``chatter`` is all False. Its work is capped in starts x revolutions x mesh cycles per
+    revolution (``CAPS["basin_contact_cycles"]``).
 
     Parameters
     ----------
@@ -476,13 +524,14 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     periods, transient_periods : statistics window and discarded transient [rev]
     z : initial Z = theta_X' + theta_Y' [rad/rev] of every start
     workers : threads or processes (1 or 2 on this machine)
+    stiffness : "impact" (default) or "finite"
 
     Returns
     -------
     BasinResult
     """
     sys = model if isinstance(model, ShaftSystem) else ShaftSystem.from_model(model, gamma, n, xi)
-    periods, transient_periods, r, wall = _check_common(sys, "impact", periods, transient_periods,
+    periods, transient_periods, r, wall = _check_common(sys, stiffness, periods, transient_periods,
                                                         restitution, wall_seconds)
     n_phi = _int_in("n_phi", n_phi, 1, CAPS["grid"])
     n_psi = _int_in("n_psi", n_psi, 1, CAPS["grid"])
@@ -494,6 +543,12 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     if n_phi * n_psi * revs > CAPS["basin_work"]:
         raise DomainError("n_phi * n_psi * revolutions", n_phi * n_psi * revs,
                           f"must be <= {CAPS['basin_work']:.0e}")
+    if stiffness == "finite":
+        cycles = n_phi * n_psi * revs * sys.contact_frequency / TWO_PI
+        if cycles > CAPS["basin_contact_cycles"]:
+            raise DomainError("n_phi * n_psi * revolutions", n_phi * n_psi * revs,
+                              f"starts x revolutions x mesh cycles per revolution ({cycles:.3g}) "
+                              f"must be <= {CAPS['basin_contact_cycles']:.0e} (finite model)")
     workers = _int_in("workers", workers, 1, 8)
     phi_range = (-sys.beta, sys.beta) if phi_range is None else tuple(map(float, phi_range))
     vr = sys.reference_velocity
@@ -509,6 +564,10 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     t_stat = tau0 + transient_periods
     t_end = t_stat + periods
     n_all = flat_phi.size
+    if stiffness == "finite":
+        outs, parts = _basins_finite(sys, flat_phi, flat_psi, float(z), float(tau0), t_stat, t_end,
+                                     period_tol, wall, workers)
+        return _basin_result(phi, psi, n_phi, n_psi, parts, outs)
     by_threads = workers > 1 and BASIN_PARALLEL == "threads"
     # interleaved parts: neighbouring starts tend to cost alike
     parts = [np.arange(n_all)] if workers == 1 or by_threads else \
@@ -520,6 +579,26 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     else:
         with ProcessPoolExecutor(max_workers=workers) as pool:
             outs = list(pool.map(_basin_chunk, jobs))
+    return _basin_result(phi, psi, n_phi, n_psi, parts, outs)
+
+
+def _basins_finite(sys, flat_phi, flat_psi, z, tau0, t_stat, t_end, tol, wall, workers):
+    """Finite-model starts in ``workers`` interleaved parts, on threads (the compiled loop
+    releases the GIL)."""
+    kin = kernel_inputs(sys)
+    deadline = time.monotonic() + wall
+    n_all = flat_phi.size
+    parts = [np.arange(k, n_all, workers) for k in range(workers)]
+    jobs = [(sys, kin, flat_phi[p], flat_psi[p], z, tau0, t_stat, t_end, tol, deadline, wall)
+            for p in parts]
+    if workers == 1:
+        return [_basin_chunk_finite(jobs[0])], parts
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        return list(pool.map(_basin_chunk_finite, jobs)), parts
+
+
+def _basin_result(phi, psi, n_phi, n_psi, parts, outs):
+    n_all = n_phi * n_psi
     types, vmax, chat = np.empty(n_all, object), np.empty(n_all), np.empty(n_all, bool)
     for p, o in zip(parts, outs):
         types[p], vmax[p], chat[p] = o

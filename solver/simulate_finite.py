@@ -192,6 +192,34 @@ def _run(sys, state0, t, y, times, regimes, states, pstate, preg, probes):
     )
 
 
+def kernel_inputs(sys: ShaftSystem):
+    """The constant inputs of :func:`solver._nb_finite.finite_chunk` for one system: modal data
+    and particular solutions of both contact regimes, the free-flight coefficients and the scan
+    steps, (LAM, VV, VI, YC, YW, YN, fpar)."""
+    regs = {1: ContactRegime(sys, 1), -1: ContactRegime(sys, -1)}
+    steps = _steps(sys, regs)
+    pair = (regs[1], regs[-1])
+    LAM = np.array([r.lam for r in pair], np.complex128)
+    VV = np.array([r.V for r in pair], np.complex128)
+    VI = np.array([r.Vinv for r in pair], np.complex128)
+    YC = np.array([r.yc for r in pair], float)
+    YW = np.array([r.Yw for r in pair], np.complex128)
+    YN = np.array([r.Yn for r in pair], np.complex128)
+    fseg = FreeSegment(sys, 0.0, (0.0, 0.0, 0.0))
+    fpar = np.array([fseg.a, fseg.b, fseg.uinf, fseg.eps, fseg.wn, 1.0 if sys.gamma else 0.0,
+                     sys.beta, fseg.U.real, fseg.U.imag, steps[1], steps[0], steps[-1]])
+    return LAM, VV, VI, YC, YW, YN, fpar
+
+
+def kernel_state(sys: ShaftSystem, t0: float, state0):
+    """Initial resumable state (st, ist) of the compiled loop from (Phi, Psi, Z) at t0."""
+    phi, psi, z = (float(x) for x in state0)
+    y = sys.to_uv(float(t0), phi, psi, z)
+    st = np.array([float(t0), float(y[0]), float(y[1]), float(y[2]), 0.0])
+    ist = np.array([regime_of(sys, phi, psi), 0, 0], np.int64)
+    return st, ist
+
+
 def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(),
                      max_changes: int = 10**7, wall_seconds: float = 60.0) -> FiniteRun:
     """Integrate the finite-stiffness system exactly from (Phi, Psi, Z) = state0 at t0 to t_end.
@@ -213,22 +241,8 @@ def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(
 
     start_clock = time.monotonic()
     probes = np.ascontiguousarray(probes, float).reshape(-1)
-    regs = {1: ContactRegime(sys, 1), -1: ContactRegime(sys, -1)}
-    steps = _steps(sys, regs)
-    pair = (regs[1], regs[-1])
-    LAM = np.array([r.lam for r in pair], np.complex128)
-    VV = np.array([r.V for r in pair], np.complex128)
-    VI = np.array([r.Vinv for r in pair], np.complex128)
-    YC = np.array([r.yc for r in pair], float)
-    YW = np.array([r.Yw for r in pair], np.complex128)
-    YN = np.array([r.Yn for r in pair], np.complex128)
-    fseg = FreeSegment(sys, 0.0, (0.0, 0.0, 0.0))
-    fpar = np.array([fseg.a, fseg.b, fseg.uinf, fseg.eps, fseg.wn, 1.0 if sys.gamma else 0.0,
-                     sys.beta, fseg.U.real, fseg.U.imag, steps[1], steps[0], steps[-1]])
-    phi, psi, z = (float(x) for x in state0)
-    y = sys.to_uv(float(t0), phi, psi, z)
-    st = np.array([float(t0), float(y[0]), float(y[1]), float(y[2]), 0.0])
-    ist = np.array([regime_of(sys, phi, psi), 0, 0], np.int64)
+    kin = kernel_inputs(sys)
+    st, ist = kernel_state(sys, t0, state0)
     pstate = np.empty((len(probes), 3))
     preg = np.empty(len(probes), np.int64)
     times, regimes, states = [], [], []
@@ -237,8 +251,8 @@ def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(
         cap = max(1, min(CHUNK_CHANGES, max_changes + 1 - total))
         out_t, out_reg, out_y = np.empty(cap), np.empty(cap, np.int64), np.empty((cap, 3))
         ist[2] = 0
-        status = finite_chunk(LAM, VV, VI, YC, YW, YN, fpar, st, ist, float(t_end), probes,
-                              pstate, preg, out_t, out_reg, out_y, CHUNK_STEPS, ROOT_TOL)
+        status = finite_chunk(*kin, st, ist, float(t_end), probes, pstate, preg, out_t, out_reg,
+                              out_y, CHUNK_STEPS, ROOT_TOL, False)
         k = int(ist[2])
         if k:
             times.append(out_t[:k])
@@ -298,3 +312,78 @@ def integrate_finite_python(sys: ShaftSystem, t0: float, state0, t_end: float, p
         if len(times) % 256 == 0 and time.monotonic() - start_clock > wall_seconds:
             raise WallClockExceeded(wall_seconds, t)
     return _run(sys, state0, t, y, times, regimes, states, pstate, preg, probes)
+
+
+#: contact changes per compiled call in :func:`basin_start`, between settle checks
+BASIN_CHUNK = 512
+
+
+def settled_period(t, face, v, tol: float, m_max: int, ring: int = 64) -> int:
+    """Period m <= m_max with which the last impacts (t, face, v) repeat, else 0: the rule of
+    :func:`solver.simulate_impact._retire_settled` for one start (with N the impacts in the m
+    revolutions up to the last one among the last ``ring``, each of the last 3 N impacts
+    recurs m revolutions after the one N before: times to tol, same face, speeds to tol
+    relative)."""
+    k = t.size
+    if k < 8:
+        return 0
+    tr = t[-ring:]
+    for m in range(1, m_max + 1):
+        nper = int(np.count_nonzero(tr > t[-1] - m + 10 * tol))
+        if nper < 1 or 4 * nper > min(k, ring):
+            continue
+        a = slice(k - 3 * nper, k)
+        b = slice(k - 4 * nper, k - nper)
+        if (np.all(np.abs(t[a] - t[b] - m) < tol) and np.all(face[a] == face[b])
+                and np.all(np.abs(v[a] - v[b]) < tol * np.maximum(v[a], 1e-300))):
+            return m
+    return 0
+
+
+def basin_start(sys: ShaftSystem, kin, t0: float, state0, t_end: float, settle_tol: float,
+                m_max: int, deadline: float, wall_seconds: float, max_changes: int = 10**7):
+    """One start of a finite-stiffness basin map: the compiled loop in chunks of BASIN_CHUNK
+    changes, stopping early when the start provably stays silent for ever (status SILENT of
+    :func:`solver._nb_finite.finite_chunk`) or its impacts (entries into contact from freeplay)
+    have settled on a period m <= m_max to settle_tol (:func:`settled_period`).
+
+    Returns (change_times, change_regimes, change_speeds |Psi|, initial_regime, settled m or 0,
+    end time); raises :class:`WallClockExceeded` past ``deadline`` (time.monotonic()).
+    """
+    from ._nb_finite import DONE, SILENT, finite_chunk
+
+    st, ist = kernel_state(sys, t0, state0)
+    reg0 = int(ist[0])
+    empty_p, empty_ps, empty_pr = np.empty(0), np.empty((0, 3)), np.empty(0, np.int64)
+    out_t, out_reg, out_y = np.empty(BASIN_CHUNK), np.empty(BASIN_CHUNK, np.int64), np.empty((BASIN_CHUNK, 3))
+    times, regs, speeds = [], [], []
+    imp_t, imp_f, imp_v = np.empty(0), np.empty(0, np.int64), np.empty(0)
+    prev, total, settled = reg0, 0, 0
+    while True:
+        ist[2] = 0
+        status = finite_chunk(*kin, st, ist, float(t_end), empty_p, empty_ps, empty_pr, out_t,
+                              out_reg, out_y, CHUNK_STEPS, ROOT_TOL, True)
+        k = int(ist[2])
+        if k:
+            ct, cr = out_t[:k].copy(), out_reg[:k].copy()
+            _, psi, _ = sys.to_psiz(ct, out_y[:k, 0], out_y[:k, 1], out_y[:k, 2])
+            sp = np.abs(psi)
+            times.append(ct)
+            regs.append(cr)
+            speeds.append(sp)
+            total += k
+            entry = (cr != 0) & (np.concatenate(([prev], cr[:-1])) == 0)
+            prev = int(cr[-1])
+            if entry.any():
+                imp_t = np.concatenate((imp_t, ct[entry]))[-64:]
+                imp_f = np.concatenate((imp_f, cr[entry]))[-64:]
+                imp_v = np.concatenate((imp_v, sp[entry]))[-64:]
+                settled = settled_period(imp_t, imp_f, imp_v, settle_tol, m_max)
+        if status in (DONE, SILENT) or settled:   # SILENT: no change ever after
+            break
+        if total > max_changes:
+            raise SolverError(f"more than {max_changes} contact changes before tau = {st[0]:.6g} (chatter)")
+        if time.monotonic() > deadline:
+            raise WallClockExceeded(wall_seconds, float(st[0]))
+    cat = lambda parts, dt: np.concatenate(parts) if parts else np.empty(0, dt)  # noqa: E731
+    return cat(times, float), cat(regs, np.int64), cat(speeds, float), reg0, settled, float(st[0])

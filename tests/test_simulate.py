@@ -347,6 +347,12 @@ def test_basin_caps_raise_domain_error():
         basins(m, phi_range=(-1.0, 1.0))
     with pytest.raises(DomainError):
         basins(m, n_phi=100, n_psi=100, periods=10_000, transient_periods=5_000)
+    with pytest.raises(DomainError) as err:
+        basins(m, stiffness="rigid")
+    assert err.value.quantity == "stiffness"
+    with pytest.raises(DomainError) as err:     # finite model: mesh cycles count too
+        basins(Model(1e-2, 1e8, 1e-2, 1e-3), stiffness="finite")
+    assert err.value.quantity == "n_phi * n_psi * revolutions"
 
 
 def test_wall_clock_guard():
@@ -359,6 +365,9 @@ def test_wall_clock_guard():
         simulate(Model(1e-2, 1e6, 1e-2, 1e-4), "finite", "plc", periods=50_000, wall_seconds=0.05)
     with pytest.raises(WallClockExceeded):
         basins(m, n_phi=50, n_psi=50, periods=100, transient_periods=5000, wall_seconds=0.05)
+    with pytest.raises(WallClockExceeded):
+        basins(m, n_phi=20, n_psi=20, periods=100, transient_periods=5000, wall_seconds=0.05,
+               stiffness="finite", workers=2)
 
 
 def test_basins_agree_with_single_simulations():
@@ -469,3 +478,43 @@ def test_compiled_impact_matches_numpy_reference(label, kw, run_kw, mode0):
         assert a.chatter.any() or np.any(a.final_mode != 0)
     if label == "stuck starts, separation":
         assert np.all(np.isfinite(a.ring_t[:, 0]))   # every stuck start separated and impacted
+
+
+def test_finite_basins_agree_with_single_simulations():
+    """basins(stiffness="finite"): each grid start gets the class a single finite-model
+    simulate() gives it (starts that retire early, silent for ever or settled on a period,
+    included), and sharing the starts among 2 threads changes nothing."""
+    m = Model(2e-2, 1e3, 2e-2, 2e-3)
+    kw = dict(n_phi=3, n_psi=3, periods=20, transient_periods=300, period_tol=1e-5,
+              stiffness="finite")
+    b1 = basins(m, **kw)
+    b2 = basins(m, workers=2, **kw)
+    np.testing.assert_array_equal(b1.types, b2.types)
+    np.testing.assert_array_equal(b1.max_impact_velocity, b2.max_impact_velocity)
+    assert "PLC" in b1.counts and len(b1.counts) >= 2
+    assert b1.basin_stability == pytest.approx(np.mean(b1.types == "PLC"))
+    for i in range(3):
+        for j in range(3):
+            res = simulate(m, "finite", {"phi": b1.phi[j], "psi": b1.psi[i]}, periods=20,
+                           transient_periods=300, points=2, period_tol=1e-5)
+            assert res.attractor.type == b1.types[i, j], (i, j)
+
+
+def test_finite_silent_for_ever_stop_is_exact():
+    """The finite loop's early stop for a contact that provably never ends (solver._nb_finite,
+    derived bound) loses nothing: a rattling start that falls silent (delta = 5e-2, at
+    epsilon = epsilon_crit / 3) and the exact PLC start give the contact changes of the full run
+    to t_end, and stop long before it."""
+    from solver.simulate_finite import basin_start, kernel_inputs
+
+    sys = ShaftSystem(5e-2, 1e3, 1e-2, 2e-3)
+    plc_start, _ = initial_state(sys, "finite", "plc")
+    for start in ((0.0, 0.05, 4 * np.pi), plc_start):
+        full = integrate_finite(sys, 0.0, start, 400.0)
+        ct, cr, sp, reg0, settled, end = basin_start(sys, kernel_inputs(sys), 0.0, start, 400.0,
+                                                     1e-7, 8, np.inf, 1.0)
+        assert settled == 0 and end < 200.0          # stopped early, silent for ever
+        np.testing.assert_array_equal(ct, full.change_times)
+        np.testing.assert_array_equal(cr, full.change_regimes)
+        np.testing.assert_allclose(sp, np.abs(full.change_states[:, 1]), rtol=0, atol=1e-15)
+        assert (cr[-1] if cr.size else reg0) == 1
