@@ -125,6 +125,8 @@ class LocalExecutor:
     core)."""
 
     name = "local"
+    #: The workers share this machine's file system: they commit their chunks themselves.
+    stores_chunks = True
 
     def __init__(self, workers: int = 0) -> None:
         self.workers = workers or os.cpu_count() or 1
@@ -148,6 +150,8 @@ class DaskExecutor:
     """A Dask distributed cluster at ``address``: the same chunk functions as tasks."""
 
     name = "dask"
+    #: Workers may be elsewhere: they return the results and the runner stores them.
+    stores_chunks = False
 
     def __init__(self, address: str) -> None:
         from distributed import Client

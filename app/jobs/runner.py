@@ -7,8 +7,10 @@ the runner picks up every job left ``running`` (a crash) and runs only its missi
 
 Loop: promote queued jobs while fewer than ``jobs_max_running`` run; keep up to the executor's
 capacity of chunks in flight, round robin over the running jobs; store each finished chunk
-with its progress in one transaction; drop jobs that were cancelled (their chunks in flight
-are discarded when they come back: work stops at the next chunk); purge expired jobs.
+with its progress in one transaction (on the local pool the worker commits it itself, see
+:func:`app.jobs.work.store_chunk`; a Dask worker returns it and the runner commits it); drop
+jobs that were cancelled (their chunks in flight are discarded, or not written when they
+finish: work stops at the next chunk); purge expired jobs.
 """
 
 from __future__ import annotations
@@ -35,6 +37,10 @@ log = logging.getLogger("gear_rattle.jobs")
 
 #: Attempts of one chunk when its worker process dies (the pool is rebuilt in between).
 CHUNK_ATTEMPTS = 2
+#: Longest time [s] between two looks at the store for new and cancelled jobs (sooner when
+#: this process submits or cancels one, or a job ends); not after every chunk, whose own
+#: commit already refuses a job that stopped running.
+POLL = 0.2
 
 
 class Job:
@@ -89,14 +95,16 @@ class Runner:
     def __init__(self, store: JobStore, settings: Settings) -> None:
         self.store = store
         self.settings = settings
+        self._db_path = os.path.abspath(store.path)  # as the workers open it
         self._stop = threading.Event()
         self._done: queue.Queue = queue.Queue()
         self._thread = threading.Thread(target=self._main, name="gear-rattle-jobs", daemon=True)
         self._executor = None
         self._jobs: dict[str, Job] = {}
-        self._futures: dict[Future, tuple[str, int]] = {}
+        self._futures: dict[Future, tuple[str, int, bool]] = {}  # job, chunk, stored by worker
         self._lock_file = None
         self.holds_lock = False
+        self._look = True  # look at the store for new and cancelled jobs now
 
     # ---------------------------------------------------------------------------------------
     def start(self) -> None:
@@ -115,6 +123,7 @@ class Runner:
 
     def notify(self) -> None:
         """A job was submitted or cancelled: look now rather than at the next poll."""
+        self._look = True
         self._done.put(None)
 
     # ---------------------------------------------------------------------------------------
@@ -136,17 +145,20 @@ class Runner:
         log.info("job runner started on %s (pid %d)", self.store.path, os.getpid())
         last_purge = 0.0
         retention = self.settings.jobs_retention_days * 86400.0
-        purge_every = min(60.0, max(0.2, retention / 4))
+        purge_every = min(60.0, max(POLL, retention / 4))
+        last_look = 0.0
         while not self._stop.is_set():
             try:
                 now = time.time()
                 if now - last_purge >= purge_every:
                     self.store.purge(now - retention)
                     last_purge = now
-                self._activate()
-                self._drop_cancelled()
+                if self._look or now - last_look >= POLL:
+                    self._look, last_look = False, now
+                    self._activate()
+                    self._drop_cancelled()
                 self._submit()
-                self._drain(0.2)
+                self._drain(POLL)
             except Exception:  # noqa: BLE001 - the runner must survive a bad job or a busy DB
                 log.exception("job runner iteration failed")
                 self._stop.wait(0.5)
@@ -172,6 +184,7 @@ class Runner:
     def _drop(self, job_id: str) -> None:
         job = self._jobs.pop(job_id, None)
         if job is not None:
+            self._look = True  # a queued job may start now
             for fut in list(job.inflight):
                 self._cancel(fut)
 
@@ -191,8 +204,13 @@ class Runner:
                 if len(self._futures) >= cap or not job.pending:
                     continue
                 idx = job.pending.popleft()
+                stored = self._executor.stores_chunks
                 try:
                     fn, args = job.task(idx, self.settings)
+                    if stored:
+                        start, n = job.bounds[idx]
+                        fn, args = work.store_chunk, (self._db_path, job.id, idx, start, n,
+                                                      fn, *args)
                     fut = self._executor.submit(fn, *args)
                 except BrokenProcessPool:
                     job.pending.appendleft(idx)
@@ -202,7 +220,7 @@ class Runner:
                     self._fail(job.id, exc)
                     continue
                 job.inflight.add(fut)
-                self._futures[fut] = (job.id, idx)
+                self._futures[fut] = (job.id, idx, stored)
                 fut.add_done_callback(self._done.put)
                 progressed = True
             if not progressed:
@@ -222,7 +240,7 @@ class Runner:
                 return
 
     def _finish(self, fut: Future) -> None:
-        job_id, idx = self._futures.pop(fut, (None, None))
+        job_id, idx, stored = self._futures.pop(fut, (None, None, False))
         job = self._jobs.get(job_id)
         if job is None:
             return  # cancelled or failed meanwhile: the result is discarded
@@ -239,9 +257,12 @@ class Runner:
                 return
             self._fail(job_id, exc)
             return
-        data, count, failed = fut.result()
-        start, n = job.bounds[idx]
-        status = self.store.finish_chunk(job_id, idx, start, n, data, failed)
+        if stored:
+            status = fut.result()[0]
+        else:
+            data, count, failed = fut.result()
+            start, n = job.bounds[idx]
+            status = self.store.finish_chunk(job_id, idx, start, n, data, failed)
         if status != "running":
             self._drop(job_id)
 

@@ -1,8 +1,12 @@
 """Chunk functions: top-level and picklable, run in a worker process (local pool or Dask).
 
 Each takes plain data (lists, dicts, numpy arrays, :class:`~app.settings.Settings`) and returns
-``(data, count, failed)``: the chunk's results encoded as JSON bytes (encoded in the worker, so
-that the server process only writes them), the number of items and how many carry an `error`.
+``(data, count, failed)``: the chunk's results encoded as bytes, the number of items and how
+many carry an `error`. On the local pool :func:`store_chunk` wraps them: the worker commits its
+own chunk to the job store (results and progress in one transaction, exactly as the runner
+would), so that the results never travel through the pool's pipe and the server process does
+no per-chunk work but bookkeeping. A Dask worker may run on another machine: it returns the
+bytes and the runner stores them.
 
 The results are computed by the code paths of the single-analysis endpoints and of
 ``POST /v1/batch`` (app/service.py): a PLC chunk is one vectorised solver call, and each item of
@@ -22,6 +26,7 @@ from __future__ import annotations
 import gc
 import math
 import threading
+from collections import OrderedDict
 from contextlib import contextmanager
 from typing import Any
 
@@ -35,6 +40,7 @@ from .. import service
 from ..errors import detail
 from ..settings import Settings
 from . import analyses
+from .store import JobStore
 
 _DUMP = orjson.OPT_SERIALIZE_NUMPY | orjson.OPT_NON_STR_KEYS
 
@@ -146,6 +152,28 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
                      "max_impact_velocity": res.max_impact_velocity[0],
                      "chatter": res.chatter[0], "counts": res.counts})
     return _encode({"rows": rows}), len(rows), _failed(rows)
+
+
+#: Job stores a worker process keeps open (tests use a store per test).
+_STORES_OPEN = 4
+_stores: "OrderedDict[str, JobStore]" = OrderedDict()
+
+
+def _store(path: str) -> JobStore:
+    store = _stores.pop(path, None) or JobStore(path)
+    _stores[path] = store
+    while len(_stores) > _STORES_OPEN:
+        _stores.popitem(last=False)[1].close()
+    return store
+
+
+def store_chunk(db_path: str, job_id: str, idx: int, start: int, n: int, fn, *args
+                ) -> tuple[str | None, int, int]:
+    """Run chunk function ``fn(*args)`` and commit its results to the job store at ``db_path``
+    (:meth:`JobStore.finish_chunk`: nothing is written when the job is no longer running).
+    Returns (the job's status after the commit or None, count, failed)."""
+    data, count, failed = fn(*args)
+    return _store(db_path).finish_chunk(job_id, idx, start, n, data, failed), count, failed
 
 
 # --------------------------------------------------------------------------------------------
