@@ -1,21 +1,30 @@
 """Jobs benchmark: a sweep of 10^6 PLC designs end to end, and the job overhead against calling
 the solver directly on the same work in the same run.
 
-    .venv/bin/python benchmarks/bench_jobs.py [--designs 1000000] [--chunk 100000]
+    .venv/bin/python benchmarks/bench_jobs.py [--designs 1000000] [--chunk 100000] [--repeat 7]
 
-Three figures, each the best of ``--repeat`` runs:
+Every figure is the best of ``--repeat`` runs (wall and CPU each), wall time beside CPU time
+(all threads of this process plus the worker processes, from the kernel's per-thread run
+times); direct and job runs alternate, so that a load from other programs on the machine hits
+both alike.
 
 - direct: the same sample points (a 1000 x 1000 grid over eccentricity and speed), the same
   vectorised solver calls on the same chunks and the same response shaping
-  (:func:`app.service.plc_columns`), serially in this process: what a script calling the solver
-  itself would do, without storing anything;
+  (:func:`app.service.plc_columns`), keeping the output columns the job keeps: what a script
+  calling the solver itself would do, without storing anything. It runs in processes like the
+  job's workers (in the local pool, timed inside, so with the workers' allocator settings,
+  :func:`app.jobs.executors._keep_heap`): serially in one worker, and with the chunks dealt
+  round robin to one process per core, beside the job on the same number of workers. The
+  serial figure in this process, with glibc's default allocator settings, is printed too.
 - job, in process: the job runner of the service (SQLite store in WAL mode, local process pool)
-  from submission to `done`, every chunk's results encoded and committed;
+  from submission to the commit of its last chunk, every chunk's results encoded and
+  committed; on 1 worker and on one worker per core. Its stored results are checked equal to
+  the direct ones, bit for bit.
 - job, end to end over HTTP: POST /v1/jobs to a TestClient app, poll until done, then stream
   every result as NDJSON (the 10^6 rows a client downloads).
 
-Targets: end to end <= 10 s; job overhead (job in process / direct - 1) <= 20 %. The job runs
-its chunks on every core, so on two cores it can beat the serial direct call.
+Targets: end to end <= 10 s; job overhead <= 20 % against direct on as many processes, in wall
+and in CPU time.
 """
 
 from __future__ import annotations
@@ -37,40 +46,97 @@ def spec(n_side: int, chunk: int) -> dict:
             "outputs": ["epsilon_crit", "margin", "silent"], "chunk_size": chunk}
 
 
-def direct(s: dict) -> float:
-    """The same chunks through the solver and the response shaping, serially, nothing stored."""
+def direct(s: dict, part: int = 0, parts: int = 1) -> tuple[float, float, float, dict]:
+    """Chunks ``part, part + parts, ..`` through the solver and the response shaping, nothing
+    stored: (start, end [s since epoch], CPU [s], {chunk index: output columns})."""
     from app import service
     from app.jobs import plan
     from solver.model import DESIGN_FIELDS, Design
 
-    t0 = time.perf_counter()
-    for start, count in plan.chunk_bounds(s["total"], s["chunk_size"]):
+    t0, c0 = time.time(), time.process_time()
+    kept = {}
+    for i, (start, count) in enumerate(plan.chunk_bounds(s["total"], s["chunk_size"])):
+        if i % parts != part:
+            continue
         pts = plan.sweep_points(s, start, count)
         d = {k: pts[k] if k in pts else np.full(count, s["base"][k]) for k in DESIGN_FIELDS}
         with np.errstate(all="ignore"):
             m = Design(**d).to_model().broadcast()
         cols = service.plc_columns(service._analyse_plc(m), m, d["pitch_radius"])
         assert np.all(np.isfinite(cols["epsilon_crit"]))
-    return time.perf_counter() - t0
+        kept[i] = {k: cols[k] for k in s["outputs"]}
+        del cols, m, d, pts
+    return t0, time.time(), time.process_time() - c0, kept
 
 
-def job_in_process(raw: dict, db: str) -> float:
-    """Submission to done through the runner, store and process pool (no HTTP)."""
+def direct_on(s: dict, workers: int) -> tuple[float, float, dict[str, np.ndarray]]:
+    """:func:`direct` on the local pool of that size, one share per worker, all at once:
+    (wall [s], CPU [s], output columns in item order)."""
+    import bench_jobs  # this file as a module, so that its functions run in a pool worker
+    from app.jobs.executors import LocalExecutor
+
+    ex = LocalExecutor(workers)
+    parts = [f.result() for f in [ex.submit(bench_jobs.direct, s, p, workers)
+                                  for p in range(workers)]]
+    wall = max(p[1] for p in parts) - min(p[0] for p in parts)
+    kept = {i: c for p in parts for i, c in p[3].items()}
+    cols = {k: np.concatenate([kept[i][k] for i in sorted(kept)]) for k in s["outputs"]}
+    return wall, sum(p[2] for p in parts), cols
+
+
+def _run_time(pids: list[int]) -> float:
+    """CPU time [s] the kernel has accounted to every thread of these processes."""
+    total = 0
+    for pid in pids:
+        for tid in os.listdir(f"/proc/{pid}/task"):
+            try:
+                with open(f"/proc/{pid}/task/{tid}/schedstat") as f:
+                    total += int(f.read().split()[0])
+            except FileNotFoundError:  # a thread that ended meanwhile
+                pass
+    return total / 1e9
+
+
+def _workers(workers: int) -> list[int]:
+    from app.jobs.executors import _shared_pool
+
+    return list(_shared_pool(workers)._processes)
+
+
+def job_in_process(raw: dict, db: str, workers: int) -> tuple[float, float, str]:
+    """Submission to done through the runner, store and process pool (no HTTP):
+    (wall [s], CPU [s] of this process and the workers, job id)."""
     from app.jobs.service import Jobs, submit
     from app.jobs.specs import SweepJobSpec
     from app.settings import Settings
 
-    jobs = Jobs(Settings(db_path=db))
+    jobs = Jobs(Settings(db_path=db, jobs_workers=workers))
     try:
-        t0 = time.perf_counter()
+        while not jobs.runner.holds_lock:
+            time.sleep(0.01)
+        pids = [os.getpid(), *_workers(workers)]
+        c0, t0 = _run_time(pids), time.time()
         row, _ = submit(jobs, "", SweepJobSpec.model_validate(raw), None)
         while (row := jobs.store.get(row["id"]))["status"] not in ("done", "failed"):
-            time.sleep(0.002)
-        elapsed = time.perf_counter() - t0
+            time.sleep(0.02)  # the wall time is the store's own commit time of the last chunk
+        cpu = _run_time(pids) - c0
         assert row["status"] == "done" and row["done"] == raw_total(raw), row
-        return elapsed
+        return row["finished_at"] - t0, cpu, row["id"]
     finally:
         jobs.close()
+
+
+def stored_columns(db: str, job_id: str, outputs: list[str]) -> dict[str, np.ndarray]:
+    """The output columns a job stored, in item order."""
+    from app.jobs import work
+    from app.jobs.store import JobStore
+
+    store = JobStore(db)
+    try:
+        flat = [work.decode_columns(data)[1] for _, _, data in store.iter_chunks(job_id)]
+    finally:
+        store.close()
+    return {k: np.concatenate([f[k] for f in flat]) for k in outputs}
 
 
 def raw_total(raw: dict) -> int:
@@ -98,45 +164,74 @@ def end_to_end(raw: dict, db: str) -> tuple[float, float, int]:
         return t_done, time.perf_counter() - t0, lines
 
 
+def _line(label: str, wall: float, cpu: float, n: int, ref: list[float] | None = None) -> str:
+    out = f"{label:<46} wall {wall:5.3f} s  CPU {cpu:5.3f} s  ({n / wall / 1e6:5.2f} M designs/s)"
+    if ref is not None:
+        out += f"  overhead: wall {100 * (wall / ref[0] - 1):+5.1f} %, CPU " \
+               f"{100 * (cpu / ref[1] - 1):+5.1f} %"
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--designs", type=int, default=1_000_000, help="sweep size (a square grid)")
-    ap.add_argument("--chunk", type=int, default=100_000, help="designs per chunk")
-    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--chunk", type=int, default=None,
+                    help="designs per chunk (default: the service's default for a PLC sweep)")
+    ap.add_argument("--repeat", type=int, default=7)
     args = ap.parse_args()
-    side = int(round(args.designs ** 0.5))
-    raw = spec(side, args.chunk)
-    n = side * side
 
     from app.jobs import plan
     from app.jobs.executors import LocalExecutor
     from app.jobs.specs import SweepJobSpec
     from app.settings import Settings
 
+    side = int(round(args.designs ** 0.5))
+    raw = spec(side, args.chunk or plan.CHUNK_PLC)
+    n = side * side
     resolved = plan.resolve(SweepJobSpec.model_validate(raw), Settings())
+    chunk = resolved["chunk_size"]
+    pools = sorted({1, os.cpu_count() or 1})
     t = time.perf_counter()
-    LocalExecutor().submit(os.getpid).result()  # start the pool once (as a running server has)
+    for w in pools:  # start the pools once (as a running server has)
+        [f.result() for f in [LocalExecutor(w).submit(os.getpid) for _ in range(w)]]
     print(f"process pool start (once per server): {time.perf_counter() - t:.2f} s")
-    print(f"{n} PLC designs, {len(plan.chunk_bounds(n, args.chunk))} chunks of {args.chunk}, "
-          f"{os.cpu_count()} cores")
+    print(f"{n} PLC designs, {len(plan.chunk_bounds(n, chunk))} chunks of {chunk}, "
+          f"{os.cpu_count()} cores, best of {args.repeat}")
 
     tmp = tempfile.mkdtemp(prefix="bench_jobs_")
-    t_direct = min(direct(resolved) for _ in range(args.repeat))
-    t_job = min(job_in_process(raw, os.path.join(tmp, f"in{i}.sqlite3"))
-                for i in range(args.repeat))
-    runs = [end_to_end(raw, os.path.join(tmp, f"e2e{i}.sqlite3")) for i in range(args.repeat)]
+    best: dict[str, list[float]] = {}
+
+    def keep(name: str, wall: float, cpu: float) -> None:
+        b = best.setdefault(name, [wall, cpu])
+        b[0], b[1] = min(b[0], wall), min(b[1], cpu)
+
+    for i in range(args.repeat):
+        t0, t1, cpu, _ = direct(resolved)
+        keep("here", t1 - t0, cpu)
+        for w in pools:
+            wall, cpu, ref = direct_on(resolved, w)
+            keep(f"direct{w}", wall, cpu)
+            db = os.path.join(tmp, f"in{w}_{i}.sqlite3")
+            wall, cpu, job_id = job_in_process(raw, db, w)
+            keep(f"job{w}", wall, cpu)
+            if i == 0:  # the job stored what the direct calls computed, bit for bit
+                got = stored_columns(db, job_id, raw["outputs"])
+                assert all(np.array_equal(got[k], ref[k]) for k in raw["outputs"])
+            del ref
+    runs = [end_to_end(raw, os.path.join(tmp, f"e2e{i}.sqlite3")) for i in range(3)]
     t_done, t_e2e, lines = min(runs, key=lambda r: r[1])
     assert lines == n
 
-    print(f"direct solver calls, serial, same chunks:  {t_direct:6.2f} s "
-          f"({n / t_direct / 1e6:.2f} M designs/s)")
-    print(f"job in process (store + pool), to done:    {t_job:6.2f} s "
-          f"({n / t_job / 1e6:.2f} M designs/s)")
-    print(f"job overhead vs direct:                    {100 * (t_job / t_direct - 1):+6.1f} % "
-          "(target <= +20 %)")
-    print(f"end to end over HTTP, submit to done:      {t_done:6.2f} s")
-    print(f"end to end over HTTP, incl. NDJSON stream: {t_e2e:6.2f} s  ({lines} lines; "
-          "target <= 10 s)")
+    print(_line("direct, serial, this process", *best["here"], n))
+    for w in pools:
+        procs = f"{w} worker{'s' * (w > 1)}"
+        print(_line(f"direct, {procs}", *best[f"direct{w}"], n))
+        print(_line(f"job in process, {procs}, submit to done", *best[f"job{w}"], n,
+                    best[f"direct{w}"]))
+    print("target: job overhead <= +20 % against direct on as many workers")
+    print(f"{'end to end over HTTP, submit to done':<46} wall {t_done:5.3f} s")
+    print(f"{'end to end over HTTP, incl. NDJSON stream':<46} wall {t_e2e:5.3f} s  ({lines} "
+          "lines; target <= 10 s)")
 
 
 if __name__ == "__main__":
