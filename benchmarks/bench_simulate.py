@@ -1,14 +1,20 @@
 """Benchmark of solver/simulate.py (plain script: prints figures, asserts nothing).
 
 1. Finite-stiffness model, 10^4 revolutions at kappa = 1e3, delta = 1e-4 (beta = epsilon = 1e-4,
-   3.2 x epsilon_crit, so the pump rattles), exact event-driven integration on one core, beside
-   scipy solve_ivp (DOP853, rtol 1e-11, events at +-beta, max_step = 1/20 mesh period) on the
-   same case in the same run. solve_ivp runs over fewer revolutions and its time is scaled
-   linearly (said so in the output); the impact times of both are compared over that stretch.
+   3.2 x epsilon_crit, so the pump rattles), exact event-driven integration (compiled loop) on one
+   core, beside scipy solve_ivp (DOP853, rtol 1e-11, events at +-beta, max_step = 1/20 mesh
+   period) on the same case in the same run. solve_ivp runs over fewer revolutions and its time
+   is scaled linearly (said so in the output); the impact times of both are compared over that
+   stretch. The exact run is repeated (best and median printed, wall and CPU time).
 2. Impacting model: basins of attraction on a 100 x 100 grid of initial (Phi, Psi) over 2000
-   revolutions (1900 transient + 100 classified) on 2 worker processes.
+   revolutions (1900 transient + 100 classified) with 2 workers, once on 2 threads (numba
+   prange, the default) and once on 2 processes.
+3. Finite-stiffness model (kappa = 1e3): the same basin map on 2 threads.
 
-Run: ``.venv/bin/python benchmarks/bench_simulate.py [--quick]`` (--quick: 20 x 20 basin grid).
+The machine is shared: every figure is printed with its CPU time beside the wall time, and the
+load average at the start of each part.
+
+Run: ``.venv/bin/python benchmarks/bench_simulate.py [--quick]`` (--quick: 20 x 20 basin grids).
 """
 
 from __future__ import annotations
@@ -21,6 +27,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
+import solver.simulate as simulate_module  # noqa: E402
 from solver.model import Model  # noqa: E402
 from solver.plc import epsilon_crit  # noqa: E402
 from solver.simulate import basins, simulate  # noqa: E402
@@ -28,21 +35,41 @@ from solver.simulate_reference import reference_run  # noqa: E402
 from solver.simulate_system import ShaftSystem  # noqa: E402
 
 
-def bench_finite(revs: int = 10_000, ref_revs: int = 50) -> None:
+def _load() -> str:
+    return "load average %.2f %.2f %.2f on %d cores" % (*os.getloadavg(), os.cpu_count())
+
+
+def _timed(fn):
+    """(result, wall [s], CPU of this process and of its reaped children [s])."""
+    c0, w0 = os.times(), time.perf_counter()
+    out = fn()
+    w1, c1 = time.perf_counter(), os.times()
+    cpu = (c1.user - c0.user + c1.system - c0.system
+           + c1.children_user - c0.children_user + c1.children_system - c0.children_system)
+    return out, w1 - w0, cpu
+
+
+def bench_finite(revs: int = 10_000, ref_revs: int = 50, repeat: int = 5) -> None:
     model = Model(delta=1e-4, kappa=1e3, beta=1e-4, epsilon=1e-4)
     start = {"phi": 0.0, "psi": 0.0}
     print(f"[finite] kappa=1e3 delta=1e-4 beta=1e-4 epsilon=1e-4 "
-          f"(epsilon/epsilon_crit = {model.epsilon / epsilon_crit(model):.2f}), start {start}")
-    t0 = time.perf_counter()
-    res = simulate(model, "finite", start, periods=revs, points=1000, wall_seconds=600)
-    t_exact = time.perf_counter() - t0
-    print(f"  exact:     {revs} revolutions in {t_exact:.3f} s (one core), "
+          f"(epsilon/epsilon_crit = {model.epsilon / epsilon_crit(model):.2f}), start {start}; {_load()}")
+    _, w_first, _ = _timed(lambda: simulate(model, "finite", start, periods=1, points=2))
+    print(f"  first call (loads the compiled loop from numba's cache, or compiles it): {w_first:.2f} s")
+    walls, cpus = [], []
+    for _ in range(repeat):
+        res, w, c = _timed(lambda: simulate(model, "finite", start, periods=revs, points=1000,
+                                            wall_seconds=600))
+        walls.append(w)
+        cpus.append(c)
+    t_exact = min(walls)
+    print(f"  exact:     {revs} revolutions in {t_exact:.3f} s wall (best of {repeat}; median "
+          f"{np.median(walls):.3f} s; CPU best {min(cpus):.3f} s) on one core, "
           f"{res.impact_times.size} impacts, {res.attractor.impacts_per_revolution:.3f} per rev, "
           f"attractor {res.attractor.type}; target <= 0.5 s")
     sysm = ShaftSystem.from_model(model)
-    t0 = time.perf_counter()
-    t_ref, reg_ref, _, _ = reference_run(sysm, 0.0, (0.0, 0.0, 4 * np.pi), float(ref_revs), rtol=1e-11)
-    t_ivp = time.perf_counter() - t0
+    (t_ref, reg_ref, _, _), t_ivp, c_ivp = _timed(
+        lambda: reference_run(sysm, 0.0, (0.0, 0.0, 4 * np.pi), float(ref_revs), rtol=1e-11))
     short = simulate(model, "finite", start, periods=ref_revs, points=2)
     # entries into contact from freeplay are the impacts; every non-zero regime entered is one
     imp_ref = t_ref[(reg_ref != 0)]
@@ -50,31 +77,44 @@ def bench_finite(revs: int = 10_000, ref_revs: int = 50) -> None:
     dt = np.abs(imp_ref[:n] - short.impact_times[:n])
     agree = int(np.argmax(dt > 1e-8)) if np.any(dt > 1e-8) else n
     scaled = t_ivp * revs / ref_revs
-    print(f"  solve_ivp: {ref_revs} revolutions in {t_ivp:.3f} s -> scaled linearly to {revs}: "
-          f"{scaled:.1f} s (solve_ivp run over {ref_revs} revolutions only, then scaled)")
+    print(f"  solve_ivp: {ref_revs} revolutions in {t_ivp:.3f} s wall (CPU {c_ivp:.3f} s) -> scaled "
+          f"linearly to {revs}: {scaled:.1f} s (solve_ivp run over {ref_revs} revolutions only, then scaled)")
     print(f"  same impacts: the first {agree} impact times agree to 1e-8 (max |dt| "
           f"{dt[:agree].max() if agree else float('nan'):.1e} rev, up to tau = "
           f"{short.impact_times[max(agree - 1, 0)]:.2f}); after that the rattle is chaotic and the "
           f"reference's ~1e-12 step errors grow ~5x per impact (dt at the next ones: "
           f"{', '.join(f'{x:.0e}' for x in dt[agree:agree + 3])})")
-    print(f"  speed-up exact vs solve_ivp: {scaled / t_exact:.0f}x (target >= 50)")
+    print(f"  speed-up exact vs solve_ivp: {scaled / t_exact:.0f}x wall, "
+          f"{c_ivp * revs / ref_revs / min(cpus):.0f}x CPU (target >= 50)")
+
+
+def _basins(model, n, stiffness, workers, mode):
+    simulate_module.BASIN_PARALLEL = mode
+    return _timed(lambda: basins(model, n_phi=n, n_psi=n, periods=100, transient_periods=1900,
+                                 period_tol=1e-5, workers=workers, wall_seconds=1800,
+                                 stiffness=stiffness))
 
 
 def bench_basins(n: int = 100) -> None:
     model = Model(delta=0.02, kappa=1e3, beta=0.02, epsilon=2e-3)
-    print(f"[basins] impacting model, delta=0.02 beta=0.02 epsilon=2e-3 (epsilon/epsilon_crit = "
-          f"{model.epsilon / epsilon_crit(model):.2f}), r = 1, {n} x {n} grid, 2000 revolutions, 2 workers")
-    t0 = time.perf_counter()
-    b = basins(model, n_phi=n, n_psi=n, periods=100, transient_periods=1900, period_tol=1e-5,
-               workers=2, wall_seconds=1800)
-    wall = time.perf_counter() - t0
-    print(f"  {n * n} starts x 2000 revolutions in {wall:.1f} s (target <= 60 s for 100 x 100)")
-    if n != 100:
-        print(f"  NOTE: {n} x {n} grid only; extrapolated linearly in starts to 100 x 100: "
-              f"{wall * (100 * 100) / (n * n):.0f} s (lockstep cost is sub-linear in starts, so "
-              f"this overestimates)")
-    print(f"  basin stability (fraction silent) = {b.basin_stability:.3f}; attractors {b.counts}; "
-          f"chatter {int(b.chatter.sum())}")
+    ratio = model.epsilon / epsilon_crit(model)
+    # warm-up: load (or compile) the serial and the prange loops outside the timings
+    for mode in ("threads", "processes"):
+        _basins(model, 2, "impact", 2, mode)
+    _basins(model, 2, "finite", 2, "threads")
+    extra = "" if n == 100 else (f"; NOTE: {n} x {n} grid only, x {(100 * 100) / (n * n):.0f} "
+                                 f"starts for 100 x 100")
+    for stiffness, modes in (("impact", ("threads", "processes")), ("finite", ("threads",))):
+        label = "impacting model" if stiffness == "impact" else "finite-stiffness model, kappa=1e3"
+        print(f"[basins] {label}, delta=0.02 beta=0.02 epsilon=2e-3 (epsilon/epsilon_crit = "
+              f"{ratio:.2f}), r = 1, {n} x {n} grid, 2000 revolutions, 2 workers; {_load()}")
+        for mode in modes:
+            b, wall, cpu = _basins(model, n, stiffness, 2, mode)
+            target = " (target <= 60 s for 100 x 100)" if stiffness == "impact" else ""
+            print(f"  2 {mode}: {n * n} starts x 2000 revolutions in {wall:.1f} s wall, "
+                  f"CPU {cpu:.1f} s{target}{extra}")
+        print(f"  basin stability (fraction silent) = {b.basin_stability:.3f}; attractors {b.counts}; "
+              f"chatter {int(b.chatter.sum())}")
 
 
 if __name__ == "__main__":
