@@ -13,6 +13,8 @@ is then polished by safeguarded Newton (bisection fallback) to |ds| < 1e-13.
 The event loop runs compiled (:mod:`solver._nb_finite`, numba, about 2 us per contact change);
 :func:`integrate_finite_python` is the same loop in plain Python (about 60 us per change), kept as
 the reference the compiled loop is tested against (identical contact changes, to rounding).
+:func:`basin_start` runs one start of a finite-stiffness basin map with the same loop, stopping
+early once the start has settled on a periodic orbit or provably stays in contact for ever.
 """
 
 from __future__ import annotations
