@@ -21,8 +21,12 @@ COPY app ./app
 COPY openapi ./openapi
 RUN uv sync --frozen --no-dev --no-editable
 
-RUN useradd --create-home --uid 10001 gear
+# compile the solver's numba kernels into the image (~25 s here instead of in first requests)
+ENV NUMBA_CACHE_DIR=/opt/numba-cache
+RUN useradd --create-home --uid 10001 gear \
+    && mkdir -p "$NUMBA_CACHE_DIR" && chown gear "$NUMBA_CACHE_DIR"
 USER gear
+RUN python -m solver.warmup
 WORKDIR /home/gear
 ENV GEAR_RATTLE_HOST=0.0.0.0 \
     GEAR_RATTLE_PORT=8000 \

@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import sys
+import threading
 from pathlib import Path
 from typing import Callable
 
@@ -82,6 +84,15 @@ def openapi_json() -> str:
     return json.dumps(create_app(Settings()).openapi(), indent=2, ensure_ascii=False) + "\n"
 
 
+def _warm_quietly() -> None:
+    try:
+        from solver import warmup
+
+        warmup.warm()
+    except Exception:  # a failed warm-up only means the first request compiles instead
+        logging.getLogger("gear_rattle").exception("solver warm-up failed")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="gear-rattle", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -90,6 +101,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--host", default=settings.host, help="default: GEAR_RATTLE_HOST or %(default)s")
     p.add_argument("--port", type=int, default=settings.port, help="default: %(default)s")
     p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--no-warmup", action="store_true",
+                   help="do not compile the solver's kernels in the background at start-up")
+    sub.add_parser("warmup", help="compile the solver's numba kernels into their on-disk cache")
     for name in ANALYSES:
         p = sub.add_parser(name, help=f"run POST /v1/{name} on a JSON file and print the response")
         p.add_argument("file", help="request JSON file, or - for stdin")
@@ -101,9 +115,18 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("-o", "--output", default=str(DEFAULT_SPEC), help="path, or - for stdout")
     args = parser.parse_args(argv)
 
+    if args.command == "warmup":
+        from solver import warmup
+
+        warmup.main()
+        return 0
     if args.command == "serve":
         import uvicorn
 
+        if not args.no_warmup:
+            # the kernels compile on first use (~25 s once per machine, then ~1 s from numba's
+            # cache): do it while the server already answers, not in the first design request
+            threading.Thread(target=_warm_quietly, name="solver-warmup", daemon=True).start()
         uvicorn.run("app.main:app", host=args.host, port=args.port, workers=args.workers)
         return 0
     if args.command == "export-openapi":

@@ -61,3 +61,12 @@ def test_export_openapi_writes_the_served_spec(tmp_path, capsys):
     out = tmp_path / "spec.json"
     assert main(["export-openapi", "-o", str(out)]) == 0
     assert json.loads(out.read_text()) == create_app(Settings()).openapi()
+
+
+def test_warmup_runs_every_compiled_path(capsys):
+    """`gear-rattle warmup` goes through each compiled analysis once and says so."""
+    assert main(["warmup"]) == 0
+    out = capsys.readouterr().out
+    for step in ("P(m,1,0) table", "P(1,1,1) search", "simulate, impacting", "simulate, finite",
+                 "basins, impacting", "basins, finite"):
+        assert f"{step}: " in out
