@@ -24,7 +24,7 @@ SettingsDep = Annotated[Settings, Depends(get_settings)]
 
 
 # async on purpose: ~0.2 ms of GIL-bound numpy costs less on the event loop than the thread-pool
-# hop a sync route pays. Rattle and report (0.1-5 s) stay sync so they never block the loop.
+# hop a sync route pays. Rattle and report (0.04-0.25 s) stay sync so they never block the loop.
 @router.post(
     "/plc",
     response_model=PlcResponse,
