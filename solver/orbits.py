@@ -514,7 +514,8 @@ def pm10_orbits(model, m_max: int = 4, stability: bool = True) -> PM10:
     flat = Model(*(np.ravel(getattr(mod, f)) for f in ("delta", "kappa", "beta", "epsilon", "eta", "zeta")))
     nmod = flat.delta.size
     ms = np.arange(1, m_max + 1)
-    c = lambda a: np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), (nmod,)))  # noqa: E731
+    # owned copies: numba warns on the read-only views broadcast_to returns
+    c = lambda a: np.array(np.broadcast_to(np.asarray(a, float), (nmod,)))  # noqa: E731
     # one compiled pass (solver.flight_scan.pm10_table): the generalised (18), the post-impact
     # state and the exact flight extremes of every orbit; tested against the numpy forms here
     arg, sigma, v, w_post, mom_post, min_phi, max_phi = flight_scan.pm10_table(
