@@ -370,14 +370,22 @@ def test_wall_clock_guard():
                stiffness="finite", workers=2)
 
 
-def test_basins_agree_with_single_simulations():
-    """Each grid start of the lockstep basin run gets the class a single simulate() gives it,
-    and the 2-process split changes nothing. Basin stability is the PLC fraction."""
+def test_basins_agree_with_single_simulations(monkeypatch):
+    """Each grid start of the basin run gets the class a single simulate() gives it, and
+    sharing the starts among 2 threads (prange) or 2 processes changes nothing. Basin stability
+    is the PLC fraction."""
+    import solver.simulate as simulate_module
+
     m = Model(2e-2, 1e3, 2e-2, 2e-3)
     kw = dict(n_phi=4, n_psi=4, periods=20, transient_periods=300, period_tol=1e-5)
     b1 = basins(m, **kw)
     b2 = basins(m, workers=2, **kw)
     np.testing.assert_array_equal(b1.types, b2.types)
+    np.testing.assert_array_equal(b1.max_impact_velocity, b2.max_impact_velocity)
+    monkeypatch.setattr(simulate_module, "BASIN_PARALLEL", "processes")
+    b3 = basins(m, workers=2, **kw)
+    np.testing.assert_array_equal(b1.types, b3.types)
+    np.testing.assert_array_equal(b1.max_impact_velocity, b3.max_impact_velocity)
     assert b1.basin_stability == pytest.approx(np.mean(b1.types == "PLC"))
     for i, j in ((0, 0), (1, 2), (3, 3), (2, 1)):
         res = simulate(m, "impact", {"phi": b1.phi[j], "psi": b1.psi[i]}, periods=20,
