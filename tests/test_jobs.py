@@ -148,7 +148,9 @@ def test_cancel_stops_at_the_next_chunk(client):
                               "speed_rpm": {"start": 1000.0, "stop": 6000.0, "num": 1000}},
             "outputs": ["epsilon_crit"], "chunk_size": 500}
     job_id = client.post("/v1/jobs", json=spec).json()["id"]
-    while client.get(f"/v1/jobs/{job_id}").json()["progress"]["done"] == 0:
+    # until chunk 0 is stored: with 2 workers chunk 1 can be the first to finish, and results
+    # are served as the finished prefix from item 0
+    while client.get(f"/v1/jobs/{job_id}/results", params={"limit": 1}).json()["available"] == 0:
         time.sleep(0.01)
     r = client.delete(f"/v1/jobs/{job_id}")
     assert r.status_code == 200 and r.json()["status"] == "cancelled"
@@ -408,3 +410,44 @@ def test_basins_job_rows_equal_the_solver_grid(client):
     direct = basins(Model(**EXAMPLE_MODEL), n_phi=4, n_psi=3, periods=4, transient_periods=20)
     assert [r["psi"] for r in rows] == pytest.approx(direct.psi.tolist(), rel=1e-15)
     assert [r["types"] for r in rows] == direct.types.tolist()
+
+
+def test_plc_chunk_solved_in_blocks_is_byte_identical_to_one_solver_call(monkeypatch):
+    from app.jobs import work
+    from app.jobs.specs import SweepJobSpec
+
+    s = plan.resolve(SweepJobSpec.model_validate(SWEEP), Settings())
+    args = ("plc", "design", s["base"], {}, None, {"grid": s, "start": 5, "count": 60}, 5,
+            Settings())
+    monkeypatch.setattr(work, "PLC_BLOCK", 7)  # 9 blocks, the last one ragged
+    blocks, n, failed = work.sweep_chunk(*args)
+    monkeypatch.setattr(work, "PLC_BLOCK", 10**6)
+    whole, _, _ = work.sweep_chunk(*args)
+    assert (n, failed) == (60, 0) and bytes(blocks) == bytes(whole)
+    header, cols = work.decode_columns(bytes(blocks))
+    pts = plan.sweep_points(s, 5, 60)
+    d = {k: np.full(60, v) for k, v in EXAMPLE_DESIGN.items()}
+    d.update(pts)
+    res = analyse_plc(Design(**d).to_model())
+    assert header["start"] == 5 and cols["epsilon_crit"].tolist() == res.epsilon_crit.tolist()
+    assert cols["reduction"].tolist() == np.broadcast_to(res.reduction, (60,)).tolist()
+
+
+def test_a_store_with_small_pages_keeps_them(tmp_path):
+    import sqlite3
+
+    from app.jobs.store import CHECKPOINT_BYTES, PAGE_SIZE, JobStore
+
+    old = str(tmp_path / "old.sqlite3")
+    con = sqlite3.connect(old)
+    con.execute("PRAGMA page_size=4096")
+    con.execute("PRAGMA journal_mode=WAL")
+    con.close()
+    for path, page in ((old, 4096), (str(tmp_path / "new.sqlite3"), PAGE_SIZE)):
+        store = JobStore(path)
+        job_id, _ = store.create("", {"kind": "batch", "analysis": "plc", "total": 1}, 1)
+        db = store._db()
+        assert db.execute("PRAGMA page_size").fetchone()[0] == page
+        assert db.execute("PRAGMA wal_autocheckpoint").fetchone()[0] == CHECKPOINT_BYTES // page
+        assert store.get(job_id)["status"] == "queued"
+        store.close()

@@ -27,6 +27,11 @@ from .specs import BasinsJobSpec, BatchJobSpec, SweepJobSpec
 #: Default items per chunk: whole vectorised solver calls for plc, a few items otherwise.
 CHUNK_PLC = 100_000
 CHUNK_ORBIT = 4
+#: Default samples per chunk of a PLC sweep: stored as binary columns (17 bytes a design for
+#: epsilon_crit, margin, silent) and solved in blocks of :data:`app.jobs.work.PLC_BLOCK`, so a
+#: larger chunk costs no memory or speed and halves the per-chunk bookkeeping; 10^6 designs
+#: are 4 chunks, evenly shared by 2 or 4 workers.
+CHUNK_PLC_SWEEP = 250_000
 #: Sobol points are balanced in powers of two; other sizes are fine for a sweep.
 _SOBOL_WARNING = "The balance properties of Sobol' points require n to be a power of 2"
 
@@ -164,7 +169,8 @@ def _resolve_sweep(spec: SweepJobSpec, settings: Settings) -> dict:
     return {"kind": "sweep", "analysis": a.name, "group": group, "base": base, "axes": axes,
             "sampling": spec.sampling, "samples": spec.samples, "seed": seed,
             "options": spec.options, "outputs": spec.outputs,
-            "chunk_size": spec.chunk_size or (CHUNK_ORBIT if a.orbit else CHUNK_PLC),
+            "chunk_size": spec.chunk_size or (CHUNK_ORBIT if a.orbit else
+                                              CHUNK_PLC_SWEEP if a.name == "plc" else CHUNK_PLC),
             "total": total}
 
 

@@ -108,15 +108,27 @@ def _plc_columns(group: str, base: dict, inputs: dict, n: int) -> dict | None:
     return cols
 
 
+#: Rows per vectorised PLC solver call inside a chunk: the solver's few dozen temporaries of
+#: 5 * 10^4 float64 stay in a core's cache, and 10^6 designs solve ~10 % faster in such blocks
+#: than in blocks of 10^5 (and ~30 % faster than in blocks of 2 * 10^5); a chunk, the unit
+#: that is stored, can be larger.
+PLC_BLOCK = 50_000
+
+
+def plc_blocks(n: int) -> list[tuple[int, int]]:
+    """(start, stop) of the solver calls of a PLC chunk of ``n`` rows."""
+    return [(a, min(a + PLC_BLOCK, n)) for a in range(0, n, PLC_BLOCK)]
+
+
 def sweep_chunk(analysis: str, group: str, base: dict, options: dict, outputs: list[str] | None,
                 inputs: dict[str, np.ndarray], start: int, settings: Settings
                 ) -> tuple[bytes, int, int]:
     """A chunk of a sweep: samples ``start ..`` with swept values ``inputs`` (one array per axis,
     or ``{"grid": spec, "start", "count"}`` for a grid, whose points the worker computes).
 
-    PLC: one vectorised solver call on the whole chunk, stored as binary columns; its rows
-    equal ``POST /v1/plc`` of each sample. Other analyses: one request per sample through the
-    route's code path.
+    PLC: vectorised solver calls on blocks of :data:`PLC_BLOCK` samples, stored as binary
+    columns; its rows equal ``POST /v1/plc`` of each sample. Other analyses: one request per
+    sample through the route's code path.
     """
     if "grid" in inputs:  # a grid chunk: its points from the spec (no arrays shipped)
         from .plan import sweep_points
@@ -124,11 +136,31 @@ def sweep_chunk(analysis: str, group: str, base: dict, options: dict, outputs: l
         inputs = sweep_points(inputs["grid"], inputs["start"], inputs["count"])
     n = len(next(iter(inputs.values())))
     if analysis == "plc" and not options:
-        cols = _plc_columns(group, base, inputs, n)
-        if cols is not None:
-            return encode_columns(start, n, {k: cols[k] for k in (outputs or list(cols))}), n, 0
+        parts = []
+        for a, b in plc_blocks(n):
+            cols = _plc_columns(group, base, {k: v[a:b] for k, v in inputs.items()}, b - a)
+            if cols is None:
+                break
+            parts.append({k: cols[k] for k in (outputs or list(cols))})
+            del cols
+        else:
+            return encode_columns(start, n, _joined(parts)), n, 0
     rows = _sweep_rows(analysis, group, base, options, outputs, inputs, start, settings)
     return _encode({"rows": rows}), n, sum(1 for r in rows if "error" in r["result"])
+
+
+def _joined(parts: list[dict]) -> dict:
+    """One column dict from per-block ones: numeric columns as lists of their blocks (written
+    one after the other by :func:`encode_columns`, not concatenated first)."""
+    if len(parts) == 1:
+        return parts[0]
+    out: dict = {}
+    for k, v in parts[0].items():
+        if isinstance(v, dict):
+            out[k] = {sub: [p[k][sub] for p in parts] for sub in v}
+        else:
+            out[k] = [p[k] for p in parts]
+    return out
 
 
 def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tuple[bytes, int, int]:
@@ -183,32 +215,41 @@ def store_chunk(db_path: str, job_id: str, idx: int, start: int, n: int, fn, *ar
 MAGIC = b"GRC1"
 
 
+def _column(v) -> np.ndarray | list[np.ndarray]:
+    if isinstance(v, list):  # blocks of one column (see _joined)
+        parts = [np.asarray(a) for a in v]
+        return np.concatenate(parts) if parts[0].dtype.kind in "US" else parts
+    return np.asarray(v)
+
+
 def encode_columns(start: int, n: int, cols: dict) -> bytearray:
     """``MAGIC``, header length (4 bytes LE), JSON header, then each column's raw bytes.
 
     Nested columns (dicts of arrays) are flattened to ``key.sub``; string columns (reduction)
-    are stored as uint8 codes into their categories. Each column is converted straight into
-    its place in the one output buffer (a single copy of the data).
+    are stored as uint8 codes into their categories. A column may be given as a list of
+    arrays (consecutive blocks). Each column is converted straight into its place in the one
+    output buffer (a single copy of the data).
     """
-    flat: list[tuple[str, np.ndarray]] = []
+    flat: list[tuple[str, Any]] = []
     for k, v in cols.items():
         if isinstance(v, dict):
-            flat += [(f"{k}.{sub}", np.asarray(a)) for sub, a in v.items()]
+            flat += [(f"{k}.{sub}", _column(a)) for sub, a in v.items()]
         else:
-            flat.append((k, np.asarray(v)))
+            flat.append((k, _column(v)))
     meta, arrays, offset = [], [], 0
     for key, arr in flat:
+        parts = arr if isinstance(arr, list) else [arr]
         entry: dict = {"key": key}
-        if arr.dtype.kind in "US":
-            cats, codes = np.unique(arr, return_inverse=True)
+        if parts[0].dtype.kind in "US":
+            cats, codes = np.unique(parts[0], return_inverse=True)
             entry["categories"] = cats.tolist()
-            arr, dtype = codes, np.dtype(np.uint8)
+            parts, dtype = [codes], np.dtype(np.uint8)
         else:
-            dtype = np.dtype(np.bool_) if arr.dtype.kind == "b" else np.dtype("<f8")
-        nbytes = arr.size * dtype.itemsize
+            dtype = np.dtype(np.bool_) if parts[0].dtype.kind == "b" else np.dtype("<f8")
+        nbytes = sum(p.size for p in parts) * dtype.itemsize
         entry.update(dtype=dtype.str, offset=offset, nbytes=nbytes)
         meta.append(entry)
-        arrays.append((arr.ravel(), dtype))
+        arrays.append((parts, dtype))
         offset += nbytes
     header = orjson.dumps({"start": start, "n": n, "columns": meta})
     body = 8 + len(header)
@@ -216,8 +257,11 @@ def encode_columns(start: int, n: int, cols: dict) -> bytearray:
     out[:4] = MAGIC
     out[4:8] = len(header).to_bytes(4, "little")
     out[8:body] = header
-    for entry, (arr, dtype) in zip(meta, arrays):
-        np.frombuffer(out, dtype=dtype, count=arr.size, offset=body + entry["offset"])[:] = arr
+    for entry, (parts, dtype) in zip(meta, arrays):
+        at = body + entry["offset"]
+        for p in parts:
+            np.frombuffer(out, dtype=dtype, count=p.size, offset=at)[:] = p.ravel()
+            at += p.size * dtype.itemsize
     return out
 
 
