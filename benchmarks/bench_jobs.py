@@ -9,7 +9,8 @@ times); direct and job runs alternate, so that a load from other programs on the
 both alike.
 
 - direct: the same sample points (a 1000 x 1000 grid over eccentricity and speed), the same
-  vectorised solver calls on the same chunks and the same response shaping
+  vectorised solver calls (blocks of :data:`app.jobs.work.PLC_BLOCK` designs) on the same
+  chunks and the same response shaping
   (:func:`app.service.plc_columns`), keeping the output columns the job keeps: what a script
   calling the solver itself would do, without storing anything. It runs in processes like the
   job's workers (in the local pool, timed inside, so with the workers' allocator settings,
@@ -48,9 +49,9 @@ def spec(n_side: int, chunk: int) -> dict:
 
 def direct(s: dict, part: int = 0, parts: int = 1) -> tuple[float, float, float, dict]:
     """Chunks ``part, part + parts, ..`` through the solver and the response shaping, nothing
-    stored: (start, end [s since epoch], CPU [s], {chunk index: output columns})."""
+    stored: (start, end [s since epoch], CPU [s], {chunk index: output columns per block})."""
     from app import service
-    from app.jobs import plan
+    from app.jobs import plan, work
     from solver.model import DESIGN_FIELDS, Design
 
     t0, c0 = time.time(), time.process_time()
@@ -59,13 +60,18 @@ def direct(s: dict, part: int = 0, parts: int = 1) -> tuple[float, float, float,
         if i % parts != part:
             continue
         pts = plan.sweep_points(s, start, count)
-        d = {k: pts[k] if k in pts else np.full(count, s["base"][k]) for k in DESIGN_FIELDS}
-        with np.errstate(all="ignore"):
-            m = Design(**d).to_model().broadcast()
-        cols = service.plc_columns(service._analyse_plc(m), m, d["pitch_radius"])
-        assert np.all(np.isfinite(cols["epsilon_crit"]))
-        kept[i] = {k: cols[k] for k in s["outputs"]}
-        del cols, m, d, pts
+        blocks = []
+        for a, b in work.plc_blocks(count):  # the job's solver calls
+            d = {k: pts[k][a:b] if k in pts else np.full(b - a, s["base"][k])
+                 for k in DESIGN_FIELDS}
+            with np.errstate(all="ignore"):
+                m = Design(**d).to_model().broadcast()
+            cols = service.plc_columns(service._analyse_plc(m), m, d["pitch_radius"])
+            assert np.all(np.isfinite(cols["epsilon_crit"]))
+            blocks.append({k: cols[k] for k in s["outputs"]})
+            del cols, m, d
+        kept[i] = blocks  # joined after the timing (the job writes them straight to its buffer)
+        del pts
     return t0, time.time(), time.process_time() - c0, kept
 
 
@@ -80,7 +86,8 @@ def direct_on(s: dict, workers: int) -> tuple[float, float, dict[str, np.ndarray
                                   for p in range(workers)]]
     wall = max(p[1] for p in parts) - min(p[0] for p in parts)
     kept = {i: c for p in parts for i, c in p[3].items()}
-    cols = {k: np.concatenate([kept[i][k] for i in sorted(kept)]) for k in s["outputs"]}
+    cols = {k: np.concatenate([b[k] for i in sorted(kept) for b in kept[i]])
+            for k in s["outputs"]}
     return wall, sum(p[2] for p in parts), cols
 
 
@@ -176,7 +183,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--designs", type=int, default=1_000_000, help="sweep size (a square grid)")
     ap.add_argument("--chunk", type=int, default=None,
-                    help="designs per chunk (default: the service's default for a PLC sweep)")
+                    help="designs per chunk (default: the service's default for a PLC sweep, "
+                         "CHUNK_PLC_SWEEP)")
     ap.add_argument("--repeat", type=int, default=7)
     args = ap.parse_args()
 
@@ -186,7 +194,7 @@ def main() -> None:
     from app.settings import Settings
 
     side = int(round(args.designs ** 0.5))
-    raw = spec(side, args.chunk or plan.CHUNK_PLC)
+    raw = spec(side, args.chunk or plan.CHUNK_PLC_SWEEP)
     n = side * side
     resolved = plan.resolve(SweepJobSpec.model_validate(raw), Settings())
     chunk = resolved["chunk_size"]
@@ -211,7 +219,7 @@ def main() -> None:
         for w in pools:
             wall, cpu, ref = direct_on(resolved, w)
             keep(f"direct{w}", wall, cpu)
-            db = os.path.join(tmp, f"in{w}_{i}.sqlite3")
+            db = os.path.join(tmp, f"in{w}.sqlite3")
             wall, cpu, job_id = job_in_process(raw, db, w)
             keep(f"job{w}", wall, cpu)
             if i == 0:  # the job stored what the direct calls computed, bit for bit
