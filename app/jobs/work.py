@@ -23,6 +23,7 @@ Two encodings of a chunk (see :func:`rows_of`):
 
 from __future__ import annotations
 
+import fcntl
 import gc
 import math
 import threading
@@ -188,24 +189,39 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
 
 #: Job stores a worker process keeps open (tests use a store per test).
 _STORES_OPEN = 4
-_stores: "OrderedDict[str, JobStore]" = OrderedDict()
+_stores: "OrderedDict[str, tuple[JobStore, Any]]" = OrderedDict()
 
 
-def _store(path: str) -> JobStore:
-    store = _stores.pop(path, None) or JobStore(path)
-    _stores[path] = store
+def _store(path: str) -> tuple[JobStore, Any]:
+    """The store at ``path`` and its commit lock file (``<path>-commit``)."""
+    entry = _stores.pop(path, None)
+    if entry is None:
+        entry = (JobStore(path), open(path + "-commit", "a+"))  # *.sqlite3-* is ignored
+    _stores[path] = entry
     while len(_stores) > _STORES_OPEN:
-        _stores.popitem(last=False)[1].close()
-    return store
+        store, lock = _stores.popitem(last=False)[1]
+        store.close()
+        lock.close()
+    return entry
 
 
 def store_chunk(db_path: str, job_id: str, idx: int, start: int, n: int, fn, *args
                 ) -> tuple[str | None, int, int]:
     """Run chunk function ``fn(*args)`` and commit its results to the job store at ``db_path``
     (:meth:`JobStore.finish_chunk`: nothing is written when the job is no longer running).
-    Returns (the job's status after the commit or None, count, failed)."""
+    Returns (the job's status after the commit or None, count, failed).
+
+    Workers take turns through a file lock around the commit: workers that finish together
+    (equal chunks started together) would otherwise meet on SQLite's write lock, whose busy
+    handler sleeps 1, 2, 5, 10 ms... where the lock hands over at once.
+    """
     data, count, failed = fn(*args)
-    return _store(db_path).finish_chunk(job_id, idx, start, n, data, failed), count, failed
+    store, lock = _store(db_path)
+    fcntl.flock(lock.fileno(), fcntl.LOCK_EX)
+    try:
+        return store.finish_chunk(job_id, idx, start, n, data, failed), count, failed
+    finally:
+        fcntl.flock(lock.fileno(), fcntl.LOCK_UN)
 
 
 # --------------------------------------------------------------------------------------------
