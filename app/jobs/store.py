@@ -1,11 +1,15 @@
 """The job store: SQLite (stdlib sqlite3) in WAL mode at ``settings.db_path``.
 
 Two tables: ``jobs`` (spec, status, progress, owner, times) and ``chunks`` (one row per finished
-chunk: its results as JSON bytes). A chunk's results and the job's progress are written in one
-transaction (:meth:`JobStore.finish_chunk`), so after a crash (kill -9) the store holds exactly
-the chunks that finished, and a resumed job runs only the missing ones: no item is lost or
-duplicated. ``synchronous=NORMAL`` in WAL mode keeps every committed transaction across a
-crash of the process (only an OS crash or power loss can drop the last ones).
+chunk: its results as JSON or binary columns). A chunk's results and the job's progress are
+written in one transaction (:meth:`JobStore.finish_chunk`, called by the local worker that ran
+the chunk, or by the runner for a Dask worker), so after a crash (kill -9 of the server or of a
+worker, even in the middle of a commit, whose uncommitted WAL frames SQLite then ignores) the
+store holds exactly the chunks that finished, and a resumed job runs only the missing ones: no
+item is lost or duplicated. ``synchronous=NORMAL`` in WAL mode keeps every committed
+transaction across a crash of the process: a commit is in the WAL file, in the OS's page cache,
+before it returns (only an OS crash or power loss can drop the last ones; the database stays
+consistent even then). The fsync happens at checkpoints, not at every chunk.
 
 New stores use 64 KiB pages: a chunk's results are one large BLOB, and committing one of
 10^5 PLC designs (1.7 MB) as 27 WAL frames instead of 415 halves the commit's cost.
