@@ -174,19 +174,26 @@ class SeriesData:
 
 def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
                 stiffness: str = "impact", periods: int = 4, transient_periods: int = 0,
-                points: int = 1500, state: dict | None = None) -> SeriesData:
+                points: int = 1500, state: dict | None = None,
+                wall_seconds: float = 60.0) -> SeriesData:
     """Simulate the pump (solver.simulate) for the time-series plot.
 
     ``initial="orbit"``: start on the P(m,1,0) orbit(s) (``phase`` "in", "out", or None for both
     that exist: the stable one in grey, the other in black, as in the paper's Figure 5; when
     none exists, the run from the PLC state, labelled so);
     ``"plc"``: the silent steady state; ``"state"``: ``state`` = {"phi", "psi", "z", "tau"}.
+    ``wall_seconds`` bounds all runs of the figure together (each run gets what is left);
+    beyond it :class:`solver.simulate.WallClockExceeded` is raised.
     """
+    import time
+
     from solver.errors import DomainError
     from solver.orbits import pm10_initial_state, pm10_orbits
+    from solver.simulate import WallClockExceeded
     from solver.simulate import simulate as _simulate
 
     notes = []
+    deadline = time.monotonic() + wall_seconds
 
     def simulate(model, initial, tau0=0.0, **kw):
         # the impacting model starts inside the freeplay band |Phi| <= beta
@@ -194,8 +201,13 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
                 and abs(initial["phi"]) > float(model.beta):
             initial = {**initial, "phi": float(np.clip(initial["phi"], -model.beta, model.beta))}
             notes.append("initial Phi clipped to the band")
+        left = deadline - time.monotonic()
+        if left <= 0:
+            raise WallClockExceeded(wall_seconds, tau0)
         try:
-            return _simulate(model, initial=initial, tau0=tau0, **kw)
+            return _simulate(model, initial=initial, tau0=tau0, wall_seconds=left, **kw)
+        except WallClockExceeded as exc:
+            raise WallClockExceeded(wall_seconds, exc.reached) from exc
         except DomainError as exc:
             # a mesh this stiff has more contact cycles than the finite model may integrate
             # (its cap): it is then the impacting limit kappa -> infinity, drawn instead
@@ -257,12 +269,14 @@ class BasinData:
     beta: float
 
 
-def basin_data(model, n_phi=24, n_psi=24, periods=20, transient_periods=200) -> BasinData:
-    """Basins of attraction of the impacting model from solver.simulate.basins."""
+def basin_data(model, n_phi=24, n_psi=24, periods=20, transient_periods=200,
+               wall_seconds: float = 600.0) -> BasinData:
+    """Basins of attraction of the impacting model from solver.simulate.basins (beyond
+    ``wall_seconds`` :class:`solver.simulate.WallClockExceeded` is raised)."""
     from solver.simulate import basins
 
     b = basins(model, n_phi=n_phi, n_psi=n_psi, periods=periods,
-               transient_periods=transient_periods)
+               transient_periods=transient_periods, wall_seconds=wall_seconds)
     return BasinData(np.asarray(b.phi), np.asarray(b.psi), np.asarray(b.types).astype(str),
                      dict(b.counts), float(b.basin_stability), float(model.beta))
 
@@ -513,11 +527,17 @@ def render(rendered: Rendered, fmt: str = "png") -> tuple[bytes, list[tuple[floa
     """Image bytes (png or svg) and the pump point fractions (see :func:`point_fractions`).
 
     The layout is fixed first (draw), the point located, then the same figure saved without
-    re-layout, so the reported position is where the marker is in the image."""
+    re-layout, so the reported position is where the marker is in the image. A PNG is that
+    drawn canvas itself, encoded once (a second draw by savefig cost a third of a figure's time);
+    an SVG is drawn again by the SVG backend."""
     pts = point_fractions(rendered)
     fig = rendered.figure
     fig.set_layout_engine("none")
     buf = io.BytesIO()
-    fig.savefig(buf, format=fmt, dpi=fig.dpi, metadata={"Software": None} if fmt == "png" else
-                {"Date": None})
+    if fmt == "png":
+        from PIL import Image
+
+        Image.fromarray(np.asarray(fig.canvas.buffer_rgba())).save(buf, format="png")
+    else:
+        fig.savefig(buf, format=fmt, dpi=fig.dpi, metadata={"Date": None})
     return buf.getvalue(), pts

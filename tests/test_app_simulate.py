@@ -62,3 +62,55 @@ def test_simulate_domain_error_is_422(client):
                                           "initial": {"phi": 1.0, "psi": 0.0}})
     assert r.status_code == 422
     assert "initial.phi" in r.text
+
+
+def test_simulate_past_the_request_budget_is_a_422_naming_periods(client, monkeypatch):
+    """A schema-valid run that needs longer than the compute budget of one request answers a
+    422 naming `periods`, its value and the budget, soon after the budget (never a hang); the
+    full default budget is that of REQUEST_WALL_SECONDS, a job item's the longer
+    JOB_WALL_SECONDS."""
+    import time
+
+    from app.routes import simulate as route
+
+    assert route.REQUEST_WALL_SECONDS <= 5.0 < route.JOB_WALL_SECONDS
+    monkeypatch.setattr(route, "REQUEST_WALL_SECONDS", 0.2)
+    # 10^5 revolutions of the finite model: about a second of work, five budgets
+    body = {"model": _model(), "periods": 100_000, "points": 100}
+    start = time.monotonic()
+    r = client.post("/v1/simulate", json=body)
+    assert time.monotonic() - start < 3.0
+    assert r.status_code == 422, r.text
+    (d,) = r.json()["detail"]
+    assert (d["type"], d["field"], d["value"]) == ("domain_error", "periods", 100_000)
+    assert "0.2 s compute budget" in d["rule"] and "POST /v1/jobs" in d["rule"]
+
+
+def test_simulate_of_an_overdamped_finite_model_ends_within_the_budget(client, monkeypatch):
+    """delta at its schema maximum (1e6) once kept the finite model at tau = 0 until the
+    client's timeout; the budget answers it with a 422 naming periods instead."""
+    import time
+
+    from app.routes import simulate as route
+
+    monkeypatch.setattr(route, "REQUEST_WALL_SECONDS", 0.3)
+    start = time.monotonic()
+    r = client.post("/v1/simulate", json={"model": _model(delta=1e6, beta=1e-4, epsilon=2e-5)})
+    assert time.monotonic() - start < 3.0
+    assert r.status_code in (200, 422), r.text
+    if r.status_code == 422:
+        assert r.json()["detail"][0]["field"] == "periods"
+
+
+def test_simulate_schema_states_the_caps(client):
+    """The served schema carries the real caps of a run: maxima and the cross-field rules."""
+    from solver.simulate import CAPS
+
+    props = client.get("/openapi.json").json()["components"]["schemas"]["SimulateRequest"][
+        "properties"]
+    assert props["periods"]["maximum"] == props["transient_periods"]["maximum"] == \
+        CAPS["revolutions"]
+    assert props["points"]["maximum"] == CAPS["points"]
+    assert "periods + transient_periods at most 100000" in props["periods"]["description"]
+    assert "compute budget" in client.get("/openapi.json").json()["paths"]["/v1/simulate"][
+        "post"]["description"]

@@ -231,3 +231,52 @@ def test_plot_routes_are_documented_as_images(client_module):
         assert "X-Pump-Point" in op["responses"]["200"]["headers"]
         assert {"422", "413"} <= set(op["responses"])
         assert any(p["name"] == "format" for p in op["parameters"])
+
+
+def test_simulating_plots_past_the_request_budget_are_a_422_naming_the_size(client_module,
+                                                                           monkeypatch):
+    """The time-series and basin figures share the compute budget of one request: past it
+    they answer a 422 naming the field that sizes the work (periods, n_phi), soon after the
+    budget, never a hang."""
+    import time
+
+    from app.routes import simulate as route
+
+    monkeypatch.setattr(route, "REQUEST_WALL_SECONDS", 0.05)
+    stiff = {**MODEL, "kappa": 1e9}  # ~5000 mesh cycles per revolution: seconds of work
+    cases = [("/v1/plots/time-series", {"model": stiff, "stiffness": "finite", "initial": "plc",
+                                        "periods": 200, "transient_periods": 2000}, "periods",
+              200),
+             ("/v1/plots/basins", {"model": {**MODEL, "epsilon": 1.0}, "n_phi": 12, "n_psi": 12,
+                                   "periods": 20, "transient_periods": 60}, "n_phi", 12)]
+    for path, body, field, value in cases:
+        start = time.monotonic()
+        r = client_module.post(path, json=body)
+        assert time.monotonic() - start < 3.0, path
+        assert r.status_code == 422, (path, r.text)
+        (d,) = r.json()["detail"]
+        assert (d["type"], d["field"], d["value"]) == ("domain_error", field, value)
+        assert "compute budget" in d["rule"] and "POST /v1/jobs" in d["rule"]
+
+
+def test_series_data_is_bounded_by_its_budget():
+    """The runs of a figure are bounded by one wall-clock budget (from the silent state, a
+    stiff finite mesh stays in contact: ~10^7 contact cycles, seconds of work)."""
+    from solver.simulate import WallClockExceeded
+
+    with pytest.raises(WallClockExceeded):
+        plots.series_data(Model(**{**MODEL, "kappa": 1e9}), "plc", m=1, stiffness="finite",
+                          periods=200,
+                          transient_periods=2000, wall_seconds=0.05)
+
+
+def test_png_is_the_drawn_canvas_pixel_for_pixel():
+    """render() encodes the canvas it drew (one draw); savefig would give the same pixels."""
+    data = plots.existence_data(Model(**MODEL), (1, 2), None, None, 12)
+    body, pts = plots.render(plots.existence_figure(data, 400), "png")
+    again = plots.existence_figure(data, 400)
+    assert plots.point_fractions(again) == pts
+    again.figure.set_layout_engine("none")
+    buf = io.BytesIO()
+    again.figure.savefig(buf, format="png", dpi=again.figure.dpi)
+    assert np.array_equal(_png(body), _png(buf.getvalue()))

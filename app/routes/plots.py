@@ -7,6 +7,9 @@ top-left corner (one pair per panel, separated by ``;``), so that a client can a
 
 Data come from the solver through :mod:`app.plots` (one solver call per figure); drawing is
 serialised by one lock because matplotlib's text and font caches are shared by all figures.
+The simulating figures (time series, basins) share the compute budget of POST /v1/simulate
+(``REQUEST_WALL_SECONDS``): a figure that needs longer is a 422 naming the field that sizes the
+work, never a hang.
 """
 
 from __future__ import annotations
@@ -18,10 +21,14 @@ import numpy as np
 from fastapi import APIRouter, Header, Query, Response
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
 
+from solver.simulate import WallClockExceeded
+
 from .. import plots
 from ..jsonio import JSONRoute
 from ..schemas import (ERROR_RESPONSES, EXAMPLE_MODEL, STRICT, JSONInt, PumpRequest,
                        _integral_float, to_solver_model)
+from . import simulate as _simulate_route
+from .simulate import budget_error
 
 router = APIRouter(prefix="/v1/plots", tags=["plots"], route_class=JSONRoute,
                    responses=ERROR_RESPONSES)
@@ -192,11 +199,20 @@ class SeriesPlotRequest(PumpRequest):
 def plot_time_series(req: SeriesPlotRequest, format: FormatQuery = None,
                      accept: AcceptHeader = None) -> Response:
     """Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
-    boundaries +-beta, each run labelled with the attractor it settled on."""
+    boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
+    compute budget of one request (that of POST /v1/simulate): a figure that needs longer is a
+    422 naming `periods`."""
     m = to_solver_model(req)
     state = (req.state or StateIn(phi=0.0, psi=0.0)).model_dump()
-    data = plots.series_data(m, req.initial, req.m, req.phase, req.stiffness, req.periods,
-                             req.transient_periods, req.points, state)
+    try:
+        data = plots.series_data(m, req.initial, req.m, req.phase, req.stiffness, req.periods,
+                                 req.transient_periods, req.points, state,
+                                 wall_seconds=_simulate_route.REQUEST_WALL_SECONDS)
+    except WallClockExceeded as exc:
+        raise budget_error(exc, ("periods",), req.periods,
+                           f"this figure of {req.periods + req.transient_periods} revolutions "
+                           "per run", "fewer periods + transient_periods",
+                           "a simulate job") from exc
     return _draw(plots.series_figure, data, req.width, choose_format(format, accept))
 
 
@@ -229,9 +245,18 @@ class BasinPlotRequest(PumpRequest):
 def plot_basins(req: BasinPlotRequest, format: FormatQuery = None,
                 accept: AcceptHeader = None) -> Response:
     """Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts."""
+    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
+    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
+    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs)."""
     m = to_solver_model(req)
-    data = plots.basin_data(m, req.n_phi, req.n_psi, req.periods, req.transient_periods)
+    try:
+        data = plots.basin_data(m, req.n_phi, req.n_psi, req.periods, req.transient_periods,
+                                wall_seconds=_simulate_route.REQUEST_WALL_SECONDS)
+    except WallClockExceeded as exc:
+        raise budget_error(exc, ("n_phi",), req.n_phi,
+                           f"this map of {req.n_phi} x {req.n_psi} starts and "
+                           f"{req.periods + req.transient_periods} revolutions",
+                           "fewer starts (n_phi x n_psi) or revolutions", "a basins job") from exc
     return _draw(plots.basin_figure, data, req.width, choose_format(format, accept))
 
 

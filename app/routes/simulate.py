@@ -1,7 +1,11 @@
 """POST /v1/simulate: time simulation of one pump (thin over solver.simulate.simulate).
 
 Sync on purpose: a run takes milliseconds to seconds of GIL-bound numpy and plain Python, so
-FastAPI runs it in its thread pool; the solver's wall-clock guard bounds it.
+FastAPI runs it in its thread pool. Every path is bounded in time: the schema caps the sizes
+(revolutions, samples), the solver refuses more than its mesh-cycle cap, and its wall-clock guard
+stops a run past the budget (:data:`REQUEST_WALL_SECONDS` for one HTTP request, including the
+simulating plots; :data:`JOB_WALL_SECONDS` for one item of a job). A run past its budget is a
+422 naming ``periods``, the value and the budget, never a hang.
 """
 
 from __future__ import annotations
@@ -11,8 +15,9 @@ from typing import Annotated, Any, Literal
 from fastapi import APIRouter
 from pydantic import BaseModel, BeforeValidator, Field
 
-from solver.simulate import CAPS, simulate
+from solver.simulate import CAPS, WallClockExceeded, simulate
 
+from ..errors import RequestDomainError
 from ..jsonio import JSONRoute
 from ..schemas import (ERROR_RESPONSES, STRICT, ModelOut, PumpRequest, Reduction, finite_or_none,
                        model_out, to_solver_model)
@@ -24,8 +29,11 @@ router = APIRouter(prefix="/v1", tags=["simulate"], route_class=JSONRoute,
 JSONInt = Annotated[int, BeforeValidator(
     lambda v: int(v) if isinstance(v, float) and v.is_integer() else v)]
 
-#: wall-clock budget of one request [s]
-WALL_SECONDS = 30.0
+#: wall-clock budget of the computation of one HTTP request [s]: well inside common client
+#: timeouts (10 s), so that no request holds a worker thread for long
+REQUEST_WALL_SECONDS = 5.0
+#: wall-clock budget of one simulate item of a job (POST /v1/jobs, analysis simulate) [s]
+JOB_WALL_SECONDS = 30.0
 #: impacts listed in a response (the last ones of the window)
 MAX_LISTED_IMPACTS = 10_000
 
@@ -72,10 +80,15 @@ class SimulateRequest(PumpRequest):
         "`plc` (the exact silent steady state; its rigid limit for `impact`), an explicit "
         "state {phi, psi, z}, or a rattle orbit {orbit, m, phase | index} (its state carried "
         "along the exact flight to an integer time).", "plc", default="plc")
-    periods: JSONInt = _f("Revolutions in the statistics window [rev].", 100, default=100, ge=1,
-                          le=CAPS["revolutions"])
-    transient_periods: JSONInt = _f("Revolutions discarded before the window [rev].", 0, default=0,
-                                    ge=0, le=CAPS["revolutions"])
+    periods: JSONInt = _f(
+        "Revolutions in the statistics window [rev]; periods + transient_periods at most "
+        f"{CAPS['revolutions']}, and for the finite model (periods + transient_periods) x mesh "
+        f"cycles per revolution at most {CAPS['contact_cycles']:.0e}. One request computes for "
+        f"at most {REQUEST_WALL_SECONDS:g} s (a 422 naming periods beyond; longer runs: a "
+        "simulate job, POST /v1/jobs).", 100, default=100, ge=1, le=CAPS["revolutions"])
+    transient_periods: JSONInt = _f(
+        "Revolutions discarded before the window [rev]; counts towards the caps of `periods`.",
+        0, default=0, ge=0, le=CAPS["revolutions"])
     points: JSONInt = _f("Samples of the returned series over the window [-].", 500, default=500,
                          ge=2, le=CAPS["points"])
     restitution: float = _f("Impact restitution r in (0, 1] (impacting model) [-].", 1.0,
@@ -134,12 +147,18 @@ def _floats(a) -> list:
     return [finite_or_none(x) for x in a]
 
 
-@router.post("/simulate", response_model=SimulateResponse, operation_id="simulate",
-             summary="Time simulation: attractor and motion of one pump")
-def simulate_route(req: SimulateRequest) -> dict:
-    """Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then
-    the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact
-    statistics and a `series` of `points` samples over the window."""
+def budget_error(exc: WallClockExceeded, loc: tuple, value, work: str, smaller: str,
+                 job: str) -> RequestDomainError:
+    """A run stopped by its wall-clock guard, as a 422 naming the field that sizes the work."""
+    return RequestDomainError(
+        loc, value, f"{work} needs more than the {exc.seconds:g} s compute budget of one request "
+                    f"(stopped at tau = {exc.reached:.6g} rev); ask for {smaller}, or submit it "
+                    f"as {job} (POST /v1/jobs)")
+
+
+def simulate_route(req: SimulateRequest, wall_seconds: float = JOB_WALL_SECONDS) -> dict:
+    """Run one simulation and shape the response; the jobs' simulate analysis calls this with
+    the job budget, POST /v1/simulate with :data:`REQUEST_WALL_SECONDS`."""
     m = to_solver_model(req)
     if isinstance(req.initial, str):
         initial = req.initial
@@ -149,9 +168,15 @@ def simulate_route(req: SimulateRequest) -> dict:
                    else {"orbit": o.orbit, "index": o.index})
     else:
         initial = req.initial.model_dump()
-    res = simulate(m, req.stiffness, initial, periods=req.periods,
-                   transient_periods=req.transient_periods, points=req.points,
-                   restitution=req.restitution, wall_seconds=WALL_SECONDS)
+    try:
+        res = simulate(m, req.stiffness, initial, periods=req.periods,
+                       transient_periods=req.transient_periods, points=req.points,
+                       restitution=req.restitution, wall_seconds=wall_seconds)
+    except WallClockExceeded as exc:
+        raise budget_error(exc, ("periods",), req.periods,
+                           f"this run of {req.periods + req.transient_periods} revolutions",
+                           "fewer periods + transient_periods",
+                           "a simulate job") from exc
     a = res.attractor
     att = {k: getattr(a, k) for k in AttractorOut.model_fields}
     for k in ("impacts_per_revolution", "max_impact_velocity", "rms_impact_velocity",
@@ -168,3 +193,17 @@ def simulate_route(req: SimulateRequest) -> dict:
         "series": {"tau": _floats(s.tau), "phi": _floats(s.phi), "psi": _floats(s.psi),
                    "z": _floats(s.z), "regime": [int(x) for x in s.regime]},
     }
+
+
+@router.post("/simulate", response_model=SimulateResponse, operation_id="simulate",
+             summary="Time simulation: attractor and motion of one pump",
+             description="Exact event-driven simulation (finite-stiffness or impacting model) "
+                         "from `initial`, then the attractor after `transient_periods`: `PLC`, "
+                         "`P(m,n+,n-)` or `other`, with impact statistics and a `series` of "
+                         "`points` samples over the window. The computation of one request has a "
+                         f"compute budget (wall clock) of {REQUEST_WALL_SECONDS:g} s: a run "
+                         "that needs longer is a 422 naming `periods` (longer runs belong in a "
+                         "simulate job, POST /v1/jobs).")
+def simulate_endpoint(req: SimulateRequest) -> dict:
+    """POST /v1/simulate: :func:`simulate_route` within the budget of one request."""
+    return simulate_route(req, REQUEST_WALL_SECONDS)
