@@ -453,6 +453,10 @@ def sweep_data(points: np.ndarray, x_label: str, y_label: str, z_label: str, log
                      log_y, log_z, (), point, title)
 
 
+#: Sweep points beyond which the cells or markers are drawn as one embedded image in an SVG.
+RASTER_ABOVE = 2000
+
+
 def sweep_figure(data: SweepData, width_px: int = 800) -> Rendered:
     """Heat map of a sweep with a colour bar, optional contour lines and a marked point."""
     from matplotlib.colors import LogNorm, Normalize
@@ -469,12 +473,16 @@ def sweep_figure(data: SweepData, width_px: int = 800) -> Rendered:
             lo, hi = (lo / 2, hi * 2) if data.log_z else (lo - 0.5 * abs(lo) - 1e-300,
                                                           hi + 0.5 * abs(hi) + 1e-300)
         norm = LogNorm(lo, hi) if data.log_z else Normalize(lo, hi)
+    # in an SVG, thousands of cells or markers as vector paths took seconds and tens of MB:
+    # beyond RASTER_ABOVE they are embedded as one image (a PNG is pixels anyway)
+    raster = int(np.size(z)) > RASTER_ABOVE
     if data.grid:
-        mesh = ax.pcolormesh(data.x, data.y, z, shading="nearest", cmap="viridis", norm=norm)
+        mesh = ax.pcolormesh(data.x, data.y, z, shading="nearest", cmap="viridis", norm=norm,
+                             rasterized=raster)
     else:
         mesh = ax.scatter(np.asarray(data.x)[~np.ma.getmaskarray(z)],
                           np.asarray(data.y)[~np.ma.getmaskarray(z)], c=z.compressed(), s=60,
-                          cmap="viridis", norm=norm, edgecolors="none")
+                          cmap="viridis", norm=norm, edgecolors="none", rasterized=raster)
     fig.colorbar(mesh, ax=ax, label=data.z_label)
     handles = []
     if data.grid and data.contours and z.count() > 3 and len(data.x) > 1 and len(data.y) > 1:

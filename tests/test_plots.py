@@ -280,3 +280,20 @@ def test_png_is_the_drawn_canvas_pixel_for_pixel():
     buf = io.BytesIO()
     again.figure.savefig(buf, format="png", dpi=again.figure.dpi)
     assert np.array_equal(_png(body), _png(buf.getvalue()))
+
+
+def test_large_sweeps_are_one_embedded_image_in_svg():
+    """A sweep at its size cap (10^5 points) drew 10^5 vector cells into a 20 MB SVG in over
+    10 s; beyond RASTER_ABOVE points the cells (or markers) are one embedded image, small
+    sweeps stay vector."""
+    g = 320
+    xs, ys = np.meshgrid(np.arange(1.0, g + 1), np.arange(1.0, g + 1))
+    pts = np.column_stack([xs.ravel(), ys.ravel(), np.sin(xs.ravel() / 9) + ys.ravel() / g])
+    big = plots.sweep_data(pts, "x", "y", "z", contours=(0.5,))
+    small = plots.sweep_data(pts[:12], "x", "y", "z")
+    assert big.grid and big.z.size > plots.RASTER_ABOVE >= small.z.size
+    for data, raster in ((big, True), (small, False)):
+        fig = plots.sweep_figure(data, 400).figure
+        assert fig.axes[0].collections[0].get_rasterized() is raster
+    body, _ = plots.render(plots.sweep_figure(big, 2400), "svg")
+    assert body.startswith(b"<?xml") and b"<image" in body and len(body) < 4_000_000
