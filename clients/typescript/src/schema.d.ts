@@ -172,7 +172,9 @@ export interface paths {
         /**
          * Time series of Phi with +-beta (Figure 5)
          * @description Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
-         *     boundaries +-beta, each run labelled with the attractor it settled on.
+         *     boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
+         *     compute budget of one request (that of POST /v1/simulate): a figure that needs longer is a
+         *     422 naming `periods`.
          */
         post: operations["plotTimeSeries"];
         delete?: never;
@@ -193,7 +195,9 @@ export interface paths {
         /**
          * Basins of attraction
          * @description Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-         *     on, from solver.simulate.basins, one colour per attractor with its count of starts.
+         *     on, from solver.simulate.basins, one colour per attractor with its count of starts. The
+         *     map has the compute budget of one request (that of POST /v1/simulate): a map that needs
+         *     longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
          */
         post: operations["plotBasins"];
         delete?: never;
@@ -234,9 +238,7 @@ export interface paths {
         put?: never;
         /**
          * Time simulation: attractor and motion of one pump
-         * @description Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then
-         *     the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact
-         *     statistics and a `series` of `points` samples over the window.
+         * @description Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a `series` of `points` samples over the window. The computation of one request has a compute budget (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a simulate job, POST /v1/jobs).
          */
         post: operations["simulate"];
         delete?: never;
@@ -2071,13 +2073,13 @@ export interface components {
             initial?: "plc" | components["schemas"]["InitialState"] | components["schemas"]["OrbitStart"];
             /**
              * Periods
-             * @description Revolutions in the statistics window [rev].
+             * @description Revolutions in the statistics window [rev]; periods + transient_periods at most 100000, and for the finite model (periods + transient_periods) x mesh cycles per revolution at most 5e+07. One request computes for at most 5 s (a 422 naming periods beyond; longer runs: a simulate job, POST /v1/jobs).
              * @default 100
              */
             periods?: number;
             /**
              * Transient Periods
-             * @description Revolutions discarded before the window [rev].
+             * @description Revolutions discarded before the window [rev]; counts towards the caps of `periods`.
              * @default 0
              */
             transient_periods?: number;

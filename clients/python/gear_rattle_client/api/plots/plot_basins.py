@@ -115,7 +115,9 @@ def sync_detailed(
     """ Basins of attraction
 
      Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts.
+    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
+    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
+    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
 
     Args:
         format_ (Union[None, PlotBasinsFormatType0, Unset]): Image format; overrides the Accept
@@ -160,7 +162,9 @@ def sync(
     """ Basins of attraction
 
      Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts.
+    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
+    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
+    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
 
     Args:
         format_ (Union[None, PlotBasinsFormatType0, Unset]): Image format; overrides the Accept
@@ -200,7 +204,9 @@ async def asyncio_detailed(
     """ Basins of attraction
 
      Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts.
+    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
+    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
+    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
 
     Args:
         format_ (Union[None, PlotBasinsFormatType0, Unset]): Image format; overrides the Accept
@@ -245,7 +251,9 @@ async def asyncio(
     """ Basins of attraction
 
      Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts.
+    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
+    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
+    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
 
     Args:
         format_ (Union[None, PlotBasinsFormatType0, Unset]): Image format; overrides the Accept

@@ -115,7 +115,9 @@ def sync_detailed(
     """ Time series of Phi with +-beta (Figure 5)
 
      Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
-    boundaries +-beta, each run labelled with the attractor it settled on.
+    boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
+    compute budget of one request (that of POST /v1/simulate): a figure that needs longer is a
+    422 naming `periods`.
 
     Args:
         format_ (Union[None, PlotTimeSeriesFormatType0, Unset]): Image format; overrides the
@@ -157,7 +159,9 @@ def sync(
     """ Time series of Phi with +-beta (Figure 5)
 
      Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
-    boundaries +-beta, each run labelled with the attractor it settled on.
+    boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
+    compute budget of one request (that of POST /v1/simulate): a figure that needs longer is a
+    422 naming `periods`.
 
     Args:
         format_ (Union[None, PlotTimeSeriesFormatType0, Unset]): Image format; overrides the
@@ -194,7 +198,9 @@ async def asyncio_detailed(
     """ Time series of Phi with +-beta (Figure 5)
 
      Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
-    boundaries +-beta, each run labelled with the attractor it settled on.
+    boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
+    compute budget of one request (that of POST /v1/simulate): a figure that needs longer is a
+    422 naming `periods`.
 
     Args:
         format_ (Union[None, PlotTimeSeriesFormatType0, Unset]): Image format; overrides the
@@ -236,7 +242,9 @@ async def asyncio(
     """ Time series of Phi with +-beta (Figure 5)
 
      Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
-    boundaries +-beta, each run labelled with the attractor it settled on.
+    boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
+    compute budget of one request (that of POST /v1/simulate): a figure that needs longer is a
+    422 naming `periods`.
 
     Args:
         format_ (Union[None, PlotTimeSeriesFormatType0, Unset]): Image format; overrides the

@@ -87,9 +87,11 @@ def sync_detailed(
 ) -> Response[Union[ErrorResponse, SimulateResponse]]:
     """ Time simulation: attractor and motion of one pump
 
-     Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then
-    the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact
-    statistics and a `series` of `points` samples over the window.
+     Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
+    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
+    `series` of `points` samples over the window. The computation of one request has a compute budget
+    (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
+    simulate job, POST /v1/jobs).
 
     Args:
         body (Any): One pump, one initial state: simulate and classify where the motion ends up.
@@ -122,9 +124,11 @@ def sync(
 ) -> Optional[Union[ErrorResponse, SimulateResponse]]:
     """ Time simulation: attractor and motion of one pump
 
-     Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then
-    the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact
-    statistics and a `series` of `points` samples over the window.
+     Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
+    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
+    `series` of `points` samples over the window. The computation of one request has a compute budget
+    (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
+    simulate job, POST /v1/jobs).
 
     Args:
         body (Any): One pump, one initial state: simulate and classify where the motion ends up.
@@ -152,9 +156,11 @@ async def asyncio_detailed(
 ) -> Response[Union[ErrorResponse, SimulateResponse]]:
     """ Time simulation: attractor and motion of one pump
 
-     Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then
-    the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact
-    statistics and a `series` of `points` samples over the window.
+     Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
+    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
+    `series` of `points` samples over the window. The computation of one request has a compute budget
+    (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
+    simulate job, POST /v1/jobs).
 
     Args:
         body (Any): One pump, one initial state: simulate and classify where the motion ends up.
@@ -187,9 +193,11 @@ async def asyncio(
 ) -> Optional[Union[ErrorResponse, SimulateResponse]]:
     """ Time simulation: attractor and motion of one pump
 
-     Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then
-    the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact
-    statistics and a `series` of `points` samples over the window.
+     Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
+    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
+    `series` of `points` samples over the window. The computation of one request has a compute budget
+    (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
+    simulate job, POST /v1/jobs).
 
     Args:
         body (Any): One pump, one initial state: simulate and classify where the motion ends up.
