@@ -277,9 +277,8 @@ def _safe_step(g, d, m):
 #: iterations (safe steps or events) of all active starts per compiled call; the wall clock is
 #: checked between calls (about 0.1 s of work each)
 ITERATIONS_PER_CALL = 1 << 21
-#: longer calls for the prange kernel (set in integrate_impact): its threads meet at the end of
-#: every call, and on a shared machine a descheduled thread makes the other wait there
-CALL_SCALE: dict = {}
+#: calls of the prange kernel are this much longer: its threads meet at the end of every call,
+#: and on a shared machine a descheduled thread makes the others wait there
 PARALLEL_CALL_SCALE = 8
 #: events recorded per compiled call (single start)
 EVENT_CHUNK = 1 << 16
@@ -372,9 +371,8 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
     with _PRANGE_LOCK if parallel else contextlib.nullcontext():
         if parallel:
             numba.set_num_threads(min(int(threads), numba.config.NUMBA_NUM_THREADS))
-            CALL_SCALE.setdefault(kernel, PARALLEL_CALL_SCALE)
-        _drive(kernel, order, clock, wall_seconds, P, C, F, I, ring_t, ring_face, ring_v,
-               events, max_events)
+        _drive(kernel, PARALLEL_CALL_SCALE if parallel else 1, order, clock, wall_seconds, P, C,
+               F, I, ring_t, ring_face, ring_v, events, max_events)
     mode = I[:, nb.MODE].copy()
     t_org, end_time = F[:, nb.T_ORG], F[:, nb.END]
     base, cu, v_o, cz = F[:, nb.BASE], F[:, nb.CU], F[:, nb.V], F[:, nb.CZ]
@@ -388,7 +386,7 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
                      I[:, nb.SETTLED].copy())
 
 
-def _drive(kernel, order, clock, wall_seconds, P, C, F, I, ring_t, ring_face, ring_v, events,
+def _drive(kernel, scale, order, clock, wall_seconds, P, C, F, I, ring_t, ring_face, ring_v, events,
            max_events):
     """Call the compiled loop until no start is active, checking the wall clock in between."""
     from . import _nb_impact as nb
@@ -401,7 +399,7 @@ def _drive(kernel, order, clock, wall_seconds, P, C, F, I, ring_t, ring_face, ri
             break
         if time.monotonic() - clock > wall_seconds:
             raise WallClockExceeded(wall_seconds, float(np.min(F[idx, nb.T_ORG])))
-        budget = max(64, ITERATIONS_PER_CALL * CALL_SCALE.get(kernel, 1) // idx.size)
+        budget = max(64, ITERATIONS_PER_CALL * scale // idx.size)
         if events is not None:
             ev_buf = np.empty((max(1, min(EVENT_CHUNK, max_events + 1 - len(events))), 5))
             ev_n[0] = 0
