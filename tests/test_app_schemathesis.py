@@ -1,39 +1,149 @@
 """Property-based conformance of the ASGI app to its own OpenAPI spec (schemathesis, v4 API).
 
-Every default check runs on every operation: no 5xx, status codes, content types and bodies
-conform to the documented schema, schema-invalid requests are rejected, schema-valid ones
-accepted. "Schema-valid ones accepted" is waived only where the contract (api.md) itself says a
-schema-valid request is refused and JSON Schema cannot state the rule:
+Every operation is covered, and every default check runs on it: no 5xx, status codes, content
+types and bodies conform to the documented schema, schema-invalid requests are rejected,
+schema-valid ones accepted. Each operation gets schemathesis' explicit phase (its documented
+examples plus the coverage cases: every boundary value of every field, and values just outside
+it or of the wrong type) and generated cases. "Schema-valid ones accepted" is waived only where
+the contract (api.md) itself says a schema-valid request is refused and JSON Schema cannot state
+the rule:
 
 - a 422 whose every entry is a ``domain_error`` (a valid request outside the model's domain,
-  e.g. a cross-field rule such as periods + transient_periods, or no orbit to start from);
+  e.g. a cross-field rule such as periods + transient_periods, no orbit to start from, or a
+  run past the compute budget of one request);
 - a 413 from a size limit the deployment configures (items per job);
 - a columnar batch whose columns have unequal lengths (tested in test_app_batch.py).
 
-Runs are derandomised (the same cases every run) and bounded in time: the fast operations get
-40 generated examples; rattle, report and optimisation (0.1-5 s a call) 3. Simulation, plots
-and jobs are left out here: their schemas admit requests of minutes each (10^5 periods, large
-basin maps), and even their documented examples took over 10 minutes in this file, beyond the
-CI budget. Their bad-input handling is tested in test_app_simulate.py, test_plots.py and
-test_jobs.py; bounding their work in the schema is the open item.
+Runs are derandomised (the same cases every run) and bounded in time (about 2 minutes on two
+cores): the fast operations get 40 generated examples; rattle, report and optimisation (0.1-5 s
+a call) 3; simulation, plots and jobs 5 each beside their explicit cases. The schemas of the
+last three admit requests that legitimately compute for seconds (10^5 periods, 2400 px
+figures, 40000-start basin jobs), so this file bounds their work in two documented ways:
+
+- ``_scale_work`` scales the work-size fields of a request down before it is sent (the
+  ``SCALED`` table: revolutions, samples, grid sizes, image width, sweep points, job items):
+  only a value inside its schema range is changed, and only to a smaller value inside that range,
+  so a schema-valid request stays valid and an invalid one stays invalid for the same reason.
+  The full-size requests are timed and checked in test_app_simulate.py and test_plots.py;
+- the app under test has a compute budget of ``BUDGET_SECONDS`` per request instead of 5 s
+  (``REQUEST_WALL_SECONDS``), and its job store is a temporary SQLite file with one worker,
+  one running job and small job limits (413 beyond them). These settings leave the served spec
+  unchanged: it is the one of the default Settings (checked below), as committed in
+  openapi/openapi.json.
+
+A job accepted here is then looked up, its results read and cancelled, and each of those
+responses is checked against the spec too; the job must still be there after the cancel (no
+stored job is lost), and the runner is stopped and the store removed at the end of the module.
 """
 
 from __future__ import annotations
 
+import shutil
+import tempfile
+from pathlib import Path
+
+import pytest
 import schemathesis
 from hypothesis import HealthCheck, Phase, settings
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
+from app.jobs import service
 from app.main import create_app
+from app.routes import simulate as simulate_route
 from app.settings import Settings
 
-schema = schemathesis.openapi.from_asgi("/openapi.json", create_app(Settings()))
+BUDGET_SECONDS = 1.0
+STORE = Path(tempfile.mkdtemp(prefix="gear-rattle-schemathesis-"))
+JOB_SETTINGS = dict(db_path=str(STORE / "jobs.sqlite3"), jobs_workers=1, jobs_max_running=1,
+                    jobs_max_items=200, jobs_max_orbit_items=4, jobs_max_queued=1000)
+APP = create_app(Settings(**JOB_SETTINGS))
+schema = schemathesis.openapi.from_asgi("/openapi.json", APP)
+
 SLOW = r"^/v1/(rattle|report|optimise)"
-UNBOUNDED = r"^/v1/(simulate|jobs|plots)"
+BOUNDED = r"^/v1/(simulate|jobs|plots)"
 # no shrink phase: minimising a failing case through slow operations took minutes; the first
 # failing case is reported as found
 COMMON = dict(deadline=None, derandomize=True, suppress_health_check=list(HealthCheck),
               database=None, phases=[Phase.explicit, Phase.reuse, Phase.generate])
+
+#: Work-size fields scaled down before sending: {path: {field: largest value sent}}; the
+#: nested job specs (`kind` basins, sweep axes, batch items) are scaled by ``_scale_job``.
+SCALED = {
+    "/v1/simulate": {"periods": 20, "transient_periods": 20, "points": 50},
+    "/v1/plots/existence": {"grid": 10, "width": 400},
+    "/v1/plots/time-series": {"periods": 3, "transient_periods": 5, "points": 50, "width": 400},
+    "/v1/plots/basins": {"n_phi": 3, "n_psi": 3, "periods": 3, "transient_periods": 5,
+                         "width": 400},
+    "/v1/plots/sweep": {"width": 400},
+    "/v1/jobs": {"n_phi": 2, "n_psi": 2, "periods": 3, "transient_periods": 3, "num": 3,
+                 "samples": 3},
+}
+#: the schema's lower bound of each scaled field (a value below it is left as it is)
+LOWEST = {"points": 2, "grid": 10, "width": 400, "n_phi": 1, "n_psi": 1, "transient_periods": 0,
+          "num": 1, "samples": 1}
+#: list fields cut to this many entries in schema-valid requests (points of a sweep plot,
+#: items of a batch job)
+LIST_CAP = {"points": 50, "items": 3}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _bounded_app():
+    """The app under test: a small compute budget; afterwards the job runner stops and the
+    temporary store is removed."""
+    saved = simulate_route.REQUEST_WALL_SECONDS
+    simulate_route.REQUEST_WALL_SECONDS = BUDGET_SECONDS
+    try:
+        yield
+    finally:
+        simulate_route.REQUEST_WALL_SECONDS = saved
+        service.stop(APP)
+        shutil.rmtree(STORE, ignore_errors=True)
+
+
+def _int_in_range(value, field: str) -> bool:
+    # JSON Schema counts 11.0 as an integer, and so does the service
+    integral = isinstance(value, int) or isinstance(value, float) and value.is_integer()
+    return integral and not isinstance(value, bool) and value >= LOWEST.get(field, 1)
+
+
+def _scale(obj: dict, caps: dict, valid: bool) -> None:
+    for field, cap in caps.items():
+        value = obj.get(field)
+        if _int_in_range(value, field) and value > cap:
+            obj[field] = type(value)(max(cap, LOWEST.get(field, 1)))
+    for field, cap in LIST_CAP.items():
+        value = obj.get(field)
+        if valid and isinstance(value, list) and len(value) > cap:
+            obj[field] = value[:cap]
+
+
+def _scale_job(body: dict, caps: dict, valid: bool) -> None:
+    _scale(body, caps, valid)
+    axes = body.get("axes")
+    if isinstance(axes, dict):
+        for axis in axes.values():
+            if isinstance(axis, dict):
+                _scale(axis, caps, valid)
+                if valid and isinstance(axis.get("values"), list):
+                    axis["values"] = axis["values"][:3]
+    for item in body.get("items", []) if isinstance(body.get("items"), list) else []:
+        if isinstance(item, dict):
+            _scale(item, SCALED["/v1/simulate"], valid)
+
+
+def _scale_work(case) -> None:
+    """Scale the work-size fields of ``case`` down (see the module docstring)."""
+    caps = SCALED.get(case.path)
+    if caps is None or not isinstance(case.body, dict):
+        return
+    meta = case.meta
+    valid = meta is None or not meta.generation.mode.is_negative
+    body = dict(case.body)
+    if case.path == "/v1/jobs":
+        _scale_job(body, caps, valid)
+    else:
+        _scale(body, caps, valid)
+    case.body = body
 
 
 def _unequal_columns(case) -> bool:
@@ -58,13 +168,31 @@ def _refused_by_contract(response) -> bool:
     return bool(detail) and all(d.get("type") == "domain_error" for d in detail)
 
 
-def _check(case) -> None:
+def _check(case):
+    _scale_work(case)
     response = case.call()
     waive = _unequal_columns(case) or _refused_by_contract(response)
     case.validate_response(response, excluded_checks=[positive_data_acceptance] if waive else None)
+    return response
 
 
-@schema.exclude(path_regex=SLOW).exclude(path_regex=UNBOUNDED).parametrize()
+def _follow_job(response) -> None:
+    """An accepted job: look it up, read its results, cancel it; each response conforms, and
+    the job is still stored after the cancel."""
+    job_id = response.json()["id"]
+    ops = {"get": schema["/v1/jobs/{job_id}"]["GET"],
+           "results": schema["/v1/jobs/{job_id}/results"]["GET"],
+           "cancel": schema["/v1/jobs/{job_id}"]["DELETE"]}
+    for name in ("get", "results", "cancel", "get"):
+        case = ops[name].Case(path_parameters={"job_id": job_id})
+        r = case.call()
+        assert r.status_code == 200, (name, r.status_code, r.text[:500])
+        case.validate_response(r)
+        if name != "results":
+            assert r.json()["id"] == job_id
+
+
+@schema.exclude(path_regex=SLOW).exclude(path_regex=BOUNDED).parametrize()
 @settings(max_examples=40, **COMMON)
 def test_fast_operations_conform_to_the_spec(case):
     _check(case)
@@ -74,3 +202,22 @@ def test_fast_operations_conform_to_the_spec(case):
 @settings(max_examples=3, **{**COMMON, "phases": [Phase.explicit, Phase.generate]})
 def test_solver_heavy_operations_conform_to_the_spec(case):
     _check(case)
+
+
+@schema.include(path_regex=r"^/v1/(simulate|plots)").parametrize()
+@settings(max_examples=5, **{**COMMON, "phases": [Phase.explicit, Phase.generate]})
+def test_simulation_and_plots_conform_to_the_spec(case):
+    _check(case)
+
+
+@schema.include(path_regex=r"^/v1/jobs").parametrize()
+@settings(max_examples=5, **{**COMMON, "phases": [Phase.explicit, Phase.generate]})
+def test_jobs_conform_to_the_spec(case):
+    response = _check(case)
+    if case.method.upper() == "POST" and response.status_code in (200, 202):
+        _follow_job(response)
+
+
+def test_the_spec_under_test_is_the_one_of_the_default_settings():
+    """The small budget and job limits of the app under test do not change what it serves."""
+    assert APP.openapi() == create_app(Settings()).openapi()
