@@ -31,6 +31,8 @@ def warm() -> dict[str, float]:
                                                      transient_periods=2),
         "basins, finite": lambda: simulate.basins(model, n_phi=2, n_psi=2, periods=2,
                                                   transient_periods=2, stiffness="finite"),
+        "basins, threaded": lambda: simulate.basins(model, n_phi=2, n_psi=2, periods=2,
+                                                    transient_periods=2, workers=2),
     }
     took = {}
     for name, fn in steps.items():

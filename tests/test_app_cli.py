@@ -68,5 +68,5 @@ def test_warmup_runs_every_compiled_path(capsys):
     assert main(["warmup"]) == 0
     out = capsys.readouterr().out
     for step in ("P(m,1,0) table", "P(1,1,1) search", "simulate, impacting", "simulate, finite",
-                 "basins, impacting", "basins, finite"):
+                 "basins, impacting", "basins, finite", "basins, threaded"):
         assert f"{step}: " in out
