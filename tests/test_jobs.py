@@ -183,6 +183,23 @@ def test_paging_and_ndjson_agree(client):
     assert set(pages[0]["result"]) == {"margin"}
 
 
+def test_rows_read_in_slices_equal_whole_chunks(client, monkeypatch):
+    from app.jobs import service, work
+
+    job = wait(client, client.post("/v1/jobs", json={**SWEEP, "chunk_size": 40}).json()["id"])
+    store = client.app.state.jobs.store
+    reader = service.inputs_of(client.app.state.jobs, store.get(job["id"]))
+    whole = [r for _, _, data in store.iter_chunks(job["id"]) for r in work.rows_of(data, reader)]
+    assert [r["index"] for r in whole] == list(range(90))
+    monkeypatch.setattr(service, "STREAM_ROWS", 7)  # NDJSON in slices across chunk borders
+    assert all_results(client, job["id"]) == whole
+    r = client.get(f"/v1/jobs/{job['id']}/results", params={"format": "ndjson", "offset": 33,
+                                                           "limit": 45})
+    assert [orjson.loads(x) for x in r.content.splitlines()] == whole[33:78]
+    page = client.get(f"/v1/jobs/{job['id']}/results", params={"offset": 38, "limit": 5}).json()
+    assert page["results"] == whole[38:43]  # across the border of chunks 0 and 1
+
+
 def test_unknown_job_is_404(client):
     for method, path in (("get", "/v1/jobs/j_nope"), ("get", "/v1/jobs/j_nope/results"),
                          ("get", "/v1/jobs/j_nope/summary"), ("delete", "/v1/jobs/j_nope")):

@@ -105,6 +105,10 @@ def submit(jobs: Jobs, owner: str, spec, idempotency_key: str | None) -> tuple[d
     return jobs.store.get(job_id), created
 
 
+#: Rows of a binary-column chunk turned into objects at a time while streaming NDJSON (a PLC
+#: sweep chunk has 2.5 * 10^5).
+STREAM_ROWS = 25_000
+
 _READERS: "OrderedDict[str, object]" = OrderedDict()
 _READERS_LOCK = threading.Lock()
 
@@ -143,8 +147,8 @@ def results_page(jobs: Jobs, row: dict, offset: int, limit: int) -> dict:
     for idx, start, count in index:
         if start + count <= offset or start >= stop:
             continue
-        rows = work.rows_of(jobs.store.chunk_data(row["id"], idx), reader)
-        results += rows[max(offset - start, 0):stop - start]
+        results += work.rows_of(jobs.store.chunk_data(row["id"], idx), reader,
+                                max(offset - start, 0), stop - start)
     nxt = stop if stop < available or (stop < row["total"] and row["status"] not in FINISHED) \
         else None
     return {"id": row["id"], "status": row["status"], "offset": offset, "limit": limit,
@@ -153,16 +157,20 @@ def results_page(jobs: Jobs, row: dict, offset: int, limit: int) -> dict:
 
 
 def results_ndjson(jobs: Jobs, row: dict, offset: int, limit: int | None) -> Iterator[bytes]:
-    """One JSON line per result, from ``offset`` (the finished prefix; one chunk in memory)."""
+    """One JSON line per result, from ``offset`` (the finished prefix; one chunk's bytes and at
+    most :data:`STREAM_ROWS` of its rows in memory)."""
     index, available = _contiguous(jobs.store.chunk_index(row["id"]))
     reader = inputs_of(jobs, row)
     stop = available if limit is None else min(offset + limit, available)
     for idx, start, count in index:
         if start + count <= offset or start >= stop:
             continue
-        rows = work.rows_of(jobs.store.chunk_data(row["id"], idx), reader)
-        rows = rows[max(offset - start, 0):stop - start]
-        with work.no_cyclic_gc():
-            lines = b"".join(orjson.dumps(r) + b"\n" for r in rows)
-        del rows
-        yield lines
+        data = jobs.store.chunk_data(row["id"], idx)
+        lo, hi = max(offset - start, 0), min(stop - start, count)
+        step = STREAM_ROWS if work.is_columns(data) else hi - lo  # JSON: decoded once
+        for a in range(lo, hi, step):
+            rows = work.rows_of(data, reader, a, min(a + step, hi))
+            with work.no_cyclic_gc():
+                lines = b"".join(orjson.dumps(r) + b"\n" for r in rows)
+            del rows
+            yield lines

@@ -329,9 +329,12 @@ def no_cyclic_gc():
                 gc.enable()
 
 
-def _column_rows(data: bytes, inputs_of) -> list[dict]:
+def _column_rows(data: bytes, inputs_of, lo: int, hi: int | None) -> list[dict]:
     header, flat = decode_columns(data)
-    start, n = header["start"], header["n"]
+    lo, hi, _ = slice(lo, hi).indices(header["n"])
+    hi = max(lo, hi)
+    start, n = header["start"] + lo, hi - lo
+    flat = {k: v[lo:hi] for k, v in flat.items()}  # only the rows asked for become objects
     inputs = inputs_of(start, n)
     fields = list(inputs)
     groups: dict[str, list[str]] = {}
@@ -354,12 +357,13 @@ def is_columns(data: bytes) -> bool:
     return data[:4] == MAGIC
 
 
-def rows_of(data: bytes, inputs_of=None) -> list[dict]:
-    """The result rows of one stored chunk; ``inputs_of(start, count)`` gives the swept values
-    of a column chunk (:func:`app.jobs.plan.sweep_points` of its spec)."""
+def rows_of(data: bytes, inputs_of=None, lo: int = 0, hi: int | None = None) -> list[dict]:
+    """The result rows ``lo:hi`` of one stored chunk (all by default; a column chunk builds row
+    objects for those only); ``inputs_of(start, count)`` gives the swept values of a column
+    chunk (:func:`app.jobs.plan.sweep_points` of its spec)."""
     if is_columns(data):
-        return _column_rows(data, inputs_of)
-    return orjson.loads(data)["rows"]
+        return _column_rows(data, inputs_of, lo, hi)
+    return orjson.loads(data)["rows"][lo:hi]
 
 
 def columns_of(data: bytes, inputs_of=None) -> dict:
