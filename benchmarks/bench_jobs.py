@@ -3,8 +3,9 @@ the solver directly on the same work in the same run.
 
     .venv/bin/python benchmarks/bench_jobs.py [--designs 1000000] [--chunk 100000] [--repeat 7]
 
-Every figure is the best of ``--repeat`` runs (wall and CPU each), wall time beside CPU time
-(all threads of this process plus the worker processes, from the kernel's per-thread run
+Every figure is the best of ``--repeat`` runs (wall and CPU each; the overheads also as the
+median over the runs of each job against the direct run just before it), wall time beside CPU
+time (all threads of this process plus the worker processes, from the kernel's per-thread run
 times); direct and job runs alternate, so that a load from other programs on the machine hits
 both alike.
 
@@ -210,9 +211,12 @@ def main() -> None:
     tmp = tempfile.mkdtemp(prefix="bench_jobs_")
     best: dict[str, list[float]] = {}
 
+    runs: dict[str, list[tuple[float, float]]] = {}
+
     def keep(name: str, wall: float, cpu: float) -> None:
         b = best.setdefault(name, [wall, cpu])
         b[0], b[1] = min(b[0], wall), min(b[1], cpu)
+        runs.setdefault(name, []).append((wall, cpu))
 
     for i in range(args.repeat):
         t0, t1, cpu, _ = direct(resolved)
@@ -227,8 +231,8 @@ def main() -> None:
                 got = stored_columns(db, job_id, raw["outputs"])
                 assert all(np.array_equal(got[k], ref[k]) for k in raw["outputs"])
             del ref
-    runs = [end_to_end(raw, os.path.join(tmp, f"e2e{i}.sqlite3")) for i in range(3)]
-    t_done, t_e2e, lines = min(runs, key=lambda r: r[1])
+    e2e = [end_to_end(raw, os.path.join(tmp, f"e2e{i}.sqlite3")) for i in range(3)]
+    t_done, t_e2e, lines = min(e2e, key=lambda r: r[1])
     assert lines == n
 
     print(_line("direct, serial, this process", *best["here"], n))
@@ -237,6 +241,11 @@ def main() -> None:
         print(_line(f"direct, {procs}", *best[f"direct{w}"], n))
         print(_line(f"job in process, {procs}, submit to done", *best[f"job{w}"], n,
                     best[f"direct{w}"]))
+        paired = [(j[0] / d[0] - 1, j[1] / d[1] - 1)
+                  for j, d in zip(runs[f"job{w}"], runs[f"direct{w}"])]
+        print(f"{'':<46} median of the {len(paired)} paired runs:"
+              f" wall {100 * float(np.median([p[0] for p in paired])):+5.1f} %,"
+              f" CPU {100 * float(np.median([p[1] for p in paired])):+5.1f} %")
     print("target: job overhead <= +20 % against direct on as many workers")
     print(f"{'end to end over HTTP, submit to done':<46} wall {t_done:5.3f} s")
     print(f"{'end to end over HTTP, incl. NDJSON stream':<46} wall {t_e2e:5.3f} s  ({lines} "
