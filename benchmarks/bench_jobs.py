@@ -21,8 +21,8 @@ both alike.
 - job, in process: the job runner of the service (SQLite store in WAL mode, local process pool)
   from submission to the commit of its last chunk, every chunk's results encoded and
   committed; on 1 worker and on one worker per core, each on one store for all its repeats,
-  as a server has (WAL checkpoints, every ~40 MB, are paid as they come). Its stored results are checked equal to
-  the direct ones, bit for bit.
+  as a server has (WAL checkpoints, every ~40 MB, are paid as they come). Its stored results
+  are checked equal to the direct ones, bit for bit.
 - job, end to end over HTTP: POST /v1/jobs to a TestClient app, poll until done, then stream
   every result as NDJSON (the 10^6 rows a client downloads).
 
