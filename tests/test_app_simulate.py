@@ -114,3 +114,57 @@ def test_simulate_schema_states_the_caps(client):
     assert "periods + transient_periods at most 100000" in props["periods"]["description"]
     assert "compute budget" in client.get("/openapi.json").json()["paths"]["/v1/simulate"][
         "post"]["description"]
+
+
+@pytest.mark.parametrize("stiffness", ["finite", "impact"])
+@pytest.mark.parametrize("key, value", [("psi", 1e308), ("psi", -1e200), ("z", 1e308),
+                                        ("phi", 1e308)])
+def test_simulate_absurd_initial_state_is_a_422_naming_it(client, stiffness, key, value):
+    """An initial state of 1e200 rad/rev overflowed the motion and the non-finite statistics
+    broke the response schema (a 500); the state is now bounded in the schema (|phi| <= 1 rad,
+    |psi|, |z| <= 1000 rad/rev)."""
+    initial = {"phi": 0.0, "psi": 0.0, "z": 4 * np.pi, key: value}
+    r = client.post("/v1/simulate", json={"model": _model(), "stiffness": stiffness,
+                                          "initial": initial, "periods": 5, "points": 10})
+    assert r.status_code == 422, r.text
+    hits = [d for d in r.json()["detail"] if d["field"] == f"initial.InitialState.{key}"]
+    assert hits and hits[0]["value"] == value and "than or equal to" in hits[0]["rule"]
+
+
+@pytest.mark.parametrize("stiffness", ["finite", "impact"])
+def test_simulate_state_at_its_bounds_conforms(client, stiffness):
+    """At the bounds of the state the answer is a 200 conforming to the response schema (every
+    number finite) or a 422 naming `initial`."""
+    beta = _model()["beta"]
+    phi = beta if stiffness == "impact" else 1.0
+    for psi, z in ((1000.0, 1000.0), (-1000.0, -1000.0), (1000.0, -1000.0)):
+        r = client.post("/v1/simulate", json={"model": _model(), "stiffness": stiffness,
+                                              "initial": {"phi": phi, "psi": psi, "z": z},
+                                              "periods": 5, "points": 10})
+        assert r.status_code in (200, 422), r.text
+        if r.status_code == 422:
+            assert r.json()["detail"][0]["field"] == "initial"
+        else:
+            body = r.json()
+            assert None not in body["series"]["phi"] + body["series"]["psi"]
+            assert body["attractor"]["rms_impact_velocity"] is not None
+
+
+def test_simulate_non_finite_motion_is_a_422_naming_initial(client, monkeypatch):
+    """Should a motion still leave double precision, the route answers a 422 naming `initial`
+    rather than nulls where the schema promises numbers (the old 500)."""
+    from app.routes import simulate as route
+
+    real = route.simulate
+
+    def overflowing(*args, **kw):
+        res = real(*args, **kw)
+        res.series.phi[3] = np.inf
+        return res
+
+    monkeypatch.setattr(route, "simulate", overflowing)
+    r = client.post("/v1/simulate", json={"model": _model(), "periods": 5, "points": 10})
+    assert r.status_code == 422, r.text
+    (d,) = r.json()["detail"]
+    assert (d["type"], d["field"], d["value"]) == ("domain_error", "initial", "plc")
+    assert "double precision" in d["rule"]

@@ -38,6 +38,11 @@ JOB_WALL_SECONDS = 30.0
 MAX_LISTED_IMPACTS = 10_000
 
 
+#: Accepted initial states [rad, rad/rev, rad/rev]: the freeplay band is inside |Phi| <= 1 rad
+#: (beta <= 1 rad), and the nominal Z is 4 pi; states of 1e200 rad/rev overflowed the motion.
+STATE_LIMITS = {"phi": 1.0, "psi": 1000.0, "z": 1000.0}
+
+
 def _f(description: str, example: Any, **kw) -> Any:
     return Field(description=description, examples=[example], **kw)
 
@@ -47,12 +52,15 @@ class InitialState(BaseModel):
 
     model_config = STRICT
 
-    phi: float = _f("Relative displacement Phi = theta_X - theta_Y + e(0) [rad]; within "
-                    "[-beta, beta] for the impacting model.", 0.0)
-    psi: float = _f("Relative velocity Psi = Phi' [rad/rev].", 1.0e-3)
-    z: float = _f("Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev]; 4 pi (both shafts "
-                  "at one revolution per revolution) if absent.", 12.566370614359172,
-                  default=12.566370614359172)
+    phi: float = _f("Relative displacement Phi = theta_X - theta_Y + e(0) [rad], -1 to 1 (beta "
+                    "is at most 1 rad); within [-beta, beta] for the impacting model.", 0.0,
+                    ge=-STATE_LIMITS["phi"], le=STATE_LIMITS["phi"])
+    psi: float = _f("Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.", 1.0e-3,
+                    ge=-STATE_LIMITS["psi"], le=STATE_LIMITS["psi"])
+    z: float = _f("Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; "
+                  "4 pi (both shafts at one revolution per revolution) if absent.",
+                  12.566370614359172, default=12.566370614359172,
+                  ge=-STATE_LIMITS["z"], le=STATE_LIMITS["z"])
 
 
 class OrbitStart(BaseModel):
@@ -184,7 +192,7 @@ def simulate_route(req: SimulateRequest, wall_seconds: float = JOB_WALL_SECONDS)
         att[k] = None if att[k] is None else finite_or_none(att[k])
     s = res.series
     last = slice(-MAX_LISTED_IMPACTS, None)
-    return {
+    out = {
         "model": model_out(m), "reduction": m.reduction, "stiffness": res.stiffness,
         "window": [float(x) for x in res.window], "attractor": att,
         "impact_times": _floats(res.impact_times[last]),
@@ -193,6 +201,23 @@ def simulate_route(req: SimulateRequest, wall_seconds: float = JOB_WALL_SECONDS)
         "series": {"tau": _floats(s.tau), "phi": _floats(s.phi), "psi": _floats(s.psi),
                    "z": _floats(s.z), "regime": [int(x) for x in s.regime]},
     }
+    _require_finite(out, req)
+    return out
+
+
+def _require_finite(out: dict, req: SimulateRequest) -> None:
+    """The response has no null where the schema promises a number: a motion that left double
+    precision is a 422 naming the start, not a response that breaks its own schema (a 500)."""
+    att = out["attractor"]
+    numbers = [att[k] for k in ("impacts_per_revolution", "max_impact_velocity",
+                                "rms_impact_velocity", "fraction_out_of_contact")]
+    lists = [out["impact_times"], out["impact_velocities"], *(out["series"][k] for k in
+                                                              ("tau", "phi", "psi", "z"))]
+    if any(x is None for x in numbers) or any(None in xs for xs in lists):
+        value = req.initial if isinstance(req.initial, str) else req.initial.model_dump()
+        raise RequestDomainError(("initial",), value,
+                                 "the motion from this start leaves double precision "
+                                 "(non-finite values); start closer to the silent state")
 
 
 @router.post("/simulate", response_model=SimulateResponse, operation_id="simulate",
