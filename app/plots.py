@@ -433,13 +433,14 @@ class SweepData:
 def sweep_data(points: np.ndarray, x_label: str, y_label: str, z_label: str, log_x=False,
                log_y=False, log_z=False, contours=(), point=None, title="") -> SweepData:
     """Arrange (x, y, z) rows (z NaN for a failed point) as a grid when every x meets every y
-    exactly once, else keep them scattered. Points off a log axis (<= 0) are left out."""
+    exactly once, else keep them scattered. Points off a log axis (below LOG_FLOOR, e.g. <= 0)
+    are left out."""
     pts = np.asarray(points, float).reshape(-1, 3)
     keep = np.all(np.isfinite(pts[:, :2]), axis=1)
     if log_x:
-        keep &= pts[:, 0] > 0
+        keep &= pts[:, 0] >= LOG_FLOOR
     if log_y:
-        keep &= pts[:, 1] > 0
+        keep &= pts[:, 1] >= LOG_FLOOR
     pts = pts[keep]
     xs, xi = np.unique(pts[:, 0], return_inverse=True)
     ys, yi = np.unique(pts[:, 1], return_inverse=True)
@@ -455,6 +456,12 @@ def sweep_data(points: np.ndarray, x_label: str, y_label: str, z_label: str, log
 
 #: Sweep points beyond which the cells or markers are drawn as one embedded image in an SVG.
 RASTER_ABOVE = 2000
+#: Largest |value| of a sweep plot (the request schema's bound): ranges and differences of
+#: values stay finite (at 1e308 the colour scale and axis limits overflowed)
+SWEEP_LIMIT = 1e150
+#: Smallest value on a logarithmic sweep axis or colour scale; smaller ones (subnormal numbers
+#: overflowed matplotlib's log tick locator) are left out like values <= 0
+LOG_FLOOR = 1e-150
 
 
 def sweep_figure(data: SweepData, width_px: int = 800) -> Rendered:
@@ -465,7 +472,7 @@ def sweep_figure(data: SweepData, width_px: int = 800) -> Rendered:
     ax = fig.subplots()
     z = np.ma.masked_invalid(np.asarray(data.z, float))
     if data.log_z:
-        z = np.ma.masked_less_equal(z, 0)
+        z = np.ma.masked_less(z, LOG_FLOOR)
     norm = None
     if z.count():
         lo, hi = float(z.min()), float(z.max())
@@ -483,7 +490,8 @@ def sweep_figure(data: SweepData, width_px: int = 800) -> Rendered:
         mesh = ax.scatter(np.asarray(data.x)[~np.ma.getmaskarray(z)],
                           np.asarray(data.y)[~np.ma.getmaskarray(z)], c=z.compressed(), s=60,
                           cmap="viridis", norm=norm, edgecolors="none", rasterized=raster)
-    fig.colorbar(mesh, ax=ax, label=data.z_label)
+    # user text is drawn literally: "$" would start mathtext, and a malformed one broke the draw
+    fig.colorbar(mesh, ax=ax).set_label(data.z_label, parse_math=False)
     handles = []
     if data.grid and data.contours and z.count() > 3 and len(data.x) > 1 and len(data.y) > 1:
         levels = sorted({c for c in data.contours if np.isfinite(c)})
@@ -508,10 +516,12 @@ def sweep_figure(data: SweepData, width_px: int = 800) -> Rendered:
     if handles:
         leg = ax.legend(handles=handles, loc="upper right", fontsize="small")
         leg.get_frame().set_facecolor("#cccccc")
-    ax.set_xlabel(data.x_label)
-    ax.set_ylabel(data.y_label)
+        for text in leg.get_texts():
+            text.set_parse_math(False)
+    ax.set_xlabel(data.x_label, parse_math=False)
+    ax.set_ylabel(data.y_label, parse_math=False)
     if data.title:
-        ax.set_title(data.title, fontsize="medium")
+        ax.set_title(data.title, fontsize="medium", parse_math=False)
     return rendered
 
 

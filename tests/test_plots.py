@@ -297,3 +297,50 @@ def test_large_sweeps_are_one_embedded_image_in_svg():
         assert fig.axes[0].collections[0].get_rasterized() is raster
     body, _ = plots.render(plots.sweep_figure(big, 2400), "svg")
     assert body.startswith(b"<?xml") and b"<image" in body and len(body) < 4_000_000
+
+
+def test_sweep_values_beyond_1e150_are_a_422_naming_the_point(client_module):
+    """x, y, z of +-1e308 overflowed the colour scale and axis limits (a 500); values are
+    bounded at 1e150 in the schema."""
+    body = {**SWEEP, "points": [{"x": 1e308, "y": 1e-5, "z": 1.0}, {"x": 1e-4, "y": -1e308,
+                                                                  "z": 1e308}]}
+    r = client_module.post("/v1/plots/sweep", json=body)
+    assert r.status_code == 422, r.text
+    fields = {d["field"]: d for d in r.json()["detail"]}
+    assert {"points.0.x", "points.1.y", "points.1.z"} <= set(fields)
+    assert fields["points.0.x"]["value"] == 1e308
+    assert fields["points.0.x"]["rule"].startswith("Input should be less than or equal to 1000")
+
+
+def test_sweep_at_the_value_bounds_and_on_log_axes_draws(client_module):
+    """The extremes the schema admits draw: +-1e150 on linear axes, and on log axes values
+    from subnormal to 1e150 (below LOG_FLOOR they are left out like values <= 0: subnormal
+    values overflowed matplotlib's log tick locator, a 500)."""
+    big, tiny = plots.SWEEP_LIMIT, 5e-324
+    linear = {**SWEEP, "points": [{"x": -big, "y": -big, "z": -big}, {"x": big, "y": big,
+                                                                      "z": big}],
+              "contours": [0.0, big], "point": [big, -big]}
+    log = {**SWEEP, "x_axis": {"name": "x", "log": True}, "y_axis": {"name": "y", "log": True},
+           "z_axis": {"name": "z", "log": True}, "contours": [tiny],
+           "points": [{"x": tiny, "y": tiny, "z": tiny}, {"x": big, "y": big, "z": big},
+                      {"x": 1.0, "y": 2.0, "z": 3.0}], "point": [tiny, big]}
+    single = {**log, "points": [{"x": 1.0, "y": 1.0, "z": tiny}]}
+    for body in (linear, log, single):
+        for fmt in ("png", "svg"):
+            r = client_module.post(f"/v1/plots/sweep?format={fmt}", json=body)
+            assert r.status_code == 200, (fmt, r.text)
+
+
+def test_sweep_labels_are_drawn_literally(client_module):
+    """Axis names, units and the title are user text: a "$" started matplotlib's mathtext and a
+    malformed one ("$\\frac{") failed the draw (a 500); they are drawn as given."""
+    body = {**SWEEP, "x_axis": {"name": "$\\frac{", "unit": "$"}, "y_axis": {"name": "^_$x$$"},
+            "z_axis": {"name": "cost $", "unit": "$\\undefined$"}, "title": "$$$ \\"}
+    for fmt in ("png", "svg"):
+        r = client_module.post(f"/v1/plots/sweep?format={fmt}", json=body)
+        assert r.status_code == 200, (fmt, r.text)
+    data = plots.sweep_data(np.array([[1.0, 1.0, 1.0], [2.0, 1.0, 2.0], [1.0, 2.0, 3.0],
+                                      [2.0, 2.0, 4.0]]), "a $x$", "b", "c", title="$t$")
+    fig = plots.sweep_figure(data).figure
+    assert fig.axes[0].get_xlabel() == "a $x$" and fig.axes[0].get_title() == "$t$"
+    assert fig.axes[0].xaxis.label.get_parse_math() is False

@@ -28,7 +28,7 @@ from ..jsonio import JSONRoute
 from ..schemas import (ERROR_RESPONSES, EXAMPLE_MODEL, STRICT, JSONInt, PumpRequest,
                        _integral_float, to_solver_model)
 from . import simulate as _simulate_route
-from .simulate import budget_error
+from .simulate import STATE_LIMITS, budget_error
 
 router = APIRouter(prefix="/v1/plots", tags=["plots"], route_class=JSONRoute,
                    responses=ERROR_RESPONSES)
@@ -154,11 +154,14 @@ class StateIn(BaseModel):
 
     model_config = STRICT
 
-    phi: float = Field(description="Relative angle Phi [rad] (within +-beta for the impacting "
-                                   "model).", examples=[0.0])
-    psi: float = Field(description="Relative velocity Psi = Phi' [rad/rev].", examples=[0.0])
+    phi: float = Field(description="Relative angle Phi [rad], -1 to 1 (within +-beta for the "
+                                   "impacting model).", examples=[0.0],
+                       ge=-STATE_LIMITS["phi"], le=STATE_LIMITS["phi"])
+    psi: float = Field(description="Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.",
+                       examples=[0.0], ge=-STATE_LIMITS["psi"], le=STATE_LIMITS["psi"])
     z: float = Field(4 * 3.141592653589793, examples=[12.566],
-                     description="Z = theta_X' + theta_Y' [rad/rev]; default 4 pi.")
+                     ge=-STATE_LIMITS["z"], le=STATE_LIMITS["z"],
+                     description="Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; default 4 pi.")
     tau: float = Field(0.0, ge=0, le=1e4, examples=[0.0], description="Start time tau [rev].")
 
 
@@ -274,7 +277,11 @@ class SweepAxisIn(BaseModel):
     unit: str = Field("-", max_length=30, examples=["-"], description="Its unit, e.g. rad, "
                                                                       "kg m^2, - for none.")
     log: bool = Field(False, examples=[False],
-                      description="Logarithmic scale; values <= 0 are then left out.")
+                      description="Logarithmic scale; values below 1e-150 (e.g. <= 0) are then "
+                                  "left out.")
+
+
+SweepValue = Annotated[float, Field(ge=-plots.SWEEP_LIMIT, le=plots.SWEEP_LIMIT)]
 
 
 class SweepPointIn(BaseModel):
@@ -282,10 +289,13 @@ class SweepPointIn(BaseModel):
 
     model_config = STRICT
 
-    x: float = Field(examples=[2e-4], description="x value [in x_axis.unit].")
-    y: float = Field(examples=[2e-5], description="y value [in y_axis.unit].")
-    z: float | None = Field(examples=[3.2], description="The swept quantity [in z_axis.unit]; "
-                                                        "null for a failed point.")
+    x: SweepValue = Field(examples=[2e-4], description="x value [in x_axis.unit], |x| at most "
+                                                        "1e150.")
+    y: SweepValue = Field(examples=[2e-5], description="y value [in y_axis.unit], |y| at most "
+                                                        "1e150.")
+    z: SweepValue | None = Field(examples=[3.2], description="The swept quantity [in "
+                                                             "z_axis.unit], |z| at most 1e150; "
+                                                             "null for a failed point.")
 
 
 class SweepPlotRequest(BaseModel):
@@ -305,10 +315,10 @@ class SweepPlotRequest(BaseModel):
     z_axis: SweepAxisIn = Field(description="Colour: the swept quantity.")
     points: list[SweepPointIn] = Field(min_length=1, max_length=100_000,
                                        description="The sweep results, in any order.")
-    contours: list[float] = Field(None, max_length=10, examples=[[1.0]],
+    contours: list[SweepValue] = Field(None, max_length=10, examples=[[1.0]],
                                   description="Contour levels of z [in z_axis.unit] (grid "
                                               "sweeps), e.g. margin 1, the silent boundary.")
-    point: list[float] = Field(None, min_length=2, max_length=2, examples=[[2e-4, 2e-5]],
+    point: list[SweepValue] = Field(None, min_length=2, max_length=2, examples=[[2e-4, 2e-5]],
                                description="A point to mark, [x, y] [in the axes' units].")
     title: str = Field("", max_length=120, examples=["margin over delta and epsilon"],
                        description="Figure title.")
