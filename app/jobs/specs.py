@@ -196,8 +196,11 @@ class SweepJobSpec(BaseModel):
         "(a `values` axis picks among its values).", "grid", default="grid")
     samples: JSONInt = _f("Number of samples [-] (random, lhs, sobol); see the items limits.", 1000,
                           default=None, ge=1, le=10_000_000)
-    seed: JSONInt = _f("Random seed [-] (random, lhs, sobol); chosen and echoed when omitted.", 7,
-                       default=None, ge=0)
+    # the job store keeps the seed as a 64-bit SQLite integer (2**63 and above was a 500); the
+    # bound is 2**53 - 1, the largest integer every JSON client (and the schema's own float
+    # "maximum") holds exactly
+    seed: JSONInt = _f("Random seed [-] (random, lhs, sobol), 0 to 2^53 - 1; chosen and echoed "
+                       "when omitted.", 7, default=None, ge=0, le=2**53 - 1)
     analysis: AnalysisName = _f("Analysis run on every sample.", "plc", default="plc")
     options: dict[str, Any] = _f(
         "Further request keys of the analysis, the same for every sample (e.g. m_max, objective, "
