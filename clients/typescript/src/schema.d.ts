@@ -1082,17 +1082,17 @@ export interface components {
         InitialState: {
             /**
              * Phi
-             * @description Relative displacement Phi = theta_X - theta_Y + e(0) [rad]; within [-beta, beta] for the impacting model.
+             * @description Relative displacement Phi = theta_X - theta_Y + e(0) [rad], -1 to 1 (beta is at most 1 rad); within [-beta, beta] for the impacting model.
              */
             phi: number;
             /**
              * Psi
-             * @description Relative velocity Psi = Phi' [rad/rev].
+             * @description Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.
              */
             psi: number;
             /**
              * Z
-             * @description Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev]; 4 pi (both shafts at one revolution per revolution) if absent.
+             * @description Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; 4 pi (both shafts at one revolution per revolution) if absent.
              * @default 12.566370614359172
              */
             z?: number;
@@ -2194,17 +2194,17 @@ export interface components {
         StateIn: {
             /**
              * Phi
-             * @description Relative angle Phi [rad] (within +-beta for the impacting model).
+             * @description Relative angle Phi [rad], -1 to 1 (within +-beta for the impacting model).
              */
             phi: number;
             /**
              * Psi
-             * @description Relative velocity Psi = Phi' [rad/rev].
+             * @description Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.
              */
             psi: number;
             /**
              * Z
-             * @description Z = theta_X' + theta_Y' [rad/rev]; default 4 pi.
+             * @description Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; default 4 pi.
              * @default 12.566370614359172
              */
             z?: number;
@@ -2233,7 +2233,7 @@ export interface components {
             unit?: string;
             /**
              * Log
-             * @description Logarithmic scale; values <= 0 are then left out.
+             * @description Logarithmic scale; values below 1e-150 (e.g. <= 0) are then left out.
              * @default false
              */
             log?: boolean;
@@ -2283,7 +2283,7 @@ export interface components {
             samples?: number;
             /**
              * Seed
-             * @description Random seed [-] (random, lhs, sobol); chosen and echoed when omitted.
+             * @description Random seed [-] (random, lhs, sobol), 0 to 2^53 - 1; chosen and echoed when omitted.
              */
             seed?: number;
             /**
@@ -2365,17 +2365,17 @@ export interface components {
         SweepPointIn: {
             /**
              * X
-             * @description x value [in x_axis.unit].
+             * @description x value [in x_axis.unit], |x| at most 1e150.
              */
             x: number;
             /**
              * Y
-             * @description y value [in y_axis.unit].
+             * @description y value [in y_axis.unit], |y| at most 1e150.
              */
             y: number;
             /**
              * Z
-             * @description The swept quantity [in z_axis.unit]; null for a failed point.
+             * @description The swept quantity [in z_axis.unit], |z| at most 1e150; null for a failed point.
              */
             z: number | null;
         };

@@ -23,11 +23,11 @@ class InitialState:
     """ An explicit initial state in the (Phi, Psi, Z) coordinates of eq. (6), at tau = 0.
 
         Attributes:
-            phi (float): Relative displacement Phi = theta_X - theta_Y + e(0) [rad]; within [-beta, beta] for the impacting
-                model.
-            psi (float): Relative velocity Psi = Phi' [rad/rev].
-            z (Union[Unset, float]): Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev]; 4 pi (both shafts at one
-                revolution per revolution) if absent. Default: 12.566370614359172.
+            phi (float): Relative displacement Phi = theta_X - theta_Y + e(0) [rad], -1 to 1 (beta is at most 1 rad); within
+                [-beta, beta] for the impacting model.
+            psi (float): Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.
+            z (Union[Unset, float]): Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; 4 pi (both
+                shafts at one revolution per revolution) if absent. Default: 12.566370614359172.
      """
 
     phi: float

@@ -23,9 +23,10 @@ class StateIn:
     """ An initial state of the simulation.
 
         Attributes:
-            phi (float): Relative angle Phi [rad] (within +-beta for the impacting model).
-            psi (float): Relative velocity Psi = Phi' [rad/rev].
-            z (Union[Unset, float]): Z = theta_X' + theta_Y' [rad/rev]; default 4 pi. Default: 12.566370614359172.
+            phi (float): Relative angle Phi [rad], -1 to 1 (within +-beta for the impacting model).
+            psi (float): Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.
+            z (Union[Unset, float]): Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; default 4 pi. Default:
+                12.566370614359172.
             tau (Union[Unset, float]): Start time tau [rev]. Default: 0.0.
      """
 

@@ -25,7 +25,7 @@ class SweepAxisIn:
         Attributes:
             name (str): Quantity shown (symbol or name).
             unit (Union[Unset, str]): Its unit, e.g. rad, kg m^2, - for none. Default: '-'.
-            log (Union[Unset, bool]): Logarithmic scale; values <= 0 are then left out. Default: False.
+            log (Union[Unset, bool]): Logarithmic scale; values below 1e-150 (e.g. <= 0) are then left out. Default: False.
      """
 
     name: str

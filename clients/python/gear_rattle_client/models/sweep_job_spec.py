@@ -40,7 +40,7 @@ class SweepJobSpec:
                 fastest); random, lhs (Latin hypercube) or sobol (scrambled, scipy.stats.qmc): `samples` points over the ranges
                 (a `values` axis picks among its values). Default: SweepJobSpecSampling.GRID.
             samples (Union[Unset, int]): Number of samples [-] (random, lhs, sobol); see the items limits.
-            seed (Union[Unset, int]): Random seed [-] (random, lhs, sobol); chosen and echoed when omitted.
+            seed (Union[Unset, int]): Random seed [-] (random, lhs, sobol), 0 to 2^53 - 1; chosen and echoed when omitted.
             analysis (Union[Unset, SweepJobSpecAnalysis]): Analysis run on every sample. Default: SweepJobSpecAnalysis.PLC.
             options (Union[Unset, SweepJobSpecOptions]): Further request keys of the analysis, the same for every sample
                 (e.g. m_max, objective, constraints) [units as in that request].

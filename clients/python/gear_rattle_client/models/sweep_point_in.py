@@ -22,9 +22,9 @@ class SweepPointIn:
     """ One sweep result: where (x, y) and the value z there.
 
         Attributes:
-            x (float): x value [in x_axis.unit].
-            y (float): y value [in y_axis.unit].
-            z (Union[None, float]): The swept quantity [in z_axis.unit]; null for a failed point.
+            x (float): x value [in x_axis.unit], |x| at most 1e150.
+            y (float): y value [in y_axis.unit], |y| at most 1e150.
+            z (Union[None, float]): The swept quantity [in z_axis.unit], |z| at most 1e150; null for a failed point.
      """
 
     x: float
