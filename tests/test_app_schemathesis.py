@@ -22,14 +22,21 @@ figures, 40000-start basin jobs), so this file bounds their work in two document
 
 - ``_scale_work`` scales the work-size fields of a request down before it is sent (the
   ``SCALED`` table: revolutions, samples, grid sizes, image width, sweep points, job items):
-  only a value inside its schema range is changed, and only to a smaller value inside that range,
-  so a schema-valid request stays valid and an invalid one stays invalid for the same reason.
-  The full-size requests are timed and checked in test_app_simulate.py and test_plots.py;
+  only a value inside its schema range is changed, and only to a smaller value inside that range
+  (lists are cut only in schema-valid requests), so a schema-valid request stays valid and an
+  invalid one stays invalid for the same reason. The full-size requests are timed and checked
+  in test_app_simulate.py and test_plots.py;
 - the app under test has a compute budget of ``BUDGET_SECONDS`` per request instead of 5 s
   (``REQUEST_WALL_SECONDS``), and its job store is a temporary SQLite file with one worker,
   one running job and small job limits (413 beyond them). These settings leave the served spec
   unchanged: it is the one of the default Settings (checked below), as committed in
   openapi/openapi.json.
+
+Why "their documented examples took over 10 minutes" before: in schemathesis v4 the explicit
+phase also sends the coverage cases, so "examples only" meant every boundary value at full
+size: 10^5 periods, 2000 transient revolutions per time-series run, 2400 px figures, basin maps
+at epsilon = 1 (15 s each), and models at delta = 1e6 that kept the finite simulation at tau = 0
+until the client's 10 s timeout (the routes' budget was 30 s, and the plots had none).
 
 A job accepted here is then looked up, its results read and cancelled, and each of those
 responses is checked against the spec too; the job must still be there after the cancel (no
