@@ -36,7 +36,8 @@ Why "their documented examples took over 10 minutes" before: in schemathesis v4 
 phase also sends the coverage cases, so "examples only" meant every boundary value at full
 size: 10^5 periods, 2000 transient revolutions per time-series run, 2400 px figures, basin maps
 at epsilon = 1 (15 s each), and models at delta = 1e6 that kept the finite simulation at tau = 0
-until the client's 10 s timeout (the routes' budget was 30 s, and the plots had none).
+until the client's 10 s timeout (the simulate budget was 30 s, the plots' the solver defaults
+of 60 s and 600 s).
 
 A job accepted here is then looked up, its results read and cancelled, and each of those
 responses is checked against the spec too; the job must still be there after the cancel (no
