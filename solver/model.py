@@ -32,7 +32,7 @@ for eta = 0 this is (4) exactly as printed.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -47,6 +47,9 @@ DESIGN_FIELDS = (
     "pitch_radius", "backlash", "eccentricity", "speed_rpm",
 )
 MODEL_FIELDS = ("delta", "kappa", "beta", "epsilon", "eta", "zeta")
+_MODEL_RULES = {"delta": {"positive": True}, "kappa": {"positive": True},
+                "beta": {"positive": True}, "epsilon": {"nonnegative": True},
+                "eta": {"open_unit": True}, "zeta": {"open_unit": True}}
 
 
 def _first_bad(values: np.ndarray, bad: np.ndarray) -> float:
@@ -103,12 +106,9 @@ class Model:
     zeta: Any = 0.0
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            rules = {"delta": {"positive": True}, "kappa": {"positive": True},
-                     "beta": {"positive": True}, "epsilon": {"nonnegative": True},
-                     "eta": {"open_unit": True}, "zeta": {"open_unit": True}}[f.name]
-            arr = _check(f.name, getattr(self, f.name), **rules)
-            object.__setattr__(self, f.name, arr if np.ndim(arr) else float(arr))
+        for name in MODEL_FIELDS:
+            arr = _check(name, getattr(self, name), **_MODEL_RULES[name])
+            object.__setattr__(self, name, arr if type(arr) is float or arr.ndim else float(arr))
 
     @property
     def delta_x(self):
@@ -170,7 +170,7 @@ class Design:
         for name in DESIGN_FIELDS:
             arr = _check(name, getattr(self, name), nonnegative=(name == "eccentricity"),
                          positive=(name != "eccentricity"))
-            object.__setattr__(self, name, arr if np.ndim(arr) else float(arr))
+            object.__setattr__(self, name, arr if type(arr) is float or arr.ndim else float(arr))
 
     @property
     def period(self):
@@ -179,15 +179,18 @@ class Design:
 
     def to_model(self) -> Model:
         """The non-dimensional model of this design (module docstring, (5))."""
-        tp = self.period
-        ix, iy = np.asarray(self.inertia_x), np.asarray(self.inertia_y)
-        cx, cy = np.asarray(self.damping_x), np.asarray(self.damping_y)
-        r = np.asarray(self.pitch_radius)
+        vals = [getattr(self, f) for f in DESIGN_FIELDS]
+        if not all(type(v) is float for v in vals):   # plain floats: the same IEEE arithmetic
+            vals = [np.asarray(v) for v in vals]
+        ix, iy, cx, cy, k, r, b, e, n = vals
+        tp = 60.0 / n                                                     # period T_p [s]
         ibar = 0.5 * (ix + iy)
         delta = 0.5 * (cx + cy) * tp / ibar
-        kappa = np.asarray(self.mesh_stiffness) * r**2 * tp**2 / ibar
-        beta = np.asarray(self.backlash) / (2.0 * r)
-        epsilon = np.asarray(self.eccentricity) / r
+        # r * r, not r**2: Python's float pow differs from x * x (numpy's square) in ~1e-3 of
+        # cases by an ulp, and one design must give the same bits as the same row of a batch
+        kappa = k * (r * r) * (tp * tp) / ibar
+        beta = b / (2.0 * r)
+        epsilon = e / r
         eta = (ix - iy) / (ix + iy)                                       # (5)
         zeta = (cx - cy) / (cx + cy)                                      # derived: mirror of (5)
         return Model(delta, kappa, beta, epsilon, eta, zeta)

@@ -37,6 +37,13 @@ TWO_PI = 2.0 * np.pi
 PI2 = np.pi**2
 
 
+def _sq(x):
+    """x * x. Not x**2: numpy's scalar power calls pow(), which differs from its array square by
+    an ulp in ~1e-3 of cases, and one design must give the bits of its row in a batch
+    (tests/test_plc.py::test_one_design_gives_the_bits_of_its_batch_row)."""
+    return x * x
+
+
 def mean_gap(model: Model):
     """Mean contact deflection Phi_mean - beta [rad] of the PLC steady state (derived, see module)."""
     m = as_model(model)
@@ -49,10 +56,10 @@ def amplitude_ratio(model: Model):
     w = TWO_PI
     eta, zeta, d = np.asarray(m.eta), np.asarray(m.zeta), np.asarray(m.delta)
     dx, dy = d * (1 + zeta), d * (1 - zeta)
-    a_ = 2.0 * m.kappa - w**2 * ((1 - eta) * (1 + eta)) + d**2 * ((1 - zeta) * (1 + zeta))
+    a_ = 2.0 * m.kappa - w**2 * ((1 - eta) * (1 + eta)) + _sq(d) * ((1 - zeta) * (1 + zeta))
     c_ = m.kappa - w**2 * (1 - eta * zeta)
-    p_ = w**2 * (1 + eta) ** 2 + dx**2
-    q_ = w**2 * (1 - eta) ** 2 + dy**2
+    p_ = w**2 * _sq(1 + eta) + _sq(dx)
+    q_ = w**2 * _sq(1 - eta) + _sq(dy)
     return w * np.sqrt(p_ * q_) / np.hypot(w * a_, 2.0 * d * c_)
 
 
@@ -74,9 +81,9 @@ def epsilon_crit_stiff_limit(model: Model):
     m = as_model(model)
     w = TWO_PI
     eta, zeta, d = np.asarray(m.eta), np.asarray(m.zeta), np.asarray(m.delta)
-    p_ = w**2 * (1 + eta) ** 2 + (d * (1 + zeta)) ** 2
-    q_ = w**2 * (1 - eta) ** 2 + (d * (1 - zeta)) ** 2
-    return 2.0 * w * d * (1 - zeta) * np.sqrt(w**2 + d**2) / (w * np.sqrt(p_ * q_))
+    p_ = w**2 * _sq(1 + eta) + _sq(d * (1 + zeta))
+    q_ = w**2 * _sq(1 - eta) + _sq(d * (1 - zeta))
+    return 2.0 * w * d * (1 - zeta) * np.sqrt(w**2 + _sq(d)) / (w * np.sqrt(p_ * q_))
 
 
 def epsilon_crit_linear_solve(model: Model) -> float:
@@ -106,7 +113,7 @@ def epsilon_crit_linear_solve(model: Model) -> float:
 def eps_crit_eq7(delta, kappa):
     """(7): 1-dof closed form (2 delta/kappa) sqrt(((kappa - 2pi^2)^2 + pi^2 delta^2)/(4 pi^2 + delta^2))."""
     delta, kappa = np.asarray(delta, float), np.asarray(kappa, float)
-    return 2 * delta / kappa * np.sqrt(((kappa - 2 * PI2) ** 2 + PI2 * delta**2) / (4 * PI2 + delta**2))
+    return 2 * delta / kappa * np.sqrt((_sq(kappa - 2 * PI2) + PI2 * _sq(delta)) / (4 * PI2 + _sq(delta)))
 
 
 def eps_crit_eq8(delta):
@@ -117,9 +124,9 @@ def eps_crit_eq8(delta):
 def eps_crit_eq10_printed(delta, kappa, eta):
     """(10) exactly as printed in the paper. Inconsistent with (11) and with (6): do not use."""
     d, k, e = (np.asarray(x, float) for x in (delta, kappa, eta))
-    f = 4 * PI2 + d**2
-    num = ((k - 2 * PI2) ** 2 + PI2 * d**2) + 8 * np.pi**4 * e**2 / f * (2 * (k - 2 * PI2) + d**2 + 2 * np.pi * e**2)
-    den = f + 8 * PI2 * e**2 / f * ((4 * PI2 - d**2) - 2 * PI2 * e**2)
+    f = 4 * PI2 + _sq(d)
+    num = (_sq(k - 2 * PI2) + PI2 * _sq(d)) + 8 * np.pi**4 * _sq(e) / f * (2 * (k - 2 * PI2) + _sq(d) + 2 * np.pi * _sq(e))
+    den = f + 8 * PI2 * _sq(e) / f * ((4 * PI2 - _sq(d)) - 2 * PI2 * _sq(e))
     with np.errstate(invalid="ignore"):  # as printed it can go negative: NaN says "no value"
         return 2 * d / k * np.sqrt(num / den)
 
@@ -132,15 +139,15 @@ def eps_crit_eq10_corrected(delta, kappa, eta):
     and in the denominator the sign before 8 pi^2 eta^2/(4 pi^2 + delta^2) is minus.
     """
     d, k, e = (np.asarray(x, float) for x in (delta, kappa, eta))
-    f = 4 * PI2 + d**2
-    num = ((k - 2 * PI2) ** 2 + PI2 * d**2) + 8 * np.pi**4 * e**2 / f * (2 * (k - 2 * PI2) + d**2 + 2 * PI2 * e**2)
-    den = f - 8 * PI2 * e**2 / f * ((4 * PI2 - d**2) - 2 * PI2 * e**2)
+    f = 4 * PI2 + _sq(d)
+    num = (_sq(k - 2 * PI2) + PI2 * _sq(d)) + 8 * np.pi**4 * _sq(e) / f * (2 * (k - 2 * PI2) + _sq(d) + 2 * PI2 * _sq(e))
+    den = f - 8 * PI2 * _sq(e) / f * ((4 * PI2 - _sq(d)) - 2 * PI2 * _sq(e))
     return 2 * d / k * np.sqrt(num / den)
 
 
 def eps_crit_eq11(delta, kappa, eta):
     """(11): eps1 (1 + eta^2), the small-eta expansion (exact coefficient: :func:`eta2_coefficient`)."""
-    return eps_crit_eq7(delta, kappa) * (1 + np.asarray(eta, float) ** 2)
+    return eps_crit_eq7(delta, kappa) * (1 + _sq(np.asarray(eta, float)))
 
 
 def eta2_coefficient(delta, kappa):
@@ -154,9 +161,9 @@ def eta2_coefficient(delta, kappa):
     It tends to the paper's 1 as kappa -> infinity and delta -> 0 (c2 - 1 = O(1/kappa, delta^2)).
     """
     d, k = np.asarray(delta, float), np.asarray(kappa, float)
-    f = 4 * PI2 + d**2
-    return (4 * np.pi**4 * (2 * k - 4 * PI2 + d**2) / (f * ((k - 2 * PI2) ** 2 + PI2 * d**2))
-            + (16 * np.pi**4 - 4 * PI2 * d**2) / f**2)
+    f = 4 * PI2 + _sq(d)
+    return (4 * np.pi**4 * (2 * k - 4 * PI2 + _sq(d)) / (f * (_sq(k - 2 * PI2) + PI2 * _sq(d)))
+            + (16 * np.pi**4 - 4 * PI2 * _sq(d)) / _sq(f))
 
 
 def model_mass_on_one_shaft(delta0, kappa0, mu, beta=1.0, epsilon=0.0) -> Model:
@@ -178,13 +185,13 @@ def model_mass_on_both_shafts(delta0, kappa0, nu, beta=1.0, epsilon=0.0) -> Mode
 def eps_crit_eq12(delta0, kappa0, mu):
     """(12): eps1 (1 - mu + 2 mu^2), mass on one shaft."""
     mu = np.asarray(mu, float)
-    return eps_crit_eq7(delta0, kappa0) * (1 - mu + 2 * mu**2)
+    return eps_crit_eq7(delta0, kappa0) * (1 - mu + 2 * _sq(mu))
 
 
 def eps_crit_eq13(delta0, kappa0, nu):
     """(13): eps1 (1 - nu + nu^2), mass on both shafts."""
     nu = np.asarray(nu, float)
-    return eps_crit_eq7(delta0, kappa0) * (1 - nu + nu**2)
+    return eps_crit_eq7(delta0, kappa0) * (1 - nu + _sq(nu))
 
 
 def closed_forms(model: Model) -> dict:

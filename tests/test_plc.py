@@ -294,3 +294,27 @@ def test_design_domain_errors(field):
     with pytest.raises(DomainError) as exc:
         Design(**kw)
     assert exc.value.quantity == field and exc.value.value == 0.0
+
+
+def test_one_design_gives_the_bits_of_its_batch_row():
+    """A design given as plain floats (one HTTP request) and the same design as a row of an
+    array batch give identical bits for the model and every PLC output (the scalar fast paths
+    must not use Python's float pow, which differs from numpy's square by an ulp in ~1e-3 of
+    cases)."""
+    from solver.model import DESIGN_FIELDS, Design
+
+    rng = np.random.default_rng(12)
+    n = 3000
+    cols = {f: 10 ** rng.uniform(-3, 1, n) for f in DESIGN_FIELDS}
+    cols["speed_rpm"] = rng.uniform(500, 6000, n)
+    batch_model = Design(**cols).to_model()
+    batch = plc.analyse_plc(batch_model)
+    for i in range(0, n, 7):
+        one_model = Design(**{f: float(v[i]) for f, v in cols.items()}).to_model()
+        for f in ("delta", "kappa", "beta", "epsilon", "eta", "zeta"):
+            assert getattr(one_model, f) == getattr(batch_model, f)[i], f
+        one = plc.analyse_plc(one_model)
+        for f in ("epsilon_crit", "mean_gap", "amplitude", "margin"):
+            assert getattr(one, f) == getattr(batch, f)[i], f
+        for k, v in one.closed_forms.items():
+            assert v == batch.closed_forms[k][i] or (np.isnan(v) and np.isnan(batch.closed_forms[k][i])), k
