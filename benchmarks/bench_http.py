@@ -7,7 +7,10 @@ the end. Figures:
 
 - GET /healthz (trivial baseline) and POST /v1/plc on the same server in the same run:
   requests/s over one keep-alive connection, p50/p99 latency, and the ratio plc / healthz
-  (target >= 0.7);
+  (target >= 0.7), twice: with an httpx client (what a Python script sees: the client's own
+  cost, larger for a POST with a body than for a GET, is part of every figure) and with a raw
+  keep-alive socket that writes prebuilt requests and reads each response by its
+  Content-Length (what the server itself costs; the client then takes ~10 us a request);
 - POST /v1/batch with 10^4 designs as items, end to end (client encode + request + decode),
   target <= 0.3 s;
 - POST /v1/batch columnar with 10^5 designs, end to end, target <= 1 s.
@@ -78,6 +81,43 @@ def latency_run(client: httpx.Client, method: str, path: str, body: bytes | None
     return n / total, statistics.median(lat), lat[min(n - 1, int(0.99 * n))]
 
 
+def raw_run(url: str, method: str, path: str, body: bytes | None, n: int):
+    """Sequential requests over one keep-alive socket, prebuilt bytes, response read by its
+    Content-Length (status checked): (req/s, p50, p99)."""
+    host, port = url.split("//")[1].split(":")
+    body = body or b""
+    req = (f"{method} {path} HTTP/1.1\r\nhost: {host}\r\ncontent-type: application/json\r\n"
+           f"content-length: {len(body)}\r\n\r\n").encode() + body
+    with socket.create_connection((host, int(port))) as sock:
+        sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+        buf = b""
+
+        def one() -> None:
+            nonlocal buf
+            sock.sendall(req)
+            while b"\r\n\r\n" not in buf:
+                buf += sock.recv(65536)
+            head, _, buf = buf.partition(b"\r\n\r\n")
+            assert head.startswith(b"HTTP/1.1 200"), head[:100]
+            length = int(next(line.split(b":")[1] for line in head.split(b"\r\n")
+                              if line.lower().startswith(b"content-length")))
+            while len(buf) < length:
+                buf += sock.recv(65536)
+            buf = buf[length:]
+
+        for _ in range(min(100, n)):
+            one()
+        lat = []
+        t0 = time.perf_counter()
+        for _ in range(n):
+            t = time.perf_counter()
+            one()
+            lat.append(time.perf_counter() - t)
+        total = time.perf_counter() - t0
+    lat.sort()
+    return n / total, statistics.median(lat), lat[min(n - 1, int(0.99 * n))]
+
+
 def timed_post(client: httpx.Client, payload: dict, repeat: int = 3) -> tuple[float, dict]:
     best, out = float("inf"), None
     for _ in range(repeat):
@@ -99,9 +139,19 @@ def main() -> None:
     try:
         with httpx.Client(base_url=url, timeout=120) as c:
             print(f"server {url}, {args.requests} sequential requests per endpoint, one connection")
+            print("httpx client")
             h = latency_run(c, "GET", "/healthz", None, args.requests)
             pd = latency_run(c, "POST", "/v1/plc", orjson.dumps({"design": DESIGN}), args.requests)
             pm = latency_run(c, "POST", "/v1/plc", orjson.dumps({"model": MODEL}), args.requests)
+            for name, (rps, p50, p99) in (("GET /healthz", h), ("POST /v1/plc design", pd),
+                                          ("POST /v1/plc model", pm)):
+                print(f"  {name:20s} {rps:7.0f} req/s   p50 {p50 * 1e3:6.2f} ms   p99 {p99 * 1e3:6.2f} ms")
+            print(f"  ratio plc/healthz (req/s): design {pd[0] / h[0]:.2f}, model {pm[0] / h[0]:.2f}"
+                  "   (target >= 0.7)")
+            print("raw keep-alive socket client (prebuilt requests: the server's own cost)")
+            h = raw_run(url, "GET", "/healthz", None, args.requests)
+            pd = raw_run(url, "POST", "/v1/plc", orjson.dumps({"design": DESIGN}), args.requests)
+            pm = raw_run(url, "POST", "/v1/plc", orjson.dumps({"model": MODEL}), args.requests)
             for name, (rps, p50, p99) in (("GET /healthz", h), ("POST /v1/plc design", pd),
                                           ("POST /v1/plc model", pm)):
                 print(f"  {name:20s} {rps:7.0f} req/s   p50 {p50 * 1e3:6.2f} ms   p99 {p99 * 1e3:6.2f} ms")

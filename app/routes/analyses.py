@@ -2,10 +2,10 @@
 
 from typing import Annotated
 
-from fastapi import APIRouter, Depends
+from fastapi import APIRouter, Depends, Response
 
 from .. import service
-from ..jsonio import JSONRoute
+from ..jsonio import JSONRoute, dumps
 from ..schemas import (
     ERROR_RESPONSES,
     PlcRequest,
@@ -31,11 +31,14 @@ SettingsDep = Annotated[Settings, Depends(get_settings)]
     operation_id="analysePlc",
     summary="Silent-operation margin (permanent linear contact)",
 )
-async def plc(req: PlcRequest) -> dict:
+async def plc(req: PlcRequest) -> Response:
     """Exact critical eccentricity `epsilon_crit`, `margin` = epsilon_crit / epsilon, whether a
     silent state exists, the mean contact gap, and the paper's closed forms beside the exact value.
     A `design` request also gets `eccentricity_crit` [m]."""
-    return service.plc(req)
+    # the row is built to PlcResponse by service.plc_row (tests/test_app_plc.py checks the served
+    # body against the schema); encoding it directly skips re-validating it per request, which
+    # was a third of the route's cost
+    return Response(dumps(service.plc(req)), media_type="application/json")
 
 
 @router.post(
