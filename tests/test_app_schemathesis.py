@@ -48,6 +48,7 @@ from __future__ import annotations
 
 import shutil
 import tempfile
+import uuid
 from pathlib import Path
 
 import pytest
@@ -61,7 +62,9 @@ from app.routes import simulate as simulate_route
 from app.settings import Settings
 
 BUDGET_SECONDS = 1.0
-STORE = Path(tempfile.mkdtemp(prefix="gear-rattle-schemathesis-"))
+# created by the module fixture, not at import: a run that collects this file but deselects its
+# tests leaves nothing behind
+STORE = Path(tempfile.gettempdir()) / f"gear-rattle-schemathesis-{uuid.uuid4().hex}"
 JOB_SETTINGS = dict(db_path=str(STORE / "jobs.sqlite3"), jobs_workers=1, jobs_max_running=1,
                     jobs_max_items=200, jobs_max_orbit_items=4, jobs_max_queued=1000)
 APP = create_app(Settings(**JOB_SETTINGS))
@@ -98,6 +101,7 @@ LIST_CAP = {"points": 50, "items": 3}
 def _bounded_app():
     """The app under test: a small compute budget; afterwards the job runner stops and the
     temporary store is removed."""
+    STORE.mkdir()
     saved = simulate_route.REQUEST_WALL_SECONDS
     simulate_route.REQUEST_WALL_SECONDS = BUDGET_SECONDS
     try:
