@@ -271,6 +271,19 @@ def test_limits_413_and_429(make):
         assert second.status_code == 429 and second.json()["detail"][0]["value"] == 1
 
 
+def test_an_invalid_spec_over_the_size_limit_gets_its_422_first(make):
+    """A spec beyond the size limit that is invalid anyway is refused for what is wrong with it
+    (422 naming the field), not with the 413 a client could cure by making it smaller."""
+    c = make(jobs_max_items=50)
+    r = c.post("/v1/jobs", json={**SWEEP, "options": {"m_max": 0}})  # 90 samples > 50
+    assert r.status_code == 422 and r.json()["detail"][0]["field"] == "options.m_max"
+    r = c.post("/v1/jobs", json={**SWEEP, "outputs": ["no_such_output"]})
+    assert r.status_code == 422 and r.json()["detail"][0]["field"].startswith("outputs")
+    r = c.post("/v1/jobs", json={"kind": "basins", "model": {**EXAMPLE_MODEL, "eta": 1.5},
+                                 "n_phi": 1000, "n_psi": 1000})
+    assert r.status_code == 422, r.text
+
+
 def test_idempotency_key_returns_the_first_job(client):
     h = {"Idempotency-Key": "study-42"}
     a = client.post("/v1/jobs", json=SWEEP, headers=h)

@@ -142,11 +142,6 @@ def _resolve_sweep(spec: SweepJobSpec, settings: Settings) -> dict:
         if spec.samples is None:
             raise _bad(("samples",), None, f"required for '{spec.sampling}' sampling")
         total, seed = spec.samples, spec.seed if spec.seed is not None else secrets.randbelow(2**31)
-    limit, name = _limit(a.name, settings)
-    if total > limit:
-        raise _bad(("axes",) if spec.sampling == "grid" else ("samples",), total,
-                   f"at most {limit} samples for analysis '{a.name}' ({name})", 413)
-
     fields = set(a.response.model_fields)
     for i, o in enumerate(spec.outputs or ()):
         if o not in fields:
@@ -166,6 +161,11 @@ def _resolve_sweep(spec: SweepJobSpec, settings: Settings) -> dict:
             d.update(detail(d["type"], ("body", "base", *loc) if loc and loc[0] == group
                             else ("body", "options", *loc), d["value"], d["rule"]))
         raise SpecError(422, details) from None
+    # the size limit last: a spec that is invalid anyway gets its 422, not a 413
+    limit, name = _limit(a.name, settings)
+    if total > limit:
+        raise _bad(("axes",) if spec.sampling == "grid" else ("samples",), total,
+                   f"at most {limit} samples for analysis '{a.name}' ({name})", 413)
     return {"kind": "sweep", "analysis": a.name, "group": group, "base": base, "axes": axes,
             "sampling": spec.sampling, "samples": spec.samples, "seed": seed,
             "options": spec.options, "outputs": spec.outputs,
@@ -182,15 +182,10 @@ def _resolve_basins(spec: BasinsJobSpec, settings: Settings) -> dict:
     from ..schemas import to_solver_model
 
     grid = spec.n_phi * spec.n_psi
-    if grid > CAPS["grid"]:
-        raise _bad(("n_phi",), grid, f"n_phi * n_psi must be <= {CAPS['grid']}", 413)
     revs = spec.periods + spec.transient_periods
     if revs > CAPS["basin_revolutions"]:
         raise _bad(("periods",), revs, "periods + transient_periods must be <= "
                                        f"{CAPS['basin_revolutions']}")
-    if grid * revs > CAPS["basin_work"]:
-        raise _bad(("n_phi",), grid * revs, f"n_phi * n_psi * revolutions must be <= "
-                                            f"{CAPS['basin_work']:.0e}", 413)
     out = spec.model_dump()
     try:
         m = to_solver_model(spec)
@@ -205,6 +200,12 @@ def _resolve_basins(spec: BasinsJobSpec, settings: Settings) -> dict:
     except DomainError as exc:
         loc = (exc.quantity,) if exc.quantity in out else ("model" if spec.model else "design",)
         raise _bad(loc, exc.value, f"{exc.quantity} {exc.rule}") from None
+    # the size limits last: a spec that is invalid anyway gets its 422, not a 413
+    if grid > CAPS["grid"]:
+        raise _bad(("n_phi",), grid, f"n_phi * n_psi must be <= {CAPS['grid']}", 413)
+    if grid * revs > CAPS["basin_work"]:
+        raise _bad(("n_phi",), grid * revs, f"n_phi * n_psi * revolutions must be <= "
+                                            f"{CAPS['basin_work']:.0e}", 413)
     out["model_used"] = m.as_dict()
     out["analysis"] = "basins"
     out["chunk_size"] = spec.chunk_size or 1
