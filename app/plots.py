@@ -267,18 +267,21 @@ class BasinData:
     counts: dict
     basin_stability: float
     beta: float
+    stiffness: str = "impact"
 
 
 def basin_data(model, n_phi=24, n_psi=24, periods=20, transient_periods=200,
-               wall_seconds: float = 600.0) -> BasinData:
-    """Basins of attraction of the impacting model from solver.simulate.basins (beyond
-    ``wall_seconds`` :class:`solver.simulate.WallClockExceeded` is raised)."""
+               wall_seconds: float = 600.0, stiffness: str = "impact") -> BasinData:
+    """Basins of attraction of the impacting (or finite-stiffness) model from
+    solver.simulate.basins (beyond ``wall_seconds`` :class:`solver.simulate.WallClockExceeded`
+    is raised)."""
     from solver.simulate import basins
 
     b = basins(model, n_phi=n_phi, n_psi=n_psi, periods=periods,
-               transient_periods=transient_periods, wall_seconds=wall_seconds)
+               transient_periods=transient_periods, wall_seconds=wall_seconds,
+               stiffness=stiffness)
     return BasinData(np.asarray(b.phi), np.asarray(b.psi), np.asarray(b.types).astype(str),
-                     dict(b.counts), float(b.basin_stability), float(model.beta))
+                     dict(b.counts), float(b.basin_stability), float(model.beta), stiffness)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -405,7 +408,8 @@ def basin_figure(data: BasinData, width_px: int = 800) -> Rendered:
     ax.ticklabel_format(style="sci", scilimits=(-2, 3))
     ax.set_xlabel(r"initial relative angle $\Phi_0$ [rad]")
     ax.set_ylabel(r"initial relative velocity $\Psi_0$ [rad/rev]")
-    ax.set_title(f"Basins of attraction (impacting model); silent share "
+    which = "impacting model" if data.stiffness == "impact" else "finite-stiffness model"
+    ax.set_title(f"Basins of attraction ({which}); silent share "
                  f"{data.basin_stability:.0%}", fontsize="medium")
     return Rendered(fig)
 

@@ -442,6 +442,32 @@ def test_basins_job_rows_equal_the_solver_grid(client):
     assert [r["types"] for r in rows] == direct.types.tolist()
 
 
+def test_finite_stiffness_basins_job_rows_equal_the_solver_grid(client):
+    """stiffness = finite runs the finite-stiffness model (its classes differ from the
+    impacting model's on this grid: P(1,1,1) appears), row for row as the solver gives it;
+    and its mesh-cycle cap is a 413 naming the grid."""
+    from solver.model import Model
+    from solver.simulate import basins
+
+    model = {"delta": 0.02, "kappa": 1e3, "beta": 0.02, "epsilon": 2e-3}
+    spec = {"kind": "basins", "model": model, "n_phi": 3, "n_psi": 2, "periods": 20,
+            "transient_periods": 300, "stiffness": "finite"}
+    job = wait(client, client.post("/v1/jobs", json=spec).json()["id"])
+    assert job["status"] == "done", job
+    rows = all_results(client, job["id"])
+    direct = basins(Model(**model), n_phi=3, n_psi=2, periods=20, transient_periods=300,
+                    stiffness="finite")
+    impact = basins(Model(**model), n_phi=3, n_psi=2, periods=20, transient_periods=300)
+    assert [r["types"] for r in rows] == direct.types.tolist()
+    v = [r["max_impact_velocity"] for r in rows]
+    assert v == direct.max_impact_velocity.tolist()
+    assert not np.allclose(v, impact.max_impact_velocity, rtol=1e-3)  # another model indeed
+    big = {**spec, "model": {**model, "kappa": 1e6}, "n_phi": 200, "n_psi": 200,
+           "periods": 500, "transient_periods": 2000}
+    r = client.post("/v1/jobs", json=big)
+    assert r.status_code == 413 and "finite model" in r.json()["detail"][0]["rule"], r.text
+
+
 def test_plc_chunk_solved_in_blocks_is_byte_identical_to_one_solver_call(monkeypatch):
     from app.jobs import work
     from app.jobs.specs import SweepJobSpec

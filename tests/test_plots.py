@@ -176,6 +176,24 @@ def test_basin_map_counts_every_start(client_module):
     assert _colours(_png(r.content)) > 10
 
 
+def test_finite_stiffness_basin_map_is_the_solvers(client_module):
+    """stiffness = finite: the map's classes are those of basins(..., stiffness="finite"), and
+    the image differs from the impacting model's (its title names the model)."""
+    from solver.simulate import basins
+
+    m = Model(**MODEL)
+    data = plots.basin_data(m, 4, 3, periods=4, transient_periods=10, stiffness="finite")
+    direct = basins(m, n_phi=4, n_psi=3, periods=4, transient_periods=10, stiffness="finite")
+    assert data.stiffness == "finite" and data.types.tolist() == direct.types.astype(str).tolist()
+    body = {"model": MODEL, "n_phi": 4, "n_psi": 3, "periods": 4, "transient_periods": 10}
+    fin = client_module.post("/v1/plots/basins", json={**body, "stiffness": "finite"})
+    imp = client_module.post("/v1/plots/basins", json=body)
+    assert fin.status_code == 200 and fin.headers["content-type"] == "image/png"
+    assert fin.content != imp.content
+    bad = client_module.post("/v1/plots/basins", json={**body, "stiffness": "soft"})
+    assert bad.status_code == 422 and bad.json()["detail"][0]["field"] == "stiffness"
+
+
 def _sweep_points(flip=False):
     xs, ys = [1e-4, 2e-4, 3e-4, 4e-4], [1e-5, 2e-5, 3e-5]
     return [{"x": x, "y": y, "z": (x if not flip else 5e-4 - x) / y / 3.0}

@@ -194,7 +194,8 @@ def _resolve_basins(spec: BasinsJobSpec, settings: Settings) -> dict:
         out["psi_range"] = None if spec.psi_range is None else sorted(spec.psi_range)
         # one start over one revolution checks the ranges and the model with the solver's rules
         basins(m, out["phi_range"], out["psi_range"], n_phi=1, n_psi=1, periods=1,
-               transient_periods=0, z=spec.z, restitution=spec.restitution)
+               transient_periods=0, z=spec.z, restitution=spec.restitution,
+               stiffness=spec.stiffness)
     except RequestDomainError as exc:
         raise SpecError(422, [domain_detail(exc)]) from None
     except DomainError as exc:
@@ -206,6 +207,14 @@ def _resolve_basins(spec: BasinsJobSpec, settings: Settings) -> dict:
     if grid * revs > CAPS["basin_work"]:
         raise _bad(("n_phi",), grid * revs, f"n_phi * n_psi * revolutions must be <= "
                                             f"{CAPS['basin_work']:.0e}", 413)
+    if spec.stiffness == "finite":
+        from solver.simulate_system import ShaftSystem
+
+        cycles = grid * revs * ShaftSystem.from_model(m).contact_frequency / (2 * math.pi)
+        if cycles > CAPS["basin_contact_cycles"]:
+            raise _bad(("n_phi",), grid * revs,
+                       f"starts x revolutions x mesh cycles per revolution ({cycles:.3g}) must "
+                       f"be <= {CAPS['basin_contact_cycles']:.0e} (finite model)", 413)
     out["model_used"] = m.as_dict()
     out["analysis"] = "basins"
     out["chunk_size"] = spec.chunk_size or 1

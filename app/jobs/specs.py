@@ -212,8 +212,8 @@ class SweepJobSpec(BaseModel):
 
 
 class BasinsJobSpec(BaseModel):
-    """Basins of attraction of one pump (impacting model) over a grid of initial (Phi, Psi); one
-    result per row of initial Psi."""
+    """Basins of attraction of one pump (impacting model, or the finite-stiffness model) over a
+    grid of initial (Phi, Psi); one result per row of initial Psi."""
 
     model_config = ConfigDict(**STRICT, json_schema_extra={"oneOf": ONE_PUMP, "examples": [
         {"kind": "basins", "model": EXAMPLE_MODEL, "n_phi": 20, "n_psi": 20, "periods": 50,
@@ -236,9 +236,15 @@ class BasinsJobSpec(BaseModel):
     periods: JSONInt = _f("Statistics window [rev].", 100, default=100, ge=1, le=500)
     transient_periods: JSONInt = _f("Discarded transient [rev].", 1900, default=1900, ge=0,
                                     le=2000)
-    restitution: float = _f("Impact restitution r in (0, 1] [-].", 1.0, default=1.0, gt=0, le=1)
+    restitution: float = _f("Impact restitution r in (0, 1] [-] (impacting model only).", 1.0,
+                            default=1.0, gt=0, le=1)
     z: float = _f("Initial Z = theta_X' + theta_Y' of every start [rad/rev].", 12.566,
                   default=12.566370614359172)
+    stiffness: Literal["impact", "finite"] = _f(
+        "`impact`: the impacting model (kappa -> infinity, restitution r); `finite`: the "
+        "finite-stiffness model at the pump's kappa (exact event-driven integration; about "
+        "100x the work per start at kappa = 1e3; starts x revolutions x mesh cycles per "
+        "revolution must be <= 5e8).", "impact", default="impact")
     chunk_size: JSONInt = _f("Rows of initial Psi per chunk [-]; default 1.", 1, default=None,
                              ge=1, le=200)
 

@@ -174,7 +174,9 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
         try:
             res = basins(Model(**model), spec["phi_range"], (p, p), n_phi=spec["n_phi"], n_psi=1,
                          periods=spec["periods"], transient_periods=spec["transient_periods"],
-                         z=spec["z"], restitution=spec["restitution"])
+                         z=spec["z"], restitution=spec["restitution"],
+                         # specs stored before the option existed are impacting-model maps
+                         stiffness=spec.get("stiffness", "impact"))
         except SolverError as exc:
             info = detail("domain_error", ["body"], None, str(exc))
             rows.append({"row": start + j, "psi": p,

@@ -224,9 +224,9 @@ def plot_time_series(req: SeriesPlotRequest, format: FormatQuery = None,
 
 
 class BasinPlotRequest(PumpRequest):
-    """A basin-of-attraction map of the impacting model over initial (Phi, Psi). The grid and
-    run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
-    finer maps belong in a basins job (POST /v1/jobs)."""
+    """A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
+    The grid and run lengths are capped so that one map takes seconds (at most ~12000
+    start-revolutions); finer maps belong in a basins job (POST /v1/jobs)."""
 
     model_config = _pump_config({"model": EXAMPLE_MODEL, "n_phi": 8, "n_psi": 8,
                                  "periods": 10, "transient_periods": 40})
@@ -240,6 +240,11 @@ class BasinPlotRequest(PumpRequest):
                              description="Revolutions classified [rev].")
     transient_periods: JSONInt = Field(40, ge=0, le=60, examples=[40],
                                        description="Revolutions discarded first [rev].")
+    stiffness: Literal["impact", "finite"] = Field(
+        "impact", examples=["impact"],
+        description="`impact`: the impacting model (kappa -> infinity); `finite`: the "
+                    "finite-stiffness model at the pump's kappa (more work per start: within "
+                    "the request's compute budget only for small maps).")
     width: JSONInt = _width()
 
 
@@ -254,7 +259,8 @@ def plot_basins(req: BasinPlotRequest, format: FormatQuery = None,
     m = to_solver_model(req)
     try:
         data = plots.basin_data(m, req.n_phi, req.n_psi, req.periods, req.transient_periods,
-                                wall_seconds=_simulate_route.REQUEST_WALL_SECONDS)
+                                wall_seconds=_simulate_route.REQUEST_WALL_SECONDS,
+                                stiffness=req.stiffness)
     except WallClockExceeded as exc:
         raise budget_error(exc, ("n_phi",), req.n_phi,
                            f"this map of {req.n_phi} x {req.n_psi} starts and "

@@ -521,9 +521,9 @@ export interface components {
         };
         /**
          * BasinPlotRequest
-         * @description A basin-of-attraction map of the impacting model over initial (Phi, Psi). The grid and
-         *     run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
-         *     finer maps belong in a basins job (POST /v1/jobs).
+         * @description A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
+         *     The grid and run lengths are capped so that one map takes seconds (at most ~12000
+         *     start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
          */
         BasinPlotRequest: {
             /** @description The pump in SI units; give this or `model`. */
@@ -555,6 +555,13 @@ export interface components {
              */
             transient_periods?: number;
             /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity); `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute budget only for small maps).
+             * @default impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
              * Width
              * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).
              * @default 800
@@ -563,8 +570,8 @@ export interface components {
         } & (unknown | unknown);
         /**
          * BasinsJobSpec
-         * @description Basins of attraction of one pump (impacting model) over a grid of initial (Phi, Psi); one
-         *     result per row of initial Psi.
+         * @description Basins of attraction of one pump (impacting model, or the finite-stiffness model) over a
+         *     grid of initial (Phi, Psi); one result per row of initial Psi.
          */
         BasinsJobSpec: {
             /**
@@ -612,7 +619,7 @@ export interface components {
             transient_periods?: number;
             /**
              * Restitution
-             * @description Impact restitution r in (0, 1] [-].
+             * @description Impact restitution r in (0, 1] [-] (impacting model only).
              * @default 1
              */
             restitution?: number;
@@ -622,6 +629,13 @@ export interface components {
              * @default 12.566370614359172
              */
             z?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity, restitution r); `finite`: the finite-stiffness model at the pump's kappa (exact event-driven integration; about 100x the work per start at kappa = 1e3; starts x revolutions x mesh cycles per revolution must be <= 5e8).
+             * @default impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
             /**
              * Chunk Size
              * @description Rows of initial Psi per chunk [-]; default 1.

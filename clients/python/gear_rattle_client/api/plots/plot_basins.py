@@ -124,10 +124,10 @@ def sync_detailed(
             header. Default png.
         accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
             given).
-        body (Any): A basin-of-attraction map of the impacting model over initial (Phi, Psi). The
-            grid and
-            run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
-            finer maps belong in a basins job (POST /v1/jobs).
+        body (Any): A basin-of-attraction map (impacting or finite-stiffness model) over initial
+            (Phi, Psi).
+            The grid and run lengths are capped so that one map takes seconds (at most ~12000
+            start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -171,10 +171,10 @@ def sync(
             header. Default png.
         accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
             given).
-        body (Any): A basin-of-attraction map of the impacting model over initial (Phi, Psi). The
-            grid and
-            run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
-            finer maps belong in a basins job (POST /v1/jobs).
+        body (Any): A basin-of-attraction map (impacting or finite-stiffness model) over initial
+            (Phi, Psi).
+            The grid and run lengths are capped so that one map takes seconds (at most ~12000
+            start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -213,10 +213,10 @@ async def asyncio_detailed(
             header. Default png.
         accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
             given).
-        body (Any): A basin-of-attraction map of the impacting model over initial (Phi, Psi). The
-            grid and
-            run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
-            finer maps belong in a basins job (POST /v1/jobs).
+        body (Any): A basin-of-attraction map (impacting or finite-stiffness model) over initial
+            (Phi, Psi).
+            The grid and run lengths are capped so that one map takes seconds (at most ~12000
+            start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -260,10 +260,10 @@ async def asyncio(
             header. Default png.
         accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
             given).
-        body (Any): A basin-of-attraction map of the impacting model over initial (Phi, Psi). The
-            grid and
-            run lengths are capped so that one map takes seconds (at most ~12000 start-revolutions);
-            finer maps belong in a basins job (POST /v1/jobs).
+        body (Any): A basin-of-attraction map (impacting or finite-stiffness model) over initial
+            (Phi, Psi).
+            The grid and run lengths are capped so that one map takes seconds (at most ~12000
+            start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
