@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import os
+import shutil
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -14,6 +16,16 @@ import pytest
 from fastapi.testclient import TestClient
 
 REPO = Path(__file__).resolve().parent.parent
+
+# Apps built with default settings (and live servers, which inherit the environment) keep their
+# job store in a temporary directory, not in the checkout's working directory, where a store
+# left by one run would be resumed by the next.
+_STORE_DIR = tempfile.mkdtemp(prefix="gear-rattle-tests-")
+os.environ.setdefault("GEAR_RATTLE_DB_PATH", os.path.join(_STORE_DIR, "gear_rattle.sqlite3"))
+
+
+def pytest_sessionfinish(session, exitstatus):
+    shutil.rmtree(_STORE_DIR, ignore_errors=True)
 
 
 @pytest.fixture

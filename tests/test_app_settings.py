@@ -8,7 +8,8 @@ from app.main import create_app
 from app.settings import Settings
 
 
-def test_defaults_serve_on_localhost_8000():
+def test_defaults_serve_on_localhost_8000(monkeypatch):
+    monkeypatch.delenv("GEAR_RATTLE_DB_PATH", raising=False)  # tests/conftest.py sets it
     s = Settings(_env_file=None)
     assert (s.host, s.port) == ("127.0.0.1", 8000)
     assert s.max_batch_items == 10_000 and s.max_m_max == 20 and s.cors_origins == []
