@@ -489,6 +489,28 @@ def test_plc_chunk_solved_in_blocks_is_byte_identical_to_one_solver_call(monkeyp
     assert cols["reduction"].tolist() == np.broadcast_to(res.reduction, (60,)).tolist()
 
 
+def test_the_idle_runner_checkpoints_and_truncates_the_wal(make):
+    """After a job the WAL holds its chunks; with no chunk in flight the runner checkpoints them
+    into the database and truncates the WAL, and the results are still all there."""
+    import os
+
+    from app.jobs.store import IDLE_CHECKPOINT_BYTES
+
+    c = make()
+    sweep = {**SWEEP, "axes": {"eccentricity": {"start": 1e-7, "stop": 3e-6, "num": 400},
+                               "speed_rpm": {"start": 1000.0, "stop": 6000.0, "num": 400}},
+             "chunk_size": 40000}
+    job = wait(c, c.post("/v1/jobs", json=sweep).json()["id"])
+    assert job["status"] == "done"
+    wal = c.app.state.jobs.store.path + "-wal"
+    deadline = time.monotonic() + 10
+    while os.path.getsize(wal) >= IDLE_CHECKPOINT_BYTES and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert os.path.getsize(wal) < IDLE_CHECKPOINT_BYTES
+    rows = all_results(c, job["id"])
+    assert len(rows) == 160000 and rows[-1]["result"]["epsilon_crit"] > 0
+
+
 def test_a_store_with_small_pages_keeps_them(tmp_path):
     import sqlite3
 

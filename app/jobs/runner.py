@@ -159,6 +159,8 @@ class Runner:
                     self._drop_cancelled()
                 self._submit()
                 self._drain(POLL)
+                if not self._futures:  # idle: checkpoint now rather than inside a chunk commit
+                    self.store.checkpoint_if_large()
             except Exception:  # noqa: BLE001 - the runner must survive a bad job or a busy DB
                 log.exception("job runner iteration failed")
                 self._stop.wait(0.5)

@@ -19,6 +19,7 @@ Each thread uses its own connection; SQLite serialises the writers.
 
 from __future__ import annotations
 
+import os
 import sqlite3
 import threading
 import time
@@ -64,8 +65,13 @@ CREATE TABLE IF NOT EXISTS chunks (
 
 #: Page size of a new store [bytes] (an existing store keeps its own).
 PAGE_SIZE = 65536
-#: WAL size that triggers a checkpoint [bytes]: well above one large chunk.
-CHECKPOINT_BYTES = 40 * 1024 * 1024
+#: WAL size that triggers SQLite's own checkpoint inside a commit [bytes]: a safety bound only,
+#: for a store that never goes idle; normally the runner checkpoints while no chunk is in flight
+#: (:meth:`JobStore.checkpoint_if_large`), so that no worker's commit pays a checkpoint (~25 ms
+#: per 40 MB) inside a job.
+CHECKPOINT_BYTES = 256 * 1024 * 1024
+#: WAL size above which the idle runner checkpoints and truncates the WAL [bytes].
+IDLE_CHECKPOINT_BYTES = 4 * 1024 * 1024
 
 UNFINISHED = ("queued", "running")
 FINISHED = ("done", "failed", "cancelled")
@@ -90,7 +96,8 @@ class JobStore:
             db.execute(f"PRAGMA page_size={PAGE_SIZE}")  # before WAL; a no-op on an old file
             db.execute("PRAGMA journal_mode=WAL")
             db.execute("PRAGMA synchronous=NORMAL")
-            # checkpoint every ~40 MB of WAL rather than 1000 pages: a 10^5-design chunk is ~2 MB
+            # no automatic checkpoint before CHECKPOINT_BYTES of WAL (SQLite's default, 1000
+            # pages, would checkpoint inside every few chunk commits)
             page = db.execute("PRAGMA page_size").fetchone()[0]
             db.execute(f"PRAGMA wal_autocheckpoint={CHECKPOINT_BYTES // page}")
             db.row_factory = sqlite3.Row
@@ -110,6 +117,27 @@ class JobStore:
 
     def _tx(self) -> "JobStore._Tx":
         return JobStore._Tx(self._db())
+
+    def checkpoint_if_large(self, min_bytes: int = IDLE_CHECKPOINT_BYTES) -> bool:
+        """Checkpoint the WAL into the database and truncate it, if it holds >= ``min_bytes``.
+
+        For an idle runner: a separate connection that gives up at once when a reader or writer
+        is busy (it is tried again at the next idle poll). Durability does not depend on it:
+        committed transactions are in the WAL either way. Returns whether it checkpointed.
+        """
+        try:
+            if os.path.getsize(self.path + "-wal") < min_bytes:
+                return False
+        except OSError:
+            return False
+        db = sqlite3.connect(self.path, timeout=0.05, isolation_level=None)
+        try:
+            busy = db.execute("PRAGMA wal_checkpoint(TRUNCATE)").fetchone()[0]
+        except sqlite3.OperationalError:
+            return False
+        finally:
+            db.close()
+        return busy == 0
 
     # ----------------------------------------------------------------------------------------
     # jobs
