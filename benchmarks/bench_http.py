@@ -139,24 +139,20 @@ def main() -> None:
     try:
         with httpx.Client(base_url=url, timeout=120) as c:
             print(f"server {url}, {args.requests} sequential requests per endpoint, one connection")
-            print("httpx client")
-            h = latency_run(c, "GET", "/healthz", None, args.requests)
-            pd = latency_run(c, "POST", "/v1/plc", orjson.dumps({"design": DESIGN}), args.requests)
-            pm = latency_run(c, "POST", "/v1/plc", orjson.dumps({"model": MODEL}), args.requests)
-            for name, (rps, p50, p99) in (("GET /healthz", h), ("POST /v1/plc design", pd),
-                                          ("POST /v1/plc model", pm)):
-                print(f"  {name:20s} {rps:7.0f} req/s   p50 {p50 * 1e3:6.2f} ms   p99 {p99 * 1e3:6.2f} ms")
-            print(f"  ratio plc/healthz (req/s): design {pd[0] / h[0]:.2f}, model {pm[0] / h[0]:.2f}"
-                  "   (target >= 0.7)")
-            print("raw keep-alive socket client (prebuilt requests: the server's own cost)")
-            h = raw_run(url, "GET", "/healthz", None, args.requests)
-            pd = raw_run(url, "POST", "/v1/plc", orjson.dumps({"design": DESIGN}), args.requests)
-            pm = raw_run(url, "POST", "/v1/plc", orjson.dumps({"model": MODEL}), args.requests)
-            for name, (rps, p50, p99) in (("GET /healthz", h), ("POST /v1/plc design", pd),
-                                          ("POST /v1/plc model", pm)):
-                print(f"  {name:20s} {rps:7.0f} req/s   p50 {p50 * 1e3:6.2f} ms   p99 {p99 * 1e3:6.2f} ms")
-            print(f"  ratio plc/healthz (req/s): design {pd[0] / h[0]:.2f}, model {pm[0] / h[0]:.2f}"
-                  "   (target >= 0.7)")
+            clients = (("httpx client", lambda *a: latency_run(c, *a)),
+                       ("raw keep-alive socket client (prebuilt requests: the server's own cost)",
+                        lambda *a: raw_run(url, *a)))
+            for title, run in clients:
+                print(title)
+                h = run("GET", "/healthz", None, args.requests)
+                pd = run("POST", "/v1/plc", orjson.dumps({"design": DESIGN}), args.requests)
+                pm = run("POST", "/v1/plc", orjson.dumps({"model": MODEL}), args.requests)
+                for name, (rps, p50, p99) in (("GET /healthz", h), ("POST /v1/plc design", pd),
+                                              ("POST /v1/plc model", pm)):
+                    print(f"  {name:20s} {rps:7.0f} req/s   p50 {p50 * 1e3:6.2f} ms   "
+                          f"p99 {p99 * 1e3:6.2f} ms")
+                print(f"  ratio plc/healthz (req/s): design {pd[0] / h[0]:.2f}, "
+                      f"model {pm[0] / h[0]:.2f}   (target >= 0.7)")
 
             cols = random_designs(10_000)
             items = [{"design": {k: float(v[i]) for k, v in cols.items()}} for i in range(10_000)]
