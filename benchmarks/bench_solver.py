@@ -74,7 +74,7 @@ def main():
     _, wl, cl = timed(orbits.rattle_orbits, one_model, repeat=5)
     par = orbits._Par.of(one_model)
     pts = np.random.default_rng(1).uniform(0.01, 0.99, (20000, 2))
-    consts = tuple(float(getattr(par, f)) for f in ("eta", "lam_x", "lam_y", "w0x", "eps", "beta"))
+    consts = orbits.p111_constants(par)
     _, _, c_nb = timed(orbits.flight_scan.p111_cycle, *consts, pts[:, 0].copy(), pts[:, 1].copy(), 1.0,
                        repeat=3)
     _, _, c_np = timed(orbits._p111_cycle, par, pts[:, 0], pts[:, 1], repeat=3)

@@ -540,12 +540,11 @@ def pm10_orbits(model, m_max: int = 4, stability: bool = True) -> PM10:
     stable = admissible & np.all(np.abs(mult) < 1.0, axis=-1)
 
     # the paper's asymptotic forms beside the exact values (per model and m: no phase axis)
-    mm = ms[None, :].astype(float)
     asym_model = Model(flat.delta[:, None], 1.0, flat.beta[:, None], flat.epsilon[:, None],
                        flat.eta[:, None], flat.zeta[:, None])
     eps_safe = np.where(flat.epsilon > 0, flat.epsilon, 1.0)[:, None]
     s_in, s_out = eq19_sigma(Model(flat.delta[:, None], 1.0, flat.beta[:, None], eps_safe,
-                                   flat.eta[:, None], flat.zeta[:, None]), mm)
+                                   flat.eta[:, None], flat.zeta[:, None]), ms[None, :].astype(float))
     sig_as = np.stack(np.broadcast_arrays(s_in, s_out), axis=-1)
     mn_in, mn_out = eq22_23_min_phi(asym_model, ms[None, :])
     min_as = np.stack(np.broadcast_arrays(mn_in, mn_out), axis=-1)
@@ -553,11 +552,11 @@ def pm10_orbits(model, m_max: int = 4, stability: bool = True) -> PM10:
     v2 = np.broadcast_to(v[..., None], (nmod, m_max, 2))
     ex2 = np.broadcast_to(ex2, (nmod, m_max, 2))
     arg2 = np.broadcast_to(arg[..., None], (nmod, m_max, 2))
-    mm = np.broadcast_to(ms[None, :, None], (nmod, m_max, 2))
+    m_all = np.broadcast_to(ms[None, :, None], (nmod, m_max, 2))
 
     rs = lambda a: a.reshape(shape + a.shape[1:])  # noqa: E731
     return PM10(
-        m=rs(mm), arg=rs(arg2), exists=rs(ex2), sigma=rs(sigma), impact_velocity=rs(v2),
+        m=rs(m_all), arg=rs(arg2), exists=rs(ex2), sigma=rs(sigma), impact_velocity=rs(v2),
         min_phi=rs(min_phi), max_phi=rs(max_phi), admissible=rs(admissible), multipliers=rs(mult),
         stable=rs(stable), sigma_asymptotic=rs(sig_as), admissible_asymptotic=rs(adm_as),
         min_phi_asymptotic=rs(min_as),
@@ -618,6 +617,11 @@ def _p111_cycle(par: _Par, sa, ua, r=1.0):
     return (w_a, m_a, w_b, m_b), np.stack([res1, res2], axis=-1)
 
 
+def p111_constants(par: _Par) -> tuple:
+    """The scalar flight constants solver.flight_scan.p111_cycle takes, in its order."""
+    return tuple(float(getattr(par, f)) for f in ("eta", "lam_x", "lam_y", "w0x", "eps", "beta"))
+
+
 def _scalar_cycle(par, sa, ua):
     (w_a, m_a, w_b, m_b), res = _p111_cycle(par, np.array([sa]), np.array([ua]))
     return (float(w_a[0]), float(m_a[0]), float(w_b[0]), float(m_b[0])), res[0]
@@ -664,7 +668,7 @@ def p111_orbits(model, n_starts: int = 64) -> list[dict]:
     mod = as_model(model)
     par = _Par.of(mod)
     scale = float(par.beta + par.eps)
-    consts = tuple(float(getattr(par, f)) for f in ("eta", "lam_x", "lam_y", "w0x", "eps", "beta"))
+    consts = p111_constants(par)
 
     def resid(x):
         # compiled _p111_cycle (solver.flight_scan.p111_cycle; equal to it, tested)

@@ -489,6 +489,25 @@ def _basin_chunk_finite(args):
     return types, vmax, np.zeros(phis.size, bool)
 
 
+def check_basin_size(sys: ShaftSystem, n_phi: int, n_psi: int, revs: int, stiffness: str) -> None:
+    """The size caps of a basin map (grid, revolutions, work, and for the finite model its mesh
+    cycles); raises DomainError naming the first one exceeded. Called by :func:`basins` and by
+    the job planner before any start runs."""
+    if n_phi * n_psi > CAPS["grid"]:
+        raise DomainError("n_phi * n_psi", n_phi * n_psi, f"grid must hold <= {CAPS['grid']} starts")
+    if revs > CAPS["basin_revolutions"]:
+        raise DomainError("periods", revs, f"periods + transient_periods must be <= {CAPS['basin_revolutions']}")
+    if n_phi * n_psi * revs > CAPS["basin_work"]:
+        raise DomainError("n_phi * n_psi * revolutions", n_phi * n_psi * revs,
+                          f"must be <= {CAPS['basin_work']:.0e}")
+    if stiffness == "finite":
+        cycles = n_phi * n_psi * revs * sys.contact_frequency / TWO_PI
+        if cycles > CAPS["basin_contact_cycles"]:
+            raise DomainError("n_phi * n_psi * revolutions", n_phi * n_psi * revs,
+                              f"starts x revolutions x mesh cycles per revolution ({cycles:.3g}) "
+                              f"must be <= {CAPS['basin_contact_cycles']:.0e} (finite model)")
+
+
 def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int = 100,
            periods: int = 100, transient_periods: int = 1900, z: float = 4 * np.pi,
            restitution: float = 1.0, gamma: float = 0.0, n: int = 1, xi: float = 0.0,
@@ -535,20 +554,7 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
                                                         restitution, wall_seconds)
     n_phi = _int_in("n_phi", n_phi, 1, CAPS["grid"])
     n_psi = _int_in("n_psi", n_psi, 1, CAPS["grid"])
-    if n_phi * n_psi > CAPS["grid"]:
-        raise DomainError("n_phi * n_psi", n_phi * n_psi, f"grid must hold <= {CAPS['grid']} starts")
-    revs = periods + transient_periods
-    if revs > CAPS["basin_revolutions"]:
-        raise DomainError("periods", revs, f"periods + transient_periods must be <= {CAPS['basin_revolutions']}")
-    if n_phi * n_psi * revs > CAPS["basin_work"]:
-        raise DomainError("n_phi * n_psi * revolutions", n_phi * n_psi * revs,
-                          f"must be <= {CAPS['basin_work']:.0e}")
-    if stiffness == "finite":
-        cycles = n_phi * n_psi * revs * sys.contact_frequency / TWO_PI
-        if cycles > CAPS["basin_contact_cycles"]:
-            raise DomainError("n_phi * n_psi * revolutions", n_phi * n_psi * revs,
-                              f"starts x revolutions x mesh cycles per revolution ({cycles:.3g}) "
-                              f"must be <= {CAPS['basin_contact_cycles']:.0e} (finite model)")
+    check_basin_size(sys, n_phi, n_psi, periods + transient_periods, stiffness)
     workers = _int_in("workers", workers, 1, 8)
     phi_range = (-sys.beta, sys.beta) if phi_range is None else tuple(map(float, phi_range))
     vr = sys.reference_velocity

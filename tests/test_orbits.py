@@ -520,7 +520,7 @@ def test_compiled_pm10_table_equals_the_numpy_reference():
 def _both_cycles(mod, sa, ua):
     par = orbits._Par.of(mod)
     states, res = orbits._p111_cycle(par, sa, ua)
-    c = tuple(float(getattr(par, f)) for f in ("eta", "lam_x", "lam_y", "w0x", "eps", "beta"))
+    c = orbits.p111_constants(par)
     st2, res2 = flight_scan.p111_cycle(*c, np.asarray(sa, float), np.asarray(ua, float), 1.0)
     return np.array(states), st2, res, res2
 

@@ -176,12 +176,12 @@ def _resolve_sweep(spec: SweepJobSpec, settings: Settings) -> dict:
 
 def _resolve_basins(spec: BasinsJobSpec, settings: Settings) -> dict:
     from solver.errors import DomainError
-    from solver.simulate import CAPS, basins
+    from solver.simulate import CAPS, basins, check_basin_size
+    from solver.simulate_system import ShaftSystem
 
     from ..errors import RequestDomainError, domain_detail
     from ..schemas import to_solver_model
 
-    grid = spec.n_phi * spec.n_psi
     revs = spec.periods + spec.transient_periods
     if revs > CAPS["basin_revolutions"]:
         raise _bad(("periods",), revs, "periods + transient_periods must be <= "
@@ -201,20 +201,11 @@ def _resolve_basins(spec: BasinsJobSpec, settings: Settings) -> dict:
     except DomainError as exc:
         loc = (exc.quantity,) if exc.quantity in out else ("model" if spec.model else "design",)
         raise _bad(loc, exc.value, f"{exc.quantity} {exc.rule}") from None
-    # the size limits last: a spec that is invalid anyway gets its 422, not a 413
-    if grid > CAPS["grid"]:
-        raise _bad(("n_phi",), grid, f"n_phi * n_psi must be <= {CAPS['grid']}", 413)
-    if grid * revs > CAPS["basin_work"]:
-        raise _bad(("n_phi",), grid * revs, f"n_phi * n_psi * revolutions must be <= "
-                                            f"{CAPS['basin_work']:.0e}", 413)
-    if spec.stiffness == "finite":
-        from solver.simulate_system import ShaftSystem
-
-        cycles = grid * revs * ShaftSystem.from_model(m).contact_frequency / (2 * math.pi)
-        if cycles > CAPS["basin_contact_cycles"]:
-            raise _bad(("n_phi",), grid * revs,
-                       f"starts x revolutions x mesh cycles per revolution ({cycles:.3g}) must "
-                       f"be <= {CAPS['basin_contact_cycles']:.0e} (finite model)", 413)
+    # the size limits last (the solver's own caps): a spec that is invalid anyway gets its 422
+    try:
+        check_basin_size(ShaftSystem.from_model(m), spec.n_phi, spec.n_psi, revs, spec.stiffness)
+    except DomainError as exc:
+        raise _bad(("n_phi",), exc.value, f"{exc.quantity} {exc.rule}", 413) from None
     out["model_used"] = m.as_dict()
     out["analysis"] = "basins"
     out["chunk_size"] = spec.chunk_size or 1
