@@ -1,4 +1,4 @@
-"""Benchmark of solver/simulate.py (plain script: prints figures, asserts nothing).
+"""Benchmark of solver/simulate/ (plain script: prints figures, asserts nothing).
 
 1. Finite-stiffness model, 10^4 revolutions at kappa = 1e3, delta = 1e-4 (beta = epsilon = 1e-4,
    3.2 x epsilon_crit, so the pump rattles), exact event-driven integration (compiled loop) on one
@@ -27,12 +27,12 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
-import solver.simulate as simulate_module  # noqa: E402
+import solver.simulate.basin_maps as simulate_module  # noqa: E402
 from solver.model import Model  # noqa: E402
 from solver.plc import epsilon_crit  # noqa: E402
 from solver.simulate import basins, simulate  # noqa: E402
-from solver.simulate_reference import reference_run  # noqa: E402
-from solver.simulate_system import ShaftSystem  # noqa: E402
+from solver.simulate.reference import reference_run  # noqa: E402
+from solver.simulate.system import ShaftSystem  # noqa: E402
 
 
 def _load() -> str:

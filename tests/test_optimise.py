@@ -1,4 +1,4 @@
-"""Mass redistribution (solver/optimise.py) against independent references.
+"""Mass redistribution (solver/optimise/mass.py) against independent references.
 
 References: the exact closed form in solver.plc evaluated on numpy arrays of designs (a dense
 brute-force grid of the feasible set, refined by zooming), scipy.optimize SLSQP from several
@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from solver import optimise as opt
+from solver.optimise import mass as opt
 from solver.errors import DomainError
 from solver.model import Design
 from solver.optimise import MassConstraints, optimise_mass, optimise_mass_batch

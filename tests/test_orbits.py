@@ -1,6 +1,6 @@
 """Rattle orbits of the impacting model (section 3): P(m,1,0), P(1,1,1), stability.
 
-Every reported orbit is checked against computations that share no code with solver/orbits.py:
+Every reported orbit is checked against computations that share no code with solver/orbits/:
 an mpmath fixed point of the impact map, scipy's solve_ivp with impact events
 (tests/support/impacting_ivp.py), and dense sampling. Tolerances are stated on each assertion.
 """
@@ -9,7 +9,8 @@ import mpmath as mp
 import numpy as np
 import pytest
 
-from solver import flight_scan, orbits
+from solver import orbits
+from solver.orbits import flight_scan
 from solver.errors import DomainError
 from solver.model import Model
 from tests.support.impacting_ivp import simulate_impacts
@@ -441,7 +442,7 @@ def test_flight_extremes_extended_precision(model, m, phase):
 
 
 def test_flight_extremes_do_not_depend_on_the_bracketing_grid(monkeypatch):
-    """Hidden root pairs are split (solver.flight_scan): 4 and 48 grid points per revolution give
+    """Hidden root pairs are split (solver.orbits.flight_scan): 4 and 48 grid points per revolution give
     the same interior minima and maxima to 1e-15 on 3000 random designs, m <= 4, including the
     shallow interior maxima that a plain sign-change scan at 16 points per revolution misses."""
     rng = np.random.default_rng(9)
@@ -450,7 +451,7 @@ def test_flight_extremes_do_not_depend_on_the_bracketing_grid(monkeypatch):
                 10 ** rng.uniform(-6, -2, n), rng.uniform(-0.8, 0.8, n), rng.uniform(-0.8, 0.8, n))
     results = []
     for k in (4, 48):
-        monkeypatch.setattr(orbits, "GRID_PER_REV", k)
+        monkeypatch.setattr(orbits.pm10, "GRID_PER_REV", k)
         results.append(orbits.pm10_orbits(mod, m_max=4, stability=False))
     a, b = results
     np.testing.assert_array_equal(a.admissible, b.admissible)
@@ -464,7 +465,7 @@ def test_flight_extremes_do_not_depend_on_the_bracketing_grid(monkeypatch):
 def _pm10_numpy_reference(mod, m_max):
     """P(m,1,0) by the vectorised numpy forms only: (18) through pm10_rhs, the post-impact state
     of pm10_initial_state's derivation, and flight_extremes, which refines every bracket (no
-    pruning, no Hermite start, its own grid arithmetic). Independent of solver.flight_scan."""
+    pruning, no Hermite start, its own grid arithmetic). Independent of solver.orbits.flight_scan."""
     par = orbits._Par.of(mod)
     n = np.size(mod.delta)
     out = {k: np.full((n, m_max, 2), np.nan) for k in ("arg", "sigma", "min_phi", "max_phi", "max_raw")}
@@ -492,7 +493,7 @@ def _pm10_numpy_reference(mod, m_max):
 
 
 def test_compiled_pm10_table_equals_the_numpy_reference():
-    """solver.flight_scan (compiled, pruned, Hermite-started) against the numpy path that
+    """solver.orbits.flight_scan (compiled, pruned, Hermite-started) against the numpy path that
     refines every extremum: 4000 random designs over wide ranges (delta, beta 1e-5..1e-2,
     epsilon 1e-6..1e-2, |eta|, |zeta| < 0.8), m <= 6: arg, sigma to 1e-15 and the flight
     extremes to 1e-15 absolute (the values are 1e-6..1e-1), the same admissibility."""
@@ -526,7 +527,7 @@ def _both_cycles(mod, sa, ua):
 
 
 def test_compiled_p111_cycle_equals_the_numpy_cycle():
-    """solver.flight_scan.p111_cycle (compiled, used by the root search) against the vectorised
+    """solver.orbits.flight_scan.p111_cycle (compiled, used by the root search) against the vectorised
     numpy _p111_cycle. At 20 random models x 500 random (sigma_A, u_A), far from any orbit, the
     periodic states and residuals of (25), (26) agree to 1e-8 relative (a wrong term would be
     O(1); the two forms round differently and the fixed point of the affine cycle map amplifies

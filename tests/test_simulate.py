@@ -1,4 +1,4 @@
-"""Tests of solver/simulate*.py: exact event-driven simulation, classification, basins.
+"""Tests of solver/simulate/: exact event-driven simulation, classification, basins.
 
 Equation numbers are the paper's. Known cases are constructed here from first principles
 (closed-form flights of the 1-dof freeplay equation), not taken from solver.orbits.
@@ -14,10 +14,10 @@ from solver.model import Model
 from solver.plc import amplitude_ratio, epsilon_crit, epsilon_crit_stiff_limit, mean_gap
 from solver.simulate import (CAPS, WallClockExceeded, basins, classify_impacts, initial_state,
                              simulate)
-from solver.simulate_finite import integrate_finite
-from solver.simulate_impact import integrate_impact
-from solver.simulate_reference import reference_run
-from solver.simulate_system import ShaftSystem
+from solver.simulate.finite import integrate_finite
+from solver.simulate.impact import integrate_impact
+from solver.simulate.reference import reference_run
+from solver.simulate.system import ShaftSystem
 
 TWO_PI = 2 * np.pi
 
@@ -138,7 +138,7 @@ def test_p110_stability_by_perturbation():
     epsilon = 1e-3, beta = 1e-2): the in-phase orbit perturbed by 1e-7 in Psi stays within
     1e-6 rev of sigma + k for 300 periods (stable); the out-of-phase orbit perturbed by 1e-9
     leaves (impact-time error > 1e-2 within 40 periods). This is the opposite of the paper's
-    remark in section 3.2 (see the findings in solver/simulate.py's docstring)."""
+    remark in section 3.2 (see the findings in solver/simulate/'s docstring)."""
     d, eps, beta = 1e-2, 1e-3, 1e-2
     sys = ShaftSystem(d, 1e3, beta, eps)
     sig, v = p_m10_start(d, eps, 1, "in")
@@ -374,7 +374,7 @@ def test_basins_agree_with_single_simulations(monkeypatch):
     """Each grid start of the basin run gets the class a single simulate() gives it, and
     sharing the starts among 2 threads (prange) or 2 processes changes nothing. Basin stability
     is the PLC fraction."""
-    import solver.simulate as simulate_module
+    import solver.simulate.basin_maps as simulate_module
 
     m = Model(2e-2, 1e3, 2e-2, 2e-3)
     kw = dict(n_phi=4, n_psi=4, periods=20, transient_periods=300, period_tol=1e-5)
@@ -405,9 +405,9 @@ def test_initial_state_validation_and_plc_rigid_state():
 
 @pytest.mark.parametrize("label", ["2dof negative eta", "ripple", "start Y drives X"])
 def test_compiled_finite_matches_python_reference(label):
-    """The compiled event loop (solver._nb_finite) reproduces the plain-Python loop it replaced
+    """The compiled event loop (solver.simulate.finite_kernel) reproduces the plain-Python loop it replaced
     (same mathematics): contact changes, their states, probes and the final state to 1e-12."""
-    from solver.simulate_finite import integrate_finite_python
+    from solver.simulate.finite import integrate_finite_python
 
     _, kw, start, revs = next(c for c in SOLVE_IVP_CASES if c[0] == label)
     sys = ShaftSystem(**kw)
@@ -427,7 +427,7 @@ def test_compiled_finite_matches_python_reference(label):
 def test_compiled_finite_chunks_resume_exactly(monkeypatch):
     """Chunking (the wall-clock guard's granularity) does not change the run: with chunks of 3
     contact changes and 7 scan steps the changes are bit-identical to one long chunk."""
-    import solver.simulate_finite as sf
+    import solver.simulate.finite as sf
 
     sys = ShaftSystem(delta=1e-2, kappa=1e3, beta=1e-3, epsilon=2e-3)
     state0 = (0.5e-3, -0.01, 4 * np.pi)
@@ -458,14 +458,14 @@ IMPACT_REFERENCE_CASES = [
 @pytest.mark.parametrize("label, kw, run_kw, mode0", IMPACT_REFERENCE_CASES,
                          ids=[c[0] for c in IMPACT_REFERENCE_CASES])
 def test_compiled_impact_matches_numpy_reference(label, kw, run_kw, mode0):
-    """The compiled per-start loop (solver._nb_impact) reproduces the numpy lockstep loop it
+    """The compiled per-start loop (solver.simulate.impact_kernel) reproduces the numpy lockstep loop it
     replaced (same mathematics) on 40 starts over 6 revolutions: every impact (time, face,
     speed), the window statistics, modes, chatter flags and final states, to 1e-9. Both stop an
     event's safe-step iteration within ROOT_TOL = 1e-13, and rounding (numpy's and LLVM's
     exp/sin differ in the last bit) moves that stop by ~1e-13; slow impacts and chatter
     sequences amplify it (seen: 3e-11 after a 0.007 rad/rev impact). Over long runs rattling
-    starts are chaotic and the two part completely (see the basin notes in solver/simulate.py)."""
-    from solver.simulate_impact import integrate_impact_numpy
+    starts are chaotic and the two part completely (see the basin notes in solver/simulate/)."""
+    from solver.simulate.impact import integrate_impact_numpy
 
     sys = ShaftSystem(**kw)
     rng = np.random.default_rng(7)
@@ -509,11 +509,11 @@ def test_finite_basins_agree_with_single_simulations():
 
 
 def test_finite_silent_for_ever_stop_is_exact():
-    """The finite loop's early stop for a contact that provably never ends (solver._nb_finite,
+    """The finite loop's early stop for a contact that provably never ends (solver.simulate.finite_kernel,
     derived bound) loses nothing: a rattling start that falls silent (delta = 5e-2, at
     epsilon = epsilon_crit / 3) and the exact PLC start give the contact changes of the full run
     to t_end, and stop long before it."""
-    from solver.simulate_finite import basin_start, kernel_inputs
+    from solver.simulate.finite import basin_start, kernel_inputs
 
     sys = ShaftSystem(5e-2, 1e3, 1e-2, 2e-3)
     plc_start, _ = initial_state(sys, "finite", "plc")

@@ -177,7 +177,7 @@ def _resolve_sweep(spec: SweepJobSpec, settings: Settings) -> dict:
 def _resolve_basins(spec: BasinsJobSpec, settings: Settings) -> dict:
     from solver.errors import DomainError
     from solver.simulate import CAPS, basins, check_basin_size
-    from solver.simulate_system import ShaftSystem
+    from solver.simulate.system import ShaftSystem
 
     from ..errors import RequestDomainError, domain_detail
     from ..schemas import to_solver_model

@@ -80,7 +80,7 @@ class Job:
 def basin_psis(spec: dict) -> np.ndarray:
     """Initial Psi of every row of a basins job (the grid of :func:`solver.simulate.basins`)."""
     from solver.model import Model
-    from solver.simulate_system import ShaftSystem
+    from solver.simulate.system import ShaftSystem
 
     rng = spec["psi_range"]
     if rng is None:

@@ -2,7 +2,7 @@
 
 Thread safety: FastAPI runs this sync route in its thread pool, so requests call the cached
 IPOPT objects of ``solver.optimise`` concurrently. Each cached NLP carries its own lock
-(``solver.optimise._Built.lock``), taken around every IPOPT call; one IPOPT object called from
+(``solver.optimise.mass._Built.lock``), taken around every IPOPT call; one IPOPT object called from
 two threads at once crashes the process, and tests/test_app_optimise.py checks concurrent
 requests against serial answers.
 """

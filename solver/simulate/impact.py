@@ -1,11 +1,11 @@
 """The impacting model (kappa -> infinity), integrated for many starts.
 
-Each start runs its own compiled event loop (:mod:`solver._nb_impact`, numba; optionally shared
+Each start runs its own compiled event loop (:mod:`solver.simulate.impact_kernel`, numba; optionally shared
 among threads); :func:`integrate_impact_numpy` is the earlier numpy version that advanced all
 starts in lockstep, kept as the test reference. The formulas below are those of both.
 
 Flight (|Phi| < beta, B = 0) is the analytic free solution of :class:`FreeSegment`, written here
-for arrays of starts (:class:`_Coefs`, and as scalars in :mod:`solver._nb_impact`). At Phi = +-beta an impact (Newton's law with restitution r, (27) for r = 1)
+for arrays of starts (:class:`_Coefs`, and as scalars in :mod:`solver.simulate.impact_kernel`). At Phi = +-beta an impact (Newton's law with restitution r, (27) for r = 1)
 reverses the relative velocity, Psi_post = -r Psi_pre, and conserves angular momentum
 (1+eta) u + (1-eta) v, i.e. Z + eta Psi ((16), (28), (29)); so, with dPsi = -(1+r) Psi_pre::
 
@@ -50,8 +50,8 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from .simulate_finite import ROOT_TOL, WallClockExceeded
-from .simulate_system import OMEGA, TWO_PI, ShaftSystem
+from .finite import ROOT_TOL, WallClockExceeded
+from .system import OMEGA, TWO_PI, ShaftSystem
 
 FLIGHT, STUCK_PLUS, STUCK_MINUS = 0, 1, -1
 #: longest step of the safe-step iteration [rev]; the curvature bounds hold over it
@@ -286,8 +286,8 @@ EVENT_CHUNK = 1 << 16
 
 def _params(c: _Coefs, sys: ShaftSystem, r, v_stick, t_end, t_stat, chatter_cap, settle_tol,
             m_max):
-    """Real and complex parameter vectors of the compiled loop (solver._nb_impact)."""
-    from . import _nb_impact as nb
+    """Real and complex parameter vectors of the compiled loop (solver.simulate.impact_kernel)."""
+    from . import impact_kernel as nb
 
     P = np.zeros(nb.NP)
     P[nb.P_A], P[nb.P_B], P[nb.P_WN], P[nb.P_EPS], P[nb.P_BETA] = c.a, c.b, c.wn, c.eps, c.beta
@@ -310,7 +310,7 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
                      threads: int = 1) -> ImpactRun:
     """Integrate the impacting model for an array of starts (Phi0, Psi0, Z0) at t0, to t_end.
 
-    Each start runs the compiled event loop :func:`solver._nb_impact.advance_one` (the
+    Each start runs the compiled event loop :func:`solver.simulate.impact_kernel.advance_one` (the
     mathematics of this module; :func:`integrate_impact_numpy` is the numpy lockstep version it
     replaced, kept as the test reference), in calls of about ITERATIONS_PER_CALL iterations in
     all, between which the wall clock is checked.
@@ -334,7 +334,7 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
     threads : > 1 shares the starts among that many numba threads (``prange``; calls are
         serialised by a lock, as numba's workqueue threading layer is not thread-safe)
     """
-    from . import _nb_impact as nb
+    from . import impact_kernel as nb
 
     clock = time.monotonic()
     c = _Coefs(sys)
@@ -389,7 +389,7 @@ def integrate_impact(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t_end: 
 def _drive(kernel, scale, order, clock, wall_seconds, P, C, F, I, ring_t, ring_face, ring_v, events,
            max_events):
     """Call the compiled loop until no start is active, checking the wall clock in between."""
-    from . import _nb_impact as nb
+    from . import impact_kernel as nb
 
     ev_n = np.zeros(1, np.int64)
     no_events = np.empty((0, 5))
@@ -407,7 +407,7 @@ def _drive(kernel, scale, order, clock, wall_seconds, P, C, F, I, ring_t, ring_f
             events.extend((float(e[0]), int(e[1]), float(e[2]), float(e[3]), float(e[4]))
                           for e in ev_buf[:ev_n[0]])
             if len(events) > max_events:
-                from .errors import DomainError
+                from ..errors import DomainError
                 raise DomainError("max_impacts", max_events, "the run needs more impacts than the cap")
         else:
             kernel(idx, P, C, F, I, ring_t, ring_face, ring_v, budget, no_events, ev_n)
@@ -626,7 +626,7 @@ def integrate_impact_numpy(sys: ShaftSystem, t0: float, phi0, psi0, z0, mode0, t
             i0 = 0
             events.append((float(t_org[i0]), int(mode[i0]), float(phi_o[i0]), float(u_o[i0]), float(v_o[i0])))
             if len(events) > max_events:
-                from .errors import DomainError
+                from ..errors import DomainError
                 raise DomainError("max_impacts", max_events, "the run needs more impacts than the cap")
     fs = _final_states(c, sys, mode, t_org, end_time, base, cu, v_o, cz)
     rt, rf, rv = _ordered_rings(n_imp, ring, ring_t, ring_face, ring_v)

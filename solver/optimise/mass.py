@@ -72,8 +72,8 @@ import casadi as ca
 import numpy as np
 from scipy.ndimage import maximum_filter, minimum_filter
 
-from .errors import DomainError
-from .model import Design
+from ..errors import DomainError
+from ..model import Design
 
 TWO_PI = 2.0 * math.pi
 #: Mesh-resonance reference: kappa = 2 pi^2 puts the in-contact natural frequency on the forcing.
@@ -1291,7 +1291,7 @@ def _active_constraints(inst: _Instance, built: _Built, out, dq_df, tol=1e-6):
 def _rattle_check(inst: _Instance, opt: Design):
     """Exact check of the one-sided rattle rows with solver.orbits, when it is available."""
     try:
-        from .orbits import rattle_orbits
+        from ..orbits import rattle_orbits
         orbits = rattle_orbits(opt.to_model(), m_max=inst.cons.rattle_m_max, p111=False)
     except (ImportError, NotImplementedError):
         return None

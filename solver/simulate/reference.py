@@ -8,7 +8,7 @@ zeta and the ripple of (4)::
 
 (derived: sum and difference of the shaft equations of ``model.py``; zeta = 0 gives (6)), with
 R = gamma cos(2 pi n tau + xi). Regime by regime with terminal events at Phi = +-beta, so the
-reference shares no code with :mod:`solver.simulate_finite`.
+reference shares no code with :mod:`solver.simulate.finite`.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .simulate_system import ShaftSystem
+from .system import ShaftSystem
 
 
 def _rhs(sys: ShaftSystem, regime: int):

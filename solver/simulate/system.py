@@ -26,8 +26,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import DomainError
-from .model import as_model
+from ..errors import DomainError
+from ..model import as_model
 
 TWO_PI = 2.0 * np.pi
 OMEGA = TWO_PI  # eccentric forcing frequency [rad per revolution]

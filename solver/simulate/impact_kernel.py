@@ -1,10 +1,10 @@
 """Compiled (numba) per-start event loop of the impacting model: the hot loop of
-:func:`solver.simulate_impact.integrate_impact`.
+:func:`solver.simulate.impact.integrate_impact`.
 
-The mathematics is exactly that of :mod:`solver.simulate_impact` (whose numpy lockstep loop,
-:func:`solver.simulate_impact.integrate_impact_numpy`, is kept as the test reference,
+The mathematics is exactly that of :mod:`solver.simulate.impact` (whose numpy lockstep loop,
+:func:`solver.simulate.impact.integrate_impact_numpy`, is kept as the test reference,
 ``tests/test_simulate.py::test_compiled_impact_matches_numpy_reference``): analytic flight and
-stuck solutions (:class:`~solver.simulate_impact._Coefs`), the safe-step iteration that cannot
+stuck solutions (:class:`~solver.simulate.impact._Coefs`), the safe-step iteration that cannot
 step over a crossing (Taylor bound g + g' x + M x^2 / 2 with M >= |g''|), impacts with
 restitution conserving angular momentum ((16), (28), (29)), sticking, chatter, the Zeno guard and
 the early retirement of settled starts. Each start is independent, so here every start runs its

@@ -1,69 +1,24 @@
-"""Time simulation of the pump: finite-stiffness and impacting models, attractors and basins.
-
-Two models of the mesh, both integrated exactly between events:
-
-- ``stiffness="finite"``: the piecewise-linear system (1), (6) (and the general two-shaft system
-  with damping asymmetry zeta), exact in each regime, each contact change located by a bracketed
-  root find that cannot step over a crossing (:mod:`solver.simulate_finite`).
-- ``stiffness="impact"``: the impacting limit kappa -> infinity of section 3: analytic flight,
-  impacts with restitution r conserving angular momentum (16), (28), (29), sticking and chatter
-  (:mod:`solver.simulate_impact`).
-
-After ``transient_periods`` revolutions, the next ``periods`` revolutions are the statistics
-window. The attractor is classified there: ``"PLC"`` (no loss of contact: in the finite model the
-teeth stay in X-drives-Y contact; in the impacting model they stay stuck at +beta, the rigid limit
-of PLC), ``"P(m,n+,n-)"`` when the impact sequence repeats after m <= 8 revolutions (each impact's
-time recurs m revolutions later, within ``period_tol``, on the same face and with the same speed;
-n+- impacts per period on each face, notation of section 3), else ``"other"``. An impact of the
-finite model is an entry into contact from freeplay; its speed is |Psi| there.
-
-Times are in revolutions, angles in rad, velocities in rad per revolution, energies in
-Ibar rad^2 / T_p^2 (the non-dimensionalisation of ``model.py``).
-
-Findings (tests/test_simulate.py):
-
-- Stability of P(1,1,0) by simulation, delta = 1e-2, epsilon = 1e-3, beta = 1e-2, eta = 0: the
-  in-phase orbit of (18)-(19) (sigma near 0) is stable, the out-of-phase one (sigma near 1/2)
-  unstable (a 1e-9 perturbation grows ~3x per period), in the impacting model and, independently,
-  in the finite model at kappa = 1e7. This is the opposite of the paper's remark in section 3.2
-  (in phase typically unstable, out of phase stable) for these parameters.
-- With restitution 1 and delta ~ 1e-2 the transients decay like e^{-delta tau / 2}: after 2000
-  revolutions many rattling starts are periodic only to ~1e-5. A slowly spiralling approach can
-  then pass the periodicity test at a multiple of its period (P(k, 2k, 0) reported for a
-  P(1,2,0) still converging); use longer transients or a looser ``period_tol`` for such designs.
-- Many rattling starts have long chaotic transients before they settle (benchmark design,
-  delta = beta = 0.02, epsilon = 2e-3: differences of 1e-14 grow ~1.3x per impact and reach
-  1e-3 after ~100 impacts). Which attractor such a start ends on is not determined by the
-  model to rounding: the compiled loop and the earlier numpy loop (whose exp/sin differ in the
-  last bit) give different classes for ~30% of a 30 x 30 grid, while the class fractions
-  agree to a few per cent (silent fraction 0.40 vs 0.42). Basin maps are meaningful as
-  fractions and regions, not start by start near their fractal boundaries.
-"""
+"""One simulation run: initial states, the run itself, and the classification of its attractor
+(the package overview, with the findings, is in :mod:`solver.simulate`)."""
 
 from __future__ import annotations
 
 import math
-import time
-from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import DomainError
-from .model import Model
-from .simulate_finite import FiniteRun, WallClockExceeded, basin_start, integrate_finite, kernel_inputs
-from .simulate_impact import STUCK_PLUS, _Coefs, integrate_impact
-from .simulate_system import TWO_PI, ContactRegime, ShaftSystem
+from ..errors import DomainError
+from ..model import Model
+from .finite import FiniteRun, WallClockExceeded, integrate_finite
+from .impact import STUCK_PLUS, _Coefs, integrate_impact
+from .system import TWO_PI, ContactRegime, ShaftSystem
 
-__all__ = ["simulate", "basins", "SimulationResult", "Attractor", "Series", "BasinResult",
+__all__ = ["simulate", "SimulationResult", "Attractor", "Series",
            "classify_impacts", "initial_state", "WallClockExceeded", "CAPS"]
 
 #: A basin start retires early once its impacts repeat to this fraction of period_tol.
 SETTLE_FRACTION = 1e-1
-
-#: How basins() uses workers > 1: "threads" (numba prange over the starts in this process) or
-#: "processes" (interleaved parts of the grid in a process pool).
-BASIN_PARALLEL = "threads"
 
 #: Input caps (every request beyond them is a DomainError).
 CAPS = {
@@ -213,7 +168,7 @@ def initial_state(sys: ShaftSystem, stiffness: str, initial, tau0: float = 0.0):
         return (sys.beta, 0.0, float(z)), STUCK_PLUS
     if isinstance(initial, dict) and "orbit" in initial:
         # a rattle orbit of the impacting model (solver.orbits), carried to an integer time
-        from .orbits import orbit_start
+        from ..orbits import orbit_start
         model = Model(sys.delta, sys.kappa, sys.beta, sys.epsilon, sys.eta, sys.zeta)
         try:
             initial = orbit_start(model, **initial)
@@ -313,7 +268,7 @@ def simulate(model, stiffness: str = "finite", initial="plc", periods: int = 100
     gamma, n, xi : torque ripple gamma cos(2 pi n tau + xi) of (4)
     tau0 : start time [rev] (the eccentric phase at the start)
     period_tol : tolerance of the periodicity test [rev, and relative speed]
-    stick_velocity, chatter_cap : sticking rules of the impacting model (:mod:`solver.simulate_impact`)
+    stick_velocity, chatter_cap : sticking rules of the impacting model (:mod:`solver.simulate.impact`)
     wall_seconds : wall-clock budget; beyond it :class:`WallClockExceeded` is raised
 
     Returns
@@ -412,203 +367,3 @@ def _impact_result(sys, run, state0, tau0, t_stat, t_end, probes, tol, r):
     series = _impact_series(sys, events, probes)
     return SimulationResult(att, series, t, v, face, "impact", r, (tau0, *state0),
                             (end, *run.final_state[0]), (t_stat, t_end), bool(run.chatter[0]), sys)
-
-
-@dataclass(frozen=True)
-class BasinResult:
-    """Basins of attraction of one design over a grid of initial (Phi, Psi).
-
-    Attributes
-    ----------
-    phi : grid of initial Phi [rad], shape (n_phi,)
-    psi : grid of initial Psi [rad/rev], shape (n_psi,)
-    types : attractor type of each start, shape (n_psi, n_phi) (str)
-    basin_stability : fraction of starts ending silent (type "PLC") [-]
-    counts : number of starts per attractor type
-    max_impact_velocity : per start [rad/rev], shape (n_psi, n_phi)
-    chatter : per start, the chatter cap was hit, shape (n_psi, n_phi)
-    """
-
-    phi: np.ndarray
-    psi: np.ndarray
-    types: np.ndarray
-    basin_stability: float
-    counts: dict
-    max_impact_velocity: np.ndarray
-    chatter: np.ndarray
-
-
-def _basin_chunk(args):
-    sys, phis, psis, z, tau0, t_stat, t_end, r, stick_velocity, chatter_cap, tol, wall, threads = args
-    # settled starts retire early (simulate_impact._retire_settled): same verdict, less work
-    run = integrate_impact(sys, tau0, phis, psis, np.full(phis.shape, z), 0, t_end, t_stat,
-                           restitution=r, stick_velocity=stick_velocity, chatter_cap=chatter_cap,
-                           ring=64, wall_seconds=wall, settle_tol=SETTLE_FRACTION * tol,
-                           m_max=CAPS["m_max"], threads=threads)
-    window = t_end - t_stat
-    types = []
-    vmax = np.where(run.settled > 0, np.max(run.ring_v, axis=1), run.v_max)
-    for i in range(phis.size):
-        rt = run.ring_t[i]
-        # a settled start is classified on its converged orbit, wherever it retired
-        keep = np.isfinite(rt) & ((rt >= t_stat) | (run.settled[i] > 0))
-        plc = (run.final_mode[i] == STUCK_PLUS and run.stuck_since[i] <= t_stat and not run.chatter[i])
-        n_win = int(run.n_plus[i] + run.n_minus[i])
-        if plc and n_win == 0:
-            types.append("PLC")
-            continue
-        per = None if run.chatter[i] else classify_impacts(rt[keep], run.ring_face[i][keep],
-                                                           run.ring_v[i][keep], window, tol)
-        types.append("other" if per is None else f"P({per[0]},{per[1]},{per[2]})")
-    return np.array(types, dtype=object), vmax, run.chatter
-
-
-def _basin_chunk_finite(args):
-    """Finite-stiffness basin starts, one compiled run each (simulate_finite.basin_start)."""
-    sys, kin, phis, psis, z, tau0, t_stat, t_end, tol, deadline, wall = args
-    window = t_end - t_stat
-    types = np.empty(phis.size, object)
-    vmax = np.zeros(phis.size)
-    for i in range(phis.size):
-        ct, cr, sp, reg0, settled, _ = basin_start(sys, kin, tau0, (phis[i], psis[i], z), t_end,
-                                                   SETTLE_FRACTION * tol, CAPS["m_max"],
-                                                   deadline, wall, max_changes=2 * CAPS["impacts"])
-        if settled:
-            # classified on its converged orbit (its last impacts), wherever it stopped
-            entry = (cr != 0) & (np.concatenate(([reg0], cr[:-1])) == 0)
-            t, face, v = ct[entry][-64:], cr[entry][-64:], sp[entry][-64:]
-            per = classify_impacts(t, face, v, window, tol, CAPS["m_max"])
-        else:
-            t, face, v, plc = _finite_impacts(ct, cr, sp, reg0, t_stat)
-            if plc:
-                types[i] = "PLC"
-                continue
-            per = classify_impacts(t, face, v, window, tol, CAPS["m_max"])
-        vmax[i] = float(np.max(v)) if v.size else 0.0
-        types[i] = "other" if per is None else f"P({per[0]},{per[1]},{per[2]})"
-    return types, vmax, np.zeros(phis.size, bool)
-
-
-def check_basin_size(sys: ShaftSystem, n_phi: int, n_psi: int, revs: int, stiffness: str) -> None:
-    """The size caps of a basin map (grid, revolutions, work, and for the finite model its mesh
-    cycles); raises DomainError naming the first one exceeded. Called by :func:`basins` and by
-    the job planner before any start runs."""
-    if n_phi * n_psi > CAPS["grid"]:
-        raise DomainError("n_phi * n_psi", n_phi * n_psi, f"grid must hold <= {CAPS['grid']} starts")
-    if revs > CAPS["basin_revolutions"]:
-        raise DomainError("periods", revs, f"periods + transient_periods must be <= {CAPS['basin_revolutions']}")
-    if n_phi * n_psi * revs > CAPS["basin_work"]:
-        raise DomainError("n_phi * n_psi * revolutions", n_phi * n_psi * revs,
-                          f"must be <= {CAPS['basin_work']:.0e}")
-    if stiffness == "finite":
-        cycles = n_phi * n_psi * revs * sys.contact_frequency / TWO_PI
-        if cycles > CAPS["basin_contact_cycles"]:
-            raise DomainError("n_phi * n_psi * revolutions", n_phi * n_psi * revs,
-                              f"starts x revolutions x mesh cycles per revolution ({cycles:.3g}) "
-                              f"must be <= {CAPS['basin_contact_cycles']:.0e} (finite model)")
-
-
-def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int = 100,
-           periods: int = 100, transient_periods: int = 1900, z: float = 4 * np.pi,
-           restitution: float = 1.0, gamma: float = 0.0, n: int = 1, xi: float = 0.0,
-           tau0: float = 0.0, period_tol: float = 1e-6, stick_velocity: float | None = None,
-           chatter_cap: int = 200, workers: int = 1, wall_seconds: float = 600.0,
-           stiffness: str = "impact") -> BasinResult:
-    """Classify the attractor from a grid of initial (Phi, Psi) at tau0 (impacting model, or
-    with ``stiffness="finite"`` the finite-stiffness model).
-
-    Every start runs the compiled event loop of :func:`solver.simulate_impact.integrate_impact`;
-    ``workers`` > 1 shares the starts among that many threads (numba ``prange``, the default
-    ``BASIN_PARALLEL = "threads"``) or, with ``BASIN_PARALLEL = "processes"``, among that many
-    processes (interleaved parts of the grid). A start whose impact sequence has
-    converged (repeats over three periods to 0.1 period_tol) retires early with that orbit's
-    class; stuck starts whose contact force can no longer change sign retire as PLC.
-
-    ``stiffness="finite"``: every start is a compiled finite-model run
-    (:func:`solver.simulate_finite.basin_start`, classified as :func:`simulate` classifies a
-    finite run; impacts are entries into contact from freeplay), retiring early once its impacts
-    have settled as above or once an X-drives-Y contact provably never ends (then the rest of
-    the run has no contact change, so the class is that of the full run); ``workers`` > 1
-    shares the starts among threads (the compiled loop releases the GIL). ``restitution``,
-    ``stick_velocity`` and ``chatter_cap`` belong to the impacting model and are ignored;
-    ``chatter`` is all False. Its work is capped in starts x revolutions x mesh cycles per
-    revolution (``CAPS["basin_contact_cycles"]``).
-
-    Parameters
-    ----------
-    model : Model, Design, dict or ShaftSystem (scalar)
-    phi_range : (lo, hi) of initial Phi [rad], within [-beta, beta]; default (-beta, beta)
-    psi_range : (lo, hi) of initial Psi [rad/rev]; default +-4 x the P(1,1,0) impact velocity
-    n_phi, n_psi : grid size (n_phi n_psi <= 40000)
-    periods, transient_periods : statistics window and discarded transient [rev]
-    z : initial Z = theta_X' + theta_Y' [rad/rev] of every start
-    workers : threads or processes (1 or 2 on this machine)
-    stiffness : "impact" (default) or "finite"
-
-    Returns
-    -------
-    BasinResult
-    """
-    sys = model if isinstance(model, ShaftSystem) else ShaftSystem.from_model(model, gamma, n, xi)
-    periods, transient_periods, r, wall = _check_common(sys, stiffness, periods, transient_periods,
-                                                        restitution, wall_seconds)
-    n_phi = _int_in("n_phi", n_phi, 1, CAPS["grid"])
-    n_psi = _int_in("n_psi", n_psi, 1, CAPS["grid"])
-    check_basin_size(sys, n_phi, n_psi, periods + transient_periods, stiffness)
-    workers = _int_in("workers", workers, 1, 8)
-    phi_range = (-sys.beta, sys.beta) if phi_range is None else tuple(map(float, phi_range))
-    vr = sys.reference_velocity
-    psi_range = (-4 * vr, 4 * vr) if psi_range is None else tuple(map(float, psi_range))
-    if not (-sys.beta <= phi_range[0] <= phi_range[1] <= sys.beta):
-        raise DomainError("phi_range", phi_range, f"must be an ordered pair within [-beta, beta] = +-{sys.beta:g}")
-    if not (math.isfinite(psi_range[0]) and math.isfinite(psi_range[1]) and psi_range[0] <= psi_range[1]):
-        raise DomainError("psi_range", psi_range, "must be an ordered pair of finite numbers")
-    phi = np.linspace(*phi_range, n_phi)
-    psi = np.linspace(*psi_range, n_psi)
-    pp, ss = np.meshgrid(phi, psi)
-    flat_phi, flat_psi = pp.ravel(), ss.ravel()
-    t_stat = tau0 + transient_periods
-    t_end = t_stat + periods
-    n_all = flat_phi.size
-    if stiffness == "finite":
-        outs, parts = _basins_finite(sys, flat_phi, flat_psi, float(z), float(tau0), t_stat, t_end,
-                                     period_tol, wall, workers)
-        return _basin_result(phi, psi, n_phi, n_psi, parts, outs)
-    by_threads = workers > 1 and BASIN_PARALLEL == "threads"
-    # interleaved parts: neighbouring starts tend to cost alike
-    parts = [np.arange(n_all)] if workers == 1 or by_threads else \
-        [np.arange(k, n_all, workers) for k in range(workers)]
-    jobs = [(sys, flat_phi[p], flat_psi[p], float(z), float(tau0), t_stat, t_end, r, stick_velocity,
-             chatter_cap, period_tol, wall, workers if by_threads else 1) for p in parts]
-    if len(jobs) == 1:
-        outs = [_basin_chunk(jobs[0])]
-    else:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            outs = list(pool.map(_basin_chunk, jobs))
-    return _basin_result(phi, psi, n_phi, n_psi, parts, outs)
-
-
-def _basins_finite(sys, flat_phi, flat_psi, z, tau0, t_stat, t_end, tol, wall, workers):
-    """Finite-model starts in ``workers`` interleaved parts, on threads (the compiled loop
-    releases the GIL)."""
-    kin = kernel_inputs(sys)
-    deadline = time.monotonic() + wall
-    n_all = flat_phi.size
-    parts = [np.arange(k, n_all, workers) for k in range(workers)]
-    jobs = [(sys, kin, flat_phi[p], flat_psi[p], z, tau0, t_stat, t_end, tol, deadline, wall)
-            for p in parts]
-    if workers == 1:
-        return [_basin_chunk_finite(jobs[0])], parts
-    with ThreadPoolExecutor(max_workers=workers) as pool:
-        return list(pool.map(_basin_chunk_finite, jobs)), parts
-
-
-def _basin_result(phi, psi, n_phi, n_psi, parts, outs):
-    n_all = n_phi * n_psi
-    types, vmax, chat = np.empty(n_all, object), np.empty(n_all), np.empty(n_all, bool)
-    for p, o in zip(parts, outs):
-        types[p], vmax[p], chat[p] = o
-    types, vmax, chat = (a.reshape(n_psi, n_phi) for a in (types, vmax, chat))
-    labels, counts = np.unique(types.astype(str), return_counts=True)
-    return BasinResult(phi, psi, types, float(np.mean(types == "PLC")),
-                       {str(k): int(v) for k, v in zip(labels, counts)}, vmax, chat)

@@ -1,15 +1,15 @@
 """Compiled (numba) event loop of the finite-stiffness model: the hot loop of
-:func:`solver.simulate_finite.integrate_finite`.
+:func:`solver.simulate.finite.integrate_finite`.
 
-The mathematics is exactly that of :mod:`solver.simulate_system` and of the plain-Python
-reference :func:`solver.simulate_finite.integrate_finite_python` (kept as a test reference,
+The mathematics is exactly that of :mod:`solver.simulate.system` and of the plain-Python
+reference :func:`solver.simulate.finite.integrate_finite_python` (kept as a test reference,
 ``tests/test_simulate.py::test_compiled_finite_matches_python_reference``):
 
 - a contact segment on side r from (t0, y0) is y(t0 + s) = y_p(t0 + s) + Re{V (q e^{lam s})},
   q = V^-1 (y0 - y_p(t0)), y_p the constant + harmonic particular solution of
-  :class:`~solver.simulate_system.ContactRegime` (its modal form of the shaft equations (2), (3),
+  :class:`~solver.simulate.system.ContactRegime` (its modal form of the shaft equations (2), (3),
   (6));
-- a freeplay segment is the analytic free solution of :class:`~solver.simulate_system.FreeSegment`
+- a freeplay segment is the analytic free solution of :class:`~solver.simulate.system.FreeSegment`
   (B = 0 in (1));
 - each contact change is the first zero of an exit function g = sg Phi + of, scanned at a step
   bounded by the fastest local motion, with the grazing guard (an interior maximum of g near 0 is

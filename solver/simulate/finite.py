@@ -1,7 +1,7 @@
 """Exact event-driven integration of the finite-stiffness model (1), (6) and the general system.
 
 Inside a regime (X drives Y, freeplay, Y drives X) the solution is exact
-(:mod:`solver.simulate_system`); the only numerical work is locating each contact change. The exit
+(:mod:`solver.simulate.system`); the only numerical work is locating each contact change. The exit
 functions are affine in Phi (g = sign Phi + offset, negative inside the regime) and are sampled at a
 step bounded by the fastest local motion (1/16 of the shortest period among the modal frequencies
 |lam| and the forcing harmonics), so a simple crossing cannot be stepped over. A double crossing
@@ -10,7 +10,7 @@ between two samples needs a local maximum of g there: every interval where g' ch
 refined (peak located by Newton on g'), so a grazing excursion is not missed either. Each crossing
 is then polished by safeguarded Newton (bisection fallback) to |ds| < 1e-13.
 
-The event loop runs compiled (:mod:`solver._nb_finite`, numba, about 2 us per contact change);
+The event loop runs compiled (:mod:`solver.simulate.finite_kernel`, numba, about 2 us per contact change);
 :func:`integrate_finite_python` is the same loop in plain Python (about 60 us per change), kept as
 the reference the compiled loop is tested against (identical contact changes, to rounding).
 :func:`basin_start` runs one start of a finite-stiffness basin map with the same loop, stopping
@@ -24,8 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import SolverError
-from .simulate_system import TWO_PI, ContactRegime, FreeSegment, ShaftSystem
+from ..errors import SolverError
+from .system import TWO_PI, ContactRegime, FreeSegment, ShaftSystem
 
 #: samples per shortest local period when scanning for a contact change
 SAMPLES_PER_PERIOD = 16
@@ -195,7 +195,7 @@ def _run(sys, state0, t, y, times, regimes, states, pstate, preg, probes):
 
 
 def kernel_inputs(sys: ShaftSystem):
-    """The constant inputs of :func:`solver._nb_finite.finite_chunk` for one system: modal data
+    """The constant inputs of :func:`solver.simulate.finite_kernel.finite_chunk` for one system: modal data
     and particular solutions of both contact regimes, the free-flight coefficients and the scan
     steps, (LAM, VV, VI, YC, YW, YN, fpar)."""
     regs = {1: ContactRegime(sys, 1), -1: ContactRegime(sys, -1)}
@@ -226,7 +226,7 @@ def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(
                      max_changes: int = 10**7, wall_seconds: float = 60.0) -> FiniteRun:
     """Integrate the finite-stiffness system exactly from (Phi, Psi, Z) = state0 at t0 to t_end.
 
-    The event loop is compiled (:func:`solver._nb_finite.finite_chunk`, the same mathematics as
+    The event loop is compiled (:func:`solver.simulate.finite_kernel.finite_chunk`, the same mathematics as
     :func:`integrate_finite_python`) and runs in chunks of at most CHUNK_CHANGES contact changes
     and CHUNK_STEPS scan steps; the wall clock and the chatter cap are checked between chunks.
 
@@ -239,7 +239,7 @@ def integrate_finite(sys: ShaftSystem, t0: float, state0, t_end: float, probes=(
     max_changes : cap on contact changes (chatter guard); beyond it a SolverError is raised
     wall_seconds : wall-clock budget; beyond it :class:`WallClockExceeded` is raised
     """
-    from ._nb_finite import DONE, finite_chunk
+    from .finite_kernel import DONE, finite_chunk
 
     start_clock = time.monotonic()
     probes = np.ascontiguousarray(probes, float).reshape(-1)
@@ -322,7 +322,7 @@ BASIN_CHUNK = 512
 
 def settled_period(t, face, v, tol: float, m_max: int, ring: int = 64) -> int:
     """Period m <= m_max with which the last impacts (t, face, v) repeat, else 0: the rule of
-    :func:`solver.simulate_impact._retire_settled` for one start (with N the impacts in the m
+    :func:`solver.simulate.impact._retire_settled` for one start (with N the impacts in the m
     revolutions up to the last one among the last ``ring``, each of the last 3 N impacts
     recurs m revolutions after the one N before: times to tol, same face, speeds to tol
     relative)."""
@@ -346,13 +346,13 @@ def basin_start(sys: ShaftSystem, kin, t0: float, state0, t_end: float, settle_t
                 m_max: int, deadline: float, wall_seconds: float, max_changes: int = 10**7):
     """One start of a finite-stiffness basin map: the compiled loop in chunks of BASIN_CHUNK
     changes, stopping early when the start provably stays silent for ever (status SILENT of
-    :func:`solver._nb_finite.finite_chunk`) or its impacts (entries into contact from freeplay)
+    :func:`solver.simulate.finite_kernel.finite_chunk`) or its impacts (entries into contact from freeplay)
     have settled on a period m <= m_max to settle_tol (:func:`settled_period`).
 
     Returns (change_times, change_regimes, change_speeds |Psi|, initial_regime, settled m or 0,
     end time); raises :class:`WallClockExceeded` past ``deadline`` (time.monotonic()).
     """
-    from ._nb_finite import DONE, SILENT, finite_chunk
+    from .finite_kernel import DONE, SILENT, finite_chunk
 
     st, ist = kernel_state(sys, t0, state0)
     reg0 = int(ist[0])

@@ -1,0 +1,169 @@
+"""Rattle orbits of the impacting model (section 3): P(m,1,0), P(1,1,1) and their stability.
+
+Layout: :mod:`.flight` (free flight, impact, the impact map's Jacobian, exact flight extremes),
+:mod:`.flight_scan` (its compiled kernels), :mod:`.pm10` (P(m,1,0)), :mod:`.p111` (P(1,1,1));
+this module holds the public scalar interface (:class:`Orbit`, :func:`rattle_orbits`,
+:func:`orbit_start`).
+
+Impacting model (kappa -> infinity, as in the paper's section 3). In free flight |Phi| < beta the
+shafts decouple (model.py's shaft equations with B = 0)::
+
+    theta_X' = w0_X + (p - w0_X) exp(-lam_X u),   w0_X = 4 pi / (1 + zeta),  lam_X = delta_X / (1 + eta)
+    theta_Y' = q exp(-lam_Y u),                                               lam_Y = delta_Y / (1 - eta)
+
+(u = time since the last impact, p, q = shaft speeds just after it). For zeta = 0 the rates are the
+paper's lambda_+- = delta / (1 +- eta) of (17). At Phi = +-beta the impact reverses the relative
+velocity Psi with restitution r (Newtonian, r = 1 in the paper, (27)) and conserves the angular
+momentum (1 + eta) theta_X' + (1 - eta) theta_Y' ((16), (28), (29): Z + eta Psi is conserved).
+
+State between impacts: the impact time tau, the relative shaft speed w = theta_X' - theta_Y'
+and the momentum M = (1 + eta) theta_X' + (1 - eta) theta_Y'. Carrying w itself (not p - q) keeps
+the O(delta) relative motion free of cancellation against the O(4 pi) shaft speeds.
+
+P(m,1,0), generalised here to unequal damping (derived: periodicity of the shaft speeds over m
+revolutions, zero net relative rotation, momentum conservation and velocity reversal; see
+tests/test_orbits.py::test_pm10_condition_reduces_to_eq18 and the simulation tests)::
+
+    epsilon sin(2 pi sigma) = -[(1 - zeta) g(x_X) + (1 + zeta) g(x_Y)] / (1 + zeta)
+    x_X = lam_X m / 2,  x_Y = lam_Y m / 2,  g(x) = x coth x - 1
+    v   = 2 pi m delta (1 - zeta) / (1 - eta^2)             (impact velocity, any sigma)
+
+For zeta = 0 the first line is (18) exactly (2 - x coth x - ... with x = delta m / (2 (1 -+ eta))),
+written through g so that the ~1e-9 right-hand side is not the difference of numbers ~1.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import DomainError
+from ..model import as_model
+from . import flight_scan  # noqa: F401  (re-exported)
+from .flight import (GRID_PER_REV, TWO_PI, _Par, _refine_roots, dpsi_d2psi, flight,  # noqa: F401
+                     flight_extremes, impact, map_jacobian, phi1, phi2, phi_psi, psi_dpsi,
+                     xcothx_minus_1)
+from .p111 import _p111_cycle, p111_constants, p111_orbits  # noqa: F401
+from .pm10 import (M_MAX_LIMIT, PM10, eq18_printed, eq19_sigma, eq20_bound, eq20_printed,  # noqa: F401
+                   eq22_23_min_phi, min_phi_leading_order, pm10_initial_state, pm10_orbits, pm10_rhs)
+
+# ------------------------------------------------------------------------------------------
+# Public scalar interface.
+
+@dataclass(frozen=True)
+class Orbit:
+    """One periodic impacting orbit (scalar model).
+
+    Attributes
+    ----------
+    type : "P(m,1,0)" or "P(1,1,1)"
+    m : period in revolutions
+    phase : "in" or "out" for P(m,1,0); None for P(1,1,1)
+    exists : the defining equations have a solution ((18): |arcsin argument| <= 1)
+    admissible : the solution stays inside the freeplay band between its impacts
+    sigma : impact phase in [0, 1) (P(m,1,0)); None otherwise
+    sigma_a, sigma_b : impact phases at +beta and -beta (P(1,1,1)); None otherwise
+    impact_velocity : relative velocity |Psi| at the +beta impact [rad per revolution]
+    impact_velocity_b : |Psi| at the -beta impact (P(1,1,1)); None otherwise
+    min_phi, max_phi : extremes of Phi over the flight(s) [rad]
+    stable : all multipliers inside the unit circle (None when not admissible)
+    multipliers : eigenvalues of the linearised impact-to-impact map (complex), empty if n/a
+    asymptotic : the paper's asymptotic values ((19), (22)/(23)) evaluated beside the exact ones
+    """
+
+    type: str
+    m: int
+    phase: str | None
+    exists: bool
+    admissible: bool
+    sigma: float | None = None
+    sigma_a: float | None = None
+    sigma_b: float | None = None
+    impact_velocity: float | None = None
+    impact_velocity_b: float | None = None
+    min_phi: float | None = None
+    max_phi: float | None = None
+    stable: bool | None = None
+    multipliers: tuple = ()
+    asymptotic: dict = field(default_factory=dict)
+
+
+def rattle_orbits(model, m_max: int = 4, p111: bool = True) -> list[Orbit]:
+    """Every P(m,1,0) orbit for m = 1..m_max, both phases (existing or not), then P(1,1,1) orbits."""
+    mod = as_model(model)
+    if np.ndim(mod.delta) or np.ndim(mod.epsilon):
+        raise DomainError("model", "array", "rattle_orbits takes one model; use pm10_orbits for arrays")
+    res = pm10_orbits(mod, m_max=m_max)
+    out = []
+    f = lambda x: None if not np.isfinite(x) else float(x)  # noqa: E731
+    for i in range(m_max):
+        for k, phase in enumerate(("in", "out")):
+            ex = bool(res.exists[i, k])
+            adm = bool(res.admissible[i, k])
+            out.append(Orbit(
+                type="P(m,1,0)", m=i + 1, phase=phase, exists=ex, admissible=adm,
+                sigma=f(res.sigma[i, k]) if ex else None,
+                impact_velocity=float(res.impact_velocity[i, k]) if ex else None,
+                min_phi=f(res.min_phi[i, k]) if ex else None,
+                max_phi=f(res.max_phi[i, k]) if ex else None,
+                stable=bool(res.stable[i, k]) if adm else None,
+                multipliers=tuple(complex(z) for z in res.multipliers[i, k]) if ex else (),
+                asymptotic={"sigma_eq19": f(res.sigma_asymptotic[i, k]),
+                            "min_phi_eq22_23": f(res.min_phi_asymptotic[i, k]),
+                            "admissible_eq22_23": bool(res.admissible_asymptotic[i, k]),
+                            "arcsin_argument_eq18": f(res.arg[i, k])},
+            ))
+    if p111:
+        for o in p111_orbits(mod):
+            out.append(Orbit(
+                type="P(1,1,1)", m=1, phase=None, exists=True, admissible=o["admissible"],
+                sigma_a=o["sigma_a"], sigma_b=o["sigma_b"], impact_velocity=o["impact_velocity"],
+                impact_velocity_b=o["impact_velocity_b"], min_phi=o["min_phi"], max_phi=o["max_phi"],
+                stable=o["stable"] if o["admissible"] else None,
+                multipliers=tuple(complex(z) for z in o["multipliers"]),
+            ))
+    return out
+
+
+def orbit_start(model, orbit: str = "P(m,1,0)", m: int = 1, phase: str = "in", index: int = 0):
+    """State (phi, psi, z) at an integer time on a rattle orbit, to start a simulation on it.
+
+    The orbit's post-impact state is carried along its exact flight to the first integer time
+    at or after its impact (the forcing has period 1, so that state is the orbit's state at
+    tau = 0 too). ``orbit`` is "P(m,1,0)" (with ``m`` and ``phase``) or "P(1,1,1)" (``index``
+    into :func:`p111_orbits`, in its order). Z = theta_X' + theta_Y' = M - eta w (derived from
+    the definitions of w and M). Raises DomainError when the orbit does not exist.
+    """
+    mod = as_model(model)
+    par = _Par.of(mod)
+    if orbit == "P(m,1,0)":
+        if not (isinstance(m, (int, np.integer)) and 1 <= m <= M_MAX_LIMIT):
+            raise DomainError("initial.m", m, f"must be an integer in [1, {M_MAX_LIMIT}]")
+        if phase not in ("in", "out"):
+            raise DomainError("initial.phase", phase, 'must be "in" or "out"')
+        try:
+            st = pm10_initial_state(mod, m, phase)
+        except DomainError as exc:
+            raise DomainError("initial", f"P({m},1,0) {phase}", exc.rule) from exc
+        tau, phi0 = st["tau"], float(mod.beta)
+        w = st["theta_x_dot"] - st["theta_y_dot"]
+        mom = (1 + mod.eta) * st["theta_x_dot"] + (1 - mod.eta) * st["theta_y_dot"]
+    elif orbit == "P(1,1,1)":
+        found = p111_orbits(mod)
+        if not (isinstance(index, (int, np.integer)) and 0 <= index < len(found)):
+            raise DomainError("initial.index", index,
+                              f"must index one of the {len(found)} P(1,1,1) orbits of this model")
+        sa = found[index]["state_a"]
+        tau, phi0, w, mom = sa["tau"], float(mod.beta), sa["w"], sa["mom"]
+        ua = (found[index]["sigma_b"] - found[index]["sigma_a"]) % 1.0
+        if np.ceil(tau) - tau > ua:   # the -beta impact comes first: carry on from it
+            _, thd, _, mom_b = flight(par, tau, w, mom, ua)
+            tau, phi0 = tau + ua, -float(mod.beta)
+            w, mom = float(impact(par, tau, thd)), float(mom_b)
+    else:
+        raise DomainError("initial.orbit", orbit, 'must be "P(m,1,0)" or "P(1,1,1)"')
+    u = float(np.ceil(tau) - tau)
+    phi, psi, _ = phi_psi(par, phi0, tau, w, mom, u)
+    _, thd, _, mom_u = flight(par, tau, w, mom, u)
+    return {"phi": float(phi), "psi": float(psi), "z": float(mom_u - mod.eta * thd)}
