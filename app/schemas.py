@@ -380,6 +380,13 @@ class OrbitOut(BaseModel):
     multipliers: list[Multiplier] = Field(
         description="Floquet multipliers of the impact-to-impact map [-]; empty if not applicable."
     )
+    near_boundary: bool = _f(
+        "The orbit lies within 1e-9 (relative) of an existence or admissibility boundary "
+        "(a near-degenerate or fold-pair root, a flight within 1e-9 of +-beta, a grazing "
+        "approach): a change of the inputs in their last digits may add, remove or re-classify "
+        "it [-].",
+        False,
+    )
     asymptotic: dict[str, Any] = Field(
         default_factory=dict,
         examples=[{"sigma_eq19": 0.50001, "admissible_eq22_23": True}],
@@ -535,7 +542,7 @@ class BatchRequest(BaseModel):
         examples=[[{"model": EXAMPLE_MODEL}]],
         description="Requests shaped like the single-analysis body (PlcRequest, RattleRequest or "
         "ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), "
-        "GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle and report.",
+        "GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 10000) for rattle and report.",
     )
     columns: ModelColumns = Field(None, description="Columnar models (plc only).")
     design_columns: DesignColumns = Field(None, description="Columnar designs (plc only).")

@@ -16,7 +16,7 @@ from pydantic import TypeAdapter, ValidationError
 
 from solver.errors import DomainError, SolverError
 from solver.model import DESIGN_FIELDS, MODEL_FIELDS, Design, Model
-from solver.orbits import Orbit, rattle_orbits
+from solver.orbits import Orbit, rattle_orbits, rattle_orbits_batch
 from solver.plc import PLCResult, analyse_plc
 from solver.report import has_stable_rattle, verdict, verdict_reason
 
@@ -313,6 +313,83 @@ def _batch_plc_items(items: list) -> list[dict]:
     return results
 
 
+_RATTLE_ITEMS = TypeAdapter(list[RattleRequest])
+
+
+def _rattle_orbits_many(models: list[Model], m_max: int) -> list[list[Orbit] | SolverError]:
+    """rattle_orbits of many models in one vectorised solver call; if that call fails, each
+    model alone, so that a failing model carries its own error and the others are computed."""
+    arr = Model(*(np.array([float(getattr(m, k)) for m in models]) for k in MODEL_FIELDS))
+    try:
+        with np.errstate(all="ignore"):
+            return rattle_orbits_batch(arr, m_max=m_max)
+    except SolverError:
+        pass
+    out: list[list[Orbit] | SolverError] = []
+    for m in models:
+        try:
+            out.append(_rattle_orbits(m, m_max))
+        except SolverError as exc:
+            out.append(exc)
+    return out
+
+
+def rattle_items(items: list, analysis: str, settings: Settings) -> list[dict]:
+    """Rattle or report analyses of many items, results in item order (the /v1/batch rattle and
+    report path): every item validated in one pydantic call, then one vectorised solver call per
+    distinct m_max over every valid item (P(m,1,0) and the certified P(1,1,1) search compiled
+    over all of them; for reports also one vectorised PLC call). Each result equals the
+    single-item response (:func:`rattle`, :func:`report`); an invalid item, or one the solver
+    refuses, carries its own ``error``."""
+    results: list[dict | None] = [None] * len(items)
+    bad: dict[int, list[dict]] = {}
+    try:
+        _RATTLE_ITEMS.validate_python(items)
+    except ValidationError as exc:
+        for e in exc.errors(include_url=False):
+            bad.setdefault(e["loc"][0], []).append({**e, "loc": e["loc"][1:]})
+    for i, errs in bad.items():
+        results[i] = _item_error(pydantic_details(errs))
+    cls = RattleRequest if analysis == "rattle" else ReportRequest
+    groups: dict[int, list[tuple[int, Model, Any]]] = {}
+    for i, item in enumerate(items):
+        if i in bad:
+            continue
+        try:
+            req = cls.model_validate(item)
+            check_m_max(req.m_max, settings)
+            m = to_solver_model(req)
+        except SolverError as exc:
+            results[i] = _item_error([solver_detail(exc)])
+            continue
+        groups.setdefault(req.m_max, []).append((i, m, req))
+    for m_max, entries in groups.items():
+        models = [m for _, m, _ in entries]
+        plc_res = None
+        if analysis == "report":
+            arr = Model(*(np.array([float(getattr(m, k)) for m in models]) for k in MODEL_FIELDS))
+            plc_res = _analyse_plc(arr)
+            radii = np.array([r.design.pitch_radius if r.design is not None else np.nan
+                              for _, _, r in entries], float)
+            rows = plc_rows(plc_columns(plc_res, arr, radii))
+        for j, ((i, m, req), orbs) in enumerate(zip(entries, _rattle_orbits_many(models, m_max))):
+            if isinstance(orbs, SolverError):
+                results[i] = _item_error([solver_detail(orbs)])
+                continue
+            part = _rattle_part(orbs, m_max)
+            if analysis == "rattle":
+                results[i] = {"model": model_out(m), "reduction": m.reduction, **part}
+                continue
+            row = rows[j]
+            if row["epsilon_crit"] is None:
+                exc = RequestDomainError((_group(req),), None, OVERFLOW_RULE)
+                results[i] = _item_error([solver_detail(exc)])
+                continue
+            v = verdict(bool(row["silent"]), has_stable_rattle(orbs))
+            results[i] = {**row, **part, "verdict": v, "verdict_reason": verdict_reason(v)}
+    return results
+
+
 def _batch_each(items: list, cls, fn, settings: Settings) -> list[dict]:
     out = []
     for item in items:
@@ -369,10 +446,8 @@ def batch(req: BatchRequest, settings: Settings) -> dict:
         )
     if req.analysis == "plc":
         results = _batch_plc_items(req.items)
-    elif req.analysis == "rattle":
-        results = _batch_each(req.items, RattleRequest, rattle, settings)
     else:
-        results = _batch_each(req.items, ReportRequest, report, settings)
+        results = rattle_items(req.items, req.analysis, settings)
     failed = sum(1 for r in results if "error" in r)
     return {
         "analysis": req.analysis,

@@ -30,9 +30,9 @@ class Settings(BaseSettings):
     max_batch_items: int = Field(
         10_000, ge=1, description="Most items in one POST /v1/batch `items` list.")
     max_batch_orbit_items: int = Field(
-        100, ge=1,
-        description="Most items in one rattle or report batch (each is a root-finding problem "
-                    "of ~0.1-1 s; use the jobs API for more).")
+        10_000, ge=1,
+        description="Most items in one rattle or report batch (computed in one vectorised "
+                    "solver call, about 1-2 ms per item on one core).")
     max_columnar_rows: int = Field(
         1_000_000, ge=1, description="Most rows in one columnar POST /v1/batch request.")
     max_m_max: int = Field(

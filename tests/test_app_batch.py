@@ -99,18 +99,18 @@ def test_batch_item_with_nan_is_an_item_error_not_a_failed_request(client, model
     assert res[1]["margin_unbounded"] is True
 
 
-def test_batch_rattle_and_report_items(client, model, monkeypatch):
-    from solver.orbits import Orbit
-
-    orbit = Orbit(type="P(m,1,0)", m=1, phase="out", exists=True, admissible=True, sigma=0.5,
-                  stable=True, multipliers=(0.5 + 0j,))
-    monkeypatch.setattr(service, "rattle_orbits", lambda m, m_max=4: [orbit] * m_max)
-    items = [{"model": model, "m_max": 2}, {"model": model, "m_max": 0}]
+def test_batch_rattle_and_report_items(client, model):
+    """Rattle and report items go through one vectorised solver call (service.rattle_items);
+    each result equals the single-item response exactly, a bad item carries its own error."""
+    items = [{"model": model, "m_max": 2}, {"model": model, "m_max": 0},
+             {"model": {**model, "epsilon": 2 * model["epsilon"]}, "m_max": 3}]
     for analysis in ("rattle", "report"):
         res = client.post("/v1/batch", json={"analysis": analysis, "items": items}).json()["results"]
-        assert len(res[0]["orbits"]) == 2 and res[1]["error"]["field"] == "m_max"
-        single = client.post(f"/v1/{analysis}", json=items[0]).json()
-        assert res[0] == single
+        assert res[1]["error"]["field"] == "m_max"
+        assert sum(o["type"] == "P(m,1,0)" for o in res[0]["orbits"]) == 4
+        for k in (0, 2):
+            single = client.post(f"/v1/{analysis}", json=items[k]).json()
+            assert res[k] == single
 
 
 def test_batch_columnar_models_match_solver(client):

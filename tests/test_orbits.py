@@ -551,18 +551,21 @@ def test_compiled_p111_cycle_equals_the_numpy_cycle():
                                    atol=1e-11 * (P111_MODEL.beta + P111_MODEL.epsilon))
 
 
-def test_p111_search_finds_the_orbits_a_finer_search_finds():
-    """P(1,1,1) root finding (sign-change cells, then deflation around each root for its twin):
-    on 5 random models it finds every admissible orbit that a 2x finer grid finds."""
+def test_p111_search_finds_every_orbit_the_former_search_finds():
+    """The certified search against the former one (tests/support/p111_reference.py: grid
+    sign-change starts, Newton, deflation) at 64 and 128 starts on 5 random models: every
+    root the former finds (admissible or not) is found, with the same admissibility."""
+    from tests.support.p111_reference import p111_orbits_reference
     rng = np.random.default_rng(4)
-    missed = total = 0
+    total = 0
     for _ in range(5):
         b = 10 ** rng.uniform(-3, -1.5)
         mod = Model(10 ** rng.uniform(-4, -2), 1e3, b, b * 10 ** rng.uniform(-1.5, 0.3),
                     rng.uniform(-0.5, 0.5), rng.uniform(-0.3, 0.3))
-        key = lambda o: (round(o["sigma_a"], 6), round(o["sigma_b"], 6))  # noqa: E731
+        key = lambda o: (round(o["sigma_a"], 6), round(o["sigma_b"], 6), o["admissible"])  # noqa: E731
         found = {key(o) for o in orbits.p111_orbits(mod)}
-        ref = {key(o) for o in orbits.p111_orbits(mod, n_starts=128) if o["admissible"]}
-        total += len(ref)
-        missed += len(ref - found)
-    assert total >= 6 and missed == 0
+        for n in (64, 128):
+            ref = {key(o) for o in p111_orbits_reference(mod, n_starts=n)}
+            total += len(ref)
+            assert ref <= found
+    assert total >= 6

@@ -34,17 +34,19 @@ written through g so that the ~1e-9 right-hand side is not the difference of num
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..errors import DomainError
-from ..model import as_model
+from ..model import Model, as_model
 from . import flight_scan  # noqa: F401  (re-exported)
 from .flight import (GRID_PER_REV, TWO_PI, _Par, _refine_roots, dpsi_d2psi, flight,  # noqa: F401
                      flight_extremes, impact, map_jacobian, phi1, phi2, phi_psi, psi_dpsi,
                      xcothx_minus_1)
-from .p111 import _p111_cycle, p111_constants, p111_orbits  # noqa: F401
+from .p111 import (NEAR_BOUNDARY, _p111_cycle, p111_constants, p111_orbits,  # noqa: F401
+                   p111_orbits_batch, p111_roots)
 from .pm10 import (M_MAX_LIMIT, PM10, eq18_printed, eq19_sigma, eq20_bound, eq20_printed,  # noqa: F401
                    eq22_23_min_phi, min_phi_leading_order, pm10_initial_state, pm10_orbits, pm10_rhs)
 
@@ -70,6 +72,11 @@ class Orbit:
     stable : all multipliers inside the unit circle (None when not admissible)
     multipliers : eigenvalues of the linearised impact-to-impact map (complex), empty if n/a
     asymptotic : the paper's asymptotic values ((19), (22)/(23)) evaluated beside the exact ones
+    near_boundary : the orbit is within NEAR_BOUNDARY (1e-9, relative) of an existence or
+        admissibility boundary, so a perturbation of the inputs by a few ulps may add, remove or
+        re-classify it (P(m,1,0): ||arg of (18)| - 1| or the flight's margin to +-beta;
+        P(1,1,1): a near-degenerate root, a fold partner, the flight's margin or a grazing
+        approach velocity; see solver.orbits.p111)
     """
 
     type: str
@@ -87,43 +94,83 @@ class Orbit:
     stable: bool | None = None
     multipliers: tuple = ()
     asymptotic: dict = field(default_factory=dict)
+    near_boundary: bool = False
 
 
-def rattle_orbits(model, m_max: int = 4, p111: bool = True) -> list[Orbit]:
-    """Every P(m,1,0) orbit for m = 1..m_max, both phases (existing or not), then P(1,1,1) orbits."""
-    mod = as_model(model)
-    if np.ndim(mod.delta) or np.ndim(mod.epsilon):
-        raise DomainError("model", "array", "rattle_orbits takes one model; use pm10_orbits for arrays")
-    res = pm10_orbits(mod, m_max=m_max)
+def _pm10_near_boundary(res: PM10, beta, eps):
+    """P(m,1,0) orbits within NEAR_BOUNDARY of existence (|arg| = 1) or admissibility
+    (min_phi = -beta, max_phi = beta), relative to 1 and to beta + epsilon."""
+    b = np.asarray(beta, float)[:, None, None]
+    scale = b + np.asarray(eps, float)[:, None, None]
+    with np.errstate(invalid="ignore"):
+        near_ex = np.abs(np.abs(res.arg) - 1.0) < NEAR_BOUNDARY
+        m_lo = np.where(np.isfinite(res.min_phi), np.abs(res.min_phi + b), np.inf)
+        m_hi = np.where(np.isfinite(res.max_phi) & (res.max_phi != b), np.abs(b - res.max_phi), np.inf)
+        near_adm = res.exists & (np.minimum(m_lo, m_hi) < NEAR_BOUNDARY * scale)
+    return near_ex | near_adm
+
+
+def rattle_orbits_batch(models, m_max: int = 4, p111: bool = True) -> list[list[Orbit]]:
+    """:func:`rattle_orbits` of many models at once (a Model of arrays, or scalars): one
+    compiled P(m,1,0) pass and one compiled P(1,1,1) search over every model, then the Orbit
+    lists in model order. The per-design :func:`rattle_orbits` is this with one model."""
+    mod = as_model(models).broadcast()
+    flat = Model(*(np.atleast_1d(np.ravel(np.asarray(getattr(mod, f), float)))
+                   for f in ("delta", "kappa", "beta", "epsilon", "eta", "zeta")))
+    n = flat.delta.size
+    res = pm10_orbits(flat, m_max=m_max)
+    near = _pm10_near_boundary(res, flat.beta, flat.epsilon)
+    p3 = p111_orbits_batch(flat) if p111 else [[] for _ in range(n)]
+    # plain Python lists once (numpy scalar access per element is slow)
+    ex_l, adm_l, st_l = res.exists.tolist(), res.admissible.tolist(), res.stable.tolist()
+    fin = math.isfinite
+    fl = lambda a: [[[x if fin(x) else None for x in r2] for r2 in r1]  # noqa: E731
+                    for r1 in np.asarray(a, float).tolist()]
+    sig, mn, mx, arg = fl(res.sigma), fl(res.min_phi), fl(res.max_phi), fl(res.arg)
+    sas, mas = fl(res.sigma_asymptotic), fl(res.min_phi_asymptotic)
+    v_l, aas_l, near_l = res.impact_velocity.tolist(), res.admissible_asymptotic.tolist(), near.tolist()
+    mult = res.multipliers.tolist()
     out = []
-    f = lambda x: None if not np.isfinite(x) else float(x)  # noqa: E731
-    for i in range(m_max):
-        for k, phase in enumerate(("in", "out")):
-            ex = bool(res.exists[i, k])
-            adm = bool(res.admissible[i, k])
-            out.append(Orbit(
-                type="P(m,1,0)", m=i + 1, phase=phase, exists=ex, admissible=adm,
-                sigma=f(res.sigma[i, k]) if ex else None,
-                impact_velocity=float(res.impact_velocity[i, k]) if ex else None,
-                min_phi=f(res.min_phi[i, k]) if ex else None,
-                max_phi=f(res.max_phi[i, k]) if ex else None,
-                stable=bool(res.stable[i, k]) if adm else None,
-                multipliers=tuple(complex(z) for z in res.multipliers[i, k]) if ex else (),
-                asymptotic={"sigma_eq19": f(res.sigma_asymptotic[i, k]),
-                            "min_phi_eq22_23": f(res.min_phi_asymptotic[i, k]),
-                            "admissible_eq22_23": bool(res.admissible_asymptotic[i, k]),
-                            "arcsin_argument_eq18": f(res.arg[i, k])},
-            ))
-    if p111:
-        for o in p111_orbits(mod):
-            out.append(Orbit(
+    for d in range(n):
+        orbs = []
+        for i in range(m_max):
+            for k, phase in enumerate(("in", "out")):
+                ex = ex_l[d][i][k]
+                adm = adm_l[d][i][k]
+                orbs.append(Orbit(
+                    type="P(m,1,0)", m=i + 1, phase=phase, exists=ex, admissible=adm,
+                    sigma=sig[d][i][k] if ex else None,
+                    impact_velocity=float(v_l[d][i][k]) if ex else None,
+                    min_phi=mn[d][i][k] if ex else None,
+                    max_phi=mx[d][i][k] if ex else None,
+                    stable=st_l[d][i][k] if adm else None,
+                    multipliers=tuple(mult[d][i][k]) if ex else (),
+                    asymptotic={"sigma_eq19": sas[d][i][k],
+                                "min_phi_eq22_23": mas[d][i][k],
+                                "admissible_eq22_23": aas_l[d][i][k],
+                                "arcsin_argument_eq18": arg[d][i][k]},
+                    near_boundary=near_l[d][i][k],
+                ))
+        for o in p3[d]:
+            orbs.append(Orbit(
                 type="P(1,1,1)", m=1, phase=None, exists=True, admissible=o["admissible"],
                 sigma_a=o["sigma_a"], sigma_b=o["sigma_b"], impact_velocity=o["impact_velocity"],
                 impact_velocity_b=o["impact_velocity_b"], min_phi=o["min_phi"], max_phi=o["max_phi"],
                 stable=o["stable"] if o["admissible"] else None,
                 multipliers=tuple(complex(z) for z in o["multipliers"]),
+                near_boundary=o["near_boundary"],
             ))
+        out.append(orbs)
     return out
+
+
+def rattle_orbits(model, m_max: int = 4, p111: bool = True) -> list[Orbit]:
+    """Every P(m,1,0) orbit for m = 1..m_max, both phases (existing or not), then every P(1,1,1)
+    orbit (certified complete). The batch path with one model: bit-identical to a batch row."""
+    mod = as_model(model)
+    if np.ndim(mod.delta) or np.ndim(mod.epsilon):
+        raise DomainError("model", "array", "rattle_orbits takes one model; use rattle_orbits_batch for arrays")
+    return rattle_orbits_batch(mod, m_max=m_max, p111=p111)[0]
 
 
 def orbit_start(model, orbit: str = "P(m,1,0)", m: int = 1, phase: str = "in", index: int = 0):

@@ -415,3 +415,26 @@ def p111_cycle(eta, lx, ly, w0x, eps, beta, sa, ua, r):
         res[i, 0] = 2 * beta + dth_a + eps * dc
         res[i, 1] = -2 * beta + dth_b - eps * dc
     return st, res
+
+
+@nb.njit(cache=True)
+def flight_extremes_many(eta, lx, ly, w0x, eps, phi0, tau0, w, mom, dur, grid_per_rev):
+    """(min_phi, max_phi) of arbitrary flights (arrays, one flight per entry) by the compiled
+    scan of pm10_table (same grid rule: ceil(d g) + 1 points, pruning, exact refinement); the
+    semantics of solver.orbits.flight_extremes: +inf / -inf when there is no interior extremum."""
+    n = phi0.size
+    mn = np.empty(n)
+    mx = np.empty(n)
+    nmax = 2
+    for i in range(n):
+        nmax = max(nmax, int(math.ceil(dur[i] * grid_per_rev)) + 1)
+    us, ps, ds, fs, cos_, kind, lbm, ubm = _work(nmax)
+    for i in range(n):
+        ni = max(2, int(math.ceil(dur[i] * grid_per_rev)) + 1)
+        h = dur[i] / (ni - 1)
+        stx, sty = math.exp(-lx[i] * h), math.exp(-ly[i] * h)
+        ch, sh = math.cos(TWO_PI * h), math.sin(TWO_PI * h)
+        mn[i], mx[i] = _extremes(eta[i], lx[i], ly[i], w0x[i], eps[i], phi0[i], tau0[i], w[i],
+                                 mom[i], dur[i], ni, stx, sty, ch, sh, us, ps, ds, fs, cos_, kind,
+                                 lbm, ubm)
+    return mn, mx

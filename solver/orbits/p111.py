@@ -1,13 +1,20 @@
-"""P(1,1,1) orbits (section 3.2, (24)-(30)): impacts at +beta and -beta every revolution."""
+"""P(1,1,1) orbits (section 3.2, (24)-(30)): impacts at +beta and -beta every revolution.
+
+Every root of (25)-(30) in the unit square (sigma_A in [0, 1), u_A = sigma_B - sigma_A in
+(0, 1)) is found by the certified search of :mod:`solver.orbits.p111_kernel` (interval
+enclosures of the residuals and their Jacobian over boxes, exclusion, Krawczyk uniqueness), then
+checked for admissibility on the exact flight and for stability, vectorised over models.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 from scipy import optimize
 
-from . import flight_scan
-from ..model import as_model
-from .flight import TWO_PI, _Par, flight, phi_psi, impact, map_jacobian, flight_extremes
+from . import flight_scan, p111_kernel
+from ..errors import DomainError
+from ..model import Model, as_model
+from .flight import GRID_PER_REV, TWO_PI, _Par, flight, impact, map_jacobian, phi_psi
 
 # ------------------------------------------------------------------------------------------
 # P(1,1,1): impacts at +beta (sigma_A) and -beta (sigma_B) every revolution, (24)-(30).
@@ -54,142 +61,138 @@ def _scalar_cycle(par, sa, ua):
     return (float(w_a[0]), float(m_a[0]), float(w_b[0]), float(m_b[0])), res[0]
 
 
-def _unique_roots(x, tol=1e-9):
-    """Distinct (sigma_A mod 1, u_A) rows, to tol."""
-    if not len(x):
-        return np.zeros((0, 2))
-    x = np.column_stack([np.mod(x[:, 0], 1.0), x[:, 1]])
-    x = x[np.lexsort((x[:, 1], x[:, 0]))]
-    keep = [0]
-    for i in range(1, len(x)):
-        d = np.abs(x[keep] - x[i])
-        d[:, 0] = np.minimum(d[:, 0], 1 - d[:, 0])
-        if np.all(np.max(d, axis=1) > tol):
-            keep.append(i)
-    return x[keep]
+#: An orbit within this relative distance of an admissibility or existence boundary is flagged
+#: ``near_boundary``: a perturbation of the inputs by a few ulps may move it across.
+NEAR_BOUNDARY = 1e-9
+#: Initial grid of the box search (theta x u).
+GRID0 = (8, 4)
 
 
-def _newton2(fun, x, iters=40, h=1e-7):
-    """Damped Newton for many 2-d systems at once (finite-difference Jacobian)."""
-    for _ in range(iters):
-        f = fun(x)
-        j0 = (fun(x + [h, 0.0]) - f) / h
-        j1 = (fun(x + [0.0, h]) - f) / h
-        det = j0[:, 0] * j1[:, 1] - j1[:, 0] * j0[:, 1]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            dx0 = (f[:, 0] * j1[:, 1] - j1[:, 0] * f[:, 1]) / det
-            dx1 = (j0[:, 0] * f[:, 1] - f[:, 0] * j0[:, 1]) / det
-        step = np.stack([dx0, dx1], axis=-1)
-        step = np.where(np.isfinite(step), step, 0.0)
-        # keep u_A in (0, 1) and steps modest
-        scale = np.minimum(1.0, 0.1 / np.maximum(np.abs(step).max(axis=1), 1e-300))
-        x = x - step * scale[:, None]
-        x[:, 1] = np.clip(x[:, 1], 1e-7, 1 - 1e-7)
-    return x
+def _flat_models(models) -> Model:
+    mod = as_model(models).broadcast()
+    return Model(*(np.atleast_1d(np.ravel(np.asarray(getattr(mod, f), float)))
+                   for f in ("delta", "kappa", "beta", "epsilon", "eta", "zeta")))
 
 
-def p111_orbits(model, n_starts: int = 64) -> list[dict]:
-    """All P(1,1,1) orbits found by root finding on (25)-(30), started from the cells of an
-    n_starts x n_starts grid of (sigma_A, u_A = sigma_B - sigma_A) where both residuals change
-    sign, with admissibility and stability. Scalar model only."""
-    mod = as_model(model)
+def p111_roots(models):
+    """The certified roots of (25)-(30) of each model (flat arrays): per root the model index,
+    sigma_A, u_A, whether it is certified (a simple root isolated by Krawczyk's test) or an
+    unresolved near-degenerate one, and the isolating radius. Raises DomainError when a
+    model exhausts the search's box budget (never silently incomplete)."""
+    mod = _flat_models(models)
     par = _Par.of(mod)
-    scale = float(par.beta + par.eps)
-    consts = p111_constants(par)
+    n = mod.delta.size
+    c = lambda a: np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), (n,)))  # noqa: E731
+    with np.errstate(all="ignore"):
+        roots, counts, _ = p111_kernel.p111_search(c(par.eta), c(par.lam_x), c(par.lam_y),
+                                                   c(par.w0x), c(par.beta), c(par.eps), *GRID0)
+    if np.any(counts < 0):
+        i = int(np.flatnonzero(counts < 0)[0])
+        raise DomainError(
+            "model", {f: float(getattr(mod, f)[i]) for f in ("delta", "beta", "epsilon", "eta", "zeta")},
+            f"the certified P(1,1,1) search cannot isolate every root of (25)-(30) for this model "
+            f"within {p111_kernel.MAX_BOXES} boxes at its resolution of "
+            f"{p111_kernel.RES_FLOOR:g} rev: roots crowd into layers thinner than that (met only "
+            f"far from real pumps: backlash beta <= 1e-6 with |zeta| or |eta| near 1, or "
+            f"epsilon / beta >= 1e9); the P(1,1,1) set would not be certified complete")
+    idx = np.repeat(np.arange(n), counts)
+    sel = np.arange(p111_kernel.MAX_ROOTS)[None, :] < counts[:, None]
+    r = roots[sel]
+    return idx, r[:, 0], r[:, 1], r[:, 2] == 1.0, r[:, 3]
 
-    def resid(x):
-        # compiled _p111_cycle (solver.orbits.flight_scan.p111_cycle; equal to it, tested)
-        x = np.asarray(x, float)
-        return flight_scan.p111_cycle(*consts, np.ascontiguousarray(x[:, 0]),
-                                      np.ascontiguousarray(x[:, 1]), 1.0)[1] / scale
-    # Candidate cells of a (sigma_A, u_A) grid where both residuals change sign at the corners
-    # (robust where the zero curves are steep), u_A also log-spaced towards 0 and 1; Newton from
-    # each candidate cell's centre and corners.
-    near = np.logspace(-6, np.log10(0.5 / n_starts), 8)
-    starts = []
-    for shift in (0.0, 0.5 / n_starts):   # a second grid, offset by half a cell
-        sg = np.linspace(0.0, 1.0, n_starts + 1) + shift
-        ug = np.unique(np.concatenate([near, np.linspace(0, 1, n_starts + 1)[1:-1] + shift, 1 - near]))
-        ug = ug[(ug > 0) & (ug < 1)]
-        S, U = np.meshgrid(sg, ug, indexing="ij")
-        r = resid(np.column_stack([S.ravel(), U.ravel()])).reshape(S.shape + (2,))
-        # a corner within 1e-3 of zero counts as both signs
-        pos, neg = r > -1e-3, r < 1e-3
-        change = np.ones(S[:-1, :-1].shape, bool)
-        for k in range(2):
-            cp = pos[:-1, :-1, k] | pos[1:, :-1, k] | pos[:-1, 1:, k] | pos[1:, 1:, k]
-            cn = neg[:-1, :-1, k] | neg[1:, :-1, k] | neg[:-1, 1:, k] | neg[1:, 1:, k]
-            change &= cp & cn
-        ci, cj = np.nonzero(change)
-        starts.append(np.column_stack([(S[ci, cj] + S[ci + 1, cj]) / 2, (U[ci, cj] + U[ci, cj + 1]) / 2]))
-        for di, dj in ((0, 0), (1, 0), (0, 1), (1, 1)):
-            starts.append(np.column_stack([S[ci + di, cj + dj], U[ci + di, cj + dj]]))
-    x0 = np.concatenate(starts)
-    def converged(x):
-        return np.all(np.abs(resid(x)) < 1e-9, axis=1) & (x[:, 1] > 1e-7) & (x[:, 1] < 1 - 1e-7)
 
-    x = _newton2(resid, x0, iters=60)
-    roots = _unique_roots(x[converged(x)])
-    # orbits are born in pairs (saddle-node bifurcations) and a twin can sit 1e-6 away from a
-    # root already found: deflated Newton, R(x) (1 + 1/|x - x*|^2), from small offsets finds it
-    for _ in range(2):
-        if not len(roots):
-            break
-        offs = np.array([[a * r, b * r] for r in (1e-6, 1e-5, 1e-4, 1e-3)
-                         for a, b in ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (-1, -1), (1, -1), (-1, 1))])
-        anchors = np.repeat(roots, len(offs), axis=0)
-        x1 = anchors + np.tile(offs, (len(roots), 1))
-
-        def deflated(x, anchors=anchors):
-            d2 = np.sum((x - anchors) ** 2, axis=1)
-            return resid(x) * (1.0 + 1e-12 / np.maximum(d2, 1e-300))[:, None]
-
-        x1 = _newton2(deflated, x1, iters=40)
-        new = _unique_roots(x1[converged(x1)])
-        merged = _unique_roots(np.concatenate([roots, new]))
-        if len(merged) == len(roots):
-            break
-        roots = merged
-    cand = roots
-    found = []
-    for sa, ua in cand:
-        sol = optimize.root(lambda y: resid(np.array([y]))[0], [sa, ua], method="hybr",
-                            options={"xtol": 1e-15})
-        if sol.success:
-            sa, ua = float(np.mod(sol.x[0], 1.0)), float(sol.x[1])
-        # scaled by beta + eps: 1e-10 is the rounding floor of the O(4 pi) terms in the cycle
-        if not (0 < ua < 1) or np.max(np.abs(resid(np.array([[sa, ua]])))) > 1e-10:
-            continue
-        if any(abs(((sa - f["sigma_a"] + 0.5) % 1.0) - 0.5) < 1e-8 and abs(ua - f["_ua"]) < 1e-8
-               for f in found):
-            continue
-        found.append({"sigma_a": float(sa), "_ua": float(ua)})
-    out = []
-    for f in sorted(found, key=lambda d: d["sigma_a"]):
-        sa, ua = f["sigma_a"], f["_ua"]
-        (w_a, m_a, w_b, m_b), _ = _scalar_cycle(par, sa, ua)
+def p111_orbits_batch(models) -> list[list[dict]]:
+    """All P(1,1,1) orbits of each model (a Model of arrays or scalars), in model order; each
+    model's orbits sorted by sigma_A. One compiled search over every model, then admissibility
+    (exact flight extremes, compiled) and stability for every root at once."""
+    mod = _flat_models(models)
+    n = mod.delta.size
+    idx, sa, ua, cert, rad = p111_roots(mod)
+    order = np.lexsort((sa, idx))
+    idx, sa, ua, cert, rad = idx[order], sa[order], ua[order], cert[order], rad[order]
+    out: list[list[dict]] = [[] for _ in range(n)]
+    if idx.size == 0:
+        return out
+    par = _Par.of(mod).map(lambda a: np.broadcast_to(a, (n,))[idx])
+    k = idx.size
+    c = lambda a: np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), (k,)))  # noqa: E731
+    with np.errstate(all="ignore"):
+        w_a, m_a, f, jac, scale = p111_kernel.p111_points(
+            c(par.eta), c(par.lam_x), c(par.lam_y), c(par.w0x), c(par.beta), c(par.eps), sa, ua)
         sb = sa + ua
+        ub = 1.0 - ua
+        _, thd_a, _, m_b = flight(par, sa, w_a, m_a, ua)
+        w_b = impact(par, sb, thd_a)
         # approach velocities: at B Psi_pre < 0 (moving to -beta), at A (end of leg B) Psi_pre > 0
         _, psi_b_pre, _ = phi_psi(par, par.beta, sa, w_a, m_a, ua)
-        _, psi_a_pre, _ = phi_psi(par, -par.beta, sb, w_b, m_b, 1.0 - ua)
-        ext = flight_extremes(par, np.array([par.beta, -par.beta]), np.array([sa, sb]),
-                              np.array([w_a, w_b]), np.array([m_a, m_b]), np.array([ua, 1.0 - ua]))
-        mn_a, mn_b = ext[0]
-        mx_a, mx_b = ext[1]
-        psi_a_post = -psi_a_pre
-        adm = bool(psi_b_pre < 0 and psi_a_pre > 0 and mn_a > -par.beta and mx_a < par.beta
-                   and mn_b > -par.beta and mx_b < par.beta)
+        _, psi_a_pre, _ = phi_psi(par, -par.beta, sb, w_b, m_b, ub)
+        two = lambda a, b: np.concatenate([c(a), c(b)])  # noqa: E731
+        mn, mx = flight_scan.flight_extremes_many(
+            two(par.eta, par.eta), two(par.lam_x, par.lam_x), two(par.lam_y, par.lam_y),
+            two(par.w0x, par.w0x), two(par.eps, par.eps), two(par.beta, -par.beta), two(sa, sb),
+            two(w_a, w_b), two(m_a, m_b), two(ua, ub), float(GRID_PER_REV))
+        mn_a, mn_b, mx_a, mx_b = mn[:k], mn[k:], mx[:k], mx[k:]
+        beta = c(par.beta)
+        adm = ((psi_b_pre < 0) & (psi_a_pre > 0) & (mn_a > -beta) & (mx_a < beta)
+               & (mn_b > -beta) & (mx_b < beta))
         ja = map_jacobian(par, sa, w_a, m_a, ua)
-        jb = map_jacobian(par, sb, w_b, m_b, 1.0 - ua)
+        jb = map_jacobian(par, sb, w_b, m_b, ub)
         mult = np.linalg.eigvals(jb @ ja)
-        mult = mult[np.argsort(-np.abs(mult))]
-        out.append({
-            "sigma_a": sa, "sigma_b": float(np.mod(sb, 1.0)), "impact_velocity": float(abs(psi_a_pre)),
-            "impact_velocity_b": float(abs(psi_b_pre)), "exists": True, "admissible": adm,
-            "min_phi": float(min(mn_a, mn_b, -par.beta)), "max_phi": float(max(mx_a, mx_b, par.beta)),
-            "multipliers": mult, "stable": bool(adm and np.all(np.abs(mult) < 1)),
-            "state_a": {"tau": sa, "w": float(w_a), "mom": float(m_a), "psi_post": float(psi_a_post)},
+    mult = np.take_along_axis(mult, np.argsort(-np.abs(mult), axis=-1, kind="stable"), axis=-1)
+    stable = adm & np.all(np.abs(mult) < 1, axis=-1)
+    # distance to the admissibility boundaries, relative to the motion's own scale
+    eps = c(par.eps)
+    phi_scale = beta + eps
+    margins = [np.where(np.isfinite(x), x, np.inf) for x in (mn_a + beta, beta - mx_a,
+                                                           mn_b + beta, beta - mx_b)]
+    near_phi = np.min(np.abs(np.stack(margins)), axis=0) < NEAR_BOUNDARY * phi_scale
+    v_scale = np.abs(psi_a_pre) + np.abs(psi_b_pre)
+    near_v = np.minimum(np.abs(psi_a_pre), np.abs(psi_b_pre)) < NEAR_BOUNDARY * v_scale
+    # distance to the existence boundary. A root leaves the set only through a fold, where it
+    # merges with a partner: along the pair, the residual is ~ (c/2) (x - x_mid)^2 - t with
+    # relative curvature c = |J'| / |F| scale, so a pair d apart is t ~ c d^2 / 8 (relative)
+    # from its fold; a root whose nearest partner (same model) is closer than
+    # sqrt(8 NEAR_BOUNDARY / c) is flagged. The search is complete, so the partner is known.
+    h = 1e-6
+    with np.errstate(all="ignore"):
+        _, _, _, jac_h, _ = p111_kernel.p111_points(
+            c(par.eta), c(par.lam_x), c(par.lam_y), c(par.w0x), c(par.beta), c(par.eps),
+            sa, np.clip(ua + h, 0.0, 1.0))
+        curv = np.max(np.abs(jac_h - jac) / np.maximum(scale[:, :, None], 1e-300), axis=(1, 2)) / h
+    d_pair = np.sqrt(8 * NEAR_BOUNDARY / np.maximum(curv, 1.0))
+    th = np.mod(sa + 0.5 * ua, 1.0)
+    near_fold = np.zeros(k, bool)
+    for off in range(1, p111_kernel.MAX_ROOTS):   # idx is sorted: a model's roots are adjacent
+        if off >= k:
+            break
+        same = idx[off:] == idx[:-off]
+        if not same.any():
+            break
+        dth = np.abs(th[off:] - th[:-off])
+        dist = np.maximum(np.minimum(dth, 1.0 - dth), np.abs(ua[off:] - ua[:-off]))
+        close = same & (dist < np.minimum(d_pair[off:], d_pair[:-off]))
+        near_fold[off:] |= close
+        near_fold[:-off] |= close
+    near = ~cert | near_fold | near_phi | near_v
+    for j in range(k):
+        i = int(idx[j])
+        out[i].append({
+            "sigma_a": float(sa[j]), "sigma_b": float(np.mod(sb[j], 1.0)),
+            "impact_velocity": float(abs(psi_a_pre[j])), "impact_velocity_b": float(abs(psi_b_pre[j])),
+            "exists": True, "admissible": bool(adm[j]),
+            "min_phi": float(min(mn_a[j], mn_b[j], -beta[j])), "max_phi": float(max(mx_a[j], mx_b[j], beta[j])),
+            "multipliers": mult[j], "stable": bool(stable[j]),
+            "near_boundary": bool(near[j]), "certified": bool(cert[j]),
+            "state_a": {"tau": float(sa[j]), "w": float(w_a[j]), "mom": float(m_a[j]),
+                        "psi_post": float(-psi_a_pre[j])},
         })
     return out
 
 
+def p111_orbits(model) -> list[dict]:
+    """All P(1,1,1) orbits of one model: :func:`p111_orbits_batch` with that one model (the
+    per-design path is the vectorised path), sorted by sigma_A."""
+    mod = as_model(model)
+    if np.size(mod.delta) != 1 or np.size(mod.epsilon) != 1:
+        raise ValueError("p111_orbits takes one model; use p111_orbits_batch for arrays")
+    return p111_orbits_batch(mod)[0]
