@@ -174,10 +174,12 @@ def p111_orbits_batch(models) -> list[list[dict]]:
         near_fold[off:] |= close
         near_fold[:-off] |= close
     near = ~cert | near_fold | near_phi | near_v
+    sb_mod = np.mod(sb, 1.0)
+    sb_mod = np.where(sb_mod < 1.0, sb_mod, 0.0)
     for j in range(k):
         i = int(idx[j])
         out[i].append({
-            "sigma_a": float(sa[j]), "sigma_b": float(np.mod(sb[j], 1.0)),
+            "sigma_a": float(sa[j]), "sigma_b": float(sb_mod[j]),
             "impact_velocity": float(abs(psi_a_pre[j])), "impact_velocity_b": float(abs(psi_b_pre[j])),
             "exists": True, "admissible": bool(adm[j]),
             "min_phi": float(min(mn_a[j], mn_b[j], -beta[j])), "max_phi": float(max(mx_a[j], mx_b[j], beta[j])),

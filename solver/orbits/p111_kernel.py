@@ -437,6 +437,53 @@ def _point_from(pj, eps, s, r0):
 
 
 @nb.njit(cache=True)
+def _krawczyk_image(eta, lx, ly, w0x, beta, eps, t_lo, t_hi, u_lo, u_hi, cj, pj):
+    """The Krawczyk image of the box [t_lo, t_hi] x [u_lo, u_hi] (no inflation): every root in
+    the box lies in it. Returns (ok, theta_lo, theta_hi, u_lo, u_hi)."""
+    coef_jets(eta, lx, ly, w0x, beta, u_lo, u_hi, cj)
+    cj[16, 0] = math.nan
+    norm = _normalise_row(cj)
+    r0 = 16 if norm else 0
+    r1, r2 = (17, 18) if norm else (2, 4)
+    cr, sr = _trig_box(t_lo, t_hi)
+    d1s, d1u = _jac_enclosure(cj, r0, r1, r2, eps, cr, sr)
+    d2s, d2u = _jac_enclosure(cj, 6, 7, 8, eps, cr, sr)
+    tc, uc = 0.5 * (t_lo + t_hi), 0.5 * (u_lo + u_hi)
+    coef_jets(eta, lx, ly, w0x, beta, uc, uc, pj)
+    if norm and not _normalise_row(pj):
+        return False, t_lo, t_hi, u_lo, u_hi
+    pf1, pf2, a, b, c, d = _point_from(pj, eps, tc, r0)
+    det = a * d - b * c
+    if det == 0.0 or not math.isfinite(det):
+        return False, t_lo, t_hi, u_lo, u_hi
+    y = ((d / det, -b / det), (-c / det, a / det))
+    out = [(0.0, 0.0), (0.0, 0.0)]
+    for row in range(2):
+        ya, yb = y[row]
+        t1 = _imul(ya, ya, pf1[0], pf1[1])
+        t2 = _imul(yb, yb, pf2[0], pf2[1])
+        yf = _iadd(t1[0], t1[1], t2[0], t2[1])
+        ms1 = _imul(ya, ya, d1s[0], d1s[1])
+        ms2 = _imul(yb, yb, d2s[0], d2s[1])
+        ms = _iadd(ms1[0], ms1[1], ms2[0], ms2[1])
+        mu1 = _imul(ya, ya, d1u[0], d1u[1])
+        mu2 = _imul(yb, yb, d2u[0], d2u[1])
+        mu = _iadd(mu1[0], mu1[1], mu2[0], mu2[1])
+        if row == 0:
+            ms = (_dn(1.0 - ms[1]), _up(1.0 - ms[0]))
+            mu = (-mu[1], -mu[0])
+        else:
+            ms = (-ms[1], -ms[0])
+            mu = (_dn(1.0 - mu[1]), _up(1.0 - mu[0]))
+        es = _imul(ms[0], ms[1], -(tc - t_lo), t_hi - tc)
+        eu = _imul(mu[0], mu[1], -(uc - u_lo), u_hi - uc)
+        e = _iadd(es[0], es[1], eu[0], eu[1])
+        ctr = tc if row == 0 else uc
+        out[row] = (_dn(_dn(ctr - yf[1]) + e[0]), _up(_up(ctr - yf[0]) + e[1]))
+    return True, out[0][0], out[0][1], out[1][0], out[1][1]
+
+
+@nb.njit(cache=True)
 def _newton_polish(eta, lx, ly, w0x, beta, eps, s, u, s_lo, s_hi, u_lo, u_hi, pj):
     """Newton from (s, u) kept inside the box; returns the last point and its residual size."""
     for _ in range(8):
@@ -590,6 +637,25 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
                     if old_in_new or new_in_old:
                         dup = True
                         roots[r, 3] = max(roots[r, 3], max(rs, ru))
+            if not dup:
+                # tighten K: the image of K contains the (unique) root, so K <- K(K) cap K
+                for _ in range(3):
+                    ok, a0, a1, b0, b1 = _krawczyk_image(eta, lx, ly, w0x, beta, eps, k_box[0],
+                                                         k_box[1], k_box[2], k_box[3], cj, pj)
+                    if not ok:
+                        break
+                    nk = (max(a0, k_box[0]), min(a1, k_box[1]), max(b0, k_box[2]), min(b1, k_box[3]))
+                    if nk[0] > nk[1] or nk[2] > nk[3]:
+                        break
+                    k_box = nk
+                for r in range(n_roots):
+                    for shift in (-1.0, 0.0, 1.0):
+                        if (bs_lo < roots[r, 4] + shift and roots[r, 5] + shift < bs_hi
+                                and bu_lo <= roots[r, 6] and roots[r, 7] <= bu_hi):
+                            dup = True
+                        if (roots[r, 8] + shift < k_box[0] and k_box[1] < roots[r, 9] + shift
+                                and roots[r, 10] <= k_box[2] and k_box[3] <= roots[r, 11]):
+                            dup = True
             if dup:
                 continue
             if n_roots >= roots.shape[0]:
@@ -708,7 +774,8 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
     for r in range(n_roots):
         # theta = s + u / 2 -> s
         sa = roots[r, 0] - 0.5 * roots[r, 1]
-        roots[r, 0] = sa - math.floor(sa)
+        sa -= math.floor(sa)
+        roots[r, 0] = sa if sa < 1.0 else 0.0   # -1e-17 - floor(-1e-17) rounds to 1
     return n_roots, boxes
 
 
