@@ -1,0 +1,85 @@
+"""Compiled residual and Jacobian of the shooting problem of :mod:`solver.boundaries.continuation`.
+
+The same arithmetic as :func:`solver.boundaries.continuation.residual` and
+:func:`~solver.boundaries.continuation.jacobian` (the numpy reference, kept and cross-checked in
+tests/test_continuation.py::test_compiled_shooting_equals_numpy_reference), one scalar loop over
+the flights of the period, so that one corrector iteration costs microseconds.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba as nb
+import numpy as np
+
+from ..orbits.flight_scan import _phi2
+
+TWO_PI = 2.0 * np.pi
+
+
+@nb.njit(cache=True)
+def shoot(eta, lam_x, lam_y, w0x, eps, beta, faces, m, x, want_jac):
+    """(residual (3N,), Jacobian (3N, 3N)) of the orbit x (N, 3) = (tau, w, M) after each impact."""
+    n = x.shape[0]
+    res = np.empty(3 * n)
+    jac = np.zeros((3 * n, 3 * n)) if want_jac else np.zeros((1, 1))
+    pw, qw = 0.5 * (1.0 - eta), -0.5 * (1.0 + eta)
+    for i in range(n):
+        j = (i + 1) % n
+        tau, w, mom = x[i, 0], x[i, 1], x[i, 2]
+        t1 = x[j, 0] + (m if j == 0 else 0.0)
+        u = t1 - tau
+        p = 0.5 * (mom + (1.0 - eta) * w)
+        q = 0.5 * (mom - (1.0 + eta) * w)
+        a = w0x - p
+        zx, zy = lam_x * u, lam_y * u
+        ex, ey = math.exp(-zx), math.exp(-zy)
+        omx, omy = -math.expm1(-zx), -math.expm1(-zy)
+        hx, hy = _phi2(zx), _phi2(zy)
+        dth = w * u + (a * lam_x * hx + q * lam_y * hy) * u * u
+        thd = w + a * omx + q * omy
+        thdd = a * lam_x * ex + q * lam_y * ey
+        mom_u = (1.0 + eta) * (w0x - a * ex) + (1.0 - eta) * q * ey
+        ecc = -2.0 * eps * math.sin(math.pi * (t1 + tau)) * math.sin(math.pi * u)
+        s1 = math.sin(TWO_PI * t1)
+        res[3 * i] = (faces[i] - faces[j]) * beta + dth + ecc
+        res[3 * i + 1] = x[j, 1] + thd - 2.0 * TWO_PI * eps * s1
+        res[3 * i + 2] = x[j, 2] - mom_u
+        if want_jac:
+            r0, r1, r2 = 3 * i, 3 * i + 1, 3 * i + 2
+            ci, cj = 3 * i, 3 * j
+            jac[r0, ci] += -thd + TWO_PI * eps * math.sin(TWO_PI * tau)
+            jac[r0, cj] += thd - TWO_PI * eps * s1
+            jac[r0, ci + 1] += u + (-pw * lam_x * hx + qw * lam_y * hy) * u * u
+            jac[r0, ci + 2] += (-0.5 * lam_x * hx + 0.5 * lam_y * hy) * u * u
+            jac[r1, ci] += -thdd
+            jac[r1, cj] += thdd - 2.0 * TWO_PI * TWO_PI * eps * math.cos(TWO_PI * t1)
+            jac[r1, ci + 1] += 1.0 - pw * omx + qw * omy
+            jac[r1, ci + 2] += -0.5 * omx + 0.5 * omy
+            mu_u = (1.0 + eta) * a * lam_x * ex - (1.0 - eta) * q * lam_y * ey
+            jac[r2, ci] += mu_u
+            jac[r2, cj] += -mu_u
+            jac[r2, ci + 1] += -((1.0 + eta) * pw * ex + (1.0 - eta) * qw * ey)
+            jac[r2, ci + 2] += -((1.0 + eta) * 0.5 * ex + (1.0 - eta) * 0.5 * ey)
+            jac[r1, cj + 1] += 1.0
+            jac[r2, cj + 2] += 1.0
+    return res, jac
+
+
+@nb.njit(cache=True)
+def approach_speeds(eta, lam_x, lam_y, w0x, eps, faces, m, x):
+    """face_j * Psi just before each impact j (> 0: the orbit really arrives at the face)."""
+    n = x.shape[0]
+    out = np.empty(n)
+    for i in range(n):
+        j = (i + 1) % n
+        tau, w, mom = x[i, 0], x[i, 1], x[i, 2]
+        t1 = x[j, 0] + (m if j == 0 else 0.0)
+        u = t1 - tau
+        p = 0.5 * (mom + (1.0 - eta) * w)
+        q = 0.5 * (mom - (1.0 + eta) * w)
+        a = w0x - p
+        thd = w - a * math.expm1(-lam_x * u) - q * math.expm1(-lam_y * u)
+        out[j] = faces[j] * (thd - TWO_PI * eps * math.sin(TWO_PI * t1))
+    return out
