@@ -9,7 +9,7 @@ from __future__ import annotations
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 
-from . import __version__, errors
+from . import __version__, errors, spec
 from .middleware import BodyLimitMiddleware
 from .routes import analyses, batch, health
 from .settings import Settings, get_settings
@@ -51,6 +51,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                   openapi_tags=TAGS)
     app.dependency_overrides[get_settings] = lambda: settings
     errors.install(app)
+    spec.install(app)
     for router in ROUTERS:
         app.include_router(router)
     # the last added is outermost: CORS wraps the body limit, so a 413 still carries CORS headers

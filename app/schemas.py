@@ -27,6 +27,9 @@ from solver.model import Design, Model
 from .errors import RequestDomainError
 
 STRICT = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False)
+#: Response models: a field with a default is still always in the body, so the served schema
+#: lists it as required (generated clients then type it as present, not optional).
+RESPONSE = ConfigDict(json_schema_serialization_defaults_required=True)
 
 Reduction = Literal["1dof", "2dof", "general"]
 
@@ -350,6 +353,8 @@ class OrbitOut(BaseModel):
     """One periodic impacting orbit: P(m,1,0) (one impact at +beta per m revolutions) or
     P(1,1,1) (one impact at each side per revolution: torque reversal)."""
 
+    model_config = RESPONSE
+
     type: Literal["P(m,1,0)", "P(1,1,1)"] = _f("Orbit family.", "P(m,1,0)")
     m: int = _f("Period [revolutions].", 1)
     phase: Literal["in", "out"] | None = _f(
@@ -573,6 +578,8 @@ class ItemError(BaseModel):
 class BatchResponse(BaseModel):
     """Item results in request order (each shaped like the single-analysis response, or an
     ItemError), or, for a columnar request, one array per output field."""
+
+    model_config = RESPONSE
 
     analysis: Literal["plc", "rattle", "report"] = _f("The analysis run.", "plc")
     count: int = _f("Number of items or rows [-].", 2)

@@ -1,11 +1,13 @@
 """A design tool on the generated Python client: evaluate a pump, find the mass change that
 makes it silent, and save the plots.
 
-    python examples/design_tool.py [--url http://127.0.0.1:8000] [--out plots/] [--margin 1.5]
+    python3 -m uv run --frozen python examples/design_tool.py [--url http://127.0.0.1:8000] \
+        [--out plots/] [--margin 1.5]
 
-Needs a running service (`gear-rattle serve`) and the generated client on the path (this
-script adds clients/python; its dependencies attrs, httpx, python-dateutil are in the
-project's dev group). The pump below rattles: its eccentricity is above the critical one.
+Needs a running service (`python3 -m uv run --frozen gear-rattle serve`). The script adds the
+generated client clients/python to the path; its dependencies attrs, httpx and python-dateutil
+are in the project's dev group, which `uv run` installs (a bare `python3` lacks httpx). The
+pump below rattles: its eccentricity is above the critical one.
 """
 
 from __future__ import annotations
@@ -20,7 +22,14 @@ from gear_rattle_client import Client  # noqa: E402
 from gear_rattle_client.api.analyses import analyse_report  # noqa: E402
 from gear_rattle_client.api.optimise import optimise_mass  # noqa: E402
 from gear_rattle_client.api.plots import plot_existence, plot_time_series  # noqa: E402
-from gear_rattle_client.models import ErrorResponse, OptimiseMassRequest  # noqa: E402
+from gear_rattle_client.models import (  # noqa: E402
+    DesignIn,
+    ErrorResponse,
+    ExistencePlotRequestWithDesign,
+    OptimiseMassRequest,
+    ReportRequestWithDesign,
+    SeriesPlotRequestWithDesign,
+)
 
 PUMP = {"inertia_x": 0.06, "inertia_y": 0.04, "damping_x": 2.5e-4, "damping_y": 2.5e-4,
         "mesh_stiffness": 5.0e7, "pitch_radius": 0.05, "backlash": 2.0e-5,
@@ -34,11 +43,11 @@ def check(result):
     return result
 
 
-def save_plot(client: Client, route, body: dict, path: Path) -> str:
+def save_plot(client: Client, route, body, path: Path) -> str:
     resp = route.sync_detailed(client=client, body=body)
     if resp.status_code != 200:
         sys.exit(f"{path.name}: HTTP {resp.status_code} {resp.content[:300]!r}")
-    path.write_bytes(resp.content)
+    path.write_bytes(resp.parsed.payload.read())
     return resp.headers.get("x-pump-point", "")
 
 
@@ -54,7 +63,8 @@ def main(argv: list[str] | None = None) -> int:
 
     with Client(base_url=args.url, timeout=120.0) as client:
         # 1. evaluate the pump as designed
-        rep = check(analyse_report.sync(client=client, body={"design": PUMP, "m_max": 3}))
+        rep = check(analyse_report.sync(
+            client=client, body=ReportRequestWithDesign(design=DesignIn(**PUMP), m_max=3)))
         stable = [f"{o.type_.value} m={o.m} {o.phase.value if o.phase else ''}".strip()
                   for o in rep.orbits if o.admissible and o.stable]
         print(f"as designed: verdict {rep.verdict.value}, margin {rep.margin:.3f}, "
@@ -82,16 +92,17 @@ def main(argv: list[str] | None = None) -> int:
         print(f"change: dI_X = {opt.delta_inertia_x:+.5f} kg m^2, dI_Y = "
               f"{opt.delta_inertia_y:+.5f} kg m^2 -> margin {opt.margin_before:.3f} -> "
               f"{opt.margin_after:.3f}; active: {[a.name for a in opt.active_constraints]}")
-        after = check(analyse_report.sync(client=client, body={"design": silent, "m_max": 3}))
+        after = check(analyse_report.sync(
+            client=client, body=ReportRequestWithDesign(design=DesignIn(**silent), m_max=3)))
         print(f"after the change: verdict {after.verdict.value}, margin {after.margin:.3f}")
 
         # 3. the plots: existence diagrams before and after, Phi time series of both
         for tag, design in (("before", PUMP), ("after", silent)):
-            pt = save_plot(client, plot_existence, {"design": design, "periods": [1, 2]},
-                           out / f"existence_{tag}.png")
-            save_plot(client, plot_time_series, {"design": design, "initial": "plc",
-                                                 "stiffness": "finite", "periods": 4},
-                      out / f"time_series_{tag}.png")
+            pt = save_plot(client, plot_existence, ExistencePlotRequestWithDesign.from_dict(
+                {"design": design, "periods": [1, 2]}), out / f"existence_{tag}.png")
+            save_plot(client, plot_time_series, SeriesPlotRequestWithDesign.from_dict(
+                {"design": design, "initial": "plc", "stiffness": "finite", "periods": 4}),
+                out / f"time_series_{tag}.png")
             print(f"saved {out}/existence_{tag}.png (pump at {pt}) and time_series_{tag}.png")
     return 0
 

@@ -86,7 +86,7 @@ def test_contract_keys_of_api_md_are_in_the_spec(spec):
     assert {"type", "m", "phase", "exists", "admissible", "sigma", "sigma_a", "sigma_b",
             "impact_velocity", "min_phi", "stable", "multipliers"} <= set(s["OrbitOut"]["properties"])
     assert {"verdict", "orbits", "epsilon_crit"} <= set(s["ReportResponse"]["properties"])
-    assert {"analysis", "items"} <= set(s["BatchRequest"]["properties"])
+    assert {"analysis", "items"} <= set(s["BatchRequestWithItems"]["properties"])
     assert "results" in s["BatchResponse"]["properties"]
 
 

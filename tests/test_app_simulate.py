@@ -106,7 +106,7 @@ def test_simulate_schema_states_the_caps(client):
     """The served schema carries the real caps of a run: maxima and the cross-field rules."""
     from solver.simulate import CAPS
 
-    props = client.get("/openapi.json").json()["components"]["schemas"]["SimulateRequest"][
+    props = client.get("/openapi.json").json()["components"]["schemas"]["SimulateRequestWithModel"][
         "properties"]
     assert props["periods"]["maximum"] == props["transient_periods"]["maximum"] == \
         CAPS["revolutions"]

@@ -1,7 +1,11 @@
-"""The generated TypeScript client (clients/typescript: openapi-typescript types, openapi-fetch)
-on Node against a live uvicorn: it type-checks against the committed spec (tsc), and a small
-driver (test/drive.ts, run with tsx) goes through plc, report, optimise, batch, a job and a plot;
-the numbers it got back are checked here against direct solver calls.
+"""The generated TypeScript client (clients/typescript: openapi-typescript 7.13 types with
+DEFAULT options, typescript 5.9, openapi-fetch) on Node against a live uvicorn.
+
+The committed schema.d.ts must be exactly what the generator makes of openapi/openapi.json with
+no options; valid requests (a model without its defaulted eta, zeta) compile under
+``tsc --strict`` and invalid ones (both design and model, neither, a wrong type) do not; a small
+driver (test/drive.ts, run with tsx) goes through plc, report, optimise, batch, a job and a plot,
+and the numbers it got back are checked here against direct solver calls.
 
 .ci/run installs the client's npm dependencies from its package-lock.json; a checkout without
 them gets them here with `npm ci` (skipped only when Node/npm are not installed at all)."""
@@ -27,6 +31,10 @@ pytestmark = pytest.mark.skipif(NPM is None or NODE is None, reason="Node/npm no
 
 MODEL = {"delta": 1.0e-4, "kappa": 1.0e3, "beta": 1.0e-4, "epsilon": 2.0e-5, "eta": 0.2,
          "zeta": 0.0}
+DESIGN_TS = ("{ inertia_x: 0.06, inertia_y: 0.04, damping_x: 2.5e-4, damping_y: 2.5e-4, "
+             "mesh_stiffness: 5e7, pitch_radius: 0.05, backlash: 2e-5, eccentricity: 1e-6, "
+             "speed_rpm: 3000 }")
+MODEL_TS = "{ delta: 1e-4, kappa: 1e3, beta: 1e-4, epsilon: 2e-5 }"
 
 
 @pytest.fixture(scope="module")
@@ -38,16 +46,67 @@ def node_modules():
 
 
 def test_generated_types_match_the_committed_spec_and_typecheck(node_modules, tmp_path):
-    # the committed schema.d.ts is what openapi-typescript makes of openapi/openapi.json today
+    # the committed schema.d.ts is what openapi-typescript, with no options, makes of the spec
     out = tmp_path / "schema.d.ts"
     subprocess.run([str(node_modules / "openapi-typescript"), "../../openapi/openapi.json",
-                    "--default-non-nullable", "false", "-o", str(out)], cwd=TS, check=True,
-                   capture_output=True, timeout=120)
+                    "-o", str(out)], cwd=TS, check=True, capture_output=True, timeout=120)
     assert out.read_text() == (TS / "src" / "schema.d.ts").read_text(), \
         "clients/typescript/src/schema.d.ts is stale: run clients/generate.sh"
     proc = subprocess.run([str(node_modules / "tsc"), "--noEmit", "-p", "."], cwd=TS,
                           capture_output=True, text=True, timeout=180)
     assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def _tsc(node_modules, tmp_path: Path, name: str, body: str) -> subprocess.CompletedProcess:
+    """tsc --strict on one file that types ``body`` against the committed schema."""
+    src = tmp_path / f"{name}.ts"
+    schema = (TS / "src" / "schema").as_posix()
+    src.write_text(f'import type {{ components, paths }} from "{schema}";\n'
+                   'type S = components["schemas"];\n' + body + "\n")
+    return subprocess.run([str(node_modules / "tsc"), "--strict", "--noEmit", "--skipLibCheck",
+                           "--target", "ES2022", "--moduleResolution", "bundler", "--module",
+                           "esnext", str(src)], capture_output=True, text=True, timeout=180)
+
+
+VALID = {
+    "plc_model_without_defaults": f'export const a: S["PlcRequest"] = {{ model: {MODEL_TS} }};',
+    "rattle_design": f'export const a: S["RattleRequest"] = {{ design: {DESIGN_TS}, m_max: 3 }};',
+    "simulate_model": f'export const a: S["SimulateRequest"] = {{ model: {MODEL_TS} }};',
+    "plot_basins": f'export const a: S["BasinPlotRequest"] = {{ model: {MODEL_TS} }};',
+    "batch_columns": 'export const a: S["BatchRequest"] = { columns: { delta: [1e-4], '
+                     'kappa: [1e3], beta: [1e-4], epsilon: [2e-5] } };',
+    "route_body": 'export const a: paths["/v1/report"]["post"]["requestBody"]["content"]'
+                  f'["application/json"] = {{ model: {MODEL_TS} }};',
+    # responses carry every field: eta is a number there, never undefined
+    "response_eta": 'export const f = (r: S["PlcResponse"]): number => r.model.eta;',
+    "response_m_max": 'export const f = (r: S["RattleResponse"]): number => r.m_max;',
+}
+INVALID = {
+    "both": f'export const a: S["PlcRequest"] = {{ design: {DESIGN_TS}, model: {MODEL_TS} }};',
+    "neither": 'export const a: S["RattleRequest"] = { m_max: 3 };',
+    "both_in_route_body": 'export const a: paths["/v1/simulate"]["post"]["requestBody"]'
+                          f'["content"]["application/json"] = {{ design: {DESIGN_TS}, '
+                          f'model: {MODEL_TS} }};',
+    "model_missing_epsilon": 'export const a: S["PlcRequest"] = '
+                             '{ model: { delta: 1e-4, kappa: 1e3, beta: 1e-4 } };',
+    "string_for_number": 'export const a: S["PlcRequest"] = '
+                         '{ model: { delta: "1e-4", kappa: 1e3, beta: 1e-4, epsilon: 0 } };',
+    "batch_items_and_columns": 'export const a: S["BatchRequest"] = { items: [], columns: '
+                               '{ delta: [1e-4], kappa: [1e3], beta: [1e-4], epsilon: [0] } };',
+    "axis_values_and_start": 'export const a: S["Axis"] = { values: [1], start: 0, stop: 1 };',
+}
+
+
+@pytest.mark.parametrize("name", VALID)
+def test_valid_requests_compile_strict(node_modules, tmp_path, name):
+    proc = _tsc(node_modules, tmp_path, name, VALID[name])
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+@pytest.mark.parametrize("name", INVALID)
+def test_invalid_requests_do_not_compile(node_modules, tmp_path, name):
+    proc = _tsc(node_modules, tmp_path, name, INVALID[name])
+    assert proc.returncode != 0 and "error TS2" in proc.stdout, proc.stdout + proc.stderr
 
 
 @pytest.fixture(scope="module")

@@ -240,12 +240,24 @@ def test_plot_requests_are_strict(client_module):
     assert r.status_code == 422 and r.json()["detail"][0]["field"] == "n_phi"
 
 
+def test_a_client_asking_only_for_bytes_gets_the_image_as_octet_stream(client_module):
+    body = {"model": {"delta": 1e-4, "kappa": 1e3, "beta": 1e-4, "epsilon": 2e-5}, "grid": 20}
+    r = client_module.post("/v1/plots/existence", json=body,
+                           headers={"accept": "application/octet-stream"})
+    assert r.status_code == 200 and r.headers["content-type"] == "application/octet-stream"
+    assert r.content[:8] == b"\x89PNG\r\n\x1a\n"
+    r = client_module.post("/v1/plots/existence", json=body,
+                           headers={"accept": "image/png, application/octet-stream"})
+    assert r.headers["content-type"] == "image/png"
+
+
 def test_plot_routes_are_documented_as_images(client_module):
     spec = client_module.get("/openapi.json").json()
     for path in ("existence", "time-series", "basins", "sweep"):
         op = spec["paths"][f"/v1/plots/{path}"]["post"]
         content = op["responses"]["200"]["content"]
-        assert set(content) == {"image/png", "image/svg+xml"}
+        # image types first; octet-stream last, for generators that know no image type
+        assert list(content) == ["image/png", "image/svg+xml", "application/octet-stream"]
         assert "X-Pump-Point" in op["responses"]["200"]["headers"]
         assert {"422", "413"} <= set(op["responses"])
         assert any(p["name"] == "format" for p in op["parameters"])

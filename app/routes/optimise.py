@@ -20,7 +20,7 @@ from solver.optimise import MassConstraints, MassOptimisation, optimise_mass
 
 from ..errors import RequestDomainError
 from ..jsonio import JSONRoute
-from ..schemas import (ERROR_RESPONSES, EXAMPLE_DESIGN, STRICT, DesignIn, ModelOut, Reduction,
+from ..schemas import (ERROR_RESPONSES, EXAMPLE_DESIGN, RESPONSE, STRICT, DesignIn, ModelOut, Reduction,
                        finite_or_none, json_safe, model_out)
 
 router = APIRouter(prefix="/v1", tags=["optimise"], route_class=JSONRoute,
@@ -162,6 +162,8 @@ class SolverInfoOut(BaseModel):
 
 class OptimiseMassResponse(BaseModel):
     """Optimal inertia changes, epsilon_crit and margins before and after, active constraints."""
+
+    model_config = RESPONSE
 
     status: Status = _f("Same as solver.status.", "optimal")
     objective: Objective = _f("The objective solved.", "max_epsilon_crit")

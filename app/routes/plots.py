@@ -42,8 +42,15 @@ POINT_HEADER = "X-Pump-Point"
 IMAGE_RESPONSE: dict[int | str, dict[str, Any]] = {
     200: {
         "description": "The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`).",
+        # application/octet-stream last: generated clients that know no image type (such as
+        # openapi-python-client) take the first content type they support and return the bytes
         "content": {"image/png": {"schema": {"type": "string", "format": "binary"}},
-                    "image/svg+xml": {"schema": {"type": "string", "format": "binary"}}},
+                    "image/svg+xml": {"schema": {"type": "string", "format": "binary"}},
+                    "application/octet-stream": {
+                        "schema": {"type": "string", "format": "binary",
+                                   "description": "The same image bytes (PNG, or SVG with "
+                                                  "`format=svg`), labelled as raw bytes when "
+                                                  "the Accept header asks only for them."}}},
         "headers": {POINT_HEADER: {
             "description": "Where the pump's point is drawn: `x,y` fractions [-] of the image "
                            "width and height from the top-left corner, one pair per panel "
@@ -79,12 +86,19 @@ def choose_format(fmt: str | None, accept: str | None) -> str:
     return "svg" if svg >= 0 and (png < 0 or svg < png) else "png"
 
 
-def _draw(fn, data, width: int, fmt: str) -> Response:
+def wants_raw(accept: str | None) -> bool:
+    """The Accept header asks for application/octet-stream and for no image type."""
+    accept = (accept or "").lower()
+    return "application/octet-stream" in accept and "image/" not in accept
+
+
+def _draw(fn, data, width: int, fmt: str, accept: str | None = None) -> Response:
     """Build the figure with ``fn(data, width)`` and answer it as an image."""
     with _DRAW_LOCK:
         body, points = plots.render(fn(data, width), fmt)
     header = ";".join(f"{x:.5f},{y:.5f}" for x, y in points)
-    return Response(body, media_type=plots.MEDIA_TYPES[fmt], headers={POINT_HEADER: header})
+    media = "application/octet-stream" if wants_raw(accept) else plots.MEDIA_TYPES[fmt]
+    return Response(body, media_type=media, headers={POINT_HEADER: header})
 
 
 # constraints before the validator: after it, pydantic writes them into the schema as "ge"/"le"
@@ -142,7 +156,7 @@ def plot_existence(req: ExistencePlotRequest, format: FormatQuery = None,
     m = to_solver_model(req)
     data = plots.existence_data(m, tuple(sorted(set(req.periods))), _axis_range(req.delta_range),
                                 _axis_range(req.epsilon_range), req.grid)
-    return _draw(plots.existence_figure, data, req.width, choose_format(format, accept))
+    return _draw(plots.existence_figure, data, req.width, choose_format(format, accept), accept)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -216,7 +230,7 @@ def plot_time_series(req: SeriesPlotRequest, format: FormatQuery = None,
                            f"this figure of {req.periods + req.transient_periods} revolutions "
                            "per run", "fewer periods + transient_periods",
                            "a simulate job") from exc
-    return _draw(plots.series_figure, data, req.width, choose_format(format, accept))
+    return _draw(plots.series_figure, data, req.width, choose_format(format, accept), accept)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -266,7 +280,7 @@ def plot_basins(req: BasinPlotRequest, format: FormatQuery = None,
                            f"this map of {req.n_phi} x {req.n_psi} starts and "
                            f"{req.periods + req.transient_periods} revolutions",
                            "fewer starts (n_phi x n_psi) or revolutions", "a basins job") from exc
-    return _draw(plots.basin_figure, data, req.width, choose_format(format, accept))
+    return _draw(plots.basin_figure, data, req.width, choose_format(format, accept), accept)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -346,4 +360,4 @@ def plot_sweep(req: SweepPlotRequest, format: FormatQuery = None,
                             req.x_axis.log, req.y_axis.log, req.z_axis.log,
                             tuple(req.contours or ()), tuple(req.point) if req.point else None,
                             req.title)
-    return _draw(plots.sweep_figure, data, req.width, choose_format(format, accept))
+    return _draw(plots.sweep_figure, data, req.width, choose_format(format, accept), accept)

@@ -1,5 +1,5 @@
+"""A client library for accessing gear-rattle"""
 
-""" A client library for accessing gear-rattle """
 from .client import AuthenticatedClient, Client
 
 __all__ = (

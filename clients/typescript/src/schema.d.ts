@@ -354,27 +354,32 @@ export interface components {
             /**
              * Name
              * @description The constraint's request key (rattle rows: rattle_m<M>, and with eq22_23 also rattle_in_phase_m<M>).
+             * @example max_removal_fraction_y
              */
             name: string;
             /**
              * Side
              * @description Which bound of it the optimum sits on.
+             * @example lower
              * @enum {string}
              */
             side: "lower" | "upper";
             /**
              * Bound
              * @description The bound's value [in `unit`].
+             * @example 0.2
              */
             bound: number;
             /**
              * Unit
              * @description Unit of `bound`: -, kg m^2 or rad.
+             * @example -
              */
             unit: string;
             /**
              * Multiplier
              * @description d(objective_value)/d(bound) at the optimum [objective unit per bound unit]: for max_epsilon_crit the gain in epsilon_crit [rad] per unit of the bound; for min_modification the change of the least modification [kg m^2]; for max_worst_case_margin the change of the worst-case margin [-]. Rattle rows: per rad of half backlash beta.
+             * @example 0.00013
              */
             multiplier: number | null;
         };
@@ -386,51 +391,61 @@ export interface components {
             /**
              * Type
              * @description `PLC` (silent), `P(m,n+,n-)` (period m revolutions, n+- impacts per period on +-beta), or `other` [-].
+             * @example P(1,1,0)
              */
             type: string;
             /**
              * M
              * @description Period in revolutions; null for PLC and other [rev].
+             * @example 1
              */
             m: number | null;
             /**
              * Impacts Per Period Plus
              * @description Impacts per period on the +beta face [-].
+             * @example 1
              */
             impacts_per_period_plus: number;
             /**
              * Impacts Per Period Minus
              * @description Impacts per period on the -beta face (torque reversal) [-].
+             * @example 0
              */
             impacts_per_period_minus: number;
             /**
              * Impacts Per Revolution
              * @description Impacts in the window per revolution [1/rev].
+             * @example 1
              */
             impacts_per_revolution: number;
             /**
              * Max Impact Velocity
              * @description Largest impact speed |Psi| [rad/rev].
+             * @example 0.00063
              */
             max_impact_velocity: number;
             /**
              * Rms Impact Velocity
              * @description RMS impact speed [rad/rev].
+             * @example 0.00063
              */
             rms_impact_velocity: number;
             /**
              * Fraction Out Of Contact
              * @description Share of the window spent in freeplay [-].
+             * @example 0.9
              */
             fraction_out_of_contact: number;
             /**
              * Energy Dissipated Per Revolution
              * @description Kinetic energy lost in impacts per revolution [Ibar rad^2/T_p^2]; null for the finite model.
+             * @example 0
              */
             energy_dissipated_per_revolution: number | null;
             /**
              * Chatter
              * @description Impacts accumulated past the chatter cap with the teeth pulling apart (run stopped) [-].
+             * @example false
              */
             chatter: boolean;
         };
@@ -439,35 +454,7 @@ export interface components {
          * @description One swept field: explicit `values`, or `start`, `stop` (and `num` for a grid), in the
          *     field's own unit.
          */
-        Axis: {
-            /**
-             * Values
-             * @description Explicit values [unit of the field].
-             */
-            values?: number[];
-            /**
-             * Start
-             * @description First value of the range [unit of the field].
-             */
-            start?: number;
-            /**
-             * Stop
-             * @description Last value of the range (included in a grid) [unit of the field].
-             */
-            stop?: number;
-            /**
-             * Num
-             * @description Grid points on the range [-] (grid sampling).
-             */
-            num?: number;
-            /**
-             * Scale
-             * @description Spacing of grid points or of samples: linear, or log (uniform in log10; start, stop > 0).
-             * @default linear
-             * @enum {string}
-             */
-            scale?: "linear" | "log";
-        } & (unknown | unknown);
+        Axis: components["schemas"]["AxisWithValues"] | components["schemas"]["AxisWithStartStop"];
         /**
          * AxisBin
          * @description Designs sharing one value of one axis (grid), or falling into one bin of it (random).
@@ -476,26 +463,31 @@ export interface components {
             /**
              * Value
              * @description Axis value, or the bin centre [unit of the field].
+             * @example 0.000001
              */
             value: number;
             /**
              * Low
              * @description Lower edge of the bin (= value on a grid) [unit of the field].
+             * @example 0.000001
              */
             low: number;
             /**
              * High
              * @description Upper edge of the bin (= value on a grid) [unit of the field].
+             * @example 0.000001
              */
             high: number;
             /**
              * Count
              * @description Designs at this value (or in this bin) [-].
+             * @example 100
              */
             count: number;
             /**
              * Failed
              * @description Of which failed with an error [-].
+             * @example 0
              */
             failed: number;
             /** @description Share silent / coexisting / rattle. */
@@ -511,6 +503,7 @@ export interface components {
             /**
              * Field
              * @description Swept field.
+             * @example eccentricity
              */
             field: string;
             /**
@@ -524,149 +517,115 @@ export interface components {
          * @description A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
          *     The grid and run lengths are capped so that one map takes seconds (at most ~12000
          *     start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "n_phi": 8,
+         *       "n_psi": 8,
+         *       "periods": 10,
+         *       "transient_periods": 40
+         *     }
          */
-        BasinPlotRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * N Phi
-             * @description Initial Phi values across [-beta, beta] [-].
-             * @default 8
-             */
-            n_phi?: number;
-            /**
-             * N Psi
-             * @description Initial Psi values [-] (range +-4 P(1,1,0) impact velocities).
-             * @default 8
-             */
-            n_psi?: number;
-            /**
-             * Periods
-             * @description Revolutions classified [rev].
-             * @default 10
-             */
-            periods?: number;
-            /**
-             * Transient Periods
-             * @description Revolutions discarded first [rev].
-             * @default 40
-             */
-            transient_periods?: number;
-            /**
-             * Stiffness
-             * @description `impact`: the impacting model (kappa -> infinity); `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute budget only for small maps).
-             * @default impact
-             * @enum {string}
-             */
-            stiffness?: "impact" | "finite";
-            /**
-             * Width
-             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).
-             * @default 800
-             */
-            width?: number;
-        } & (unknown | unknown);
+        BasinPlotRequest: components["schemas"]["BasinPlotRequestWithDesign"] | components["schemas"]["BasinPlotRequestWithModel"];
         /**
          * BasinsJobSpec
          * @description Basins of attraction of one pump (impacting model, or the finite-stiffness model) over a
          *     grid of initial (Phi, Psi); one result per row of initial Psi.
+         * @example {
+         *       "kind": "basins",
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "n_phi": 20,
+         *       "n_psi": 20,
+         *       "periods": 50,
+         *       "transient_periods": 200
+         *     }
          */
-        BasinsJobSpec: {
-            /**
-             * @description Job kind. (enum property replaced by openapi-typescript)
-             * @enum {string}
-             */
-            kind: "basins";
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * N Phi
-             * @description Grid points in initial Phi [-].
-             * @default 50
-             */
-            n_phi?: number;
-            /**
-             * N Psi
-             * @description Grid points in initial Psi [-] (one result row each).
-             * @default 50
-             */
-            n_psi?: number;
-            /**
-             * Phi Range
-             * @description Range of initial Phi as fractions of the half backlash beta [-], both ends in [-1, 1] (in either order); default [-1, 1], the whole freeplay band.
-             */
-            phi_range?: number[];
-            /**
-             * Psi Range
-             * @description Range of initial Psi [rad/rev] (in either order); default +-4 x the P(1,1,0) impact velocity.
-             */
-            psi_range?: number[];
-            /**
-             * Periods
-             * @description Statistics window [rev].
-             * @default 100
-             */
-            periods?: number;
-            /**
-             * Transient Periods
-             * @description Discarded transient [rev].
-             * @default 1900
-             */
-            transient_periods?: number;
-            /**
-             * Restitution
-             * @description Impact restitution r in (0, 1] [-] (impacting model only).
-             * @default 1
-             */
-            restitution?: number;
-            /**
-             * Z
-             * @description Initial Z = theta_X' + theta_Y' of every start [rad/rev].
-             * @default 12.566370614359172
-             */
-            z?: number;
-            /**
-             * Stiffness
-             * @description `impact`: the impacting model (kappa -> infinity, restitution r); `finite`: the finite-stiffness model at the pump's kappa (exact event-driven integration; about 100x the work per start at kappa = 1e3; starts x revolutions x mesh cycles per revolution must be <= 5e8).
-             * @default impact
-             * @enum {string}
-             */
-            stiffness?: "impact" | "finite";
-            /**
-             * Chunk Size
-             * @description Rows of initial Psi per chunk [-]; default 1.
-             */
-            chunk_size?: number;
-        } & (unknown | unknown);
+        BasinsJobSpec: components["schemas"]["BasinsJobSpecWithDesign"] | components["schemas"]["BasinsJobSpecWithModel"];
         /**
          * BatchJobSpec
          * @description Many items of one analysis, each shaped like that analysis' request body.
+         * @example {
+         *       "analysis": "plc",
+         *       "items": [
+         *         {
+         *           "design": {
+         *             "backlash": 0.00002,
+         *             "damping_x": 0.00025,
+         *             "damping_y": 0.00025,
+         *             "eccentricity": 0.000001,
+         *             "inertia_x": 0.06,
+         *             "inertia_y": 0.04,
+         *             "mesh_stiffness": 50000000,
+         *             "pitch_radius": 0.05,
+         *             "speed_rpm": 3000
+         *           }
+         *         },
+         *         {
+         *           "model": {
+         *             "beta": 0.0001,
+         *             "delta": 0.0001,
+         *             "epsilon": 0.00002,
+         *             "eta": 0.2,
+         *             "kappa": 1000,
+         *             "zeta": 0
+         *           }
+         *         }
+         *       ],
+         *       "kind": "batch"
+         *     }
          */
         BatchJobSpec: {
             /**
-             * @description Job kind. (enum property replaced by openapi-typescript)
-             * @enum {string}
+             * Kind
+             * @description Job kind.
+             * @example batch
+             * @constant
              */
             kind: "batch";
             /**
              * Analysis
-             * @description Analysis run on every item.
-             * @default plc
+             * @description Analysis run on every item. Default: "plc".
+             * @example plc
              * @enum {string}
              */
             analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate";
             /**
              * Items
              * @description Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest, OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
+             * @example [
+             *       {
+             *         "design": {
+             *           "backlash": 0.00002,
+             *           "damping_x": 0.00025,
+             *           "damping_y": 0.00025,
+             *           "eccentricity": 0.000001,
+             *           "inertia_x": 0.06,
+             *           "inertia_y": 0.04,
+             *           "mesh_stiffness": 50000000,
+             *           "pitch_radius": 0.05,
+             *           "speed_rpm": 3000
+             *         }
+             *       }
+             *     ]
              */
             items: unknown[];
             /**
              * Chunk Size
              * @description Items per chunk [-] (the unit of progress, persistence and cancellation); default 100000 for plc, 4 for the slower analyses.
+             * @example 1000
              */
             chunk_size?: number;
         };
@@ -674,31 +633,36 @@ export interface components {
          * BatchRequest
          * @description Many analyses in one request: exactly one of `items` (each shaped like one analysis request),
          *     `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
+         * @example {
+         *       "analysis": "plc",
+         *       "items": [
+         *         {
+         *           "design": {
+         *             "backlash": 0.00002,
+         *             "damping_x": 0.00025,
+         *             "damping_y": 0.00025,
+         *             "eccentricity": 0.000001,
+         *             "inertia_x": 0.06,
+         *             "inertia_y": 0.04,
+         *             "mesh_stiffness": 50000000,
+         *             "pitch_radius": 0.05,
+         *             "speed_rpm": 3000
+         *           }
+         *         },
+         *         {
+         *           "model": {
+         *             "beta": 0.0001,
+         *             "delta": 0.0001,
+         *             "epsilon": 0.00002,
+         *             "eta": 0.2,
+         *             "kappa": 1000,
+         *             "zeta": 0
+         *           }
+         *         }
+         *       ]
+         *     }
          */
-        BatchRequest: {
-            /**
-             * Analysis
-             * @description Which analysis to run on every item.
-             * @default plc
-             * @enum {string}
-             */
-            analysis?: "plc" | "rattle" | "report";
-            /**
-             * Items
-             * @description Requests shaped like the single-analysis body (PlcRequest, RattleRequest or ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle and report.
-             */
-            items?: unknown[];
-            /** @description Columnar models (plc only). */
-            columns?: components["schemas"]["ModelColumns"];
-            /** @description Columnar designs (plc only). */
-            design_columns?: components["schemas"]["DesignColumns"];
-        } & (unknown | {
-            /** @constant */
-            analysis?: "plc";
-        } | {
-            /** @constant */
-            analysis?: "plc";
-        });
+        BatchRequest: components["schemas"]["BatchRequestWithItems"] | components["schemas"]["BatchRequestWithColumns"] | components["schemas"]["BatchRequestWithDesignColumns"];
         /**
          * BatchResponse
          * @description Item results in request order (each shaped like the single-analysis response, or an
@@ -708,29 +672,32 @@ export interface components {
             /**
              * Analysis
              * @description The analysis run.
+             * @example plc
              * @enum {string}
              */
             analysis: "plc" | "rattle" | "report";
             /**
              * Count
              * @description Number of items or rows [-].
+             * @example 2
              */
             count: number;
             /**
              * Failed
              * @description Number of items that carry an `error` [-].
+             * @example 0
              */
             failed: number;
             /**
              * Results
              * @description Per-item results in request order (the `items` form).
              */
-            results?: (components["schemas"]["PlcResponse"] | components["schemas"]["ReportResponse"] | components["schemas"]["RattleResponse"] | components["schemas"]["ItemError"])[] | null;
+            results: (components["schemas"]["PlcResponse"] | components["schemas"]["ReportResponse"] | components["schemas"]["RattleResponse"] | components["schemas"]["ItemError"])[] | null;
             /**
              * Columns
              * @description Columnar results (the columnar forms): one array per PlcResponse field (`closed_forms` and `model` as objects of arrays), non-finite as null.
              */
-            columns?: {
+            columns: {
                 [key: string]: unknown;
             } | null;
         };
@@ -743,36 +710,43 @@ export interface components {
             /**
              * Eq7
              * @description (7): 1-dof closed form [rad].
+             * @example 0.0000318
              */
             eq7: number | null;
             /**
              * Eq8
              * @description (8): stiff limit delta / pi [rad].
+             * @example 0.0000318
              */
             eq8: number | null;
             /**
              * Eq10 Printed
              * @description (10) exactly as printed (misprinted; do not use) [rad].
+             * @example 0.000032
              */
             eq10_printed: number | null;
             /**
              * Eq10 Corrected
              * @description (10) with its misprints corrected: exact for (6) [rad].
+             * @example 0.000033
              */
             eq10_corrected: number | null;
             /**
              * Eq11
              * @description (11): small-eta expansion eps1 (1 + eta^2) [rad].
+             * @example 0.000033
              */
             eq11: number | null;
             /**
              * Eq12
              * @description (12): mass on one shaft, eps1 (1 - mu + 2 mu^2) [rad].
+             * @example 0.000033
              */
             eq12: number | null;
             /**
              * Stiff Limit
              * @description kappa -> infinity limit of the exact form [rad].
+             * @example 0.000033
              */
             stiff_limit: number | null;
         } & {
@@ -786,97 +760,153 @@ export interface components {
             /**
              * Inertia X
              * @description Shaft X inertias [kg m^2], 1e-06 to 10000.
+             * @example [
+             *       0.06,
+             *       0.05
+             *     ]
              */
             inertia_x: number[];
             /**
              * Inertia Y
              * @description Shaft Y inertias [kg m^2], 1e-06 to 10000.
+             * @example [
+             *       0.04,
+             *       0.05
+             *     ]
              */
             inertia_y: number[];
             /**
              * Damping X
              * @description Shaft X drags [N m s/rad], 1e-09 to 1000.
+             * @example [
+             *       0.00025,
+             *       0.00025
+             *     ]
              */
             damping_x: number[];
             /**
              * Damping Y
              * @description Shaft Y drags [N m s/rad], 1e-09 to 1000.
+             * @example [
+             *       0.00025,
+             *       0.00025
+             *     ]
              */
             damping_y: number[];
             /**
              * Mesh Stiffness
              * @description Mesh stiffnesses [N/m], 1 to 1e+12.
+             * @example [
+             *       50000000,
+             *       50000000
+             *     ]
              */
             mesh_stiffness: number[];
             /**
              * Pitch Radius
              * @description Pitch radii [m], 0.001 to 10.
+             * @example [
+             *       0.05,
+             *       0.05
+             *     ]
              */
             pitch_radius: number[];
             /**
              * Backlash
              * @description Full backlash widths [m], 1e-09 to 0.01.
+             * @example [
+             *       0.00002,
+             *       0.00002
+             *     ]
              */
             backlash: number[];
             /**
              * Eccentricity
              * @description Eccentricities [m], 0 to 0.01.
+             * @example [
+             *       0.000001,
+             *       0
+             *     ]
              */
             eccentricity: number[];
             /**
              * Speed Rpm
              * @description Shaft speeds [1/min], 1 to 1e+06.
+             * @example [
+             *       3000,
+             *       3600
+             *     ]
              */
             speed_rpm: number[];
         };
         /**
          * DesignIn
          * @description A pump design in SI units: two shafts coupled by a 1:1 spur-gear pair with backlash.
+         * @example {
+         *       "backlash": 0.00002,
+         *       "damping_x": 0.00025,
+         *       "damping_y": 0.00025,
+         *       "eccentricity": 0.000001,
+         *       "inertia_x": 0.06,
+         *       "inertia_y": 0.04,
+         *       "mesh_stiffness": 50000000,
+         *       "pitch_radius": 0.05,
+         *       "speed_rpm": 3000
+         *     }
          */
         DesignIn: {
             /**
              * Inertia X
              * @description Inertia of the motor-driven shaft X assembly [kg m^2], 1e-06 to 10000.
+             * @example 0.06
              */
             inertia_x: number;
             /**
              * Inertia Y
              * @description Inertia of the gear-driven shaft Y assembly [kg m^2], 1e-06 to 10000.
+             * @example 0.04
              */
             inertia_y: number;
             /**
              * Damping X
              * @description Viscous drag coefficient on shaft X [N m s/rad], 1e-09 to 1000.
+             * @example 0.00025
              */
             damping_x: number;
             /**
              * Damping Y
              * @description Viscous drag coefficient on shaft Y [N m s/rad], 1e-09 to 1000.
+             * @example 0.00025
              */
             damping_y: number;
             /**
              * Mesh Stiffness
              * @description Gear mesh stiffness at the pitch line [N/m], 1 to 1e+12.
+             * @example 50000000
              */
             mesh_stiffness: number;
             /**
              * Pitch Radius
              * @description Pitch radius of the 1:1 gears [m], 0.001 to 10.
+             * @example 0.05
              */
             pitch_radius: number;
             /**
              * Backlash
              * @description Full backlash width at the pitch line [m], 1e-09 to 0.01.
+             * @example 0.00002
              */
             backlash: number;
             /**
              * Eccentricity
              * @description Transmission-error amplitude from eccentric gear mounting [m], 0 to 0.01.
+             * @example 0.000001
              */
             eccentricity: number;
             /**
              * Speed Rpm
              * @description Shaft speed [1/min], 1 to 1e+06.
+             * @example 3000
              */
             speed_rpm: number;
         };
@@ -888,46 +918,55 @@ export interface components {
             /**
              * Inertia X
              * @description Inertia of shaft X [kg m^2].
+             * @example 0.06
              */
             inertia_x: number;
             /**
              * Inertia Y
              * @description Inertia of shaft Y [kg m^2].
+             * @example 0.04
              */
             inertia_y: number;
             /**
              * Damping X
              * @description Viscous drag on shaft X [N m s/rad].
+             * @example 0.00025
              */
             damping_x: number;
             /**
              * Damping Y
              * @description Viscous drag on shaft Y [N m s/rad].
+             * @example 0.00025
              */
             damping_y: number;
             /**
              * Mesh Stiffness
              * @description Gear mesh stiffness at the pitch line [N/m].
+             * @example 50000000
              */
             mesh_stiffness: number;
             /**
              * Pitch Radius
              * @description Pitch radius [m].
+             * @example 0.05
              */
             pitch_radius: number;
             /**
              * Backlash
              * @description Full backlash width at the pitch line [m].
+             * @example 0.00002
              */
             backlash: number;
             /**
              * Eccentricity
              * @description Transmission-error amplitude [m].
+             * @example 0.000001
              */
             eccentricity: number;
             /**
              * Speed Rpm
              * @description Shaft speed [1/min].
+             * @example 3000
              */
             speed_rpm: number;
         };
@@ -939,26 +978,31 @@ export interface components {
             /**
              * Count
              * @description Designs with a finite epsilon_crit [-].
+             * @example 100
              */
             count: number;
             /**
              * Min
              * @description Smallest epsilon_crit [rad].
+             * @example 0.00001
              */
             min: number | null;
             /**
              * Max
              * @description Largest epsilon_crit [rad].
+             * @example 0.00005
              */
             max: number | null;
             /**
              * Mean
              * @description Mean epsilon_crit [rad].
+             * @example 0.00003
              */
             mean: number | null;
             /**
              * Median
              * @description Median epsilon_crit [rad].
+             * @example 0.00003
              */
             median: number | null;
         };
@@ -970,31 +1014,41 @@ export interface components {
             /**
              * Type
              * @description Machine-readable error type (pydantic's, or domain_error, body_too_large, ...).
+             * @example greater_than
              */
             type: string;
             /**
              * Loc
              * @description Location of the field, from `body`.
+             * @example [
+             *       "body",
+             *       "design",
+             *       "inertia_x"
+             *     ]
              */
             loc: (string | number)[];
             /**
              * Field
              * @description Dotted path of the offending field.
+             * @example design.inertia_x
              */
             field: string;
             /**
              * Value
              * @description The value received (non-finite numbers as strings, large inputs elided).
+             * @example -1
              */
             value: unknown;
             /**
              * Rule
              * @description The rule it broke.
+             * @example Input should be greater than 0
              */
             rule: string;
             /**
              * Msg
              * @description Human-readable message: field = value: rule.
+             * @example design.inertia_x = -1.0: ...
              */
             msg: string;
         };
@@ -1013,44 +1067,22 @@ export interface components {
          * ExistencePlotRequest
          * @description The existence diagram (the paper's Figure 4) of one pump: epsilon against delta at the
          *     pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "periods": [
+         *         1,
+         *         2
+         *       ]
+         *     }
          */
-        ExistencePlotRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * Periods
-             * @description Periods m [revolutions] of the P(m,1,0) orbits, one panel each (1 to 4 panels, m in 1..8).
-             * @default [
-             *       1,
-             *       2
-             *     ]
-             */
-            periods?: number[];
-            /**
-             * Delta Range
-             * @description [lo, hi] of the damping axis delta [-], each in 1e-12 to 1e6 (either order; lo = hi widens to a decade either side); default 1.5 decades either side of the pump.
-             */
-            delta_range?: number[];
-            /**
-             * Epsilon Range
-             * @description [lo, hi] of the eccentricity axis epsilon [rad], each in 1e-18 to 1 (either order); default from below the lowest existence bound to above beta.
-             */
-            epsilon_range?: number[];
-            /**
-             * Grid
-             * @description Grid points per axis [-] of the exact admissibility map.
-             * @default 60
-             */
-            grid?: number;
-            /**
-             * Width
-             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).
-             * @default 800
-             */
-            width?: number;
-        } & (unknown | unknown);
+        ExistencePlotRequest: components["schemas"]["ExistencePlotRequestWithDesign"] | components["schemas"]["ExistencePlotRequestWithModel"];
         /**
          * Fractions
          * @description Share of designs per verdict; null where the analysis gives no such verdict.
@@ -1059,16 +1091,19 @@ export interface components {
             /**
              * Silent
              * @description Fraction with only the silent state (plc: with a silent state) [-].
+             * @example 0.6
              */
             silent: number | null;
             /**
              * Coexisting
              * @description Fraction where a silent state and a stable rattle orbit coexist (report only) [-].
+             * @example 0.1
              */
             coexisting: number | null;
             /**
              * Rattle
              * @description Fraction without a silent state [-].
+             * @example 0.3
              */
             rattle: number | null;
         };
@@ -1080,12 +1115,14 @@ export interface components {
             /**
              * Status
              * @description Always ok when the service answers.
+             * @example ok
              * @constant
              */
             status: "ok";
             /**
              * Version
              * @description Service version.
+             * @example 0.1.0
              */
             version: string;
         };
@@ -1097,17 +1134,19 @@ export interface components {
             /**
              * Phi
              * @description Relative displacement Phi = theta_X - theta_Y + e(0) [rad], -1 to 1 (beta is at most 1 rad); within [-beta, beta] for the impacting model.
+             * @example 0
              */
             phi: number;
             /**
              * Psi
              * @description Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.
+             * @example 0.001
              */
             psi: number;
             /**
              * Z
-             * @description Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; 4 pi (both shafts at one revolution per revolution) if absent.
-             * @default 12.566370614359172
+             * @description Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; 4 pi (both shafts at one revolution per revolution) if absent. Default: 12.566370614359172.
+             * @example 12.566370614359172
              */
             z?: number;
         };
@@ -1132,16 +1171,19 @@ export interface components {
             /**
              * Field
              * @description Dotted path of the offending field inside the item.
+             * @example design.inertia_x
              */
             field: string;
             /**
              * Value
              * @description The value received (non-finite numbers as strings).
+             * @example -1
              */
             value: unknown;
             /**
              * Rule
              * @description The rule it broke.
+             * @example Input should be greater than 0
              */
             rule: string;
         };
@@ -1158,6 +1200,7 @@ export interface components {
             /**
              * Count
              * @description Number of jobs listed [-].
+             * @example 1
              */
             count: number;
         };
@@ -1169,22 +1212,26 @@ export interface components {
             /**
              * Id
              * @description Job id.
+             * @example j_3f9c2a7e5b1d4c08
              */
             id: string;
             /**
              * Kind
              * @description Job kind.
+             * @example sweep
              * @enum {string}
              */
             kind: "batch" | "sweep" | "basins";
             /**
              * Analysis
              * @description Analysis run (basins for a basins job).
+             * @example plc
              */
             analysis: string;
             /**
              * Status
              * @description queued, running, done, failed or cancelled.
+             * @example running
              * @enum {string}
              */
             status: "queued" | "running" | "done" | "failed" | "cancelled";
@@ -1193,41 +1240,49 @@ export interface components {
             /**
              * Failed Items
              * @description Items whose result is an `error` [-].
+             * @example 0
              */
             failed_items: number;
             /**
              * Error
              * @description Why the job failed (status failed).
+             * @example null
              */
             error: string | null;
             /**
              * Created At
              * @description Submission time [s since 1970-01-01 UTC].
+             * @example 1700000000
              */
             created_at: number;
             /**
              * Started At
              * @description First start [s since 1970-01-01 UTC].
+             * @example 1700000000
              */
             started_at: number | null;
             /**
              * Finished At
              * @description End time [s since 1970-01-01 UTC].
+             * @example null
              */
             finished_at: number | null;
             /**
              * Expires At
              * @description When the finished job and its results are purged [s since 1970-01-01 UTC].
+             * @example null
              */
             expires_at: number | null;
             /**
              * Seed
              * @description Random seed used (random, lhs, sobol sweeps) [-].
+             * @example null
              */
             seed: number | null;
             /**
              * Results Url
              * @description Where the results are.
+             * @example /v1/jobs/j_3f9c2a7e5b1d4c08/results
              */
             results_url: string;
         };
@@ -1242,57 +1297,70 @@ export interface components {
             /**
              * Max Removal Fraction X
              * @description Largest inertia that may be removed from shaft X, as a fraction of its design inertia [-], in [0, 1) (structural integrity).
+             * @example 0.2
              */
             max_removal_fraction_x?: number;
             /**
              * Max Removal Fraction Y
              * @description Largest inertia that may be removed from shaft Y, as a fraction of its design inertia [-], in [0, 1).
+             * @example 0.2
              */
             max_removal_fraction_y?: number;
             /**
              * Max Addition X
              * @description Largest inertia that may be added to shaft X [kg m^2], >= 0.
+             * @example 0.01
              */
             max_addition_x?: number;
             /**
              * Max Addition Y
              * @description Largest inertia that may be added to shaft Y [kg m^2], >= 0.
+             * @example 0.01
              */
             max_addition_y?: number;
             /**
              * Total Change Min
              * @description Lower bound on dI_X + dI_Y [kg m^2]; with total_change_max = 0 too, a pure redistribution.
+             * @example 0
              */
             total_change_min?: number;
             /**
              * Total Change Max
              * @description Upper bound on dI_X + dI_Y [kg m^2].
+             * @example 0
              */
             total_change_max?: number;
             /**
              * Kappa Min Factor
              * @description Keep kappa >= kappa_min_factor * 2 pi^2 [-] (away from the mesh resonance kappa = 2 pi^2).
+             * @example 10
              */
             kappa_min_factor?: number;
             /**
              * Kappa Max Factor
              * @description Keep kappa <= kappa_max_factor * 2 pi^2 [-].
+             * @example 10000
              */
             kappa_max_factor?: number;
             /**
              * Kappa Avoid Band
              * @description Keep kappa outside (lo * 2 pi^2, hi * 2 pi^2) [-]: [lo, hi] with 0 < lo < hi.
+             * @example [
+             *       0.5,
+             *       2
+             *     ]
              */
             kappa_avoid_band?: number[];
             /**
              * Rattle M Max
              * @description Every P(m,1,0) rattle orbit with m <= rattle_m_max stays one-sided (never reaches -beta: no torque reversal), to leading order in delta (see rattle_form) [-].
+             * @example 3
              */
             rattle_m_max?: number;
             /**
              * Rattle Form
-             * @description Bound used for rattle_m_max: leading_order (default) bounds the whole leading-order flight, which equals (22) for odd m and corrects (22)-(23) for even m where the flight is deepest away from mid-flight; eq22_23 uses the paper's (22)-(23) as printed. The optimum is checked with the exact orbit solver in `rattle_check`.
-             * @default leading_order
+             * @description Bound used for rattle_m_max: leading_order (default) bounds the whole leading-order flight, which equals (22) for odd m and corrects (22)-(23) for even m where the flight is deepest away from mid-flight; eq22_23 uses the paper's (22)-(23) as printed. The optimum is checked with the exact orbit solver in `rattle_check`. Default: "leading_order".
+             * @example leading_order
              * @enum {string}
              */
             rattle_form?: "leading_order" | "eq22_23";
@@ -1305,69 +1373,105 @@ export interface components {
             /**
              * Delta
              * @description Rescaled damping [-], 1e-12 to 1e+06.
+             * @example [
+             *       0.0001,
+             *       0.0002
+             *     ]
              */
             delta: number[];
             /**
              * Kappa
              * @description Rescaled stiffness [-], 1e-12 to 1e+15.
+             * @example [
+             *       1000,
+             *       1000
+             *     ]
              */
             kappa: number[];
             /**
              * Beta
              * @description Half backlash [rad], 1e-12 to 1.
+             * @example [
+             *       0.0001,
+             *       0.0001
+             *     ]
              */
             beta: number[];
             /**
              * Epsilon
              * @description Eccentricity [rad], 0 to 1.
+             * @example [
+             *       0.00002,
+             *       0
+             *     ]
              */
             epsilon: number[];
             /**
              * Eta
              * @description Inertia asymmetry [-], in (-1, 1); omitted: all 0.
+             * @example [
+             *       0.2,
+             *       0
+             *     ]
              */
             eta?: number[];
             /**
              * Zeta
              * @description Damping asymmetry [-], in (-1, 1); omitted: all 0.
+             * @example [
+             *       0,
+             *       0
+             *     ]
              */
             zeta?: number[];
         };
         /**
          * ModelIn
          * @description The non-dimensional pump model (physics.md): time in revolutions, angles in radians.
+         * @example {
+         *       "beta": 0.0001,
+         *       "delta": 0.0001,
+         *       "epsilon": 0.00002,
+         *       "eta": 0.2,
+         *       "kappa": 1000,
+         *       "zeta": 0
+         *     }
          */
         ModelIn: {
             /**
              * Delta
              * @description Rescaled mean damping cbar T_p / Ibar [-], 1e-12 to 1e+06.
+             * @example 0.0001
              */
             delta: number;
             /**
              * Kappa
              * @description Rescaled mesh stiffness k r^2 T_p^2 / Ibar [-], 1e-12 to 1e+15.
+             * @example 1000
              */
             kappa: number;
             /**
              * Beta
              * @description Half backlash as an angle b / (2 r) [rad], 1e-12 to 1.
+             * @example 0.0001
              */
             beta: number;
             /**
              * Epsilon
              * @description Eccentricity as an angle e / r [rad], 0 to 1.
+             * @example 0.00002
              */
             epsilon: number;
             /**
              * Eta
-             * @description Inertia asymmetry (I_X - I_Y)/(I_X + I_Y), eq. (5) [-], in (-1, 1).
-             * @default 0
+             * @description Inertia asymmetry (I_X - I_Y)/(I_X + I_Y), eq. (5) [-], in (-1, 1). Default: 0.0.
+             * @example 0.2
              */
             eta?: number;
             /**
              * Zeta
-             * @description Damping asymmetry (c_X - c_Y)/(c_X + c_Y) [-], in (-1, 1); 0 is the paper's 2-dof model (6), zeta = eta its 1-dof model (4).
-             * @default 0
+             * @description Damping asymmetry (c_X - c_Y)/(c_X + c_Y) [-], in (-1, 1); 0 is the paper's 2-dof model (6), zeta = eta its 1-dof model (4). Default: 0.0.
+             * @example 0
              */
             zeta?: number;
         };
@@ -1379,31 +1483,37 @@ export interface components {
             /**
              * Delta
              * @description Rescaled mean damping [-].
+             * @example 0.0001
              */
             delta: number;
             /**
              * Kappa
              * @description Rescaled mesh stiffness [-].
+             * @example 1000
              */
             kappa: number;
             /**
              * Beta
              * @description Half backlash as an angle [rad].
+             * @example 0.0001
              */
             beta: number;
             /**
              * Epsilon
              * @description Eccentricity as an angle [rad].
+             * @example 0.00002
              */
             epsilon: number;
             /**
              * Eta
              * @description Inertia asymmetry [-].
+             * @example 0.2
              */
             eta: number;
             /**
              * Zeta
              * @description Damping asymmetry [-].
+             * @example 0
              */
             zeta: number;
         };
@@ -1415,49 +1525,77 @@ export interface components {
             /**
              * Real
              * @description Real part [-].
+             * @example 0.9999
              */
             real: number | null;
             /**
              * Imag
              * @description Imaginary part [-].
+             * @example 0.001
              */
             imag: number | null;
             /**
              * Abs
              * @description Modulus [-]: all inside 1 means stable.
+             * @example 0.99995
              */
             abs: number | null;
         };
         /**
          * OptimiseMassRequest
          * @description Which inertia to take off or put on each shaft: design, objective and constraints.
+         * @example {
+         *       "constraints": {
+         *         "max_removal_fraction_x": 0.2,
+         *         "max_removal_fraction_y": 0.2,
+         *         "total_change_max": 0,
+         *         "total_change_min": 0
+         *       },
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       },
+         *       "objective": "max_epsilon_crit"
+         *     }
          */
         OptimiseMassRequest: {
             /** @description The pump in SI units. */
             design: components["schemas"]["DesignIn"];
             /**
              * Objective
-             * @description max_epsilon_crit: maximise the exact critical eccentricity; min_modification: the least |dI_X| + |dI_Y| reaching epsilon_crit / epsilon >= target_margin; max_worst_case_margin: maximise min epsilon_crit / epsilon over epsilon_range.
-             * @default max_epsilon_crit
+             * @description max_epsilon_crit: maximise the exact critical eccentricity; min_modification: the least |dI_X| + |dI_Y| reaching epsilon_crit / epsilon >= target_margin; max_worst_case_margin: maximise min epsilon_crit / epsilon over epsilon_range. Default: "max_epsilon_crit".
+             * @example max_epsilon_crit
              * @enum {string}
              */
             objective?: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin";
             /**
              * Target Margin
              * @description Required margin epsilon_crit / epsilon [-], > 0 (min_modification).
+             * @example 1.5
              */
             target_margin?: number;
             /**
              * Epsilon Range
              * @description Eccentricity tolerance band [epsilon_min, epsilon_max] as angles e / r [rad] (max_worst_case_margin).
+             * @example [
+             *       0.00001,
+             *       0.00003
+             *     ]
              */
             epsilon_range?: number[];
             /** @description Named constraints; absent ones are off. */
             constraints?: components["schemas"]["MassConstraintsIn"];
             /**
              * Scale Damping
-             * @description Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); default: drag as designed.
-             * @default false
+             * @description Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); default: drag as designed. Default: false.
+             * @example false
              */
             scale_damping?: boolean;
         } & (unknown & unknown);
@@ -1469,12 +1607,14 @@ export interface components {
             /**
              * Status
              * @description Same as solver.status.
+             * @example optimal
              * @enum {string}
              */
             status: "optimal" | "infeasible" | "not_converged" | "failed";
             /**
              * Objective
              * @description The objective solved.
+             * @example max_epsilon_crit
              * @enum {string}
              */
             objective: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin";
@@ -1483,61 +1623,73 @@ export interface components {
             /**
              * Delta Inertia X
              * @description Inertia change on shaft X, dI_X [kg m^2].
+             * @example -0.004
              */
             delta_inertia_x: number | null;
             /**
              * Delta Inertia Y
              * @description Inertia change on shaft Y, dI_Y [kg m^2].
+             * @example 0.004
              */
             delta_inertia_y: number | null;
             /**
              * Epsilon Crit Before
              * @description Exact critical eccentricity of the design [rad].
+             * @example 0.000033
              */
             epsilon_crit_before: number | null;
             /**
              * Epsilon Crit After
              * @description Exact critical eccentricity after [rad].
+             * @example 0.000036
              */
             epsilon_crit_after: number | null;
             /**
              * Eccentricity Crit Before
              * @description epsilon_crit_before * pitch_radius [m].
+             * @example 0.0000016
              */
             eccentricity_crit_before: number | null;
             /**
              * Eccentricity Crit After
              * @description epsilon_crit_after * pitch_radius [m].
+             * @example 0.0000018
              */
             eccentricity_crit_after: number | null;
             /**
              * Margin Before
              * @description epsilon_crit / epsilon of the design [-]; null when unbounded (eccentricity 0).
+             * @example 1.6
              */
             margin_before: number | null;
             /**
              * Margin After
              * @description epsilon_crit / epsilon after [-]; null when unbounded.
+             * @example 1.8
              */
             margin_after: number | null;
             /**
              * Margin Unbounded
              * @description True when the eccentricity is 0: the margins are infinite.
+             * @example false
              */
             margin_unbounded: boolean;
             /**
              * Worst Case Margin Before
              * @description min epsilon_crit / epsilon over epsilon_range, design [-] (max_worst_case_margin).
+             * @example null
              */
             worst_case_margin_before: number | null;
             /**
              * Worst Case Margin After
              * @description The same after [-].
+             * @example null
              */
             worst_case_margin_after: number | null;
             /**
              * Objective Value
              * @description At the optimum: epsilon_crit [rad], the modification |dI_X| + |dI_Y| [kg m^2], or the worst-case margin [-].
+             * @example 0.000036
              */
             objective_value: number | null;
             /**
@@ -1549,7 +1701,7 @@ export interface components {
              * Rattle Check
              * @description Exact check of the optimum with the rattle-orbit solver when rattle_m_max is given and that solver is available: one_sided (bool), two_sided_orbits, min_clearance = min(min_phi) + beta [rad].
              */
-            rattle_check?: {
+            rattle_check: {
                 [key: string]: unknown;
             } | null;
             /** @description Solver status, iterations and time. */
@@ -1561,6 +1713,7 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact for the design: 1-dof (4), 2-dof (6) or general.
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
@@ -1574,67 +1727,80 @@ export interface components {
             /**
              * Type
              * @description Orbit family.
+             * @example P(m,1,0)
              * @enum {string}
              */
             type: "P(m,1,0)" | "P(1,1,1)";
             /**
              * M
              * @description Period [revolutions].
+             * @example 1
              */
             m: number;
             /**
              * Phase
              * @description P(m,1,0) solution: in phase (sigma near 0) or out of phase (near 1/2); null for P(1,1,1).
+             * @example out
              */
             phase: ("in" | "out") | null;
             /**
              * Exists
              * @description The orbit's defining equations have a solution ((18): |arcsin arg| <= 1).
+             * @example true
              */
             exists: boolean;
             /**
              * Admissible
              * @description The solution stays inside the freeplay band between impacts: a real motion of the pump.
+             * @example true
              */
             admissible: boolean;
             /**
              * Sigma
              * @description Impact phase in [0, 1) [revolutions]; P(m,1,0) only.
+             * @example 0.5
              */
             sigma: number | null;
             /**
              * Sigma A
              * @description Impact phase at +beta [revolutions]; P(1,1,1) only.
+             * @example null
              */
             sigma_a: number | null;
             /**
              * Sigma B
              * @description Impact phase at -beta [revolutions]; P(1,1,1) only.
+             * @example null
              */
             sigma_b: number | null;
             /**
              * Impact Velocity
              * @description Relative velocity |Psi| at the +beta impact [rad/revolution].
+             * @example 0.001
              */
             impact_velocity: number | null;
             /**
              * Impact Velocity B
              * @description Relative velocity |Psi| at the -beta impact [rad/revolution]; P(1,1,1) only.
+             * @example null
              */
             impact_velocity_b: number | null;
             /**
              * Min Phi
              * @description Minimum of Phi over the flight(s) [rad].
+             * @example -0.00005
              */
             min_phi: number | null;
             /**
              * Max Phi
              * @description Maximum of Phi over the flight(s) [rad].
+             * @example 0.0001
              */
             max_phi: number | null;
             /**
              * Stable
              * @description All multipliers inside the unit circle; null when not admissible.
+             * @example true
              */
             stable: boolean | null;
             /**
@@ -1645,8 +1811,12 @@ export interface components {
             /**
              * Asymptotic
              * @description The paper's asymptotic values ((19), (22)/(23)) beside the exact ones, keyed by quantity and equation [units as the matching exact field].
+             * @example {
+             *       "admissible_eq22_23": true,
+             *       "sigma_eq19": 0.50001
+             *     }
              */
-            asymptotic?: {
+            asymptotic: {
                 [key: string]: unknown;
             };
         };
@@ -1658,39 +1828,58 @@ export interface components {
             /**
              * Orbit
              * @description Orbit family: `P(m,1,0)` (one +beta impact every m revolutions) or `P(1,1,1)` (one impact on each face per revolution) [-].
+             * @example P(m,1,0)
              * @enum {string}
              */
             orbit: "P(m,1,0)" | "P(1,1,1)";
             /**
              * M
-             * @description Period of a P(m,1,0) orbit [rev].
-             * @default 1
+             * @description Period of a P(m,1,0) orbit [rev]. Default: 1.
+             * @example 1
              */
             m?: number;
             /**
              * Phase
-             * @description P(m,1,0) phase: `in` (impact near sigma = 0) or `out` (near sigma = 1/2) [-].
-             * @default in
+             * @description P(m,1,0) phase: `in` (impact near sigma = 0) or `out` (near sigma = 1/2) [-]. Default: "in".
+             * @example in
              * @enum {string}
              */
             phase?: "in" | "out";
             /**
              * Index
-             * @description Which P(1,1,1) orbit, in the order of POST /v1/rattle [-].
-             * @default 0
+             * @description Which P(1,1,1) orbit, in the order of POST /v1/rattle [-]. Default: 0.
+             * @example 0
              */
             index?: number;
         };
         /**
          * PlcRequest
          * @description Silent-operation (PLC) analysis of one pump.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
          */
-        PlcRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-        } & (unknown | unknown);
+        PlcRequest: components["schemas"]["PlcRequestWithDesign"] | components["schemas"]["PlcRequestWithModel"];
         /**
          * PlcResponse
          * @description Silent-operation analysis: exact epsilon_crit, margin, verdict and the paper's forms.
@@ -1699,41 +1888,49 @@ export interface components {
             /**
              * Epsilon Crit
              * @description Critical eccentricity: the largest epsilon with a silent (permanent-contact) state [rad], exact for any inertias and drags.
+             * @example 0.000033
              */
             epsilon_crit: number | null;
             /**
              * Eccentricity Crit
              * @description Critical eccentricity epsilon_crit * pitch_radius [m]; null for a `model` request.
+             * @example 0.00000165
              */
             eccentricity_crit: number | null;
             /**
              * Margin
              * @description epsilon_crit / epsilon [-]: above 1 a silent state exists. Null when unbounded (epsilon = 0), see `margin_unbounded`.
+             * @example 1.65
              */
             margin: number | null;
             /**
              * Margin Unbounded
              * @description True when epsilon = 0 (a perfect gear): the margin is infinite [-].
+             * @example false
              */
             margin_unbounded: boolean;
             /**
              * Silent
              * @description A silent (permanent linear contact) state exists: epsilon < epsilon_crit.
+             * @example true
              */
             silent: boolean;
             /**
              * Mean Gap
              * @description Mean contact deflection Phi_mean - beta of the silent state [rad].
+             * @example 6.3e-7
              */
             mean_gap: number | null;
             /**
              * Amplitude
              * @description Harmonic amplitude of Phi at this epsilon [rad].
+             * @example 3.8e-7
              */
             amplitude: number | null;
             /**
              * Min Gap
              * @description Smallest Phi - beta over a revolution, mean_gap - amplitude [rad]; < 0 means the teeth separate.
+             * @example 2.5e-7
              */
             min_gap: number | null;
             /** @description The paper's forms evaluated, keyed by equation. */
@@ -1743,6 +1940,7 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact: 1-dof (4), 2-dof (6) or general.
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
@@ -1755,50 +1953,68 @@ export interface components {
             /**
              * Done
              * @description Items (or basin rows) finished [-].
+             * @example 300000
              */
             done: number;
             /**
              * Total
              * @description Items (or basin rows) in the job [-].
+             * @example 1000000
              */
             total: number;
             /**
              * Chunks Done
              * @description Chunks finished [-].
+             * @example 3
              */
             chunks_done: number;
             /**
              * Chunks Total
              * @description Chunks in the job [-].
+             * @example 10
              */
             chunks_total: number;
             /**
              * Fraction
              * @description done / total [-].
+             * @example 0.3
              */
             fraction: number;
             /**
              * Eta Seconds
              * @description Estimated time to completion at the current rate [s]; null until a chunk has finished, 0 when finished.
+             * @example 2.1
              */
             eta_seconds: number | null;
         };
         /**
          * RattleRequest
          * @description Rattle-orbit analysis of one pump in the impacting limit.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
          */
-        RattleRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * M Max
-             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX.
-             * @default 4
-             */
-            m_max?: number;
-        } & (unknown | unknown);
+        RattleRequest: components["schemas"]["RattleRequestWithDesign"] | components["schemas"]["RattleRequestWithModel"];
         /**
          * RattleResponse
          * @description Rattle orbits of the impacting model (kappa -> infinity), with admissibility and stability.
@@ -1807,6 +2023,7 @@ export interface components {
             /**
              * M Max
              * @description Largest period listed [revolutions].
+             * @example 4
              */
             m_max: number;
             /**
@@ -1819,6 +2036,7 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact: 1-dof (4), 2-dof (6) or general.
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
@@ -1826,19 +2044,31 @@ export interface components {
         /**
          * ReportRequest
          * @description Silent-operation and rattle analysis of one pump, with a verdict.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
          */
-        ReportRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * M Max
-             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX.
-             * @default 4
-             */
-            m_max?: number;
-        } & (unknown | unknown);
+        ReportRequest: components["schemas"]["ReportRequestWithDesign"] | components["schemas"]["ReportRequestWithModel"];
         /**
          * ReportResponse
          * @description Everything /v1/plc and /v1/rattle return, plus the verdict.
@@ -1847,41 +2077,49 @@ export interface components {
             /**
              * Epsilon Crit
              * @description Critical eccentricity: the largest epsilon with a silent (permanent-contact) state [rad], exact for any inertias and drags.
+             * @example 0.000033
              */
             epsilon_crit: number | null;
             /**
              * Eccentricity Crit
              * @description Critical eccentricity epsilon_crit * pitch_radius [m]; null for a `model` request.
+             * @example 0.00000165
              */
             eccentricity_crit: number | null;
             /**
              * Margin
              * @description epsilon_crit / epsilon [-]: above 1 a silent state exists. Null when unbounded (epsilon = 0), see `margin_unbounded`.
+             * @example 1.65
              */
             margin: number | null;
             /**
              * Margin Unbounded
              * @description True when epsilon = 0 (a perfect gear): the margin is infinite [-].
+             * @example false
              */
             margin_unbounded: boolean;
             /**
              * Silent
              * @description A silent (permanent linear contact) state exists: epsilon < epsilon_crit.
+             * @example true
              */
             silent: boolean;
             /**
              * Mean Gap
              * @description Mean contact deflection Phi_mean - beta of the silent state [rad].
+             * @example 6.3e-7
              */
             mean_gap: number | null;
             /**
              * Amplitude
              * @description Harmonic amplitude of Phi at this epsilon [rad].
+             * @example 3.8e-7
              */
             amplitude: number | null;
             /**
              * Min Gap
              * @description Smallest Phi - beta over a revolution, mean_gap - amplitude [rad]; < 0 means the teeth separate.
+             * @example 2.5e-7
              */
             min_gap: number | null;
             /** @description The paper's forms evaluated, keyed by equation. */
@@ -1891,12 +2129,14 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact: 1-dof (4), 2-dof (6) or general.
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
             /**
              * M Max
              * @description Largest period listed [revolutions].
+             * @example 4
              */
             m_max: number;
             /**
@@ -1907,12 +2147,14 @@ export interface components {
             /**
              * Verdict
              * @description silent: only the silent state; coexisting: silent and an admissible stable rattle orbit (which one the pump sits in depends on its history); rattle: no silent state.
+             * @example coexisting
              * @enum {string}
              */
             verdict: "silent" | "coexisting" | "rattle";
             /**
              * Verdict Reason
              * @description One sentence explaining the verdict.
+             * @example silent state exists ...
              */
             verdict_reason: string;
         };
@@ -1924,47 +2166,60 @@ export interface components {
             /**
              * Id
              * @description Job id.
+             * @example j_3f9c2a7e5b1d4c08
              */
             id: string;
             /**
              * Status
              * @description Job status when the page was read.
+             * @example done
              * @enum {string}
              */
             status: "queued" | "running" | "done" | "failed" | "cancelled";
             /**
              * Offset
              * @description Index of the first item of the page [-].
+             * @example 0
              */
             offset: number;
             /**
              * Limit
              * @description Page size asked for [-].
+             * @example 1000
              */
             limit: number;
             /**
              * Count
              * @description Items in this page [-].
+             * @example 1000
              */
             count: number;
             /**
              * Available
              * @description Items finished so far, contiguous from 0 [-].
+             * @example 1000000
              */
             available: number;
             /**
              * Total
              * @description Items in the job [-].
+             * @example 1000000
              */
             total: number;
             /**
              * Next Offset
              * @description Offset of the next page [-]; null when none is available yet.
+             * @example 1000
              */
             next_offset: number | null;
             /**
              * Results
              * @description batch: each item's single-analysis response (or its `error`); sweep: {index, inputs (swept values, [unit of each field]), result (the response restricted to `outputs`)}; basins: one row of initial Psi per result.
+             * @example [
+             *       {
+             *         "epsilon_crit": 0.000033
+             *       }
+             *     ]
              */
             results: {
                 [key: string]: unknown;
@@ -1978,138 +2233,95 @@ export interface components {
             /**
              * Tau
              * @description Times [rev].
+             * @example [
+             *       0,
+             *       0.5
+             *     ]
              */
             tau: number[];
             /**
              * Phi
              * @description Relative displacement Phi [rad].
+             * @example [
+             *       0.0001,
+             *       0.0001
+             *     ]
              */
             phi: number[];
             /**
              * Psi
              * @description Relative velocity Psi [rad/rev].
+             * @example [
+             *       0,
+             *       0
+             *     ]
              */
             psi: number[];
             /**
              * Z
              * @description Sum of the shaft speeds Z [rad/rev].
+             * @example [
+             *       12.57,
+             *       12.57
+             *     ]
              */
             z: number[];
             /**
              * Regime
              * @description +1 X drives Y (or stuck at +beta), 0 freeplay, -1 Y drives X [-].
+             * @example [
+             *       1,
+             *       1
+             *     ]
              */
             regime: number[];
         };
         /**
          * SeriesPlotRequest
          * @description A time series of Phi with the +-beta lines (the paper's Figure 5).
+         * @example {
+         *       "initial": "orbit",
+         *       "m": 1,
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "periods": 4
+         *     }
          */
-        SeriesPlotRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * Initial
-             * @description orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless `phase` is given; the stable one grey and thick, the other black, as in Figure 5; when none exists, the run from the silent state, labelled so); plc: the silent steady state; state: `state`.
-             * @default orbit
-             * @enum {string}
-             */
-            initial?: "orbit" | "plc" | "state";
-            /**
-             * M
-             * @description Period m [revolutions] of the orbit to start on.
-             * @default 1
-             */
-            m?: number;
-            /**
-             * Phase
-             * @description Only this P(m,1,0) phase; default both.
-             * @enum {string}
-             */
-            phase?: "in" | "out";
-            /** @description Initial state for initial = state (default: Phi = 0, Psi = 0, Z = 4 pi at tau = 0); ignored otherwise. */
-            state?: components["schemas"]["StateIn"];
-            /**
-             * Stiffness
-             * @description impact: the impacting model (kappa -> infinity, section 3); finite: the finite mesh stiffness kappa.
-             * @default impact
-             * @enum {string}
-             */
-            stiffness?: "impact" | "finite";
-            /**
-             * Periods
-             * @description Revolutions shown [rev].
-             * @default 4
-             */
-            periods?: number;
-            /**
-             * Transient Periods
-             * @description Revolutions simulated before those shown [rev].
-             * @default 0
-             */
-            transient_periods?: number;
-            /**
-             * Points
-             * @description Samples of Phi over the revolutions shown [-].
-             * @default 1500
-             */
-            points?: number;
-            /**
-             * Width
-             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).
-             * @default 800
-             */
-            width?: number;
-        } & (unknown | unknown);
+        SeriesPlotRequest: components["schemas"]["SeriesPlotRequestWithDesign"] | components["schemas"]["SeriesPlotRequestWithModel"];
         /**
          * SimulateRequest
          * @description One pump, one initial state: simulate and classify where the motion ends up.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
          */
-        SimulateRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * Stiffness
-             * @description Mesh model: `finite` (stiffness kappa, eqs. (1), (6)) or `impact` (the impacting limit kappa -> infinity of section 3).
-             * @default finite
-             * @enum {string}
-             */
-            stiffness?: "finite" | "impact";
-            /**
-             * Initial
-             * @description `plc` (the exact silent steady state; its rigid limit for `impact`), an explicit state {phi, psi, z}, or a rattle orbit {orbit, m, phase | index} (its state carried along the exact flight to an integer time).
-             * @default plc
-             */
-            initial?: "plc" | components["schemas"]["InitialState"] | components["schemas"]["OrbitStart"];
-            /**
-             * Periods
-             * @description Revolutions in the statistics window [rev]; periods + transient_periods at most 100000, and for the finite model (periods + transient_periods) x mesh cycles per revolution at most 5e+07. One request computes for at most 5 s (a 422 naming periods beyond; longer runs: a simulate job, POST /v1/jobs).
-             * @default 100
-             */
-            periods?: number;
-            /**
-             * Transient Periods
-             * @description Revolutions discarded before the window [rev]; counts towards the caps of `periods`.
-             * @default 0
-             */
-            transient_periods?: number;
-            /**
-             * Points
-             * @description Samples of the returned series over the window [-].
-             * @default 500
-             */
-            points?: number;
-            /**
-             * Restitution
-             * @description Impact restitution r in (0, 1] (impacting model) [-].
-             * @default 1
-             */
-            restitution?: number;
-        } & (unknown | unknown);
+        SimulateRequest: components["schemas"]["SimulateRequestWithDesign"] | components["schemas"]["SimulateRequestWithModel"];
         /**
          * SimulateResponse
          * @description Attractor, impacts and the downsampled motion of one simulation.
@@ -2120,18 +2332,24 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact: 1-dof (4), 2-dof (6) or general [-].
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
             /**
              * Stiffness
              * @description Mesh model used [-].
+             * @example finite
              * @enum {string}
              */
             stiffness: "finite" | "impact";
             /**
              * Window
              * @description Start and end of the statistics window [rev].
+             * @example [
+             *       0,
+             *       100
+             *     ]
              */
             window: number[];
             /** @description Classification and statistics. */
@@ -2139,21 +2357,31 @@ export interface components {
             /**
              * Impact Times
              * @description Impact times in the window, the last 10000 at most [rev].
+             * @example [
+             *       0.99
+             *     ]
              */
             impact_times: number[];
             /**
              * Impact Velocities
              * @description Impact speeds |Psi| [rad/rev].
+             * @example [
+             *       0.00063
+             *     ]
              */
             impact_velocities: number[];
             /**
              * Impact Faces
              * @description Face of each impact, +1 or -1 [-].
+             * @example [
+             *       1
+             *     ]
              */
             impact_faces: number[];
             /**
              * Truncated
              * @description The run stopped early (chatter) [-].
+             * @example false
              */
             truncated: boolean;
             /** @description Downsampled motion over the window. */
@@ -2167,37 +2395,44 @@ export interface components {
             /**
              * Status
              * @description optimal only for a converged, feasible IPOPT solve; infeasible also when no optimum exists (unbounded).
+             * @example optimal
              * @enum {string}
              */
             status: "optimal" | "infeasible" | "not_converged" | "failed";
             /**
              * Iterations
              * @description IPOPT iterations of the start that gave the answer [-].
+             * @example 6
              */
             iterations: number;
             /**
              * Iterations Total
              * @description IPOPT iterations over all starts [-].
+             * @example 6
              */
             iterations_total: number;
             /**
              * Time
              * @description Wall time of the optimisation [s].
+             * @example 0.002
              */
             time: number;
             /**
              * Starts
              * @description IPOPT starts (one per basin found on a grid; the problem is non-convex) [-].
+             * @example 1
              */
             starts: number;
             /**
              * Return Status
              * @description IPOPT's own status string.
+             * @example Solve_Succeeded
              */
             return_status: string;
             /**
              * Message
              * @description Why, when not optimal.
+             * @example
              */
             message: string;
         };
@@ -2209,23 +2444,25 @@ export interface components {
             /**
              * Phi
              * @description Relative angle Phi [rad], -1 to 1 (within +-beta for the impacting model).
+             * @example 0
              */
             phi: number;
             /**
              * Psi
              * @description Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.
+             * @example 0
              */
             psi: number;
             /**
              * Z
-             * @description Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; default 4 pi.
-             * @default 12.566370614359172
+             * @description Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; default 4 pi. Default: 12.566370614359172.
+             * @example 12.566
              */
             z?: number;
             /**
              * Tau
-             * @description Start time tau [rev].
-             * @default 0
+             * @description Start time tau [rev]. Default: 0.0.
+             * @example 0
              */
             tau?: number;
         };
@@ -2237,18 +2474,19 @@ export interface components {
             /**
              * Name
              * @description Quantity shown (symbol or name).
+             * @example delta
              */
             name: string;
             /**
              * Unit
-             * @description Its unit, e.g. rad, kg m^2, - for none.
-             * @default -
+             * @description Its unit, e.g. rad, kg m^2, - for none. Default: "-".
+             * @example -
              */
             unit?: string;
             /**
              * Log
-             * @description Logarithmic scale; values below 1e-150 (e.g. <= 0) are then left out.
-             * @default false
+             * @description Logarithmic scale; values below 1e-150 (e.g. <= 0) are then left out. Default: false.
+             * @example false
              */
             log?: boolean;
         };
@@ -2256,21 +2494,54 @@ export interface components {
          * SweepBase
          * @description The design (or model) every sample starts from: exactly one of `design` or `model`.
          */
-        SweepBase: {
-            /** @description Base pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description Base non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-        } & (unknown | unknown);
+        SweepBase: components["schemas"]["SweepBaseWithDesign"] | components["schemas"]["SweepBaseWithModel"];
         /**
          * SweepJobSpec
          * @description A design-space study: a base pump plus axes over any of its fields, sampled on a grid or
          *     randomly (plain, Latin hypercube or scrambled Sobol), one analysis per sample.
+         * @example {
+         *       "analysis": "plc",
+         *       "axes": {
+         *         "eccentricity": {
+         *           "num": 30,
+         *           "start": 1e-7,
+         *           "stop": 0.000003
+         *         },
+         *         "inertia_x": {
+         *           "values": [
+         *             0.04,
+         *             0.06,
+         *             0.08
+         *           ]
+         *         }
+         *       },
+         *       "base": {
+         *         "design": {
+         *           "backlash": 0.00002,
+         *           "damping_x": 0.00025,
+         *           "damping_y": 0.00025,
+         *           "eccentricity": 0.000001,
+         *           "inertia_x": 0.06,
+         *           "inertia_y": 0.04,
+         *           "mesh_stiffness": 50000000,
+         *           "pitch_radius": 0.05,
+         *           "speed_rpm": 3000
+         *         }
+         *       },
+         *       "kind": "sweep",
+         *       "outputs": [
+         *         "epsilon_crit",
+         *         "margin",
+         *         "silent"
+         *       ],
+         *       "sampling": "grid"
+         *     }
          */
         SweepJobSpec: {
             /**
              * Kind
              * @description Job kind.
+             * @example sweep
              * @constant
              */
             kind: "sweep";
@@ -2279,37 +2550,47 @@ export interface components {
             /**
              * Axes
              * @description Swept fields: keys of the base `design` or `model`, and their values or ranges [unit of each field].
+             * @example {
+             *       "eccentricity": {
+             *         "num": 30,
+             *         "start": 1e-7,
+             *         "stop": 0.000003
+             *       }
+             *     }
              */
             axes: {
                 [key: string]: components["schemas"]["Axis"];
             };
             /**
              * Sampling
-             * @description grid: every combination (axis order as given, the last axis fastest); random, lhs (Latin hypercube) or sobol (scrambled, scipy.stats.qmc): `samples` points over the ranges (a `values` axis picks among its values).
-             * @default grid
+             * @description grid: every combination (axis order as given, the last axis fastest); random, lhs (Latin hypercube) or sobol (scrambled, scipy.stats.qmc): `samples` points over the ranges (a `values` axis picks among its values). Default: "grid".
+             * @example grid
              * @enum {string}
              */
             sampling?: "grid" | "random" | "lhs" | "sobol";
             /**
              * Samples
              * @description Number of samples [-] (random, lhs, sobol); see the items limits.
+             * @example 1000
              */
             samples?: number;
             /**
              * Seed
              * @description Random seed [-] (random, lhs, sobol), 0 to 2^53 - 1; chosen and echoed when omitted.
+             * @example 7
              */
             seed?: number;
             /**
              * Analysis
-             * @description Analysis run on every sample.
-             * @default plc
+             * @description Analysis run on every sample. Default: "plc".
+             * @example plc
              * @enum {string}
              */
             analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate";
             /**
              * Options
              * @description Further request keys of the analysis, the same for every sample (e.g. m_max, objective, constraints) [units as in that request].
+             * @example {}
              */
             options?: {
                 [key: string]: unknown;
@@ -2317,25 +2598,68 @@ export interface components {
             /**
              * Outputs
              * @description Top-level response fields to keep per sample [-]; default all.
+             * @example [
+             *       "epsilon_crit",
+             *       "margin",
+             *       "silent"
+             *     ]
              */
             outputs?: string[];
             /**
              * Chunk Size
              * @description Items per chunk [-] (the unit of progress, persistence and cancellation); default 100000 for plc, 4 for the slower analyses.
+             * @example 100000
              */
             chunk_size?: number;
-        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & {
-            /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            kind: "sweep";
-        });
+        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown);
         /**
          * SweepPlotRequest
          * @description A heat map of sweep results given as (x, y, z) points, e.g. from POST /v1/batch or a
          *     sweep job. Points on a full grid (every x with every y) are drawn as cells with optional
          *     contour lines; scattered points (random, LHS, Sobol sampling) as coloured markers.
+         * @example {
+         *       "contours": [
+         *         2
+         *       ],
+         *       "point": [
+         *         0.00015,
+         *         0.000015
+         *       ],
+         *       "points": [
+         *         {
+         *           "x": 0.0001,
+         *           "y": 0.00001,
+         *           "z": 3.2
+         *         },
+         *         {
+         *           "x": 0.0002,
+         *           "y": 0.00001,
+         *           "z": 6.4
+         *         },
+         *         {
+         *           "x": 0.0001,
+         *           "y": 0.00002,
+         *           "z": 1.6
+         *         },
+         *         {
+         *           "x": 0.0002,
+         *           "y": 0.00002,
+         *           "z": 3.2
+         *         }
+         *       ],
+         *       "x_axis": {
+         *         "name": "delta",
+         *         "unit": "-"
+         *       },
+         *       "y_axis": {
+         *         "name": "epsilon",
+         *         "unit": "rad"
+         *       },
+         *       "z_axis": {
+         *         "name": "margin",
+         *         "unit": "-"
+         *       }
+         *     }
          */
         SweepPlotRequest: {
             /** @description Horizontal axis. */
@@ -2352,23 +2676,30 @@ export interface components {
             /**
              * Contours
              * @description Contour levels of z [in z_axis.unit] (grid sweeps), e.g. margin 1, the silent boundary.
+             * @example [
+             *       1
+             *     ]
              */
             contours?: number[];
             /**
              * Point
              * @description A point to mark, [x, y] [in the axes' units].
+             * @example [
+             *       0.0002,
+             *       0.00002
+             *     ]
              */
             point?: number[];
             /**
              * Title
-             * @description Figure title.
-             * @default
+             * @description Figure title. Default: "".
+             * @example margin over delta and epsilon
              */
             title?: string;
             /**
              * Width
-             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).
-             * @default 800
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
              */
             width?: number;
         };
@@ -2380,16 +2711,19 @@ export interface components {
             /**
              * X
              * @description x value [in x_axis.unit], |x| at most 1e150.
+             * @example 0.0002
              */
             x: number;
             /**
              * Y
              * @description y value [in y_axis.unit], |y| at most 1e150.
+             * @example 0.00002
              */
             y: number;
             /**
              * Z
              * @description The swept quantity [in z_axis.unit], |z| at most 1e150; null for a failed point.
+             * @example 3.2
              */
             z: number | null;
         };
@@ -2401,27 +2735,32 @@ export interface components {
             /**
              * Id
              * @description Job id.
+             * @example j_3f9c2a7e5b1d4c08
              */
             id: string;
             /**
              * Status
              * @description Job status; a summary of an unfinished job covers the finished part.
+             * @example done
              * @enum {string}
              */
             status: "queued" | "running" | "done" | "failed" | "cancelled";
             /**
              * Analysis
              * @description Analysis run.
+             * @example plc
              */
             analysis: string;
             /**
              * Count
              * @description Samples summarised [-].
+             * @example 1000000
              */
             count: number;
             /**
              * Failed
              * @description Samples that failed [-].
+             * @example 0
              */
             failed: number;
             /** @description Over all samples. */
@@ -2433,6 +2772,1014 @@ export interface components {
              * @description Per axis.
              */
             axes: components["schemas"]["AxisSummary"][];
+        };
+        /**
+         * AxisWithValues
+         * @description Axis given by `values`. One swept field: explicit `values`, or `start`, `stop` (and `num` for a grid), in the
+         *     field's own unit.
+         */
+        AxisWithValues: {
+            /**
+             * Values
+             * @description Explicit values [unit of the field].
+             * @example [
+             *       0.000001,
+             *       0.000002
+             *     ]
+             */
+            values: number[];
+            /** @description Not allowed together with `values`: give exactly one of `num`, `start`, `stop`, `values`. */
+            start?: null & boolean;
+            /** @description Not allowed together with `values`: give exactly one of `num`, `start`, `stop`, `values`. */
+            stop?: null & boolean;
+            /** @description Not allowed together with `values`: give exactly one of `num`, `start`, `stop`, `values`. */
+            num?: null & boolean;
+            /**
+             * Scale
+             * @description Spacing of grid points or of samples: linear, or log (uniform in log10; start, stop > 0). Default: "linear".
+             * @example linear
+             * @enum {string}
+             */
+            scale?: "linear" | "log";
+        };
+        /**
+         * AxisWithStartStop
+         * @description Axis given by `start` and `stop`. One swept field: explicit `values`, or `start`, `stop` (and `num` for a grid), in the
+         *     field's own unit.
+         */
+        AxisWithStartStop: {
+            /** @description Not allowed together with `start`: give exactly one of `num`, `start`, `stop`, `values`. */
+            values?: null & boolean;
+            /**
+             * Start
+             * @description First value of the range [unit of the field].
+             * @example 1e-7
+             */
+            start: number;
+            /**
+             * Stop
+             * @description Last value of the range (included in a grid) [unit of the field].
+             * @example 0.000002
+             */
+            stop: number;
+            /**
+             * Num
+             * @description Grid points on the range [-] (grid sampling).
+             * @example 20
+             */
+            num?: number;
+            /**
+             * Scale
+             * @description Spacing of grid points or of samples: linear, or log (uniform in log10; start, stop > 0). Default: "linear".
+             * @example linear
+             * @enum {string}
+             */
+            scale?: "linear" | "log";
+        };
+        /**
+         * BasinPlotRequestWithDesign
+         * @description BasinPlotRequest given by `design`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
+         *     The grid and run lengths are capped so that one map takes seconds (at most ~12000
+         *     start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+         */
+        BasinPlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * N Phi
+             * @description Initial Phi values across [-beta, beta] [-]. Default: 8.
+             * @example 8
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Initial Psi values [-] (range +-4 P(1,1,0) impact velocities). Default: 8.
+             * @example 8
+             */
+            n_psi?: number;
+            /**
+             * Periods
+             * @description Revolutions classified [rev]. Default: 10.
+             * @example 10
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions discarded first [rev]. Default: 40.
+             * @example 40
+             */
+            transient_periods?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity); `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute budget only for small maps). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BasinPlotRequestWithModel
+         * @description BasinPlotRequest given by `model`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
+         *     The grid and run lengths are capped so that one map takes seconds (at most ~12000
+         *     start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "n_phi": 8,
+         *       "n_psi": 8,
+         *       "periods": 10,
+         *       "transient_periods": 40
+         *     }
+         */
+        BasinPlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * N Phi
+             * @description Initial Phi values across [-beta, beta] [-]. Default: 8.
+             * @example 8
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Initial Psi values [-] (range +-4 P(1,1,0) impact velocities). Default: 8.
+             * @example 8
+             */
+            n_psi?: number;
+            /**
+             * Periods
+             * @description Revolutions classified [rev]. Default: 10.
+             * @example 10
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions discarded first [rev]. Default: 40.
+             * @example 40
+             */
+            transient_periods?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity); `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute budget only for small maps). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BasinsJobSpecWithDesign
+         * @description BasinsJobSpec given by `design`. Basins of attraction of one pump (impacting model, or the finite-stiffness model) over a
+         *     grid of initial (Phi, Psi); one result per row of initial Psi.
+         */
+        BasinsJobSpecWithDesign: {
+            /**
+             * Kind
+             * @description Job kind.
+             * @example basins
+             * @constant
+             */
+            kind: "basins";
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * N Phi
+             * @description Grid points in initial Phi [-]. Default: 50.
+             * @example 50
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Grid points in initial Psi [-] (one result row each). Default: 50.
+             * @example 50
+             */
+            n_psi?: number;
+            /**
+             * Phi Range
+             * @description Range of initial Phi as fractions of the half backlash beta [-], both ends in [-1, 1] (in either order); default [-1, 1], the whole freeplay band.
+             * @example [
+             *       -1,
+             *       1
+             *     ]
+             */
+            phi_range?: number[];
+            /**
+             * Psi Range
+             * @description Range of initial Psi [rad/rev] (in either order); default +-4 x the P(1,1,0) impact velocity.
+             * @example [
+             *       -0.01,
+             *       0.01
+             *     ]
+             */
+            psi_range?: number[];
+            /**
+             * Periods
+             * @description Statistics window [rev]. Default: 100.
+             * @example 100
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Discarded transient [rev]. Default: 1900.
+             * @example 1900
+             */
+            transient_periods?: number;
+            /**
+             * Restitution
+             * @description Impact restitution r in (0, 1] [-] (impacting model only). Default: 1.0.
+             * @example 1
+             */
+            restitution?: number;
+            /**
+             * Z
+             * @description Initial Z = theta_X' + theta_Y' of every start [rad/rev]. Default: 12.566370614359172.
+             * @example 12.566
+             */
+            z?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity, restitution r); `finite`: the finite-stiffness model at the pump's kappa (exact event-driven integration; about 100x the work per start at kappa = 1e3; starts x revolutions x mesh cycles per revolution must be <= 5e8). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Chunk Size
+             * @description Rows of initial Psi per chunk [-]; default 1.
+             * @example 1
+             */
+            chunk_size?: number;
+        };
+        /**
+         * BasinsJobSpecWithModel
+         * @description BasinsJobSpec given by `model`. Basins of attraction of one pump (impacting model, or the finite-stiffness model) over a
+         *     grid of initial (Phi, Psi); one result per row of initial Psi.
+         * @example {
+         *       "kind": "basins",
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "n_phi": 20,
+         *       "n_psi": 20,
+         *       "periods": 50,
+         *       "transient_periods": 200
+         *     }
+         */
+        BasinsJobSpecWithModel: {
+            /**
+             * Kind
+             * @description Job kind.
+             * @example basins
+             * @constant
+             */
+            kind: "basins";
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * N Phi
+             * @description Grid points in initial Phi [-]. Default: 50.
+             * @example 50
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Grid points in initial Psi [-] (one result row each). Default: 50.
+             * @example 50
+             */
+            n_psi?: number;
+            /**
+             * Phi Range
+             * @description Range of initial Phi as fractions of the half backlash beta [-], both ends in [-1, 1] (in either order); default [-1, 1], the whole freeplay band.
+             * @example [
+             *       -1,
+             *       1
+             *     ]
+             */
+            phi_range?: number[];
+            /**
+             * Psi Range
+             * @description Range of initial Psi [rad/rev] (in either order); default +-4 x the P(1,1,0) impact velocity.
+             * @example [
+             *       -0.01,
+             *       0.01
+             *     ]
+             */
+            psi_range?: number[];
+            /**
+             * Periods
+             * @description Statistics window [rev]. Default: 100.
+             * @example 100
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Discarded transient [rev]. Default: 1900.
+             * @example 1900
+             */
+            transient_periods?: number;
+            /**
+             * Restitution
+             * @description Impact restitution r in (0, 1] [-] (impacting model only). Default: 1.0.
+             * @example 1
+             */
+            restitution?: number;
+            /**
+             * Z
+             * @description Initial Z = theta_X' + theta_Y' of every start [rad/rev]. Default: 12.566370614359172.
+             * @example 12.566
+             */
+            z?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity, restitution r); `finite`: the finite-stiffness model at the pump's kappa (exact event-driven integration; about 100x the work per start at kappa = 1e3; starts x revolutions x mesh cycles per revolution must be <= 5e8). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Chunk Size
+             * @description Rows of initial Psi per chunk [-]; default 1.
+             * @example 1
+             */
+            chunk_size?: number;
+        };
+        /**
+         * BatchRequestWithItems
+         * @description BatchRequest given by `items`. Many analyses in one request: exactly one of `items` (each shaped like one analysis request),
+         *     `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
+         * @example {
+         *       "analysis": "plc",
+         *       "items": [
+         *         {
+         *           "design": {
+         *             "backlash": 0.00002,
+         *             "damping_x": 0.00025,
+         *             "damping_y": 0.00025,
+         *             "eccentricity": 0.000001,
+         *             "inertia_x": 0.06,
+         *             "inertia_y": 0.04,
+         *             "mesh_stiffness": 50000000,
+         *             "pitch_radius": 0.05,
+         *             "speed_rpm": 3000
+         *           }
+         *         },
+         *         {
+         *           "model": {
+         *             "beta": 0.0001,
+         *             "delta": 0.0001,
+         *             "epsilon": 0.00002,
+         *             "eta": 0.2,
+         *             "kappa": 1000,
+         *             "zeta": 0
+         *           }
+         *         }
+         *       ]
+         *     }
+         */
+        BatchRequestWithItems: {
+            /**
+             * Analysis
+             * @description Which analysis to run on every item. Default: "plc".
+             * @example plc
+             * @enum {string}
+             */
+            analysis?: "plc" | "rattle" | "report";
+            /**
+             * Items
+             * @description Requests shaped like the single-analysis body (PlcRequest, RattleRequest or ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle and report.
+             * @example [
+             *       {
+             *         "model": {
+             *           "beta": 0.0001,
+             *           "delta": 0.0001,
+             *           "epsilon": 0.00002,
+             *           "eta": 0.2,
+             *           "kappa": 1000,
+             *           "zeta": 0
+             *         }
+             *       }
+             *     ]
+             */
+            items: unknown[];
+            /** @description Not allowed together with `items`: give exactly one of `columns`, `design_columns`, `items`. */
+            columns?: null & boolean;
+            /** @description Not allowed together with `items`: give exactly one of `columns`, `design_columns`, `items`. */
+            design_columns?: null & boolean;
+        };
+        /**
+         * BatchRequestWithColumns
+         * @description BatchRequest given by `columns`. Many analyses in one request: exactly one of `items` (each shaped like one analysis request),
+         *     `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
+         */
+        BatchRequestWithColumns: {
+            /**
+             * Analysis
+             * @description Which analysis to run on every item. Default: "plc".
+             * @example plc
+             * @constant
+             * @enum {string}
+             */
+            analysis?: "plc";
+            /** @description Not allowed together with `columns`: give exactly one of `columns`, `design_columns`, `items`. */
+            items?: null & boolean;
+            /** @description Columnar models (plc only). */
+            columns: components["schemas"]["ModelColumns"];
+            /** @description Not allowed together with `columns`: give exactly one of `columns`, `design_columns`, `items`. */
+            design_columns?: null & boolean;
+        };
+        /**
+         * BatchRequestWithDesignColumns
+         * @description BatchRequest given by `design_columns`. Many analyses in one request: exactly one of `items` (each shaped like one analysis request),
+         *     `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
+         */
+        BatchRequestWithDesignColumns: {
+            /**
+             * Analysis
+             * @description Which analysis to run on every item. Default: "plc".
+             * @example plc
+             * @constant
+             * @enum {string}
+             */
+            analysis?: "plc";
+            /** @description Not allowed together with `design_columns`: give exactly one of `columns`, `design_columns`, `items`. */
+            items?: null & boolean;
+            /** @description Not allowed together with `design_columns`: give exactly one of `columns`, `design_columns`, `items`. */
+            columns?: null & boolean;
+            /** @description Columnar designs (plc only). */
+            design_columns: components["schemas"]["DesignColumns"];
+        };
+        /**
+         * ExistencePlotRequestWithDesign
+         * @description ExistencePlotRequest given by `design`. The existence diagram (the paper's Figure 4) of one pump: epsilon against delta at the
+         *     pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+         */
+        ExistencePlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Periods
+             * @description Periods m [revolutions] of the P(m,1,0) orbits, one panel each (1 to 4 panels, m in 1..8). Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Delta Range
+             * @description [lo, hi] of the damping axis delta [-], each in 1e-12 to 1e6 (either order; lo = hi widens to a decade either side); default 1.5 decades either side of the pump.
+             * @example [
+             *       0.000003,
+             *       0.003
+             *     ]
+             */
+            delta_range?: number[];
+            /**
+             * Epsilon Range
+             * @description [lo, hi] of the eccentricity axis epsilon [rad], each in 1e-18 to 1 (either order); default from below the lowest existence bound to above beta.
+             * @example [
+             *       1e-12,
+             *       0.001
+             *     ]
+             */
+            epsilon_range?: number[];
+            /**
+             * Grid
+             * @description Grid points per axis [-] of the exact admissibility map. Default: 60.
+             * @example 60
+             */
+            grid?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * ExistencePlotRequestWithModel
+         * @description ExistencePlotRequest given by `model`. The existence diagram (the paper's Figure 4) of one pump: epsilon against delta at the
+         *     pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "periods": [
+         *         1,
+         *         2
+         *       ]
+         *     }
+         */
+        ExistencePlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Periods
+             * @description Periods m [revolutions] of the P(m,1,0) orbits, one panel each (1 to 4 panels, m in 1..8). Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Delta Range
+             * @description [lo, hi] of the damping axis delta [-], each in 1e-12 to 1e6 (either order; lo = hi widens to a decade either side); default 1.5 decades either side of the pump.
+             * @example [
+             *       0.000003,
+             *       0.003
+             *     ]
+             */
+            delta_range?: number[];
+            /**
+             * Epsilon Range
+             * @description [lo, hi] of the eccentricity axis epsilon [rad], each in 1e-18 to 1 (either order); default from below the lowest existence bound to above beta.
+             * @example [
+             *       1e-12,
+             *       0.001
+             *     ]
+             */
+            epsilon_range?: number[];
+            /**
+             * Grid
+             * @description Grid points per axis [-] of the exact admissibility map. Default: 60.
+             * @example 60
+             */
+            grid?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * PlcRequestWithDesign
+         * @description PlcRequest given by `design`. Silent-operation (PLC) analysis of one pump.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         */
+        PlcRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+        };
+        /**
+         * PlcRequestWithModel
+         * @description PlcRequest given by `model`. Silent-operation (PLC) analysis of one pump.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        PlcRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+        };
+        /**
+         * RattleRequestWithDesign
+         * @description RattleRequest given by `design`. Rattle-orbit analysis of one pump in the impacting limit.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         */
+        RattleRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+        };
+        /**
+         * RattleRequestWithModel
+         * @description RattleRequest given by `model`. Rattle-orbit analysis of one pump in the impacting limit.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        RattleRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+        };
+        /**
+         * ReportRequestWithDesign
+         * @description ReportRequest given by `design`. Silent-operation and rattle analysis of one pump, with a verdict.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         */
+        ReportRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+        };
+        /**
+         * ReportRequestWithModel
+         * @description ReportRequest given by `model`. Silent-operation and rattle analysis of one pump, with a verdict.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        ReportRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+        };
+        /**
+         * SeriesPlotRequestWithDesign
+         * @description SeriesPlotRequest given by `design`. A time series of Phi with the +-beta lines (the paper's Figure 5).
+         */
+        SeriesPlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Initial
+             * @description orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless `phase` is given; the stable one grey and thick, the other black, as in Figure 5; when none exists, the run from the silent state, labelled so); plc: the silent steady state; state: `state`. Default: "orbit".
+             * @example orbit
+             * @enum {string}
+             */
+            initial?: "orbit" | "plc" | "state";
+            /**
+             * M
+             * @description Period m [revolutions] of the orbit to start on. Default: 1.
+             * @example 1
+             */
+            m?: number;
+            /**
+             * Phase
+             * @description Only this P(m,1,0) phase; default both.
+             * @example out
+             * @enum {string}
+             */
+            phase?: "in" | "out";
+            /** @description Initial state for initial = state (default: Phi = 0, Psi = 0, Z = 4 pi at tau = 0); ignored otherwise. */
+            state?: components["schemas"]["StateIn"];
+            /**
+             * Stiffness
+             * @description impact: the impacting model (kappa -> infinity, section 3); finite: the finite mesh stiffness kappa. Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Periods
+             * @description Revolutions shown [rev]. Default: 4.
+             * @example 4
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions simulated before those shown [rev]. Default: 0.
+             * @example 0
+             */
+            transient_periods?: number;
+            /**
+             * Points
+             * @description Samples of Phi over the revolutions shown [-]. Default: 1500.
+             * @example 1500
+             */
+            points?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * SeriesPlotRequestWithModel
+         * @description SeriesPlotRequest given by `model`. A time series of Phi with the +-beta lines (the paper's Figure 5).
+         * @example {
+         *       "initial": "orbit",
+         *       "m": 1,
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "periods": 4
+         *     }
+         */
+        SeriesPlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Initial
+             * @description orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless `phase` is given; the stable one grey and thick, the other black, as in Figure 5; when none exists, the run from the silent state, labelled so); plc: the silent steady state; state: `state`. Default: "orbit".
+             * @example orbit
+             * @enum {string}
+             */
+            initial?: "orbit" | "plc" | "state";
+            /**
+             * M
+             * @description Period m [revolutions] of the orbit to start on. Default: 1.
+             * @example 1
+             */
+            m?: number;
+            /**
+             * Phase
+             * @description Only this P(m,1,0) phase; default both.
+             * @example out
+             * @enum {string}
+             */
+            phase?: "in" | "out";
+            /** @description Initial state for initial = state (default: Phi = 0, Psi = 0, Z = 4 pi at tau = 0); ignored otherwise. */
+            state?: components["schemas"]["StateIn"];
+            /**
+             * Stiffness
+             * @description impact: the impacting model (kappa -> infinity, section 3); finite: the finite mesh stiffness kappa. Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Periods
+             * @description Revolutions shown [rev]. Default: 4.
+             * @example 4
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions simulated before those shown [rev]. Default: 0.
+             * @example 0
+             */
+            transient_periods?: number;
+            /**
+             * Points
+             * @description Samples of Phi over the revolutions shown [-]. Default: 1500.
+             * @example 1500
+             */
+            points?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * SimulateRequestWithDesign
+         * @description SimulateRequest given by `design`. One pump, one initial state: simulate and classify where the motion ends up.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         */
+        SimulateRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Stiffness
+             * @description Mesh model: `finite` (stiffness kappa, eqs. (1), (6)) or `impact` (the impacting limit kappa -> infinity of section 3). Default: "finite".
+             * @example finite
+             * @enum {string}
+             */
+            stiffness?: "finite" | "impact";
+            /**
+             * Initial
+             * @description `plc` (the exact silent steady state; its rigid limit for `impact`), an explicit state {phi, psi, z}, or a rattle orbit {orbit, m, phase | index} (its state carried along the exact flight to an integer time). Default: "plc".
+             * @example plc
+             */
+            initial?: "plc" | components["schemas"]["InitialState"] | components["schemas"]["OrbitStart"];
+            /**
+             * Periods
+             * @description Revolutions in the statistics window [rev]; periods + transient_periods at most 100000, and for the finite model (periods + transient_periods) x mesh cycles per revolution at most 5e+07. One request computes for at most 5 s (a 422 naming periods beyond; longer runs: a simulate job, POST /v1/jobs). Default: 100.
+             * @example 100
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions discarded before the window [rev]; counts towards the caps of `periods`. Default: 0.
+             * @example 0
+             */
+            transient_periods?: number;
+            /**
+             * Points
+             * @description Samples of the returned series over the window [-]. Default: 500.
+             * @example 500
+             */
+            points?: number;
+            /**
+             * Restitution
+             * @description Impact restitution r in (0, 1] (impacting model) [-]. Default: 1.0.
+             * @example 1
+             */
+            restitution?: number;
+        };
+        /**
+         * SimulateRequestWithModel
+         * @description SimulateRequest given by `model`. One pump, one initial state: simulate and classify where the motion ends up.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        SimulateRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Stiffness
+             * @description Mesh model: `finite` (stiffness kappa, eqs. (1), (6)) or `impact` (the impacting limit kappa -> infinity of section 3). Default: "finite".
+             * @example finite
+             * @enum {string}
+             */
+            stiffness?: "finite" | "impact";
+            /**
+             * Initial
+             * @description `plc` (the exact silent steady state; its rigid limit for `impact`), an explicit state {phi, psi, z}, or a rattle orbit {orbit, m, phase | index} (its state carried along the exact flight to an integer time). Default: "plc".
+             * @example plc
+             */
+            initial?: "plc" | components["schemas"]["InitialState"] | components["schemas"]["OrbitStart"];
+            /**
+             * Periods
+             * @description Revolutions in the statistics window [rev]; periods + transient_periods at most 100000, and for the finite model (periods + transient_periods) x mesh cycles per revolution at most 5e+07. One request computes for at most 5 s (a 422 naming periods beyond; longer runs: a simulate job, POST /v1/jobs). Default: 100.
+             * @example 100
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions discarded before the window [rev]; counts towards the caps of `periods`. Default: 0.
+             * @example 0
+             */
+            transient_periods?: number;
+            /**
+             * Points
+             * @description Samples of the returned series over the window [-]. Default: 500.
+             * @example 500
+             */
+            points?: number;
+            /**
+             * Restitution
+             * @description Impact restitution r in (0, 1] (impacting model) [-]. Default: 1.0.
+             * @example 1
+             */
+            restitution?: number;
+        };
+        /**
+         * SweepBaseWithDesign
+         * @description SweepBase given by `design`. The design (or model) every sample starts from: exactly one of `design` or `model`.
+         */
+        SweepBaseWithDesign: {
+            /** @description Base pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+        };
+        /**
+         * SweepBaseWithModel
+         * @description SweepBase given by `model`. The design (or model) every sample starts from: exactly one of `design` or `model`.
+         */
+        SweepBaseWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description Base non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
         };
     };
     responses: never;
@@ -2702,6 +4049,7 @@ export interface operations {
                 content: {
                     "image/png": string;
                     "image/svg+xml": string;
+                    "application/octet-stream": string;
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -2753,6 +4101,7 @@ export interface operations {
                 content: {
                     "image/png": string;
                     "image/svg+xml": string;
+                    "application/octet-stream": string;
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -2804,6 +4153,7 @@ export interface operations {
                 content: {
                     "image/png": string;
                     "image/svg+xml": string;
+                    "application/octet-stream": string;
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -2855,6 +4205,7 @@ export interface operations {
                 content: {
                     "image/png": string;
                     "image/svg+xml": string;
+                    "application/octet-stream": string;
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -2990,7 +4341,7 @@ export interface operations {
         };
         requestBody: {
             content: {
-                "application/json": components["schemas"]["BatchJobSpec"] | components["schemas"]["SweepJobSpec"] | components["schemas"]["BasinsJobSpec"];
+                "application/json": components["schemas"]["BatchJobSpec"] | components["schemas"]["SweepJobSpec"] | components["schemas"]["BasinsJobSpecWithDesign"] | components["schemas"]["BasinsJobSpecWithModel"];
             };
         };
         responses: {

@@ -1,14 +1,30 @@
-""" Contains all the data models used in inputs/outputs """
+"""Contains all the data models used in inputs/outputs"""
 
 from .active_constraint_out import ActiveConstraintOut
 from .active_constraint_out_side import ActiveConstraintOutSide
 from .attractor_out import AttractorOut
 from .axis_bin import AxisBin
 from .axis_summary import AxisSummary
+from .axis_with_start_stop import AxisWithStartStop
+from .axis_with_start_stop_scale import AxisWithStartStopScale
+from .axis_with_values import AxisWithValues
+from .axis_with_values_scale import AxisWithValuesScale
+from .basin_plot_request_with_design import BasinPlotRequestWithDesign
+from .basin_plot_request_with_design_stiffness import BasinPlotRequestWithDesignStiffness
+from .basin_plot_request_with_model import BasinPlotRequestWithModel
+from .basin_plot_request_with_model_stiffness import BasinPlotRequestWithModelStiffness
+from .basins_job_spec_with_design import BasinsJobSpecWithDesign
+from .basins_job_spec_with_design_stiffness import BasinsJobSpecWithDesignStiffness
+from .basins_job_spec_with_model import BasinsJobSpecWithModel
+from .basins_job_spec_with_model_stiffness import BasinsJobSpecWithModelStiffness
 from .batch_job_spec import BatchJobSpec
 from .batch_job_spec_analysis import BatchJobSpecAnalysis
-from .batch_request_type_1 import BatchRequestType1
-from .batch_request_type_2 import BatchRequestType2
+from .batch_request_with_columns import BatchRequestWithColumns
+from .batch_request_with_columns_analysis import BatchRequestWithColumnsAnalysis
+from .batch_request_with_design_columns import BatchRequestWithDesignColumns
+from .batch_request_with_design_columns_analysis import BatchRequestWithDesignColumnsAnalysis
+from .batch_request_with_items import BatchRequestWithItems
+from .batch_request_with_items_analysis import BatchRequestWithItemsAnalysis
 from .batch_response import BatchResponse
 from .batch_response_analysis import BatchResponseAnalysis
 from .batch_response_columns_type_0 import BatchResponseColumnsType0
@@ -19,6 +35,8 @@ from .design_out import DesignOut
 from .epsilon_stats import EpsilonStats
 from .error_detail import ErrorDetail
 from .error_response import ErrorResponse
+from .existence_plot_request_with_design import ExistencePlotRequestWithDesign
+from .existence_plot_request_with_model import ExistencePlotRequestWithModel
 from .fractions import Fractions
 from .get_job_results_format_type_0 import GetJobResultsFormatType0
 from .health import Health
@@ -50,6 +68,8 @@ from .orbit_out_type import OrbitOutType
 from .orbit_start import OrbitStart
 from .orbit_start_orbit import OrbitStartOrbit
 from .orbit_start_phase import OrbitStartPhase
+from .plc_request_with_design import PlcRequestWithDesign
+from .plc_request_with_model import PlcRequestWithModel
 from .plc_response import PlcResponse
 from .plc_response_reduction import PlcResponseReduction
 from .plot_basins_format_type_0 import PlotBasinsFormatType0
@@ -57,8 +77,12 @@ from .plot_existence_format_type_0 import PlotExistenceFormatType0
 from .plot_sweep_format_type_0 import PlotSweepFormatType0
 from .plot_time_series_format_type_0 import PlotTimeSeriesFormatType0
 from .progress import Progress
+from .rattle_request_with_design import RattleRequestWithDesign
+from .rattle_request_with_model import RattleRequestWithModel
 from .rattle_response import RattleResponse
 from .rattle_response_reduction import RattleResponseReduction
+from .report_request_with_design import ReportRequestWithDesign
+from .report_request_with_model import ReportRequestWithModel
 from .report_response import ReportResponse
 from .report_response_reduction import ReportResponseReduction
 from .report_response_verdict import ReportResponseVerdict
@@ -66,6 +90,18 @@ from .results_page import ResultsPage
 from .results_page_results_item import ResultsPageResultsItem
 from .results_page_status import ResultsPageStatus
 from .series_out import SeriesOut
+from .series_plot_request_with_design import SeriesPlotRequestWithDesign
+from .series_plot_request_with_design_initial import SeriesPlotRequestWithDesignInitial
+from .series_plot_request_with_design_phase import SeriesPlotRequestWithDesignPhase
+from .series_plot_request_with_design_stiffness import SeriesPlotRequestWithDesignStiffness
+from .series_plot_request_with_model import SeriesPlotRequestWithModel
+from .series_plot_request_with_model_initial import SeriesPlotRequestWithModelInitial
+from .series_plot_request_with_model_phase import SeriesPlotRequestWithModelPhase
+from .series_plot_request_with_model_stiffness import SeriesPlotRequestWithModelStiffness
+from .simulate_request_with_design import SimulateRequestWithDesign
+from .simulate_request_with_design_stiffness import SimulateRequestWithDesignStiffness
+from .simulate_request_with_model import SimulateRequestWithModel
+from .simulate_request_with_model_stiffness import SimulateRequestWithModelStiffness
 from .simulate_response import SimulateResponse
 from .simulate_response_reduction import SimulateResponseReduction
 from .simulate_response_stiffness import SimulateResponseStiffness
@@ -73,6 +109,8 @@ from .solver_info_out import SolverInfoOut
 from .solver_info_out_status import SolverInfoOutStatus
 from .state_in import StateIn
 from .sweep_axis_in import SweepAxisIn
+from .sweep_base_with_design import SweepBaseWithDesign
+from .sweep_base_with_model import SweepBaseWithModel
 from .sweep_job_spec import SweepJobSpec
 from .sweep_job_spec_analysis import SweepJobSpecAnalysis
 from .sweep_job_spec_axes import SweepJobSpecAxes
@@ -89,10 +127,26 @@ __all__ = (
     "AttractorOut",
     "AxisBin",
     "AxisSummary",
+    "AxisWithStartStop",
+    "AxisWithStartStopScale",
+    "AxisWithValues",
+    "AxisWithValuesScale",
+    "BasinPlotRequestWithDesign",
+    "BasinPlotRequestWithDesignStiffness",
+    "BasinPlotRequestWithModel",
+    "BasinPlotRequestWithModelStiffness",
+    "BasinsJobSpecWithDesign",
+    "BasinsJobSpecWithDesignStiffness",
+    "BasinsJobSpecWithModel",
+    "BasinsJobSpecWithModelStiffness",
     "BatchJobSpec",
     "BatchJobSpecAnalysis",
-    "BatchRequestType1",
-    "BatchRequestType2",
+    "BatchRequestWithColumns",
+    "BatchRequestWithColumnsAnalysis",
+    "BatchRequestWithDesignColumns",
+    "BatchRequestWithDesignColumnsAnalysis",
+    "BatchRequestWithItems",
+    "BatchRequestWithItemsAnalysis",
     "BatchResponse",
     "BatchResponseAnalysis",
     "BatchResponseColumnsType0",
@@ -103,6 +157,8 @@ __all__ = (
     "EpsilonStats",
     "ErrorDetail",
     "ErrorResponse",
+    "ExistencePlotRequestWithDesign",
+    "ExistencePlotRequestWithModel",
     "Fractions",
     "GetJobResultsFormatType0",
     "Health",
@@ -134,6 +190,8 @@ __all__ = (
     "OrbitStart",
     "OrbitStartOrbit",
     "OrbitStartPhase",
+    "PlcRequestWithDesign",
+    "PlcRequestWithModel",
     "PlcResponse",
     "PlcResponseReduction",
     "PlotBasinsFormatType0",
@@ -141,8 +199,12 @@ __all__ = (
     "PlotSweepFormatType0",
     "PlotTimeSeriesFormatType0",
     "Progress",
+    "RattleRequestWithDesign",
+    "RattleRequestWithModel",
     "RattleResponse",
     "RattleResponseReduction",
+    "ReportRequestWithDesign",
+    "ReportRequestWithModel",
     "ReportResponse",
     "ReportResponseReduction",
     "ReportResponseVerdict",
@@ -150,6 +212,18 @@ __all__ = (
     "ResultsPageResultsItem",
     "ResultsPageStatus",
     "SeriesOut",
+    "SeriesPlotRequestWithDesign",
+    "SeriesPlotRequestWithDesignInitial",
+    "SeriesPlotRequestWithDesignPhase",
+    "SeriesPlotRequestWithDesignStiffness",
+    "SeriesPlotRequestWithModel",
+    "SeriesPlotRequestWithModelInitial",
+    "SeriesPlotRequestWithModelPhase",
+    "SeriesPlotRequestWithModelStiffness",
+    "SimulateRequestWithDesign",
+    "SimulateRequestWithDesignStiffness",
+    "SimulateRequestWithModel",
+    "SimulateRequestWithModelStiffness",
     "SimulateResponse",
     "SimulateResponseReduction",
     "SimulateResponseStiffness",
@@ -157,6 +231,8 @@ __all__ = (
     "SolverInfoOutStatus",
     "StateIn",
     "SweepAxisIn",
+    "SweepBaseWithDesign",
+    "SweepBaseWithModel",
     "SweepJobSpec",
     "SweepJobSpecAnalysis",
     "SweepJobSpecAxes",

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class ActiveConstraintOutSide(str, Enum):
     LOWER = "lower"
     UPPER = "upper"

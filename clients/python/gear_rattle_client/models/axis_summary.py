@@ -1,43 +1,32 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-from typing import cast
-
 if TYPE_CHECKING:
-  from ..models.axis_bin import AxisBin
-
-
-
+    from ..models.axis_bin import AxisBin
 
 
 T = TypeVar("T", bound="AxisSummary")
 
 
-
 @_attrs_define
 class AxisSummary:
-    """ One axis of a sweep.
+    """One axis of a sweep.
 
-        Attributes:
-            field (str): Swept field.
-            bins (list['AxisBin']): Per axis value (grid) or per bin (random samples).
-     """
+    Attributes:
+        field (str): Swept field.
+        bins (list[AxisBin]): Per axis value (grid) or per bin (random samples).
+    """
 
     field: str
-    bins: list['AxisBin']
+    bins: list[AxisBin]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        from ..models.axis_bin import AxisBin
         field = self.field
 
         bins = []
@@ -45,41 +34,35 @@ class AxisSummary:
             bins_item = bins_item_data.to_dict()
             bins.append(bins_item)
 
-
-
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "field": field,
-            "bins": bins,
-        })
+        field_dict.update(
+            {
+                "field": field,
+                "bins": bins,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.axis_bin import AxisBin
+
         d = dict(src_dict)
         field = d.pop("field")
 
         bins = []
         _bins = d.pop("bins")
-        for bins_item_data in (_bins):
+        for bins_item_data in _bins:
             bins_item = AxisBin.from_dict(bins_item_data)
 
-
-
             bins.append(bins_item)
-
 
         axis_summary = cls(
             field=field,
             bins=bins,
         )
-
 
         axis_summary.additional_properties = d
         return axis_summary

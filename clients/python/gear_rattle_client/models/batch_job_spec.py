@@ -1,70 +1,54 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, Literal, TypeVar, cast
 
 from attrs import define as _attrs_define
-from attrs import field as _attrs_field
-
-from ..types import UNSET, Unset
 
 from ..models.batch_job_spec_analysis import BatchJobSpecAnalysis
 from ..types import UNSET, Unset
-from typing import cast
-from typing import Literal, cast
-from typing import Union
-
-
-
-
-
 
 T = TypeVar("T", bound="BatchJobSpec")
 
 
-
 @_attrs_define
 class BatchJobSpec:
-    """ Many items of one analysis, each shaped like that analysis' request body.
+    """Many items of one analysis, each shaped like that analysis' request body.
 
-        Attributes:
-            kind (Literal['batch']): Job kind.
-            items (list[Any]): Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest,
-                OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most
-                GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
-            analysis (Union[Unset, BatchJobSpecAnalysis]): Analysis run on every item. Default: BatchJobSpecAnalysis.PLC.
-            chunk_size (Union[Unset, int]): Items per chunk [-] (the unit of progress, persistence and cancellation);
-                default 100000 for plc, 4 for the slower analyses.
-     """
+    Attributes:
+        kind (Literal['batch']): Job kind.
+        items (list[Any]): Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest,
+            OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most
+            GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
+        analysis (BatchJobSpecAnalysis | Unset): Analysis run on every item. Default: "plc".
+        chunk_size (int | Unset): Items per chunk [-] (the unit of progress, persistence and cancellation); default
+            100000 for plc, 4 for the slower analyses.
+    """
 
-    kind: Literal['batch']
+    kind: Literal["batch"]
     items: list[Any]
-    analysis: Union[Unset, BatchJobSpecAnalysis] = BatchJobSpecAnalysis.PLC
-    chunk_size: Union[Unset, int] = UNSET
-
-
-
-
+    analysis: BatchJobSpecAnalysis | Unset = UNSET
+    chunk_size: int | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         kind = self.kind
 
         items = self.items
 
-
-
-        analysis: Union[Unset, str] = UNSET
+        analysis: str | Unset = UNSET
         if not isinstance(self.analysis, Unset):
             analysis = self.analysis.value
 
-
         chunk_size = self.chunk_size
-
 
         field_dict: dict[str, Any] = {}
 
-        field_dict.update({
-            "kind": kind,
-            "items": items,
-        })
+        field_dict.update(
+            {
+                "kind": kind,
+                "items": items,
+            }
+        )
         if analysis is not UNSET:
             field_dict["analysis"] = analysis
         if chunk_size is not UNSET:
@@ -72,27 +56,21 @@ class BatchJobSpec:
 
         return field_dict
 
-
-
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        kind = cast(Literal['batch'] , d.pop("kind"))
-        if kind != 'batch':
+        kind = cast(Literal["batch"], d.pop("kind"))
+        if kind != "batch":
             raise ValueError(f"kind must match const 'batch', got '{kind}'")
 
         items = cast(list[Any], d.pop("items"))
 
-
         _analysis = d.pop("analysis", UNSET)
-        analysis: Union[Unset, BatchJobSpecAnalysis]
-        if isinstance(_analysis,  Unset):
+        analysis: BatchJobSpecAnalysis | Unset
+        if isinstance(_analysis, Unset):
             analysis = UNSET
         else:
             analysis = BatchJobSpecAnalysis(_analysis)
-
-
-
 
         chunk_size = d.pop("chunk_size", UNSET)
 
@@ -104,4 +82,3 @@ class BatchJobSpec:
         )
 
         return batch_job_spec
-

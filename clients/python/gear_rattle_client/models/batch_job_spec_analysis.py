@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class BatchJobSpecAnalysis(str, Enum):
     OPTIMISE = "optimise"
     PLC = "plc"

@@ -1,74 +1,60 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
 from ..models.batch_response_analysis import BatchResponseAnalysis
-from ..types import UNSET, Unset
-from typing import cast
-from typing import cast, Union
-from typing import Union
 
 if TYPE_CHECKING:
-  from ..models.item_error import ItemError
-  from ..models.report_response import ReportResponse
-  from ..models.batch_response_columns_type_0 import BatchResponseColumnsType0
-  from ..models.plc_response import PlcResponse
-  from ..models.rattle_response import RattleResponse
-
-
-
+    from ..models.batch_response_columns_type_0 import BatchResponseColumnsType0
+    from ..models.item_error import ItemError
+    from ..models.plc_response import PlcResponse
+    from ..models.rattle_response import RattleResponse
+    from ..models.report_response import ReportResponse
 
 
 T = TypeVar("T", bound="BatchResponse")
 
 
-
 @_attrs_define
 class BatchResponse:
-    """ Item results in request order (each shaped like the single-analysis response, or an
+    """Item results in request order (each shaped like the single-analysis response, or an
     ItemError), or, for a columnar request, one array per output field.
 
         Attributes:
             analysis (BatchResponseAnalysis): The analysis run.
             count (int): Number of items or rows [-].
             failed (int): Number of items that carry an `error` [-].
-            results (Union[None, Unset, list[Union['ItemError', 'PlcResponse', 'RattleResponse', 'ReportResponse']]]): Per-
-                item results in request order (the `items` form).
-            columns (Union['BatchResponseColumnsType0', None, Unset]): Columnar results (the columnar forms): one array per
-                PlcResponse field (`closed_forms` and `model` as objects of arrays), non-finite as null.
-     """
+            results (list[ItemError | PlcResponse | RattleResponse | ReportResponse] | None): Per-item results in request
+                order (the `items` form).
+            columns (BatchResponseColumnsType0 | None): Columnar results (the columnar forms): one array per PlcResponse
+                field (`closed_forms` and `model` as objects of arrays), non-finite as null.
+    """
 
     analysis: BatchResponseAnalysis
     count: int
     failed: int
-    results: Union[None, Unset, list[Union['ItemError', 'PlcResponse', 'RattleResponse', 'ReportResponse']]] = UNSET
-    columns: Union['BatchResponseColumnsType0', None, Unset] = UNSET
+    results: list[ItemError | PlcResponse | RattleResponse | ReportResponse] | None
+    columns: BatchResponseColumnsType0 | None
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        from ..models.item_error import ItemError
-        from ..models.report_response import ReportResponse
         from ..models.batch_response_columns_type_0 import BatchResponseColumnsType0
         from ..models.plc_response import PlcResponse
         from ..models.rattle_response import RattleResponse
+        from ..models.report_response import ReportResponse
+
         analysis = self.analysis.value
 
         count = self.count
 
         failed = self.failed
 
-        results: Union[None, Unset, list[dict[str, Any]]]
-        if isinstance(self.results, Unset):
-            results = UNSET
-        elif isinstance(self.results, list):
+        results: list[dict[str, Any]] | None
+        if isinstance(self.results, list):
             results = []
             for results_type_0_item_data in self.results:
                 results_type_0_item: dict[str, Any]
@@ -83,99 +69,84 @@ class BatchResponse:
 
                 results.append(results_type_0_item)
 
-
         else:
             results = self.results
 
-        columns: Union[None, Unset, dict[str, Any]]
-        if isinstance(self.columns, Unset):
-            columns = UNSET
-        elif isinstance(self.columns, BatchResponseColumnsType0):
+        columns: dict[str, Any] | None
+        if isinstance(self.columns, BatchResponseColumnsType0):
             columns = self.columns.to_dict()
         else:
             columns = self.columns
 
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "analysis": analysis,
-            "count": count,
-            "failed": failed,
-        })
-        if results is not UNSET:
-            field_dict["results"] = results
-        if columns is not UNSET:
-            field_dict["columns"] = columns
+        field_dict.update(
+            {
+                "analysis": analysis,
+                "count": count,
+                "failed": failed,
+                "results": results,
+                "columns": columns,
+            }
+        )
 
         return field_dict
 
-
-
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.item_error import ItemError
-        from ..models.report_response import ReportResponse
         from ..models.batch_response_columns_type_0 import BatchResponseColumnsType0
+        from ..models.item_error import ItemError
         from ..models.plc_response import PlcResponse
         from ..models.rattle_response import RattleResponse
+        from ..models.report_response import ReportResponse
+
         d = dict(src_dict)
         analysis = BatchResponseAnalysis(d.pop("analysis"))
-
-
-
 
         count = d.pop("count")
 
         failed = d.pop("failed")
 
-        def _parse_results(data: object) -> Union[None, Unset, list[Union['ItemError', 'PlcResponse', 'RattleResponse', 'ReportResponse']]]:
+        def _parse_results(data: object) -> list[ItemError | PlcResponse | RattleResponse | ReportResponse] | None:
             if data is None:
-                return data
-            if isinstance(data, Unset):
                 return data
             try:
                 if not isinstance(data, list):
                     raise TypeError()
                 results_type_0 = []
                 _results_type_0 = data
-                for results_type_0_item_data in (_results_type_0):
-                    def _parse_results_type_0_item(data: object) -> Union['ItemError', 'PlcResponse', 'RattleResponse', 'ReportResponse']:
+                for results_type_0_item_data in _results_type_0:
+
+                    def _parse_results_type_0_item(
+                        data: object,
+                    ) -> ItemError | PlcResponse | RattleResponse | ReportResponse:
                         try:
                             if not isinstance(data, dict):
                                 raise TypeError()
                             results_type_0_item_type_0 = PlcResponse.from_dict(data)
 
-
-
                             return results_type_0_item_type_0
-                        except: # noqa: E722
+                        except (TypeError, ValueError, AttributeError, KeyError):
                             pass
                         try:
                             if not isinstance(data, dict):
                                 raise TypeError()
                             results_type_0_item_type_1 = ReportResponse.from_dict(data)
 
-
-
                             return results_type_0_item_type_1
-                        except: # noqa: E722
+                        except (TypeError, ValueError, AttributeError, KeyError):
                             pass
                         try:
                             if not isinstance(data, dict):
                                 raise TypeError()
                             results_type_0_item_type_2 = RattleResponse.from_dict(data)
 
-
-
                             return results_type_0_item_type_2
-                        except: # noqa: E722
+                        except (TypeError, ValueError, AttributeError, KeyError):
                             pass
                         if not isinstance(data, dict):
                             raise TypeError()
                         results_type_0_item_type_3 = ItemError.from_dict(data)
-
-
 
                         return results_type_0_item_type_3
 
@@ -184,32 +155,26 @@ class BatchResponse:
                     results_type_0.append(results_type_0_item)
 
                 return results_type_0
-            except: # noqa: E722
+            except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(Union[None, Unset, list[Union['ItemError', 'PlcResponse', 'RattleResponse', 'ReportResponse']]], data)
+            return cast(list[ItemError | PlcResponse | RattleResponse | ReportResponse] | None, data)
 
-        results = _parse_results(d.pop("results", UNSET))
+        results = _parse_results(d.pop("results"))
 
-
-        def _parse_columns(data: object) -> Union['BatchResponseColumnsType0', None, Unset]:
+        def _parse_columns(data: object) -> BatchResponseColumnsType0 | None:
             if data is None:
-                return data
-            if isinstance(data, Unset):
                 return data
             try:
                 if not isinstance(data, dict):
                     raise TypeError()
                 columns_type_0 = BatchResponseColumnsType0.from_dict(data)
 
-
-
                 return columns_type_0
-            except: # noqa: E722
+            except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(Union['BatchResponseColumnsType0', None, Unset], data)
+            return cast(BatchResponseColumnsType0 | None, data)
 
-        columns = _parse_columns(d.pop("columns", UNSET))
-
+        columns = _parse_columns(d.pop("columns"))
 
         batch_response = cls(
             analysis=analysis,
@@ -218,7 +183,6 @@ class BatchResponse:
             results=results,
             columns=columns,
         )
-
 
         batch_response.additional_properties = d
         return batch_response

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class BatchResponseAnalysis(str, Enum):
     PLC = "plc"
     RATTLE = "rattle"

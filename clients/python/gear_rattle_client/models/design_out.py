@@ -1,36 +1,29 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-
-
-
-
-
-
 T = TypeVar("T", bound="DesignOut")
-
 
 
 @_attrs_define
 class DesignOut:
-    """ A pump design in SI units (the keys of `design`).
+    """A pump design in SI units (the keys of `design`).
 
-        Attributes:
-            inertia_x (float): Inertia of shaft X [kg m^2].
-            inertia_y (float): Inertia of shaft Y [kg m^2].
-            damping_x (float): Viscous drag on shaft X [N m s/rad].
-            damping_y (float): Viscous drag on shaft Y [N m s/rad].
-            mesh_stiffness (float): Gear mesh stiffness at the pitch line [N/m].
-            pitch_radius (float): Pitch radius [m].
-            backlash (float): Full backlash width at the pitch line [m].
-            eccentricity (float): Transmission-error amplitude [m].
-            speed_rpm (float): Shaft speed [1/min].
-     """
+    Attributes:
+        inertia_x (float): Inertia of shaft X [kg m^2].
+        inertia_y (float): Inertia of shaft Y [kg m^2].
+        damping_x (float): Viscous drag on shaft X [N m s/rad].
+        damping_y (float): Viscous drag on shaft Y [N m s/rad].
+        mesh_stiffness (float): Gear mesh stiffness at the pitch line [N/m].
+        pitch_radius (float): Pitch radius [m].
+        backlash (float): Full backlash width at the pitch line [m].
+        eccentricity (float): Transmission-error amplitude [m].
+        speed_rpm (float): Shaft speed [1/min].
+    """
 
     inertia_x: float
     inertia_y: float
@@ -42,10 +35,6 @@ class DesignOut:
     eccentricity: float
     speed_rpm: float
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
-
-
-
-
 
     def to_dict(self) -> dict[str, Any]:
         inertia_x = self.inertia_x
@@ -66,24 +55,23 @@ class DesignOut:
 
         speed_rpm = self.speed_rpm
 
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "inertia_x": inertia_x,
-            "inertia_y": inertia_y,
-            "damping_x": damping_x,
-            "damping_y": damping_y,
-            "mesh_stiffness": mesh_stiffness,
-            "pitch_radius": pitch_radius,
-            "backlash": backlash,
-            "eccentricity": eccentricity,
-            "speed_rpm": speed_rpm,
-        })
+        field_dict.update(
+            {
+                "inertia_x": inertia_x,
+                "inertia_y": inertia_y,
+                "damping_x": damping_x,
+                "damping_y": damping_y,
+                "mesh_stiffness": mesh_stiffness,
+                "pitch_radius": pitch_radius,
+                "backlash": backlash,
+                "eccentricity": eccentricity,
+                "speed_rpm": speed_rpm,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -117,7 +105,6 @@ class DesignOut:
             eccentricity=eccentricity,
             speed_rpm=speed_rpm,
         )
-
 
         design_out.additional_properties = d
         return design_out

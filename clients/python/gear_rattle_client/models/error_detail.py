@@ -1,58 +1,43 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-from typing import cast
-from typing import cast, Union
-
-
-
-
-
-
 T = TypeVar("T", bound="ErrorDetail")
-
 
 
 @_attrs_define
 class ErrorDetail:
-    """ One problem with a request.
+    """One problem with a request.
 
-        Attributes:
-            type_ (str): Machine-readable error type (pydantic's, or domain_error, body_too_large, ...).
-            loc (list[Union[int, str]]): Location of the field, from `body`.
-            field (str): Dotted path of the offending field.
-            value (Any): The value received (non-finite numbers as strings, large inputs elided).
-            rule (str): The rule it broke.
-            msg (str): Human-readable message: field = value: rule.
-     """
+    Attributes:
+        type_ (str): Machine-readable error type (pydantic's, or domain_error, body_too_large, ...).
+        loc (list[int | str]): Location of the field, from `body`.
+        field (str): Dotted path of the offending field.
+        value (Any): The value received (non-finite numbers as strings, large inputs elided).
+        rule (str): The rule it broke.
+        msg (str): Human-readable message: field = value: rule.
+    """
 
     type_: str
-    loc: list[Union[int, str]]
+    loc: list[int | str]
     field: str
     value: Any
     rule: str
     msg: str
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
         type_ = self.type_
 
         loc = []
         for loc_item_data in self.loc:
-            loc_item: Union[int, str]
+            loc_item: int | str
             loc_item = loc_item_data
             loc.append(loc_item)
-
-
 
         field = self.field
 
@@ -62,21 +47,20 @@ class ErrorDetail:
 
         msg = self.msg
 
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "type": type_,
-            "loc": loc,
-            "field": field,
-            "value": value,
-            "rule": rule,
-            "msg": msg,
-        })
+        field_dict.update(
+            {
+                "type": type_,
+                "loc": loc,
+                "field": field,
+                "value": value,
+                "rule": rule,
+                "msg": msg,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -85,14 +69,14 @@ class ErrorDetail:
 
         loc = []
         _loc = d.pop("loc")
-        for loc_item_data in (_loc):
-            def _parse_loc_item(data: object) -> Union[int, str]:
-                return cast(Union[int, str], data)
+        for loc_item_data in _loc:
+
+            def _parse_loc_item(data: object) -> int | str:
+                return cast(int | str, data)
 
             loc_item = _parse_loc_item(loc_item_data)
 
             loc.append(loc_item)
-
 
         field = d.pop("field")
 
@@ -110,7 +94,6 @@ class ErrorDetail:
             rule=rule,
             msg=msg,
         )
-
 
         error_detail.additional_properties = d
         return error_detail

@@ -1,77 +1,60 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-from typing import cast
-
 if TYPE_CHECKING:
-  from ..models.error_detail import ErrorDetail
-
-
-
+    from ..models.error_detail import ErrorDetail
 
 
 T = TypeVar("T", bound="ErrorResponse")
 
 
-
 @_attrs_define
 class ErrorResponse:
-    """ Error body of every 4xx/5xx the service sends on purpose.
+    """Error body of every 4xx/5xx the service sends on purpose.
 
-        Attributes:
-            detail (list['ErrorDetail']): Every problem found.
-     """
+    Attributes:
+        detail (list[ErrorDetail]): Every problem found.
+    """
 
-    detail: list['ErrorDetail']
+    detail: list[ErrorDetail]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        from ..models.error_detail import ErrorDetail
         detail = []
         for detail_item_data in self.detail:
             detail_item = detail_item_data.to_dict()
             detail.append(detail_item)
 
-
-
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "detail": detail,
-        })
+        field_dict.update(
+            {
+                "detail": detail,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.error_detail import ErrorDetail
+
         d = dict(src_dict)
         detail = []
         _detail = d.pop("detail")
-        for detail_item_data in (_detail):
+        for detail_item_data in _detail:
             detail_item = ErrorDetail.from_dict(detail_item_data)
 
-
-
             detail.append(detail_item)
-
 
         error_response = cls(
             detail=detail,
         )
-
 
         error_response.additional_properties = d
         return error_response

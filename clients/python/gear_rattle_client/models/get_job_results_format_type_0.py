@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class GetJobResultsFormatType0(str, Enum):
     JSON = "json"
     NDJSON = "ndjson"

@@ -1,61 +1,48 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, Literal, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-from typing import Literal, cast
-
-
-
-
-
-
 T = TypeVar("T", bound="Health")
-
 
 
 @_attrs_define
 class Health:
-    """ Liveness.
+    """Liveness.
 
-        Attributes:
-            status (Literal['ok']): Always ok when the service answers.
-            version (str): Service version.
-     """
+    Attributes:
+        status (Literal['ok']): Always ok when the service answers.
+        version (str): Service version.
+    """
 
-    status: Literal['ok']
+    status: Literal["ok"]
     version: str
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
-
-
-
-
 
     def to_dict(self) -> dict[str, Any]:
         status = self.status
 
         version = self.version
 
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "status": status,
-            "version": version,
-        })
+        field_dict.update(
+            {
+                "status": status,
+                "version": version,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        status = cast(Literal['ok'] , d.pop("status"))
-        if status != 'ok':
+        status = cast(Literal["ok"], d.pop("status"))
+        if status != "ok":
             raise ValueError(f"status must match const 'ok', got '{status}'")
 
         version = d.pop("version")
@@ -64,7 +51,6 @@ class Health:
             status=status,
             version=version,
         )
-
 
         health.additional_properties = d
         return health

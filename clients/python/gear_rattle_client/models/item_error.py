@@ -1,43 +1,32 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-from typing import cast
-
 if TYPE_CHECKING:
-  from ..models.item_error_info import ItemErrorInfo
-
-
-
+    from ..models.item_error_info import ItemErrorInfo
 
 
 T = TypeVar("T", bound="ItemError")
 
 
-
 @_attrs_define
 class ItemError:
-    """ A batch item that failed; the other items are unaffected.
+    """A batch item that failed; the other items are unaffected.
 
-        Attributes:
-            error (ItemErrorInfo): What was wrong with one batch item.
-            errors (list['ItemErrorInfo']): Every problem found.
-     """
+    Attributes:
+        error (ItemErrorInfo): What was wrong with one batch item.
+        errors (list[ItemErrorInfo]): Every problem found.
+    """
 
-    error: 'ItemErrorInfo'
-    errors: list['ItemErrorInfo']
+    error: ItemErrorInfo
+    errors: list[ItemErrorInfo]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        from ..models.item_error_info import ItemErrorInfo
         error = self.error.to_dict()
 
         errors = []
@@ -45,44 +34,35 @@ class ItemError:
             errors_item = errors_item_data.to_dict()
             errors.append(errors_item)
 
-
-
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "error": error,
-            "errors": errors,
-        })
+        field_dict.update(
+            {
+                "error": error,
+                "errors": errors,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.item_error_info import ItemErrorInfo
+
         d = dict(src_dict)
         error = ItemErrorInfo.from_dict(d.pop("error"))
 
-
-
-
         errors = []
         _errors = d.pop("errors")
-        for errors_item_data in (_errors):
+        for errors_item_data in _errors:
             errors_item = ItemErrorInfo.from_dict(errors_item_data)
 
-
-
             errors.append(errors_item)
-
 
         item_error = cls(
             error=error,
             errors=errors,
         )
-
 
         item_error.additional_properties = d
         return item_error

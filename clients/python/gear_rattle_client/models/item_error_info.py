@@ -1,39 +1,28 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-
-
-
-
-
-
 T = TypeVar("T", bound="ItemErrorInfo")
-
 
 
 @_attrs_define
 class ItemErrorInfo:
-    """ What was wrong with one batch item.
+    """What was wrong with one batch item.
 
-        Attributes:
-            field (str): Dotted path of the offending field inside the item.
-            value (Any): The value received (non-finite numbers as strings).
-            rule (str): The rule it broke.
-     """
+    Attributes:
+        field (str): Dotted path of the offending field inside the item.
+        value (Any): The value received (non-finite numbers as strings).
+        rule (str): The rule it broke.
+    """
 
     field: str
     value: Any
     rule: str
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
-
-
-
-
 
     def to_dict(self) -> dict[str, Any]:
         field = self.field
@@ -42,18 +31,17 @@ class ItemErrorInfo:
 
         rule = self.rule
 
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "field": field,
-            "value": value,
-            "rule": rule,
-        })
+        field_dict.update(
+            {
+                "field": field,
+                "value": value,
+                "rule": rule,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -69,7 +57,6 @@ class ItemErrorInfo:
             value=value,
             rule=rule,
         )
-
 
         item_error_info.additional_properties = d
         return item_error_info

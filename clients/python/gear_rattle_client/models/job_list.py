@@ -1,77 +1,61 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-from typing import cast
-
 if TYPE_CHECKING:
-  from ..models.job_out import JobOut
-
-
-
+    from ..models.job_out import JobOut
 
 
 T = TypeVar("T", bound="JobList")
 
 
-
 @_attrs_define
 class JobList:
-    """ Jobs visible to the caller, newest first.
+    """Jobs visible to the caller, newest first.
 
-        Attributes:
-            jobs (list['JobOut']): The jobs.
-            count (int): Number of jobs listed [-].
-     """
+    Attributes:
+        jobs (list[JobOut]): The jobs.
+        count (int): Number of jobs listed [-].
+    """
 
-    jobs: list['JobOut']
+    jobs: list[JobOut]
     count: int
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        from ..models.job_out import JobOut
         jobs = []
         for jobs_item_data in self.jobs:
             jobs_item = jobs_item_data.to_dict()
             jobs.append(jobs_item)
 
-
-
         count = self.count
-
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "jobs": jobs,
-            "count": count,
-        })
+        field_dict.update(
+            {
+                "jobs": jobs,
+                "count": count,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.job_out import JobOut
+
         d = dict(src_dict)
         jobs = []
         _jobs = d.pop("jobs")
-        for jobs_item_data in (_jobs):
+        for jobs_item_data in _jobs:
             jobs_item = JobOut.from_dict(jobs_item_data)
 
-
-
             jobs.append(jobs_item)
-
 
         count = d.pop("count")
 
@@ -79,7 +63,6 @@ class JobList:
             jobs=jobs,
             count=count,
         )
-
 
         job_list.additional_properties = d
         return job_list

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class JobOutKind(str, Enum):
     BASINS = "basins"
     BATCH = "batch"

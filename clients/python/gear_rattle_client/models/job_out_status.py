@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class JobOutStatus(str, Enum):
     CANCELLED = "cancelled"
     DONE = "done"

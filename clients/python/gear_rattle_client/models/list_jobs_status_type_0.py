@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class ListJobsStatusType0(str, Enum):
     CANCELLED = "cancelled"
     DONE = "done"

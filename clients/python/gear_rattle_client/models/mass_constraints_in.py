@@ -1,70 +1,57 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
-from attrs import field as _attrs_field
-
-from ..types import UNSET, Unset
 
 from ..models.mass_constraints_in_rattle_form import MassConstraintsInRattleForm
 from ..types import UNSET, Unset
-from typing import cast
-from typing import Union
-
-
-
-
-
 
 T = TypeVar("T", bound="MassConstraintsIn")
 
 
-
 @_attrs_define
 class MassConstraintsIn:
-    """ Named, optional constraints; an absent key is no constraint, except for the domain
+    """Named, optional constraints; an absent key is no constraint, except for the domain
     guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
     addition limit at most 100 times it, and an optimum on a guard is reported `infeasible`
     (no optimum exists: the optimiser would strip the shaft or make it ever heavier).
 
         Attributes:
-            max_removal_fraction_x (Union[Unset, float]): Largest inertia that may be removed from shaft X, as a fraction of
-                its design inertia [-], in [0, 1) (structural integrity).
-            max_removal_fraction_y (Union[Unset, float]): Largest inertia that may be removed from shaft Y, as a fraction of
-                its design inertia [-], in [0, 1).
-            max_addition_x (Union[Unset, float]): Largest inertia that may be added to shaft X [kg m^2], >= 0.
-            max_addition_y (Union[Unset, float]): Largest inertia that may be added to shaft Y [kg m^2], >= 0.
-            total_change_min (Union[Unset, float]): Lower bound on dI_X + dI_Y [kg m^2]; with total_change_max = 0 too, a
-                pure redistribution.
-            total_change_max (Union[Unset, float]): Upper bound on dI_X + dI_Y [kg m^2].
-            kappa_min_factor (Union[Unset, float]): Keep kappa >= kappa_min_factor * 2 pi^2 [-] (away from the mesh
-                resonance kappa = 2 pi^2).
-            kappa_max_factor (Union[Unset, float]): Keep kappa <= kappa_max_factor * 2 pi^2 [-].
-            kappa_avoid_band (Union[Unset, list[float]]): Keep kappa outside (lo * 2 pi^2, hi * 2 pi^2) [-]: [lo, hi] with 0
-                < lo < hi.
-            rattle_m_max (Union[Unset, int]): Every P(m,1,0) rattle orbit with m <= rattle_m_max stays one-sided (never
-                reaches -beta: no torque reversal), to leading order in delta (see rattle_form) [-].
-            rattle_form (Union[Unset, MassConstraintsInRattleForm]): Bound used for rattle_m_max: leading_order (default)
-                bounds the whole leading-order flight, which equals (22) for odd m and corrects (22)-(23) for even m where the
-                flight is deepest away from mid-flight; eq22_23 uses the paper's (22)-(23) as printed. The optimum is checked
-                with the exact orbit solver in `rattle_check`. Default: MassConstraintsInRattleForm.LEADING_ORDER.
-     """
+            max_removal_fraction_x (float | Unset): Largest inertia that may be removed from shaft X, as a fraction of its
+                design inertia [-], in [0, 1) (structural integrity).
+            max_removal_fraction_y (float | Unset): Largest inertia that may be removed from shaft Y, as a fraction of its
+                design inertia [-], in [0, 1).
+            max_addition_x (float | Unset): Largest inertia that may be added to shaft X [kg m^2], >= 0.
+            max_addition_y (float | Unset): Largest inertia that may be added to shaft Y [kg m^2], >= 0.
+            total_change_min (float | Unset): Lower bound on dI_X + dI_Y [kg m^2]; with total_change_max = 0 too, a pure
+                redistribution.
+            total_change_max (float | Unset): Upper bound on dI_X + dI_Y [kg m^2].
+            kappa_min_factor (float | Unset): Keep kappa >= kappa_min_factor * 2 pi^2 [-] (away from the mesh resonance
+                kappa = 2 pi^2).
+            kappa_max_factor (float | Unset): Keep kappa <= kappa_max_factor * 2 pi^2 [-].
+            kappa_avoid_band (list[float] | Unset): Keep kappa outside (lo * 2 pi^2, hi * 2 pi^2) [-]: [lo, hi] with 0 < lo
+                < hi.
+            rattle_m_max (int | Unset): Every P(m,1,0) rattle orbit with m <= rattle_m_max stays one-sided (never reaches
+                -beta: no torque reversal), to leading order in delta (see rattle_form) [-].
+            rattle_form (MassConstraintsInRattleForm | Unset): Bound used for rattle_m_max: leading_order (default) bounds
+                the whole leading-order flight, which equals (22) for odd m and corrects (22)-(23) for even m where the flight
+                is deepest away from mid-flight; eq22_23 uses the paper's (22)-(23) as printed. The optimum is checked with the
+                exact orbit solver in `rattle_check`. Default: "leading_order".
+    """
 
-    max_removal_fraction_x: Union[Unset, float] = UNSET
-    max_removal_fraction_y: Union[Unset, float] = UNSET
-    max_addition_x: Union[Unset, float] = UNSET
-    max_addition_y: Union[Unset, float] = UNSET
-    total_change_min: Union[Unset, float] = UNSET
-    total_change_max: Union[Unset, float] = UNSET
-    kappa_min_factor: Union[Unset, float] = UNSET
-    kappa_max_factor: Union[Unset, float] = UNSET
-    kappa_avoid_band: Union[Unset, list[float]] = UNSET
-    rattle_m_max: Union[Unset, int] = UNSET
-    rattle_form: Union[Unset, MassConstraintsInRattleForm] = MassConstraintsInRattleForm.LEADING_ORDER
-
-
-
-
+    max_removal_fraction_x: float | Unset = UNSET
+    max_removal_fraction_y: float | Unset = UNSET
+    max_addition_x: float | Unset = UNSET
+    max_addition_y: float | Unset = UNSET
+    total_change_min: float | Unset = UNSET
+    total_change_max: float | Unset = UNSET
+    kappa_min_factor: float | Unset = UNSET
+    kappa_max_factor: float | Unset = UNSET
+    kappa_avoid_band: list[float] | Unset = UNSET
+    rattle_m_max: int | Unset = UNSET
+    rattle_form: MassConstraintsInRattleForm | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         max_removal_fraction_x = self.max_removal_fraction_x
@@ -83,24 +70,19 @@ class MassConstraintsIn:
 
         kappa_max_factor = self.kappa_max_factor
 
-        kappa_avoid_band: Union[Unset, list[float]] = UNSET
+        kappa_avoid_band: list[float] | Unset = UNSET
         if not isinstance(self.kappa_avoid_band, Unset):
             kappa_avoid_band = self.kappa_avoid_band
 
-
-
         rattle_m_max = self.rattle_m_max
 
-        rattle_form: Union[Unset, str] = UNSET
+        rattle_form: str | Unset = UNSET
         if not isinstance(self.rattle_form, Unset):
             rattle_form = self.rattle_form.value
 
-
-
         field_dict: dict[str, Any] = {}
 
-        field_dict.update({
-        })
+        field_dict.update({})
         if max_removal_fraction_x is not UNSET:
             field_dict["max_removal_fraction_x"] = max_removal_fraction_x
         if max_removal_fraction_y is not UNSET:
@@ -126,8 +108,6 @@ class MassConstraintsIn:
 
         return field_dict
 
-
-
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
@@ -149,18 +129,14 @@ class MassConstraintsIn:
 
         kappa_avoid_band = cast(list[float], d.pop("kappa_avoid_band", UNSET))
 
-
         rattle_m_max = d.pop("rattle_m_max", UNSET)
 
         _rattle_form = d.pop("rattle_form", UNSET)
-        rattle_form: Union[Unset, MassConstraintsInRattleForm]
-        if isinstance(_rattle_form,  Unset):
+        rattle_form: MassConstraintsInRattleForm | Unset
+        if isinstance(_rattle_form, Unset):
             rattle_form = UNSET
         else:
             rattle_form = MassConstraintsInRattleForm(_rattle_form)
-
-
-
 
         mass_constraints_in = cls(
             max_removal_fraction_x=max_removal_fraction_x,
@@ -177,4 +153,3 @@ class MassConstraintsIn:
         )
 
         return mass_constraints_in
-

@@ -1,33 +1,26 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-
-
-
-
-
-
 T = TypeVar("T", bound="ModelOut")
-
 
 
 @_attrs_define
 class ModelOut:
-    """ The non-dimensional model the analysis used (echoed in every response).
+    """The non-dimensional model the analysis used (echoed in every response).
 
-        Attributes:
-            delta (float): Rescaled mean damping [-].
-            kappa (float): Rescaled mesh stiffness [-].
-            beta (float): Half backlash as an angle [rad].
-            epsilon (float): Eccentricity as an angle [rad].
-            eta (float): Inertia asymmetry [-].
-            zeta (float): Damping asymmetry [-].
-     """
+    Attributes:
+        delta (float): Rescaled mean damping [-].
+        kappa (float): Rescaled mesh stiffness [-].
+        beta (float): Half backlash as an angle [rad].
+        epsilon (float): Eccentricity as an angle [rad].
+        eta (float): Inertia asymmetry [-].
+        zeta (float): Damping asymmetry [-].
+    """
 
     delta: float
     kappa: float
@@ -36,10 +29,6 @@ class ModelOut:
     eta: float
     zeta: float
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
-
-
-
-
 
     def to_dict(self) -> dict[str, Any]:
         delta = self.delta
@@ -54,21 +43,20 @@ class ModelOut:
 
         zeta = self.zeta
 
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "delta": delta,
-            "kappa": kappa,
-            "beta": beta,
-            "epsilon": epsilon,
-            "eta": eta,
-            "zeta": zeta,
-        })
+        field_dict.update(
+            {
+                "delta": delta,
+                "kappa": kappa,
+                "beta": beta,
+                "epsilon": epsilon,
+                "eta": eta,
+                "zeta": zeta,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
@@ -93,7 +81,6 @@ class ModelOut:
             eta=eta,
             zeta=zeta,
         )
-
 
         model_out.additional_properties = d
         return model_out

@@ -1,97 +1,81 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-from typing import cast, Union
-
-
-
-
-
-
 T = TypeVar("T", bound="Multiplier")
-
 
 
 @_attrs_define
 class Multiplier:
-    """ One Floquet multiplier (complex eigenvalue of the linearised impact-to-impact map) [-].
+    """One Floquet multiplier (complex eigenvalue of the linearised impact-to-impact map) [-].
 
-        Attributes:
-            real (Union[None, float]): Real part [-].
-            imag (Union[None, float]): Imaginary part [-].
-            abs_ (Union[None, float]): Modulus [-]: all inside 1 means stable.
-     """
+    Attributes:
+        real (float | None): Real part [-].
+        imag (float | None): Imaginary part [-].
+        abs_ (float | None): Modulus [-]: all inside 1 means stable.
+    """
 
-    real: Union[None, float]
-    imag: Union[None, float]
-    abs_: Union[None, float]
+    real: float | None
+    imag: float | None
+    abs_: float | None
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        real: Union[None, float]
+        real: float | None
         real = self.real
 
-        imag: Union[None, float]
+        imag: float | None
         imag = self.imag
 
-        abs_: Union[None, float]
+        abs_: float | None
         abs_ = self.abs_
-
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "real": real,
-            "imag": imag,
-            "abs": abs_,
-        })
+        field_dict.update(
+            {
+                "real": real,
+                "imag": imag,
+                "abs": abs_,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        def _parse_real(data: object) -> Union[None, float]:
+
+        def _parse_real(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         real = _parse_real(d.pop("real"))
 
-
-        def _parse_imag(data: object) -> Union[None, float]:
+        def _parse_imag(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         imag = _parse_imag(d.pop("imag"))
 
-
-        def _parse_abs_(data: object) -> Union[None, float]:
+        def _parse_abs_(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         abs_ = _parse_abs_(d.pop("abs"))
-
 
         multiplier = cls(
             real=real,
             imag=imag,
             abs_=abs_,
         )
-
 
         multiplier.additional_properties = d
         return multiplier

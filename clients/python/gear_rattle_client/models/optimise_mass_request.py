@@ -1,91 +1,75 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
-from attrs import field as _attrs_field
-
-from ..types import UNSET, Unset
 
 from ..models.optimise_mass_request_objective import OptimiseMassRequestObjective
 from ..types import UNSET, Unset
-from typing import cast
-from typing import Union
 
 if TYPE_CHECKING:
-  from ..models.design_in import DesignIn
-  from ..models.mass_constraints_in import MassConstraintsIn
-
-
-
+    from ..models.design_in import DesignIn
+    from ..models.mass_constraints_in import MassConstraintsIn
 
 
 T = TypeVar("T", bound="OptimiseMassRequest")
 
 
-
 @_attrs_define
 class OptimiseMassRequest:
-    """ Which inertia to take off or put on each shaft: design, objective and constraints.
+    """Which inertia to take off or put on each shaft: design, objective and constraints.
 
-        Attributes:
-            design (DesignIn): A pump design in SI units: two shafts coupled by a 1:1 spur-gear pair with backlash.
-            objective (Union[Unset, OptimiseMassRequestObjective]): max_epsilon_crit: maximise the exact critical
-                eccentricity; min_modification: the least |dI_X| + |dI_Y| reaching epsilon_crit / epsilon >= target_margin;
-                max_worst_case_margin: maximise min epsilon_crit / epsilon over epsilon_range. Default:
-                OptimiseMassRequestObjective.MAX_EPSILON_CRIT.
-            target_margin (Union[Unset, float]): Required margin epsilon_crit / epsilon [-], > 0 (min_modification).
-            epsilon_range (Union[Unset, list[float]]): Eccentricity tolerance band [epsilon_min, epsilon_max] as angles e /
-                r [rad] (max_worst_case_margin).
-            constraints (Union[Unset, MassConstraintsIn]): Named, optional constraints; an absent key is no constraint,
-                except for the domain
-                guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
-                addition limit at most 100 times it, and an optimum on a guard is reported `infeasible`
-                (no optimum exists: the optimiser would strip the shaft or make it ever heavier).
-            scale_damping (Union[Unset, bool]): Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); default:
-                drag as designed. Default: False.
-     """
+    Attributes:
+        design (DesignIn): A pump design in SI units: two shafts coupled by a 1:1 spur-gear pair with backlash.
+        objective (OptimiseMassRequestObjective | Unset): max_epsilon_crit: maximise the exact critical eccentricity;
+            min_modification: the least |dI_X| + |dI_Y| reaching epsilon_crit / epsilon >= target_margin;
+            max_worst_case_margin: maximise min epsilon_crit / epsilon over epsilon_range. Default: "max_epsilon_crit".
+        target_margin (float | Unset): Required margin epsilon_crit / epsilon [-], > 0 (min_modification).
+        epsilon_range (list[float] | Unset): Eccentricity tolerance band [epsilon_min, epsilon_max] as angles e / r
+            [rad] (max_worst_case_margin).
+        constraints (MassConstraintsIn | Unset): Named, optional constraints; an absent key is no constraint, except for
+            the domain
+            guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
+            addition limit at most 100 times it, and an optimum on a guard is reported `infeasible`
+            (no optimum exists: the optimiser would strip the shaft or make it ever heavier).
+        scale_damping (bool | Unset): Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); default: drag as
+            designed. Default: false.
+    """
 
-    design: 'DesignIn'
-    objective: Union[Unset, OptimiseMassRequestObjective] = OptimiseMassRequestObjective.MAX_EPSILON_CRIT
-    target_margin: Union[Unset, float] = UNSET
-    epsilon_range: Union[Unset, list[float]] = UNSET
-    constraints: Union[Unset, 'MassConstraintsIn'] = UNSET
-    scale_damping: Union[Unset, bool] = False
-
-
-
-
+    design: DesignIn
+    objective: OptimiseMassRequestObjective | Unset = UNSET
+    target_margin: float | Unset = UNSET
+    epsilon_range: list[float] | Unset = UNSET
+    constraints: MassConstraintsIn | Unset = UNSET
+    scale_damping: bool | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
-        from ..models.design_in import DesignIn
-        from ..models.mass_constraints_in import MassConstraintsIn
         design = self.design.to_dict()
 
-        objective: Union[Unset, str] = UNSET
+        objective: str | Unset = UNSET
         if not isinstance(self.objective, Unset):
             objective = self.objective.value
 
-
         target_margin = self.target_margin
 
-        epsilon_range: Union[Unset, list[float]] = UNSET
+        epsilon_range: list[float] | Unset = UNSET
         if not isinstance(self.epsilon_range, Unset):
             epsilon_range = self.epsilon_range
 
-
-
-        constraints: Union[Unset, dict[str, Any]] = UNSET
+        constraints: dict[str, Any] | Unset = UNSET
         if not isinstance(self.constraints, Unset):
             constraints = self.constraints.to_dict()
 
         scale_damping = self.scale_damping
 
-
         field_dict: dict[str, Any] = {}
 
-        field_dict.update({
-            "design": design,
-        })
+        field_dict.update(
+            {
+                "design": design,
+            }
+        )
         if objective is not UNSET:
             field_dict["objective"] = objective
         if target_margin is not UNSET:
@@ -99,42 +83,31 @@ class OptimiseMassRequest:
 
         return field_dict
 
-
-
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.design_in import DesignIn
         from ..models.mass_constraints_in import MassConstraintsIn
+
         d = dict(src_dict)
         design = DesignIn.from_dict(d.pop("design"))
 
-
-
-
         _objective = d.pop("objective", UNSET)
-        objective: Union[Unset, OptimiseMassRequestObjective]
-        if isinstance(_objective,  Unset):
+        objective: OptimiseMassRequestObjective | Unset
+        if isinstance(_objective, Unset):
             objective = UNSET
         else:
             objective = OptimiseMassRequestObjective(_objective)
-
-
-
 
         target_margin = d.pop("target_margin", UNSET)
 
         epsilon_range = cast(list[float], d.pop("epsilon_range", UNSET))
 
-
         _constraints = d.pop("constraints", UNSET)
-        constraints: Union[Unset, MassConstraintsIn]
-        if isinstance(_constraints,  Unset):
+        constraints: MassConstraintsIn | Unset
+        if isinstance(_constraints, Unset):
             constraints = UNSET
         else:
             constraints = MassConstraintsIn.from_dict(_constraints)
-
-
-
 
         scale_damping = d.pop("scale_damping", UNSET)
 
@@ -148,4 +121,3 @@ class OptimiseMassRequest:
         )
 
         return optimise_mass_request
-

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class OptimiseMassRequestObjective(str, Enum):
     MAX_EPSILON_CRIT = "max_epsilon_crit"
     MAX_WORST_CASE_MARGIN = "max_worst_case_margin"

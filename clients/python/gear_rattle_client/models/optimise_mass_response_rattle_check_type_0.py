@@ -1,47 +1,31 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-
-
-
-
-
-
 T = TypeVar("T", bound="OptimiseMassResponseRattleCheckType0")
-
 
 
 @_attrs_define
 class OptimiseMassResponseRattleCheckType0:
-    """ 
-     """
+    """ """
 
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
 
         return field_dict
 
-
-
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        optimise_mass_response_rattle_check_type_0 = cls(
-        )
-
+        optimise_mass_response_rattle_check_type_0 = cls()
 
         optimise_mass_response_rattle_check_type_0.additional_properties = d
         return optimise_mass_response_rattle_check_type_0

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class OptimiseMassResponseReduction(str, Enum):
     GENERAL = "general"
     VALUE_0 = "1dof"

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class OptimiseMassResponseStatus(str, Enum):
     FAILED = "failed"
     INFEASIBLE = "infeasible"

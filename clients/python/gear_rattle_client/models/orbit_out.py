@@ -1,85 +1,70 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
 from ..models.orbit_out_phase_type_0 import OrbitOutPhaseType0
 from ..models.orbit_out_type import OrbitOutType
-from ..types import UNSET, Unset
-from typing import cast
-from typing import cast, Union
-from typing import Union
 
 if TYPE_CHECKING:
-  from ..models.orbit_out_asymptotic import OrbitOutAsymptotic
-  from ..models.multiplier import Multiplier
-
-
-
+    from ..models.multiplier import Multiplier
+    from ..models.orbit_out_asymptotic import OrbitOutAsymptotic
 
 
 T = TypeVar("T", bound="OrbitOut")
 
 
-
 @_attrs_define
 class OrbitOut:
-    """ One periodic impacting orbit: P(m,1,0) (one impact at +beta per m revolutions) or
+    """One periodic impacting orbit: P(m,1,0) (one impact at +beta per m revolutions) or
     P(1,1,1) (one impact at each side per revolution: torque reversal).
 
         Attributes:
             type_ (OrbitOutType): Orbit family.
             m (int): Period [revolutions].
-            phase (Union[None, OrbitOutPhaseType0]): P(m,1,0) solution: in phase (sigma near 0) or out of phase (near 1/2);
-                null for P(1,1,1).
+            phase (None | OrbitOutPhaseType0): P(m,1,0) solution: in phase (sigma near 0) or out of phase (near 1/2); null
+                for P(1,1,1).
             exists (bool): The orbit's defining equations have a solution ((18): |arcsin arg| <= 1).
             admissible (bool): The solution stays inside the freeplay band between impacts: a real motion of the pump.
-            sigma (Union[None, float]): Impact phase in [0, 1) [revolutions]; P(m,1,0) only.
-            sigma_a (Union[None, float]): Impact phase at +beta [revolutions]; P(1,1,1) only.
-            sigma_b (Union[None, float]): Impact phase at -beta [revolutions]; P(1,1,1) only.
-            impact_velocity (Union[None, float]): Relative velocity |Psi| at the +beta impact [rad/revolution].
-            impact_velocity_b (Union[None, float]): Relative velocity |Psi| at the -beta impact [rad/revolution]; P(1,1,1)
-                only.
-            min_phi (Union[None, float]): Minimum of Phi over the flight(s) [rad].
-            max_phi (Union[None, float]): Maximum of Phi over the flight(s) [rad].
-            stable (Union[None, bool]): All multipliers inside the unit circle; null when not admissible.
-            multipliers (list['Multiplier']): Floquet multipliers of the impact-to-impact map [-]; empty if not applicable.
-            asymptotic (Union[Unset, OrbitOutAsymptotic]): The paper's asymptotic values ((19), (22)/(23)) beside the exact
-                ones, keyed by quantity and equation [units as the matching exact field].
-     """
+            sigma (float | None): Impact phase in [0, 1) [revolutions]; P(m,1,0) only.
+            sigma_a (float | None): Impact phase at +beta [revolutions]; P(1,1,1) only.
+            sigma_b (float | None): Impact phase at -beta [revolutions]; P(1,1,1) only.
+            impact_velocity (float | None): Relative velocity |Psi| at the +beta impact [rad/revolution].
+            impact_velocity_b (float | None): Relative velocity |Psi| at the -beta impact [rad/revolution]; P(1,1,1) only.
+            min_phi (float | None): Minimum of Phi over the flight(s) [rad].
+            max_phi (float | None): Maximum of Phi over the flight(s) [rad].
+            stable (bool | None): All multipliers inside the unit circle; null when not admissible.
+            multipliers (list[Multiplier]): Floquet multipliers of the impact-to-impact map [-]; empty if not applicable.
+            asymptotic (OrbitOutAsymptotic): The paper's asymptotic values ((19), (22)/(23)) beside the exact ones, keyed by
+                quantity and equation [units as the matching exact field].
+    """
 
     type_: OrbitOutType
     m: int
-    phase: Union[None, OrbitOutPhaseType0]
+    phase: None | OrbitOutPhaseType0
     exists: bool
     admissible: bool
-    sigma: Union[None, float]
-    sigma_a: Union[None, float]
-    sigma_b: Union[None, float]
-    impact_velocity: Union[None, float]
-    impact_velocity_b: Union[None, float]
-    min_phi: Union[None, float]
-    max_phi: Union[None, float]
-    stable: Union[None, bool]
-    multipliers: list['Multiplier']
-    asymptotic: Union[Unset, 'OrbitOutAsymptotic'] = UNSET
+    sigma: float | None
+    sigma_a: float | None
+    sigma_b: float | None
+    impact_velocity: float | None
+    impact_velocity_b: float | None
+    min_phi: float | None
+    max_phi: float | None
+    stable: bool | None
+    multipliers: list[Multiplier]
+    asymptotic: OrbitOutAsymptotic
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        from ..models.orbit_out_asymptotic import OrbitOutAsymptotic
-        from ..models.multiplier import Multiplier
         type_ = self.type_.value
 
         m = self.m
 
-        phase: Union[None, str]
+        phase: None | str
         if isinstance(self.phase, OrbitOutPhaseType0):
             phase = self.phase.value
         else:
@@ -89,28 +74,28 @@ class OrbitOut:
 
         admissible = self.admissible
 
-        sigma: Union[None, float]
+        sigma: float | None
         sigma = self.sigma
 
-        sigma_a: Union[None, float]
+        sigma_a: float | None
         sigma_a = self.sigma_a
 
-        sigma_b: Union[None, float]
+        sigma_b: float | None
         sigma_b = self.sigma_b
 
-        impact_velocity: Union[None, float]
+        impact_velocity: float | None
         impact_velocity = self.impact_velocity
 
-        impact_velocity_b: Union[None, float]
+        impact_velocity_b: float | None
         impact_velocity_b = self.impact_velocity_b
 
-        min_phi: Union[None, float]
+        min_phi: float | None
         min_phi = self.min_phi
 
-        max_phi: Union[None, float]
+        max_phi: float | None
         max_phi = self.max_phi
 
-        stable: Union[None, bool]
+        stable: bool | None
         stable = self.stable
 
         multipliers = []
@@ -118,51 +103,43 @@ class OrbitOut:
             multipliers_item = multipliers_item_data.to_dict()
             multipliers.append(multipliers_item)
 
-
-
-        asymptotic: Union[Unset, dict[str, Any]] = UNSET
-        if not isinstance(self.asymptotic, Unset):
-            asymptotic = self.asymptotic.to_dict()
-
+        asymptotic = self.asymptotic.to_dict()
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "type": type_,
-            "m": m,
-            "phase": phase,
-            "exists": exists,
-            "admissible": admissible,
-            "sigma": sigma,
-            "sigma_a": sigma_a,
-            "sigma_b": sigma_b,
-            "impact_velocity": impact_velocity,
-            "impact_velocity_b": impact_velocity_b,
-            "min_phi": min_phi,
-            "max_phi": max_phi,
-            "stable": stable,
-            "multipliers": multipliers,
-        })
-        if asymptotic is not UNSET:
-            field_dict["asymptotic"] = asymptotic
+        field_dict.update(
+            {
+                "type": type_,
+                "m": m,
+                "phase": phase,
+                "exists": exists,
+                "admissible": admissible,
+                "sigma": sigma,
+                "sigma_a": sigma_a,
+                "sigma_b": sigma_b,
+                "impact_velocity": impact_velocity,
+                "impact_velocity_b": impact_velocity_b,
+                "min_phi": min_phi,
+                "max_phi": max_phi,
+                "stable": stable,
+                "multipliers": multipliers,
+                "asymptotic": asymptotic,
+            }
+        )
 
         return field_dict
 
-
-
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        from ..models.orbit_out_asymptotic import OrbitOutAsymptotic
         from ..models.multiplier import Multiplier
+        from ..models.orbit_out_asymptotic import OrbitOutAsymptotic
+
         d = dict(src_dict)
         type_ = OrbitOutType(d.pop("type"))
 
-
-
-
         m = d.pop("m")
 
-        def _parse_phase(data: object) -> Union[None, OrbitOutPhaseType0]:
+        def _parse_phase(data: object) -> None | OrbitOutPhaseType0:
             if data is None:
                 return data
             try:
@@ -170,103 +147,81 @@ class OrbitOut:
                     raise TypeError()
                 phase_type_0 = OrbitOutPhaseType0(data)
 
-
-
                 return phase_type_0
-            except: # noqa: E722
+            except (TypeError, ValueError, AttributeError, KeyError):
                 pass
-            return cast(Union[None, OrbitOutPhaseType0], data)
+            return cast(None | OrbitOutPhaseType0, data)
 
         phase = _parse_phase(d.pop("phase"))
-
 
         exists = d.pop("exists")
 
         admissible = d.pop("admissible")
 
-        def _parse_sigma(data: object) -> Union[None, float]:
+        def _parse_sigma(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         sigma = _parse_sigma(d.pop("sigma"))
 
-
-        def _parse_sigma_a(data: object) -> Union[None, float]:
+        def _parse_sigma_a(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         sigma_a = _parse_sigma_a(d.pop("sigma_a"))
 
-
-        def _parse_sigma_b(data: object) -> Union[None, float]:
+        def _parse_sigma_b(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         sigma_b = _parse_sigma_b(d.pop("sigma_b"))
 
-
-        def _parse_impact_velocity(data: object) -> Union[None, float]:
+        def _parse_impact_velocity(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         impact_velocity = _parse_impact_velocity(d.pop("impact_velocity"))
 
-
-        def _parse_impact_velocity_b(data: object) -> Union[None, float]:
+        def _parse_impact_velocity_b(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         impact_velocity_b = _parse_impact_velocity_b(d.pop("impact_velocity_b"))
 
-
-        def _parse_min_phi(data: object) -> Union[None, float]:
+        def _parse_min_phi(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         min_phi = _parse_min_phi(d.pop("min_phi"))
 
-
-        def _parse_max_phi(data: object) -> Union[None, float]:
+        def _parse_max_phi(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         max_phi = _parse_max_phi(d.pop("max_phi"))
 
-
-        def _parse_stable(data: object) -> Union[None, bool]:
+        def _parse_stable(data: object) -> bool | None:
             if data is None:
                 return data
-            return cast(Union[None, bool], data)
+            return cast(bool | None, data)
 
         stable = _parse_stable(d.pop("stable"))
 
-
         multipliers = []
         _multipliers = d.pop("multipliers")
-        for multipliers_item_data in (_multipliers):
+        for multipliers_item_data in _multipliers:
             multipliers_item = Multiplier.from_dict(multipliers_item_data)
-
-
 
             multipliers.append(multipliers_item)
 
-
-        _asymptotic = d.pop("asymptotic", UNSET)
-        asymptotic: Union[Unset, OrbitOutAsymptotic]
-        if isinstance(_asymptotic,  Unset):
-            asymptotic = UNSET
-        else:
-            asymptotic = OrbitOutAsymptotic.from_dict(_asymptotic)
-
-
-
+        asymptotic = OrbitOutAsymptotic.from_dict(d.pop("asymptotic"))
 
         orbit_out = cls(
             type_=type_,
@@ -285,7 +240,6 @@ class OrbitOut:
             multipliers=multipliers,
             asymptotic=asymptotic,
         )
-
 
         orbit_out.additional_properties = d
         return orbit_out

@@ -1,49 +1,34 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-
-
-
-
-
-
 T = TypeVar("T", bound="OrbitOutAsymptotic")
-
 
 
 @_attrs_define
 class OrbitOutAsymptotic:
-    """ The paper's asymptotic values ((19), (22)/(23)) beside the exact ones, keyed by quantity and equation [units as the
+    """The paper's asymptotic values ((19), (22)/(23)) beside the exact ones, keyed by quantity and equation [units as the
     matching exact field].
 
-     """
+    """
 
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
 
         return field_dict
 
-
-
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        orbit_out_asymptotic = cls(
-        )
-
+        orbit_out_asymptotic = cls()
 
         orbit_out_asymptotic.additional_properties = d
         return orbit_out_asymptotic

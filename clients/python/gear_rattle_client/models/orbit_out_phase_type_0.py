@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class OrbitOutPhaseType0(str, Enum):
     IN = "in"
     OUT = "out"

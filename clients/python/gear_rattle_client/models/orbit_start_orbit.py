@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class OrbitStartOrbit(str, Enum):
     P111 = "P(1,1,1)"
     PM10 = "P(m,1,0)"

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class OrbitStartPhase(str, Enum):
     IN = "in"
     OUT = "out"

@@ -1,91 +1,79 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
 from ..models.plc_response_reduction import PlcResponseReduction
-from typing import cast
-from typing import cast, Union
 
 if TYPE_CHECKING:
-  from ..models.closed_forms import ClosedForms
-  from ..models.model_out import ModelOut
-
-
-
+    from ..models.closed_forms import ClosedForms
+    from ..models.model_out import ModelOut
 
 
 T = TypeVar("T", bound="PlcResponse")
 
 
-
 @_attrs_define
 class PlcResponse:
-    """ Silent-operation analysis: exact epsilon_crit, margin, verdict and the paper's forms.
+    """Silent-operation analysis: exact epsilon_crit, margin, verdict and the paper's forms.
 
-        Attributes:
-            epsilon_crit (Union[None, float]): Critical eccentricity: the largest epsilon with a silent (permanent-contact)
-                state [rad], exact for any inertias and drags.
-            eccentricity_crit (Union[None, float]): Critical eccentricity epsilon_crit * pitch_radius [m]; null for a
-                `model` request.
-            margin (Union[None, float]): epsilon_crit / epsilon [-]: above 1 a silent state exists. Null when unbounded
-                (epsilon = 0), see `margin_unbounded`.
-            margin_unbounded (bool): True when epsilon = 0 (a perfect gear): the margin is infinite [-].
-            silent (bool): A silent (permanent linear contact) state exists: epsilon < epsilon_crit.
-            mean_gap (Union[None, float]): Mean contact deflection Phi_mean - beta of the silent state [rad].
-            amplitude (Union[None, float]): Harmonic amplitude of Phi at this epsilon [rad].
-            min_gap (Union[None, float]): Smallest Phi - beta over a revolution, mean_gap - amplitude [rad]; < 0 means the
-                teeth separate.
-            closed_forms (ClosedForms): The paper's printed forms for epsilon_crit evaluated for this model [rad]; null
-                where a form
-                is not defined (e.g. a negative square root). Reported beside the exact value, never instead.
-            model (ModelOut): The non-dimensional model the analysis used (echoed in every response).
-            reduction (PlcResponseReduction): Which reduction is exact: 1-dof (4), 2-dof (6) or general.
-     """
+    Attributes:
+        epsilon_crit (float | None): Critical eccentricity: the largest epsilon with a silent (permanent-contact) state
+            [rad], exact for any inertias and drags.
+        eccentricity_crit (float | None): Critical eccentricity epsilon_crit * pitch_radius [m]; null for a `model`
+            request.
+        margin (float | None): epsilon_crit / epsilon [-]: above 1 a silent state exists. Null when unbounded (epsilon =
+            0), see `margin_unbounded`.
+        margin_unbounded (bool): True when epsilon = 0 (a perfect gear): the margin is infinite [-].
+        silent (bool): A silent (permanent linear contact) state exists: epsilon < epsilon_crit.
+        mean_gap (float | None): Mean contact deflection Phi_mean - beta of the silent state [rad].
+        amplitude (float | None): Harmonic amplitude of Phi at this epsilon [rad].
+        min_gap (float | None): Smallest Phi - beta over a revolution, mean_gap - amplitude [rad]; < 0 means the teeth
+            separate.
+        closed_forms (ClosedForms): The paper's printed forms for epsilon_crit evaluated for this model [rad]; null
+            where a form
+            is not defined (e.g. a negative square root). Reported beside the exact value, never instead.
+        model (ModelOut): The non-dimensional model the analysis used (echoed in every response).
+        reduction (PlcResponseReduction): Which reduction is exact: 1-dof (4), 2-dof (6) or general.
+    """
 
-    epsilon_crit: Union[None, float]
-    eccentricity_crit: Union[None, float]
-    margin: Union[None, float]
+    epsilon_crit: float | None
+    eccentricity_crit: float | None
+    margin: float | None
     margin_unbounded: bool
     silent: bool
-    mean_gap: Union[None, float]
-    amplitude: Union[None, float]
-    min_gap: Union[None, float]
-    closed_forms: 'ClosedForms'
-    model: 'ModelOut'
+    mean_gap: float | None
+    amplitude: float | None
+    min_gap: float | None
+    closed_forms: ClosedForms
+    model: ModelOut
     reduction: PlcResponseReduction
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        from ..models.closed_forms import ClosedForms
-        from ..models.model_out import ModelOut
-        epsilon_crit: Union[None, float]
+        epsilon_crit: float | None
         epsilon_crit = self.epsilon_crit
 
-        eccentricity_crit: Union[None, float]
+        eccentricity_crit: float | None
         eccentricity_crit = self.eccentricity_crit
 
-        margin: Union[None, float]
+        margin: float | None
         margin = self.margin
 
         margin_unbounded = self.margin_unbounded
 
         silent = self.silent
 
-        mean_gap: Union[None, float]
+        mean_gap: float | None
         mean_gap = self.mean_gap
 
-        amplitude: Union[None, float]
+        amplitude: float | None
         amplitude = self.amplitude
 
-        min_gap: Union[None, float]
+        min_gap: float | None
         min_gap = self.min_gap
 
         closed_forms = self.closed_forms.to_dict()
@@ -94,98 +82,84 @@ class PlcResponse:
 
         reduction = self.reduction.value
 
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "epsilon_crit": epsilon_crit,
-            "eccentricity_crit": eccentricity_crit,
-            "margin": margin,
-            "margin_unbounded": margin_unbounded,
-            "silent": silent,
-            "mean_gap": mean_gap,
-            "amplitude": amplitude,
-            "min_gap": min_gap,
-            "closed_forms": closed_forms,
-            "model": model,
-            "reduction": reduction,
-        })
+        field_dict.update(
+            {
+                "epsilon_crit": epsilon_crit,
+                "eccentricity_crit": eccentricity_crit,
+                "margin": margin,
+                "margin_unbounded": margin_unbounded,
+                "silent": silent,
+                "mean_gap": mean_gap,
+                "amplitude": amplitude,
+                "min_gap": min_gap,
+                "closed_forms": closed_forms,
+                "model": model,
+                "reduction": reduction,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.closed_forms import ClosedForms
         from ..models.model_out import ModelOut
+
         d = dict(src_dict)
-        def _parse_epsilon_crit(data: object) -> Union[None, float]:
+
+        def _parse_epsilon_crit(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         epsilon_crit = _parse_epsilon_crit(d.pop("epsilon_crit"))
 
-
-        def _parse_eccentricity_crit(data: object) -> Union[None, float]:
+        def _parse_eccentricity_crit(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         eccentricity_crit = _parse_eccentricity_crit(d.pop("eccentricity_crit"))
 
-
-        def _parse_margin(data: object) -> Union[None, float]:
+        def _parse_margin(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         margin = _parse_margin(d.pop("margin"))
-
 
         margin_unbounded = d.pop("margin_unbounded")
 
         silent = d.pop("silent")
 
-        def _parse_mean_gap(data: object) -> Union[None, float]:
+        def _parse_mean_gap(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         mean_gap = _parse_mean_gap(d.pop("mean_gap"))
 
-
-        def _parse_amplitude(data: object) -> Union[None, float]:
+        def _parse_amplitude(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         amplitude = _parse_amplitude(d.pop("amplitude"))
 
-
-        def _parse_min_gap(data: object) -> Union[None, float]:
+        def _parse_min_gap(data: object) -> float | None:
             if data is None:
                 return data
-            return cast(Union[None, float], data)
+            return cast(float | None, data)
 
         min_gap = _parse_min_gap(d.pop("min_gap"))
 
-
         closed_forms = ClosedForms.from_dict(d.pop("closed_forms"))
-
-
-
 
         model = ModelOut.from_dict(d.pop("model"))
 
-
-
-
         reduction = PlcResponseReduction(d.pop("reduction"))
-
-
-
 
         plc_response = cls(
             epsilon_crit=epsilon_crit,
@@ -200,7 +174,6 @@ class PlcResponse:
             model=model,
             reduction=reduction,
         )
-
 
         plc_response.additional_properties = d
         return plc_response

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class PlotBasinsFormatType0(str, Enum):
     PNG = "png"
     SVG = "svg"

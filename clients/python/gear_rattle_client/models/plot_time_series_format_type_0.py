@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class PlotTimeSeriesFormatType0(str, Enum):
     PNG = "png"
     SVG = "svg"

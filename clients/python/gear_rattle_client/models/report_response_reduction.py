@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class ReportResponseReduction(str, Enum):
     GENERAL = "general"
     VALUE_0 = "1dof"

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class ReportResponseVerdict(str, Enum):
     COEXISTING = "coexisting"
     RATTLE = "rattle"

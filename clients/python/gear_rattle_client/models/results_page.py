@@ -1,43 +1,37 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
 from ..models.results_page_status import ResultsPageStatus
-from typing import cast
-from typing import cast, Union
 
 if TYPE_CHECKING:
-  from ..models.results_page_results_item import ResultsPageResultsItem
-
-
-
+    from ..models.results_page_results_item import ResultsPageResultsItem
 
 
 T = TypeVar("T", bound="ResultsPage")
 
 
-
 @_attrs_define
 class ResultsPage:
-    """ One page of a job's results, in item (or sample) order.
+    """One page of a job's results, in item (or sample) order.
 
-        Attributes:
-            id (str): Job id.
-            status (ResultsPageStatus): Job status when the page was read.
-            offset (int): Index of the first item of the page [-].
-            limit (int): Page size asked for [-].
-            count (int): Items in this page [-].
-            available (int): Items finished so far, contiguous from 0 [-].
-            total (int): Items in the job [-].
-            next_offset (Union[None, int]): Offset of the next page [-]; null when none is available yet.
-            results (list['ResultsPageResultsItem']): batch: each item's single-analysis response (or its `error`); sweep:
-                {index, inputs (swept values, [unit of each field]), result (the response restricted to `outputs`)}; basins: one
-                row of initial Psi per result.
-     """
+    Attributes:
+        id (str): Job id.
+        status (ResultsPageStatus): Job status when the page was read.
+        offset (int): Index of the first item of the page [-].
+        limit (int): Page size asked for [-].
+        count (int): Items in this page [-].
+        available (int): Items finished so far, contiguous from 0 [-].
+        total (int): Items in the job [-].
+        next_offset (int | None): Offset of the next page [-]; null when none is available yet.
+        results (list[ResultsPageResultsItem]): batch: each item's single-analysis response (or its `error`); sweep:
+            {index, inputs (swept values, [unit of each field]), result (the response restricted to `outputs`)}; basins: one
+            row of initial Psi per result.
+    """
 
     id: str
     status: ResultsPageStatus
@@ -46,16 +40,11 @@ class ResultsPage:
     count: int
     available: int
     total: int
-    next_offset: Union[None, int]
-    results: list['ResultsPageResultsItem']
+    next_offset: int | None
+    results: list[ResultsPageResultsItem]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        from ..models.results_page_results_item import ResultsPageResultsItem
         id = self.id
 
         status = self.status.value
@@ -70,7 +59,7 @@ class ResultsPage:
 
         total = self.total
 
-        next_offset: Union[None, int]
+        next_offset: int | None
         next_offset = self.next_offset
 
         results = []
@@ -78,37 +67,32 @@ class ResultsPage:
             results_item = results_item_data.to_dict()
             results.append(results_item)
 
-
-
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "id": id,
-            "status": status,
-            "offset": offset,
-            "limit": limit,
-            "count": count,
-            "available": available,
-            "total": total,
-            "next_offset": next_offset,
-            "results": results,
-        })
+        field_dict.update(
+            {
+                "id": id,
+                "status": status,
+                "offset": offset,
+                "limit": limit,
+                "count": count,
+                "available": available,
+                "total": total,
+                "next_offset": next_offset,
+                "results": results,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.results_page_results_item import ResultsPageResultsItem
+
         d = dict(src_dict)
         id = d.pop("id")
 
         status = ResultsPageStatus(d.pop("status"))
-
-
-
 
         offset = d.pop("offset")
 
@@ -120,23 +104,19 @@ class ResultsPage:
 
         total = d.pop("total")
 
-        def _parse_next_offset(data: object) -> Union[None, int]:
+        def _parse_next_offset(data: object) -> int | None:
             if data is None:
                 return data
-            return cast(Union[None, int], data)
+            return cast(int | None, data)
 
         next_offset = _parse_next_offset(d.pop("next_offset"))
 
-
         results = []
         _results = d.pop("results")
-        for results_item_data in (_results):
+        for results_item_data in _results:
             results_item = ResultsPageResultsItem.from_dict(results_item_data)
 
-
-
             results.append(results_item)
-
 
         results_page = cls(
             id=id,
@@ -149,7 +129,6 @@ class ResultsPage:
             next_offset=next_offset,
             results=results,
         )
-
 
         results_page.additional_properties = d
         return results_page

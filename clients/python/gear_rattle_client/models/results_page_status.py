@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class ResultsPageStatus(str, Enum):
     CANCELLED = "cancelled"
     DONE = "done"

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class SimulateResponseStiffness(str, Enum):
     FINITE = "finite"
     IMPACT = "impact"

@@ -1,36 +1,30 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
 from ..models.solver_info_out_status import SolverInfoOutStatus
-
-
-
-
-
 
 T = TypeVar("T", bound="SolverInfoOut")
 
 
-
 @_attrs_define
 class SolverInfoOut:
-    """ How the answer was found (IPOPT via CasADi).
+    """How the answer was found (IPOPT via CasADi).
 
-        Attributes:
-            status (SolverInfoOutStatus): optimal only for a converged, feasible IPOPT solve; infeasible also when no
-                optimum exists (unbounded).
-            iterations (int): IPOPT iterations of the start that gave the answer [-].
-            iterations_total (int): IPOPT iterations over all starts [-].
-            time (float): Wall time of the optimisation [s].
-            starts (int): IPOPT starts (one per basin found on a grid; the problem is non-convex) [-].
-            return_status (str): IPOPT's own status string.
-            message (str): Why, when not optimal.
-     """
+    Attributes:
+        status (SolverInfoOutStatus): optimal only for a converged, feasible IPOPT solve; infeasible also when no
+            optimum exists (unbounded).
+        iterations (int): IPOPT iterations of the start that gave the answer [-].
+        iterations_total (int): IPOPT iterations over all starts [-].
+        time (float): Wall time of the optimisation [s].
+        starts (int): IPOPT starts (one per basin found on a grid; the problem is non-convex) [-].
+        return_status (str): IPOPT's own status string.
+        message (str): Why, when not optimal.
+    """
 
     status: SolverInfoOutStatus
     iterations: int
@@ -40,10 +34,6 @@ class SolverInfoOut:
     return_status: str
     message: str
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
-
-
-
-
 
     def to_dict(self) -> dict[str, Any]:
         status = self.status.value
@@ -60,30 +50,26 @@ class SolverInfoOut:
 
         message = self.message
 
-
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "status": status,
-            "iterations": iterations,
-            "iterations_total": iterations_total,
-            "time": time,
-            "starts": starts,
-            "return_status": return_status,
-            "message": message,
-        })
+        field_dict.update(
+            {
+                "status": status,
+                "iterations": iterations,
+                "iterations_total": iterations_total,
+                "time": time,
+                "starts": starts,
+                "return_status": return_status,
+                "message": message,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
         status = SolverInfoOutStatus(d.pop("status"))
-
-
-
 
         iterations = d.pop("iterations")
 
@@ -106,7 +92,6 @@ class SolverInfoOut:
             return_status=return_status,
             message=message,
         )
-
 
         solver_info_out.additional_properties = d
         return solver_info_out

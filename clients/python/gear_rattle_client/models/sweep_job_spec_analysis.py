@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class SweepJobSpecAnalysis(str, Enum):
     OPTIMISE = "optimise"
     PLC = "plc"

@@ -1,57 +1,62 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-from typing import cast, Union
-
-
-
-
+if TYPE_CHECKING:
+    from ..models.axis_with_start_stop import AxisWithStartStop
+    from ..models.axis_with_values import AxisWithValues
 
 
 T = TypeVar("T", bound="SweepJobSpecAxes")
 
 
-
 @_attrs_define
 class SweepJobSpecAxes:
-    """ Swept fields: keys of the base `design` or `model`, and their values or ranges [unit of each field].
+    """Swept fields: keys of the base `design` or `model`, and their values or ranges [unit of each field]."""
 
-     """
-
-    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
-
-
-
-
+    additional_properties: dict[str, AxisWithStartStop | AxisWithValues] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
-        
+        from ..models.axis_with_values import AxisWithValues
+
         field_dict: dict[str, Any] = {}
         for prop_name, prop in self.additional_properties.items():
-            
-            field_dict[prop_name] = prop
-
+            if isinstance(prop, AxisWithValues):
+                field_dict[prop_name] = prop.to_dict()
+            else:
+                field_dict[prop_name] = prop.to_dict()
 
         return field_dict
 
-
-
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
-        d = dict(src_dict)
-        sweep_job_spec_axes = cls(
-        )
+        from ..models.axis_with_start_stop import AxisWithStartStop
+        from ..models.axis_with_values import AxisWithValues
 
+        d = dict(src_dict)
+        sweep_job_spec_axes = cls()
 
         additional_properties = {}
         for prop_name, prop_dict in d.items():
-            def _parse_additional_property(data: object) -> Any:
-                return cast(Any, data)
+
+            def _parse_additional_property(data: object) -> AxisWithStartStop | AxisWithValues:
+                try:
+                    if not isinstance(data, dict):
+                        raise TypeError()
+                    componentsschemas_axis_type_0 = AxisWithValues.from_dict(data)
+
+                    return componentsschemas_axis_type_0
+                except (TypeError, ValueError, AttributeError, KeyError):
+                    pass
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_axis_type_1 = AxisWithStartStop.from_dict(data)
+
+                return componentsschemas_axis_type_1
 
             additional_property = _parse_additional_property(prop_dict)
 
@@ -64,10 +69,10 @@ class SweepJobSpecAxes:
     def additional_keys(self) -> list[str]:
         return list(self.additional_properties.keys())
 
-    def __getitem__(self, key: str) -> Any:
+    def __getitem__(self, key: str) -> AxisWithStartStop | AxisWithValues:
         return self.additional_properties[key]
 
-    def __setitem__(self, key: str, value: Any) -> None:
+    def __setitem__(self, key: str, value: AxisWithStartStop | AxisWithValues) -> None:
         self.additional_properties[key] = value
 
     def __delitem__(self, key: str) -> None:

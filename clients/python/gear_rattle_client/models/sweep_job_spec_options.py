@@ -1,49 +1,34 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
-
-
-
-
-
-
 T = TypeVar("T", bound="SweepJobSpecOptions")
-
 
 
 @_attrs_define
 class SweepJobSpecOptions:
-    """ Further request keys of the analysis, the same for every sample (e.g. m_max, objective, constraints) [units as in
+    """Further request keys of the analysis, the same for every sample (e.g. m_max, objective, constraints) [units as in
     that request].
 
-     """
+    """
 
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
-
-
-
-
     def to_dict(self) -> dict[str, Any]:
-        
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
 
         return field_dict
 
-
-
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
-        sweep_job_spec_options = cls(
-        )
-
+        sweep_job_spec_options = cls()
 
         sweep_job_spec_options.additional_properties = d
         return sweep_job_spec_options

@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class SweepJobSpecSampling(str, Enum):
     GRID = "grid"
     LHS = "lhs"

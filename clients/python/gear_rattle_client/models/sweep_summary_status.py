@@ -1,5 +1,6 @@
 from enum import Enum
 
+
 class SweepSummaryStatus(str, Enum):
     CANCELLED = "cancelled"
     DONE = "done"

@@ -1,39 +1,32 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
+from ...models.rattle_request_with_design import RattleRequestWithDesign
+from ...models.rattle_request_with_model import RattleRequestWithModel
 from ...models.rattle_response import RattleResponse
-from typing import cast
-from typing import cast, Union
-
+from ...types import Response
 
 
 def _get_kwargs(
     *,
-    body: Any,
-
+    body: RattleRequestWithDesign | RattleRequestWithModel,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
-
-
-    
-
-    
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/rattle",
     }
 
-    _kwargs["json"]: Any
-    _kwargs["json"] = body
-
+    if isinstance(body, RattleRequestWithDesign):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -41,26 +34,21 @@ def _get_kwargs(
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, RattleResponse]]:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> ErrorResponse | RattleResponse | None:
     if response.status_code == 200:
         response_200 = RattleResponse.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -70,7 +58,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, RattleResponse]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | RattleResponse]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -81,30 +71,28 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Response[Union[ErrorResponse, RattleResponse]]:
-    """ Rattle orbits P(m,1,0) and P(1,1,1)
+    client: AuthenticatedClient | Client,
+    body: RattleRequestWithDesign | RattleRequestWithModel,
+) -> Response[ErrorResponse | RattleResponse]:
+    """Rattle orbits P(m,1,0) and P(1,1,1)
 
      Every P(m,1,0) orbit for m = 1..m_max (in and out of phase, existing or not) and the
     P(1,1,1) orbits of the impacting model, with admissibility, stability and multipliers.
 
     Args:
-        body (Any): Rattle-orbit analysis of one pump in the impacting limit.
+        body (RattleRequestWithDesign | RattleRequestWithModel): Rattle-orbit analysis of one pump
+            in the impacting limit.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, RattleResponse]]
-     """
-
+        Response[ErrorResponse | RattleResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
     response = client.get_httpx_client().request(
@@ -113,94 +101,91 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Optional[Union[ErrorResponse, RattleResponse]]:
-    """ Rattle orbits P(m,1,0) and P(1,1,1)
+    client: AuthenticatedClient | Client,
+    body: RattleRequestWithDesign | RattleRequestWithModel,
+) -> ErrorResponse | RattleResponse | None:
+    """Rattle orbits P(m,1,0) and P(1,1,1)
 
      Every P(m,1,0) orbit for m = 1..m_max (in and out of phase, existing or not) and the
     P(1,1,1) orbits of the impacting model, with admissibility, stability and multipliers.
 
     Args:
-        body (Any): Rattle-orbit analysis of one pump in the impacting limit.
+        body (RattleRequestWithDesign | RattleRequestWithModel): Rattle-orbit analysis of one pump
+            in the impacting limit.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, RattleResponse]
-     """
-
+        ErrorResponse | RattleResponse
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-
+        body=body,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Response[Union[ErrorResponse, RattleResponse]]:
-    """ Rattle orbits P(m,1,0) and P(1,1,1)
+    client: AuthenticatedClient | Client,
+    body: RattleRequestWithDesign | RattleRequestWithModel,
+) -> Response[ErrorResponse | RattleResponse]:
+    """Rattle orbits P(m,1,0) and P(1,1,1)
 
      Every P(m,1,0) orbit for m = 1..m_max (in and out of phase, existing or not) and the
     P(1,1,1) orbits of the impacting model, with admissibility, stability and multipliers.
 
     Args:
-        body (Any): Rattle-orbit analysis of one pump in the impacting limit.
+        body (RattleRequestWithDesign | RattleRequestWithModel): Rattle-orbit analysis of one pump
+            in the impacting limit.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, RattleResponse]]
-     """
-
+        Response[ErrorResponse | RattleResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Optional[Union[ErrorResponse, RattleResponse]]:
-    """ Rattle orbits P(m,1,0) and P(1,1,1)
+    client: AuthenticatedClient | Client,
+    body: RattleRequestWithDesign | RattleRequestWithModel,
+) -> ErrorResponse | RattleResponse | None:
+    """Rattle orbits P(m,1,0) and P(1,1,1)
 
      Every P(m,1,0) orbit for m = 1..m_max (in and out of phase, existing or not) and the
     P(1,1,1) orbits of the impacting model, with admissibility, stability and multipliers.
 
     Args:
-        body (Any): Rattle-orbit analysis of one pump in the impacting limit.
+        body (RattleRequestWithDesign | RattleRequestWithModel): Rattle-orbit analysis of one pump
+            in the impacting limit.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, RattleResponse]
-     """
+        ErrorResponse | RattleResponse
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+        )
+    ).parsed

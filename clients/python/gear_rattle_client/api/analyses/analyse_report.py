@@ -1,39 +1,32 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
+from ...models.report_request_with_design import ReportRequestWithDesign
+from ...models.report_request_with_model import ReportRequestWithModel
 from ...models.report_response import ReportResponse
-from typing import cast
-from typing import cast, Union
-
+from ...types import Response
 
 
 def _get_kwargs(
     *,
-    body: Any,
-
+    body: ReportRequestWithDesign | ReportRequestWithModel,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
-
-
-    
-
-    
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/report",
     }
 
-    _kwargs["json"]: Any
-    _kwargs["json"] = body
-
+    if isinstance(body, ReportRequestWithDesign):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -41,26 +34,21 @@ def _get_kwargs(
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, ReportResponse]]:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> ErrorResponse | ReportResponse | None:
     if response.status_code == 200:
         response_200 = ReportResponse.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -70,7 +58,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, ReportResponse]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | ReportResponse]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -81,30 +71,28 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Response[Union[ErrorResponse, ReportResponse]]:
-    """ Silent margin, rattle orbits and verdict
+    client: AuthenticatedClient | Client,
+    body: ReportRequestWithDesign | ReportRequestWithModel,
+) -> Response[ErrorResponse | ReportResponse]:
+    """Silent margin, rattle orbits and verdict
 
      Everything /v1/plc and /v1/rattle return, plus `verdict`: `silent`, `coexisting`
     (a silent state and an admissible stable rattle orbit both exist) or `rattle`.
 
     Args:
-        body (Any): Silent-operation and rattle analysis of one pump, with a verdict.
+        body (ReportRequestWithDesign | ReportRequestWithModel): Silent-operation and rattle
+            analysis of one pump, with a verdict.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, ReportResponse]]
-     """
-
+        Response[ErrorResponse | ReportResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
     response = client.get_httpx_client().request(
@@ -113,94 +101,91 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Optional[Union[ErrorResponse, ReportResponse]]:
-    """ Silent margin, rattle orbits and verdict
+    client: AuthenticatedClient | Client,
+    body: ReportRequestWithDesign | ReportRequestWithModel,
+) -> ErrorResponse | ReportResponse | None:
+    """Silent margin, rattle orbits and verdict
 
      Everything /v1/plc and /v1/rattle return, plus `verdict`: `silent`, `coexisting`
     (a silent state and an admissible stable rattle orbit both exist) or `rattle`.
 
     Args:
-        body (Any): Silent-operation and rattle analysis of one pump, with a verdict.
+        body (ReportRequestWithDesign | ReportRequestWithModel): Silent-operation and rattle
+            analysis of one pump, with a verdict.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, ReportResponse]
-     """
-
+        ErrorResponse | ReportResponse
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-
+        body=body,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Response[Union[ErrorResponse, ReportResponse]]:
-    """ Silent margin, rattle orbits and verdict
+    client: AuthenticatedClient | Client,
+    body: ReportRequestWithDesign | ReportRequestWithModel,
+) -> Response[ErrorResponse | ReportResponse]:
+    """Silent margin, rattle orbits and verdict
 
      Everything /v1/plc and /v1/rattle return, plus `verdict`: `silent`, `coexisting`
     (a silent state and an admissible stable rattle orbit both exist) or `rattle`.
 
     Args:
-        body (Any): Silent-operation and rattle analysis of one pump, with a verdict.
+        body (ReportRequestWithDesign | ReportRequestWithModel): Silent-operation and rattle
+            analysis of one pump, with a verdict.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, ReportResponse]]
-     """
-
+        Response[ErrorResponse | ReportResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Optional[Union[ErrorResponse, ReportResponse]]:
-    """ Silent margin, rattle orbits and verdict
+    client: AuthenticatedClient | Client,
+    body: ReportRequestWithDesign | ReportRequestWithModel,
+) -> ErrorResponse | ReportResponse | None:
+    """Silent margin, rattle orbits and verdict
 
      Everything /v1/plc and /v1/rattle return, plus `verdict`: `silent`, `coexisting`
     (a silent state and an admissible stable rattle orbit both exist) or `rattle`.
 
     Args:
-        body (Any): Silent-operation and rattle analysis of one pump, with a verdict.
+        body (ReportRequestWithDesign | ReportRequestWithModel): Silent-operation and rattle
+            analysis of one pump, with a verdict.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, ReportResponse]
-     """
+        ErrorResponse | ReportResponse
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+        )
+    ).parsed

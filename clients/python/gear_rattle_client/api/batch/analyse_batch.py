@@ -1,46 +1,35 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
-from ...models.batch_request_type_1 import BatchRequestType1
-from ...models.batch_request_type_2 import BatchRequestType2
+from ...client import AuthenticatedClient, Client
+from ...models.batch_request_with_columns import BatchRequestWithColumns
+from ...models.batch_request_with_design_columns import BatchRequestWithDesignColumns
+from ...models.batch_request_with_items import BatchRequestWithItems
 from ...models.batch_response import BatchResponse
 from ...models.error_response import ErrorResponse
-from typing import cast
-from typing import cast, Union
-
+from ...types import Response
 
 
 def _get_kwargs(
     *,
-    body: Union['BatchRequestType1', 'BatchRequestType2', Any],
-
+    body: BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
-
-
-    
-
-    
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/batch",
     }
 
-    _kwargs["json"]: Union[Any, dict[str, Any]]
-    if isinstance(body, BatchRequestType1):
+    if isinstance(body, BatchRequestWithItems):
         _kwargs["json"] = body.to_dict()
-    elif isinstance(body, BatchRequestType2):
+    elif isinstance(body, BatchRequestWithColumns):
         _kwargs["json"] = body.to_dict()
     else:
-        _kwargs["json"] = body
-
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -48,26 +37,21 @@ def _get_kwargs(
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[BatchResponse, ErrorResponse]]:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> BatchResponse | ErrorResponse | None:
     if response.status_code == 200:
         response_200 = BatchResponse.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -77,7 +61,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[BatchResponse, ErrorResponse]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[BatchResponse | ErrorResponse]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -88,11 +74,10 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Union['BatchRequestType1', 'BatchRequestType2', Any],
-
-) -> Response[Union[BatchResponse, ErrorResponse]]:
-    """ Many analyses in one request
+    client: AuthenticatedClient | Client,
+    body: BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems,
+) -> Response[BatchResponse | ErrorResponse]:
+    """Many analyses in one request
 
      `items`: results in request order, each shaped like the single-analysis response; an
     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
@@ -100,8 +85,9 @@ def sync_detailed(
     (plc only; the fast path for 10^5 designs).
 
     Args:
-        body (Union['BatchRequestType1', 'BatchRequestType2', Any]): Many analyses in one request:
-            exactly one of `items` (each shaped like one analysis request),
+        body (BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems):
+            Many analyses in one request: exactly one of `items` (each shaped like one analysis
+            request),
             `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
 
     Raises:
@@ -109,13 +95,11 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[BatchResponse, ErrorResponse]]
-     """
-
+        Response[BatchResponse | ErrorResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
     response = client.get_httpx_client().request(
@@ -124,13 +108,13 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Union['BatchRequestType1', 'BatchRequestType2', Any],
-
-) -> Optional[Union[BatchResponse, ErrorResponse]]:
-    """ Many analyses in one request
+    client: AuthenticatedClient | Client,
+    body: BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems,
+) -> BatchResponse | ErrorResponse | None:
+    """Many analyses in one request
 
      `items`: results in request order, each shaped like the single-analysis response; an
     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
@@ -138,8 +122,9 @@ def sync(
     (plc only; the fast path for 10^5 designs).
 
     Args:
-        body (Union['BatchRequestType1', 'BatchRequestType2', Any]): Many analyses in one request:
-            exactly one of `items` (each shaped like one analysis request),
+        body (BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems):
+            Many analyses in one request: exactly one of `items` (each shaped like one analysis
+            request),
             `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
 
     Raises:
@@ -147,23 +132,21 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[BatchResponse, ErrorResponse]
-     """
-
+        BatchResponse | ErrorResponse
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-
+        body=body,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Union['BatchRequestType1', 'BatchRequestType2', Any],
-
-) -> Response[Union[BatchResponse, ErrorResponse]]:
-    """ Many analyses in one request
+    client: AuthenticatedClient | Client,
+    body: BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems,
+) -> Response[BatchResponse | ErrorResponse]:
+    """Many analyses in one request
 
      `items`: results in request order, each shaped like the single-analysis response; an
     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
@@ -171,8 +154,9 @@ async def asyncio_detailed(
     (plc only; the fast path for 10^5 designs).
 
     Args:
-        body (Union['BatchRequestType1', 'BatchRequestType2', Any]): Many analyses in one request:
-            exactly one of `items` (each shaped like one analysis request),
+        body (BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems):
+            Many analyses in one request: exactly one of `items` (each shaped like one analysis
+            request),
             `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
 
     Raises:
@@ -180,28 +164,24 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[BatchResponse, ErrorResponse]]
-     """
-
+        Response[BatchResponse | ErrorResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Union['BatchRequestType1', 'BatchRequestType2', Any],
-
-) -> Optional[Union[BatchResponse, ErrorResponse]]:
-    """ Many analyses in one request
+    client: AuthenticatedClient | Client,
+    body: BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems,
+) -> BatchResponse | ErrorResponse | None:
+    """Many analyses in one request
 
      `items`: results in request order, each shaped like the single-analysis response; an
     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
@@ -209,8 +189,9 @@ async def asyncio(
     (plc only; the fast path for 10^5 designs).
 
     Args:
-        body (Union['BatchRequestType1', 'BatchRequestType2', Any]): Many analyses in one request:
-            exactly one of `items` (each shaped like one analysis request),
+        body (BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems):
+            Many analyses in one request: exactly one of `items` (each shaped like one analysis
+            request),
             `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
 
     Raises:
@@ -218,12 +199,12 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[BatchResponse, ErrorResponse]
-     """
+        BatchResponse | ErrorResponse
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+        )
+    ).parsed

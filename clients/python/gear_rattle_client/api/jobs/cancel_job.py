@@ -1,89 +1,67 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
+from urllib.parse import quote
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
 from ...models.job_out import JobOut
-from ...types import UNSET, Unset
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     job_id: str,
     *,
-    purge: Union[Unset, bool] = False,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
+    purge: bool | Unset = False,
+    x_api_key: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(x_api_key, Unset):
         headers["x-api-key"] = x_api_key
 
-
-
-    
-
     params: dict[str, Any] = {}
 
     params["purge"] = purge
 
-
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
-
 
     _kwargs: dict[str, Any] = {
         "method": "delete",
-        "url": "/v1/jobs/{job_id}".format(job_id=job_id,),
+        "url": "/v1/jobs/{job_id}".format(
+            job_id=quote(str(job_id), safe=""),
+        ),
         "params": params,
     }
-
 
     _kwargs["headers"] = headers
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, JobOut]]:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorResponse | JobOut | None:
     if response.status_code == 200:
         response_200 = JobOut.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_401
 
     if response.status_code == 404:
         response_404 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_404
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -93,7 +71,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, JobOut]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | JobOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -105,21 +85,20 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 def sync_detailed(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    purge: Union[Unset, bool] = False,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, JobOut]]:
-    """ Cancel a job
+    client: AuthenticatedClient | Client,
+    purge: bool | Unset = False,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | JobOut]:
+    """Cancel a job
 
      A queued or running job becomes `cancelled`: running work stops at the next chunk, the
     chunks finished so far stay readable. A finished job is unchanged (unless `purge`).
 
     Args:
         job_id (str):
-        purge (Union[Unset, bool]): Also delete the job and its results now (any status). Default:
+        purge (bool | Unset): Also delete the job and its results now (any status). Default:
             False.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -127,15 +106,13 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, JobOut]]
-     """
-
+        Response[ErrorResponse | JobOut]
+    """
 
     kwargs = _get_kwargs(
         job_id=job_id,
-purge=purge,
-x_api_key=x_api_key,
-
+        purge=purge,
+        x_api_key=x_api_key,
     )
 
     response = client.get_httpx_client().request(
@@ -144,24 +121,24 @@ x_api_key=x_api_key,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    purge: Union[Unset, bool] = False,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, JobOut]]:
-    """ Cancel a job
+    client: AuthenticatedClient | Client,
+    purge: bool | Unset = False,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | JobOut | None:
+    """Cancel a job
 
      A queued or running job becomes `cancelled`: running work stops at the next chunk, the
     chunks finished so far stay readable. A finished job is unchanged (unless `purge`).
 
     Args:
         job_id (str):
-        purge (Union[Unset, bool]): Also delete the job and its results now (any status). Default:
+        purge (bool | Unset): Also delete the job and its results now (any status). Default:
             False.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -169,36 +146,34 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, JobOut]
-     """
-
+        ErrorResponse | JobOut
+    """
 
     return sync_detailed(
         job_id=job_id,
-client=client,
-purge=purge,
-x_api_key=x_api_key,
-
+        client=client,
+        purge=purge,
+        x_api_key=x_api_key,
     ).parsed
+
 
 async def asyncio_detailed(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    purge: Union[Unset, bool] = False,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, JobOut]]:
-    """ Cancel a job
+    client: AuthenticatedClient | Client,
+    purge: bool | Unset = False,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | JobOut]:
+    """Cancel a job
 
      A queued or running job becomes `cancelled`: running work stops at the next chunk, the
     chunks finished so far stay readable. A finished job is unchanged (unless `purge`).
 
     Args:
         job_id (str):
-        purge (Union[Unset, bool]): Also delete the job and its results now (any status). Default:
+        purge (bool | Unset): Also delete the job and its results now (any status). Default:
             False.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -206,41 +181,37 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, JobOut]]
-     """
-
+        Response[ErrorResponse | JobOut]
+    """
 
     kwargs = _get_kwargs(
         job_id=job_id,
-purge=purge,
-x_api_key=x_api_key,
-
+        purge=purge,
+        x_api_key=x_api_key,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
+
 
 async def asyncio(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    purge: Union[Unset, bool] = False,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, JobOut]]:
-    """ Cancel a job
+    client: AuthenticatedClient | Client,
+    purge: bool | Unset = False,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | JobOut | None:
+    """Cancel a job
 
      A queued or running job becomes `cancelled`: running work stops at the next chunk, the
     chunks finished so far stay readable. A finished job is unchanged (unless `purge`).
 
     Args:
         job_id (str):
-        purge (Union[Unset, bool]): Also delete the job and its results now (any status). Default:
+        purge (bool | Unset): Also delete the job and its results now (any status). Default:
             False.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -248,14 +219,14 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, JobOut]
-     """
+        ErrorResponse | JobOut
+    """
 
-
-    return (await asyncio_detailed(
-        job_id=job_id,
-client=client,
-purge=purge,
-x_api_key=x_api_key,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            job_id=job_id,
+            client=client,
+            purge=purge,
+            x_api_key=x_api_key,
+        )
+    ).parsed

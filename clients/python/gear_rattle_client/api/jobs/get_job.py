@@ -1,81 +1,59 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
+from urllib.parse import quote
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
 from ...models.job_out import JobOut
-from ...types import UNSET, Unset
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     job_id: str,
     *,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
+    x_api_key: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(x_api_key, Unset):
         headers["x-api-key"] = x_api_key
 
-
-
-    
-
-    
-
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/v1/jobs/{job_id}".format(job_id=job_id,),
+        "url": "/v1/jobs/{job_id}".format(
+            job_id=quote(str(job_id), safe=""),
+        ),
     }
-
 
     _kwargs["headers"] = headers
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, JobOut]]:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorResponse | JobOut | None:
     if response.status_code == 200:
         response_200 = JobOut.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_401
 
     if response.status_code == 404:
         response_404 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_404
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -85,7 +63,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, JobOut]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | JobOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -97,17 +77,16 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 def sync_detailed(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, JobOut]]:
-    """ Status and progress of a job
+    client: AuthenticatedClient | Client,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | JobOut]:
+    """Status and progress of a job
 
      `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
 
     Args:
         job_id (str):
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -115,14 +94,12 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, JobOut]]
-     """
-
+        Response[ErrorResponse | JobOut]
+    """
 
     kwargs = _get_kwargs(
         job_id=job_id,
-x_api_key=x_api_key,
-
+        x_api_key=x_api_key,
     )
 
     response = client.get_httpx_client().request(
@@ -131,20 +108,20 @@ x_api_key=x_api_key,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, JobOut]]:
-    """ Status and progress of a job
+    client: AuthenticatedClient | Client,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | JobOut | None:
+    """Status and progress of a job
 
      `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
 
     Args:
         job_id (str):
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -152,31 +129,29 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, JobOut]
-     """
-
+        ErrorResponse | JobOut
+    """
 
     return sync_detailed(
         job_id=job_id,
-client=client,
-x_api_key=x_api_key,
-
+        client=client,
+        x_api_key=x_api_key,
     ).parsed
+
 
 async def asyncio_detailed(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, JobOut]]:
-    """ Status and progress of a job
+    client: AuthenticatedClient | Client,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | JobOut]:
+    """Status and progress of a job
 
      `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
 
     Args:
         job_id (str):
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -184,36 +159,32 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, JobOut]]
-     """
-
+        Response[ErrorResponse | JobOut]
+    """
 
     kwargs = _get_kwargs(
         job_id=job_id,
-x_api_key=x_api_key,
-
+        x_api_key=x_api_key,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
+
 
 async def asyncio(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, JobOut]]:
-    """ Status and progress of a job
+    client: AuthenticatedClient | Client,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | JobOut | None:
+    """Status and progress of a job
 
      `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
 
     Args:
         job_id (str):
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -221,13 +192,13 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, JobOut]
-     """
+        ErrorResponse | JobOut
+    """
 
-
-    return (await asyncio_detailed(
-        job_id=job_id,
-client=client,
-x_api_key=x_api_key,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            job_id=job_id,
+            client=client,
+            x_api_key=x_api_key,
+        )
+    ).parsed

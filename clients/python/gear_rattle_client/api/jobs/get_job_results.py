@@ -1,51 +1,41 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
+from urllib.parse import quote
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
 from ...models.get_job_results_format_type_0 import GetJobResultsFormatType0
 from ...models.results_page import ResultsPage
-from ...types import UNSET, Unset
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     job_id: str,
     *,
-    offset: Union[Unset, int] = 0,
-    limit: Union[None, Unset, int] = UNSET,
-    format_: Union[GetJobResultsFormatType0, None, Unset] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
+    offset: int | Unset = 0,
+    limit: int | None | Unset = UNSET,
+    format_: GetJobResultsFormatType0 | None | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(x_api_key, Unset):
         headers["x-api-key"] = x_api_key
 
-
-
-    
-
     params: dict[str, Any] = {}
 
     params["offset"] = offset
 
-    json_limit: Union[None, Unset, int]
+    json_limit: int | None | Unset
     if isinstance(limit, Unset):
         json_limit = UNSET
     else:
         json_limit = limit
     params["limit"] = json_limit
 
-    json_format_: Union[None, Unset, str]
+    json_format_: None | str | Unset
     if isinstance(format_, Unset):
         json_format_ = UNSET
     elif isinstance(format_, GetJobResultsFormatType0):
@@ -54,55 +44,45 @@ def _get_kwargs(
         json_format_ = format_
     params["format"] = json_format_
 
-
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
-
 
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/v1/jobs/{job_id}/results".format(job_id=job_id,),
+        "url": "/v1/jobs/{job_id}/results".format(
+            job_id=quote(str(job_id), safe=""),
+        ),
         "params": params,
     }
-
 
     _kwargs["headers"] = headers
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, ResultsPage]]:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> ErrorResponse | ResultsPage | None:
     if response.status_code == 200:
         response_200 = ResultsPage.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_401
 
     if response.status_code == 404:
         response_404 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_404
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -112,7 +92,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, ResultsPage]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | ResultsPage]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -124,26 +106,25 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 def sync_detailed(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    offset: Union[Unset, int] = 0,
-    limit: Union[None, Unset, int] = UNSET,
-    format_: Union[GetJobResultsFormatType0, None, Unset] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, ResultsPage]]:
-    """ Results of a job, paged JSON or NDJSON
+    client: AuthenticatedClient | Client,
+    offset: int | Unset = 0,
+    limit: int | None | Unset = UNSET,
+    format_: GetJobResultsFormatType0 | None | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | ResultsPage]:
+    """Results of a job, paged JSON or NDJSON
 
      Results in item (sample) order, as far as they are finished without a gap. JSON: a page
     from `offset` with `next_offset`; NDJSON: a stream, one result per line.
 
     Args:
         job_id (str):
-        offset (Union[Unset, int]): First item [-]. Default: 0.
-        limit (Union[None, Unset, int]): Page size [-] (JSON default 1000; NDJSON default:
-            everything finished).
-        format_ (Union[GetJobResultsFormatType0, None, Unset]): ndjson streams one result per line
+        offset (int | Unset): First item [-]. Default: 0.
+        limit (int | None | Unset): Page size [-] (JSON default 1000; NDJSON default: everything
+            finished).
+        format_ (GetJobResultsFormatType0 | None | Unset): ndjson streams one result per line
             (like Accept: application/x-ndjson).
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -151,17 +132,15 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, ResultsPage]]
-     """
-
+        Response[ErrorResponse | ResultsPage]
+    """
 
     kwargs = _get_kwargs(
         job_id=job_id,
-offset=offset,
-limit=limit,
-format_=format_,
-x_api_key=x_api_key,
-
+        offset=offset,
+        limit=limit,
+        format_=format_,
+        x_api_key=x_api_key,
     )
 
     response = client.get_httpx_client().request(
@@ -170,29 +149,29 @@ x_api_key=x_api_key,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    offset: Union[Unset, int] = 0,
-    limit: Union[None, Unset, int] = UNSET,
-    format_: Union[GetJobResultsFormatType0, None, Unset] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, ResultsPage]]:
-    """ Results of a job, paged JSON or NDJSON
+    client: AuthenticatedClient | Client,
+    offset: int | Unset = 0,
+    limit: int | None | Unset = UNSET,
+    format_: GetJobResultsFormatType0 | None | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | ResultsPage | None:
+    """Results of a job, paged JSON or NDJSON
 
      Results in item (sample) order, as far as they are finished without a gap. JSON: a page
     from `offset` with `next_offset`; NDJSON: a stream, one result per line.
 
     Args:
         job_id (str):
-        offset (Union[Unset, int]): First item [-]. Default: 0.
-        limit (Union[None, Unset, int]): Page size [-] (JSON default 1000; NDJSON default:
-            everything finished).
-        format_ (Union[GetJobResultsFormatType0, None, Unset]): ndjson streams one result per line
+        offset (int | Unset): First item [-]. Default: 0.
+        limit (int | None | Unset): Page size [-] (JSON default 1000; NDJSON default: everything
+            finished).
+        format_ (GetJobResultsFormatType0 | None | Unset): ndjson streams one result per line
             (like Accept: application/x-ndjson).
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -200,43 +179,41 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, ResultsPage]
-     """
-
+        ErrorResponse | ResultsPage
+    """
 
     return sync_detailed(
         job_id=job_id,
-client=client,
-offset=offset,
-limit=limit,
-format_=format_,
-x_api_key=x_api_key,
-
+        client=client,
+        offset=offset,
+        limit=limit,
+        format_=format_,
+        x_api_key=x_api_key,
     ).parsed
+
 
 async def asyncio_detailed(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    offset: Union[Unset, int] = 0,
-    limit: Union[None, Unset, int] = UNSET,
-    format_: Union[GetJobResultsFormatType0, None, Unset] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, ResultsPage]]:
-    """ Results of a job, paged JSON or NDJSON
+    client: AuthenticatedClient | Client,
+    offset: int | Unset = 0,
+    limit: int | None | Unset = UNSET,
+    format_: GetJobResultsFormatType0 | None | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | ResultsPage]:
+    """Results of a job, paged JSON or NDJSON
 
      Results in item (sample) order, as far as they are finished without a gap. JSON: a page
     from `offset` with `next_offset`; NDJSON: a stream, one result per line.
 
     Args:
         job_id (str):
-        offset (Union[Unset, int]): First item [-]. Default: 0.
-        limit (Union[None, Unset, int]): Page size [-] (JSON default 1000; NDJSON default:
-            everything finished).
-        format_ (Union[GetJobResultsFormatType0, None, Unset]): ndjson streams one result per line
+        offset (int | Unset): First item [-]. Default: 0.
+        limit (int | None | Unset): Page size [-] (JSON default 1000; NDJSON default: everything
+            finished).
+        format_ (GetJobResultsFormatType0 | None | Unset): ndjson streams one result per line
             (like Accept: application/x-ndjson).
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -244,48 +221,44 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, ResultsPage]]
-     """
-
+        Response[ErrorResponse | ResultsPage]
+    """
 
     kwargs = _get_kwargs(
         job_id=job_id,
-offset=offset,
-limit=limit,
-format_=format_,
-x_api_key=x_api_key,
-
+        offset=offset,
+        limit=limit,
+        format_=format_,
+        x_api_key=x_api_key,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
+
 
 async def asyncio(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    offset: Union[Unset, int] = 0,
-    limit: Union[None, Unset, int] = UNSET,
-    format_: Union[GetJobResultsFormatType0, None, Unset] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, ResultsPage]]:
-    """ Results of a job, paged JSON or NDJSON
+    client: AuthenticatedClient | Client,
+    offset: int | Unset = 0,
+    limit: int | None | Unset = UNSET,
+    format_: GetJobResultsFormatType0 | None | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | ResultsPage | None:
+    """Results of a job, paged JSON or NDJSON
 
      Results in item (sample) order, as far as they are finished without a gap. JSON: a page
     from `offset` with `next_offset`; NDJSON: a stream, one result per line.
 
     Args:
         job_id (str):
-        offset (Union[Unset, int]): First item [-]. Default: 0.
-        limit (Union[None, Unset, int]): Page size [-] (JSON default 1000; NDJSON default:
-            everything finished).
-        format_ (Union[GetJobResultsFormatType0, None, Unset]): ndjson streams one result per line
+        offset (int | Unset): First item [-]. Default: 0.
+        limit (int | None | Unset): Page size [-] (JSON default 1000; NDJSON default: everything
+            finished).
+        format_ (GetJobResultsFormatType0 | None | Unset): ndjson streams one result per line
             (like Accept: application/x-ndjson).
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -293,16 +266,16 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, ResultsPage]
-     """
+        ErrorResponse | ResultsPage
+    """
 
-
-    return (await asyncio_detailed(
-        job_id=job_id,
-client=client,
-offset=offset,
-limit=limit,
-format_=format_,
-x_api_key=x_api_key,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            job_id=job_id,
+            client=client,
+            offset=offset,
+            limit=limit,
+            format_=format_,
+            x_api_key=x_api_key,
+        )
+    ).parsed

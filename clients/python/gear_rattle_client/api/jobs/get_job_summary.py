@@ -1,89 +1,69 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
+from urllib.parse import quote
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
 from ...models.sweep_summary import SweepSummary
-from ...types import UNSET, Unset
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     job_id: str,
     *,
-    bins: Union[Unset, int] = 10,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
+    bins: int | Unset = 10,
+    x_api_key: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(x_api_key, Unset):
         headers["x-api-key"] = x_api_key
 
-
-
-    
-
     params: dict[str, Any] = {}
 
     params["bins"] = bins
 
-
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
-
 
     _kwargs: dict[str, Any] = {
         "method": "get",
-        "url": "/v1/jobs/{job_id}/summary".format(job_id=job_id,),
+        "url": "/v1/jobs/{job_id}/summary".format(
+            job_id=quote(str(job_id), safe=""),
+        ),
         "params": params,
     }
-
 
     _kwargs["headers"] = headers
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, SweepSummary]]:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> ErrorResponse | SweepSummary | None:
     if response.status_code == 200:
         response_200 = SweepSummary.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_401
 
     if response.status_code == 404:
         response_404 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_404
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -93,7 +73,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, SweepSummary]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | SweepSummary]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -105,12 +87,11 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 def sync_detailed(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    bins: Union[Unset, int] = 10,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, SweepSummary]]:
-    """ Verdict fractions and epsilon_crit per axis value of a sweep
+    client: AuthenticatedClient | Client,
+    bins: int | Unset = 10,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | SweepSummary]:
+    """Verdict fractions and epsilon_crit per axis value of a sweep
 
      For each axis value (grid) or bin (random samples): the fraction of designs silent,
     coexisting and rattling (when the analysis gives a verdict), and epsilon_crit statistics;
@@ -118,8 +99,8 @@ def sync_detailed(
 
     Args:
         job_id (str):
-        bins (Union[Unset, int]): Bins per randomly sampled range axis [-]. Default: 10.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        bins (int | Unset): Bins per randomly sampled range axis [-]. Default: 10.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -127,15 +108,13 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, SweepSummary]]
-     """
-
+        Response[ErrorResponse | SweepSummary]
+    """
 
     kwargs = _get_kwargs(
         job_id=job_id,
-bins=bins,
-x_api_key=x_api_key,
-
+        bins=bins,
+        x_api_key=x_api_key,
     )
 
     response = client.get_httpx_client().request(
@@ -144,15 +123,15 @@ x_api_key=x_api_key,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    bins: Union[Unset, int] = 10,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, SweepSummary]]:
-    """ Verdict fractions and epsilon_crit per axis value of a sweep
+    client: AuthenticatedClient | Client,
+    bins: int | Unset = 10,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | SweepSummary | None:
+    """Verdict fractions and epsilon_crit per axis value of a sweep
 
      For each axis value (grid) or bin (random samples): the fraction of designs silent,
     coexisting and rattling (when the analysis gives a verdict), and epsilon_crit statistics;
@@ -160,8 +139,8 @@ def sync(
 
     Args:
         job_id (str):
-        bins (Union[Unset, int]): Bins per randomly sampled range axis [-]. Default: 10.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        bins (int | Unset): Bins per randomly sampled range axis [-]. Default: 10.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -169,27 +148,25 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, SweepSummary]
-     """
-
+        ErrorResponse | SweepSummary
+    """
 
     return sync_detailed(
         job_id=job_id,
-client=client,
-bins=bins,
-x_api_key=x_api_key,
-
+        client=client,
+        bins=bins,
+        x_api_key=x_api_key,
     ).parsed
+
 
 async def asyncio_detailed(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    bins: Union[Unset, int] = 10,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, SweepSummary]]:
-    """ Verdict fractions and epsilon_crit per axis value of a sweep
+    client: AuthenticatedClient | Client,
+    bins: int | Unset = 10,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | SweepSummary]:
+    """Verdict fractions and epsilon_crit per axis value of a sweep
 
      For each axis value (grid) or bin (random samples): the fraction of designs silent,
     coexisting and rattling (when the analysis gives a verdict), and epsilon_crit statistics;
@@ -197,8 +174,8 @@ async def asyncio_detailed(
 
     Args:
         job_id (str):
-        bins (Union[Unset, int]): Bins per randomly sampled range axis [-]. Default: 10.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        bins (int | Unset): Bins per randomly sampled range axis [-]. Default: 10.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -206,32 +183,28 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, SweepSummary]]
-     """
-
+        Response[ErrorResponse | SweepSummary]
+    """
 
     kwargs = _get_kwargs(
         job_id=job_id,
-bins=bins,
-x_api_key=x_api_key,
-
+        bins=bins,
+        x_api_key=x_api_key,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
+
 
 async def asyncio(
     job_id: str,
     *,
-    client: Union[AuthenticatedClient, Client],
-    bins: Union[Unset, int] = 10,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, SweepSummary]]:
-    """ Verdict fractions and epsilon_crit per axis value of a sweep
+    client: AuthenticatedClient | Client,
+    bins: int | Unset = 10,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | SweepSummary | None:
+    """Verdict fractions and epsilon_crit per axis value of a sweep
 
      For each axis value (grid) or bin (random samples): the fraction of designs silent,
     coexisting and rattling (when the analysis gives a verdict), and epsilon_crit statistics;
@@ -239,8 +212,8 @@ async def asyncio(
 
     Args:
         job_id (str):
-        bins (Union[Unset, int]): Bins per randomly sampled range axis [-]. Default: 10.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        bins (int | Unset): Bins per randomly sampled range axis [-]. Default: 10.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -248,14 +221,14 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, SweepSummary]
-     """
+        ErrorResponse | SweepSummary
+    """
 
-
-    return (await asyncio_detailed(
-        job_id=job_id,
-client=client,
-bins=bins,
-x_api_key=x_api_key,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            job_id=job_id,
+            client=client,
+            bins=bins,
+            x_api_key=x_api_key,
+        )
+    ).parsed

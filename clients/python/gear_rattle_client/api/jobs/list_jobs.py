@@ -1,41 +1,30 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
 from ...models.job_list import JobList
 from ...models.list_jobs_status_type_0 import ListJobsStatusType0
-from ...types import UNSET, Unset
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     *,
-    status: Union[ListJobsStatusType0, None, Unset] = UNSET,
-    limit: Union[Unset, int] = 100,
-    offset: Union[Unset, int] = 0,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+    x_api_key: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(x_api_key, Unset):
         headers["x-api-key"] = x_api_key
 
-
-
-    
-
     params: dict[str, Any] = {}
 
-    json_status: Union[None, Unset, str]
+    json_status: None | str | Unset
     if isinstance(status, Unset):
         json_status = UNSET
     elif isinstance(status, ListJobsStatusType0):
@@ -48,9 +37,7 @@ def _get_kwargs(
 
     params["offset"] = offset
 
-
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
-
 
     _kwargs: dict[str, Any] = {
         "method": "get",
@@ -58,38 +45,30 @@ def _get_kwargs(
         "params": params,
     }
 
-
     _kwargs["headers"] = headers
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, JobList]]:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> ErrorResponse | JobList | None:
     if response.status_code == 200:
         response_200 = JobList.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 401:
         response_401 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_401
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -99,7 +78,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, JobList]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | JobList]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -110,22 +91,21 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    status: Union[ListJobsStatusType0, None, Unset] = UNSET,
-    limit: Union[Unset, int] = 100,
-    offset: Union[Unset, int] = 0,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, JobList]]:
-    """ List jobs
+    client: AuthenticatedClient | Client,
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | JobList]:
+    """List jobs
 
      The caller's jobs, newest first.
 
     Args:
-        status (Union[ListJobsStatusType0, None, Unset]): Only jobs with this status.
-        limit (Union[Unset, int]): Most jobs listed [-]. Default: 100.
-        offset (Union[Unset, int]): Jobs skipped [-]. Default: 0.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        status (ListJobsStatusType0 | None | Unset): Only jobs with this status.
+        limit (int | Unset): Most jobs listed [-]. Default: 100.
+        offset (int | Unset): Jobs skipped [-]. Default: 0.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -133,16 +113,14 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, JobList]]
-     """
-
+        Response[ErrorResponse | JobList]
+    """
 
     kwargs = _get_kwargs(
         status=status,
-limit=limit,
-offset=offset,
-x_api_key=x_api_key,
-
+        limit=limit,
+        offset=offset,
+        x_api_key=x_api_key,
     )
 
     response = client.get_httpx_client().request(
@@ -151,24 +129,24 @@ x_api_key=x_api_key,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-    status: Union[ListJobsStatusType0, None, Unset] = UNSET,
-    limit: Union[Unset, int] = 100,
-    offset: Union[Unset, int] = 0,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, JobList]]:
-    """ List jobs
+    client: AuthenticatedClient | Client,
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | JobList | None:
+    """List jobs
 
      The caller's jobs, newest first.
 
     Args:
-        status (Union[ListJobsStatusType0, None, Unset]): Only jobs with this status.
-        limit (Union[Unset, int]): Most jobs listed [-]. Default: 100.
-        offset (Union[Unset, int]): Jobs skipped [-]. Default: 0.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        status (ListJobsStatusType0 | None | Unset): Only jobs with this status.
+        limit (int | Unset): Most jobs listed [-]. Default: 100.
+        offset (int | Unset): Jobs skipped [-]. Default: 0.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -176,37 +154,35 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, JobList]
-     """
-
+        ErrorResponse | JobList
+    """
 
     return sync_detailed(
         client=client,
-status=status,
-limit=limit,
-offset=offset,
-x_api_key=x_api_key,
-
+        status=status,
+        limit=limit,
+        offset=offset,
+        x_api_key=x_api_key,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    status: Union[ListJobsStatusType0, None, Unset] = UNSET,
-    limit: Union[Unset, int] = 100,
-    offset: Union[Unset, int] = 0,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, JobList]]:
-    """ List jobs
+    client: AuthenticatedClient | Client,
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | JobList]:
+    """List jobs
 
      The caller's jobs, newest first.
 
     Args:
-        status (Union[ListJobsStatusType0, None, Unset]): Only jobs with this status.
-        limit (Union[Unset, int]): Most jobs listed [-]. Default: 100.
-        offset (Union[Unset, int]): Jobs skipped [-]. Default: 0.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        status (ListJobsStatusType0 | None | Unset): Only jobs with this status.
+        limit (int | Unset): Most jobs listed [-]. Default: 100.
+        offset (int | Unset): Jobs skipped [-]. Default: 0.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -214,42 +190,38 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, JobList]]
-     """
-
+        Response[ErrorResponse | JobList]
+    """
 
     kwargs = _get_kwargs(
         status=status,
-limit=limit,
-offset=offset,
-x_api_key=x_api_key,
-
+        limit=limit,
+        offset=offset,
+        x_api_key=x_api_key,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-    status: Union[ListJobsStatusType0, None, Unset] = UNSET,
-    limit: Union[Unset, int] = 100,
-    offset: Union[Unset, int] = 0,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, JobList]]:
-    """ List jobs
+    client: AuthenticatedClient | Client,
+    status: ListJobsStatusType0 | None | Unset = UNSET,
+    limit: int | Unset = 100,
+    offset: int | Unset = 0,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | JobList | None:
+    """List jobs
 
      The caller's jobs, newest first.
 
     Args:
-        status (Union[ListJobsStatusType0, None, Unset]): Only jobs with this status.
-        limit (Union[Unset, int]): Most jobs listed [-]. Default: 100.
-        offset (Union[Unset, int]): Jobs skipped [-]. Default: 0.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        status (ListJobsStatusType0 | None | Unset): Only jobs with this status.
+        limit (int | Unset): Most jobs listed [-]. Default: 100.
+        offset (int | Unset): Jobs skipped [-]. Default: 0.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
     Raises:
@@ -257,15 +229,15 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, JobList]
-     """
+        ErrorResponse | JobList
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-status=status,
-limit=limit,
-offset=offset,
-x_api_key=x_api_key,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            status=status,
+            limit=limit,
+            offset=offset,
+            x_api_key=x_api_key,
+        )
+    ).parsed

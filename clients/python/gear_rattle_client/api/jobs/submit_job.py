@@ -1,29 +1,24 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
+from ...models.basins_job_spec_with_design import BasinsJobSpecWithDesign
+from ...models.basins_job_spec_with_model import BasinsJobSpecWithModel
 from ...models.batch_job_spec import BatchJobSpec
 from ...models.error_response import ErrorResponse
 from ...models.job_out import JobOut
 from ...models.sweep_job_spec import SweepJobSpec
-from ...types import UNSET, Unset
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...types import UNSET, Response, Unset
 
 
 def _get_kwargs(
     *,
-    body: Union['BatchJobSpec', 'SweepJobSpec', Any],
-    idempotency_key: Union[None, Unset, str] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
+    body: BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec,
+    idempotency_key: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(idempotency_key, Unset):
@@ -32,25 +27,19 @@ def _get_kwargs(
     if not isinstance(x_api_key, Unset):
         headers["x-api-key"] = x_api_key
 
-
-
-    
-
-    
-
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/jobs",
     }
 
-    _kwargs["json"]: Union[Any, dict[str, Any]]
     if isinstance(body, BatchJobSpec):
         _kwargs["json"] = body.to_dict()
     elif isinstance(body, SweepJobSpec):
         _kwargs["json"] = body.to_dict()
+    elif isinstance(body, BasinsJobSpecWithDesign):
+        _kwargs["json"] = body.to_dict()
     else:
-        _kwargs["json"] = body
-
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -58,47 +47,34 @@ def _get_kwargs(
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, JobOut]]:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorResponse | JobOut | None:
     if response.status_code == 200:
         response_200 = JobOut.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 202:
         response_202 = JobOut.from_dict(response.json())
 
-
-
         return response_202
 
     if response.status_code == 401:
         response_401 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_401
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_422
 
     if response.status_code == 429:
         response_429 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_429
 
@@ -108,7 +84,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, JobOut]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | JobOut]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -119,13 +97,12 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Union['BatchJobSpec', 'SweepJobSpec', Any],
-    idempotency_key: Union[None, Unset, str] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, JobOut]]:
-    """ Submit a batch, sweep or basins job
+    client: AuthenticatedClient | Client,
+    body: BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec,
+    idempotency_key: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | JobOut]:
+    """Submit a batch, sweep or basins job
 
      Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
@@ -133,26 +110,24 @@ def sync_detailed(
     the items limit, 422 for a bad spec (naming field, value and rule).
 
     Args:
-        idempotency_key (Union[None, Unset, str]): Resubmitting with the same key returns the
-            first job (200) instead of starting another.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
+            (200) instead of starting another.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
-        body (Union['BatchJobSpec', 'SweepJobSpec', Any]):
+        body (BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec):
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, JobOut]]
-     """
-
+        Response[ErrorResponse | JobOut]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-idempotency_key=idempotency_key,
-x_api_key=x_api_key,
-
+        idempotency_key=idempotency_key,
+        x_api_key=x_api_key,
     )
 
     response = client.get_httpx_client().request(
@@ -161,15 +136,15 @@ x_api_key=x_api_key,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Union['BatchJobSpec', 'SweepJobSpec', Any],
-    idempotency_key: Union[None, Unset, str] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, JobOut]]:
-    """ Submit a batch, sweep or basins job
+    client: AuthenticatedClient | Client,
+    body: BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec,
+    idempotency_key: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | JobOut | None:
+    """Submit a batch, sweep or basins job
 
      Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
@@ -177,38 +152,36 @@ def sync(
     the items limit, 422 for a bad spec (naming field, value and rule).
 
     Args:
-        idempotency_key (Union[None, Unset, str]): Resubmitting with the same key returns the
-            first job (200) instead of starting another.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
+            (200) instead of starting another.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
-        body (Union['BatchJobSpec', 'SweepJobSpec', Any]):
+        body (BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec):
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, JobOut]
-     """
-
+        ErrorResponse | JobOut
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-idempotency_key=idempotency_key,
-x_api_key=x_api_key,
-
+        body=body,
+        idempotency_key=idempotency_key,
+        x_api_key=x_api_key,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Union['BatchJobSpec', 'SweepJobSpec', Any],
-    idempotency_key: Union[None, Unset, str] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, JobOut]]:
-    """ Submit a batch, sweep or basins job
+    client: AuthenticatedClient | Client,
+    body: BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec,
+    idempotency_key: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | JobOut]:
+    """Submit a batch, sweep or basins job
 
      Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
@@ -216,43 +189,39 @@ async def asyncio_detailed(
     the items limit, 422 for a bad spec (naming field, value and rule).
 
     Args:
-        idempotency_key (Union[None, Unset, str]): Resubmitting with the same key returns the
-            first job (200) instead of starting another.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
+            (200) instead of starting another.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
-        body (Union['BatchJobSpec', 'SweepJobSpec', Any]):
+        body (BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec):
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, JobOut]]
-     """
-
+        Response[ErrorResponse | JobOut]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-idempotency_key=idempotency_key,
-x_api_key=x_api_key,
-
+        idempotency_key=idempotency_key,
+        x_api_key=x_api_key,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Union['BatchJobSpec', 'SweepJobSpec', Any],
-    idempotency_key: Union[None, Unset, str] = UNSET,
-    x_api_key: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, JobOut]]:
-    """ Submit a batch, sweep or basins job
+    client: AuthenticatedClient | Client,
+    body: BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec,
+    idempotency_key: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
+) -> ErrorResponse | JobOut | None:
+    """Submit a batch, sweep or basins job
 
      Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
@@ -260,25 +229,25 @@ async def asyncio(
     the items limit, 422 for a bad spec (naming field, value and rule).
 
     Args:
-        idempotency_key (Union[None, Unset, str]): Resubmitting with the same key returns the
-            first job (200) instead of starting another.
-        x_api_key (Union[None, Unset, str]): API key (when GEAR_RATTLE_API_KEYS is set); a job is
+        idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
+            (200) instead of starting another.
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
-        body (Union['BatchJobSpec', 'SweepJobSpec', Any]):
+        body (BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec):
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, JobOut]
-     """
+        ErrorResponse | JobOut
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-idempotency_key=idempotency_key,
-x_api_key=x_api_key,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+            idempotency_key=idempotency_key,
+            x_api_key=x_api_key,
+        )
+    ).parsed

@@ -1,30 +1,21 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
 from ...models.optimise_mass_request import OptimiseMassRequest
 from ...models.optimise_mass_response import OptimiseMassResponse
-from typing import cast
-
+from ...types import Response
 
 
 def _get_kwargs(
     *,
     body: OptimiseMassRequest,
-
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
-
-
-    
-
-    
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -33,33 +24,27 @@ def _get_kwargs(
 
     _kwargs["json"] = body.to_dict()
 
-
     headers["Content-Type"] = "application/json"
 
     _kwargs["headers"] = headers
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, OptimiseMassResponse]]:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> ErrorResponse | OptimiseMassResponse | None:
     if response.status_code == 200:
         response_200 = OptimiseMassResponse.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -69,7 +54,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, OptimiseMassResponse]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | OptimiseMassResponse]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -80,11 +67,10 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
+    client: AuthenticatedClient | Client,
     body: OptimiseMassRequest,
-
-) -> Response[Union[ErrorResponse, OptimiseMassResponse]]:
-    """ Move inertia between the shafts to keep the pump silent
+) -> Response[ErrorResponse | OptimiseMassResponse]:
+    """Move inertia between the shafts to keep the pump silent
 
      Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
     margin with the least modification, or maximise the worst-case margin over an eccentricity
@@ -102,13 +88,11 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, OptimiseMassResponse]]
-     """
-
+        Response[ErrorResponse | OptimiseMassResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
     response = client.get_httpx_client().request(
@@ -117,13 +101,13 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
+    client: AuthenticatedClient | Client,
     body: OptimiseMassRequest,
-
-) -> Optional[Union[ErrorResponse, OptimiseMassResponse]]:
-    """ Move inertia between the shafts to keep the pump silent
+) -> ErrorResponse | OptimiseMassResponse | None:
+    """Move inertia between the shafts to keep the pump silent
 
      Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
     margin with the least modification, or maximise the worst-case margin over an eccentricity
@@ -141,23 +125,21 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, OptimiseMassResponse]
-     """
-
+        ErrorResponse | OptimiseMassResponse
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-
+        body=body,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
+    client: AuthenticatedClient | Client,
     body: OptimiseMassRequest,
-
-) -> Response[Union[ErrorResponse, OptimiseMassResponse]]:
-    """ Move inertia between the shafts to keep the pump silent
+) -> Response[ErrorResponse | OptimiseMassResponse]:
+    """Move inertia between the shafts to keep the pump silent
 
      Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
     margin with the least modification, or maximise the worst-case margin over an eccentricity
@@ -175,28 +157,24 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, OptimiseMassResponse]]
-     """
-
+        Response[ErrorResponse | OptimiseMassResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
+    client: AuthenticatedClient | Client,
     body: OptimiseMassRequest,
-
-) -> Optional[Union[ErrorResponse, OptimiseMassResponse]]:
-    """ Move inertia between the shafts to keep the pump silent
+) -> ErrorResponse | OptimiseMassResponse | None:
+    """Move inertia between the shafts to keep the pump silent
 
      Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
     margin with the least modification, or maximise the worst-case margin over an eccentricity
@@ -214,12 +192,12 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, OptimiseMassResponse]
-     """
+        ErrorResponse | OptimiseMassResponse
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+        )
+    ).parsed

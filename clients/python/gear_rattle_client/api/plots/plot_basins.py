@@ -1,41 +1,31 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from io import BytesIO
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
+from ...models.basin_plot_request_with_design import BasinPlotRequestWithDesign
+from ...models.basin_plot_request_with_model import BasinPlotRequestWithModel
 from ...models.error_response import ErrorResponse
 from ...models.plot_basins_format_type_0 import PlotBasinsFormatType0
-from ...types import File, FileTypes
-from ...types import UNSET, Unset
-from io import BytesIO
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...types import UNSET, File, Response, Unset
 
 
 def _get_kwargs(
     *,
-    body: Any,
-    format_: Union[None, PlotBasinsFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    format_: None | PlotBasinsFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(accept, Unset):
         headers["accept"] = accept
 
-
-
-    
-
     params: dict[str, Any] = {}
 
-    json_format_: Union[None, Unset, str]
+    json_format_: None | str | Unset
     if isinstance(format_, Unset):
         json_format_ = UNSET
     elif isinstance(format_, PlotBasinsFormatType0):
@@ -44,9 +34,7 @@ def _get_kwargs(
         json_format_ = format_
     params["format"] = json_format_
 
-
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
-
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -54,9 +42,10 @@ def _get_kwargs(
         "params": params,
     }
 
-    _kwargs["json"]: Any
-    _kwargs["json"] = body
-
+    if isinstance(body, BasinPlotRequestWithDesign):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -64,28 +53,19 @@ def _get_kwargs(
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, File]]:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorResponse | File | None:
     if response.status_code == 200:
-        response_200 = File(
-             payload = BytesIO(response.content)
-        )
-
-
+        response_200 = File(payload=BytesIO(response.content))
 
         return response_200
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -95,7 +75,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, File]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | File]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -106,13 +88,12 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotBasinsFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, File]]:
-    """ Basins of attraction
+    client: AuthenticatedClient | Client,
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    format_: None | PlotBasinsFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | File]:
+    """Basins of attraction
 
      Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
     on, from solver.simulate.basins, one colour per attractor with its count of starts. The
@@ -120,12 +101,11 @@ def sync_detailed(
     longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
 
     Args:
-        format_ (Union[None, PlotBasinsFormatType0, Unset]): Image format; overrides the Accept
-            header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): A basin-of-attraction map (impacting or finite-stiffness model) over initial
-            (Phi, Psi).
+        format_ (None | PlotBasinsFormatType0 | Unset): Image format; overrides the Accept header.
+            Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (BasinPlotRequestWithDesign | BasinPlotRequestWithModel): A basin-of-attraction map
+            (impacting or finite-stiffness model) over initial (Phi, Psi).
             The grid and run lengths are capped so that one map takes seconds (at most ~12000
             start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
 
@@ -134,15 +114,13 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, File]]
-     """
-
+        Response[ErrorResponse | File]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-format_=format_,
-accept=accept,
-
+        format_=format_,
+        accept=accept,
     )
 
     response = client.get_httpx_client().request(
@@ -151,15 +129,15 @@ accept=accept,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotBasinsFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, File]]:
-    """ Basins of attraction
+    client: AuthenticatedClient | Client,
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    format_: None | PlotBasinsFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> ErrorResponse | File | None:
+    """Basins of attraction
 
      Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
     on, from solver.simulate.basins, one colour per attractor with its count of starts. The
@@ -167,12 +145,11 @@ def sync(
     longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
 
     Args:
-        format_ (Union[None, PlotBasinsFormatType0, Unset]): Image format; overrides the Accept
-            header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): A basin-of-attraction map (impacting or finite-stiffness model) over initial
-            (Phi, Psi).
+        format_ (None | PlotBasinsFormatType0 | Unset): Image format; overrides the Accept header.
+            Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (BasinPlotRequestWithDesign | BasinPlotRequestWithModel): A basin-of-attraction map
+            (impacting or finite-stiffness model) over initial (Phi, Psi).
             The grid and run lengths are capped so that one map takes seconds (at most ~12000
             start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
 
@@ -181,27 +158,25 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, File]
-     """
-
+        ErrorResponse | File
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-format_=format_,
-accept=accept,
-
+        body=body,
+        format_=format_,
+        accept=accept,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotBasinsFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, File]]:
-    """ Basins of attraction
+    client: AuthenticatedClient | Client,
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    format_: None | PlotBasinsFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | File]:
+    """Basins of attraction
 
      Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
     on, from solver.simulate.basins, one colour per attractor with its count of starts. The
@@ -209,12 +184,11 @@ async def asyncio_detailed(
     longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
 
     Args:
-        format_ (Union[None, PlotBasinsFormatType0, Unset]): Image format; overrides the Accept
-            header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): A basin-of-attraction map (impacting or finite-stiffness model) over initial
-            (Phi, Psi).
+        format_ (None | PlotBasinsFormatType0 | Unset): Image format; overrides the Accept header.
+            Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (BasinPlotRequestWithDesign | BasinPlotRequestWithModel): A basin-of-attraction map
+            (impacting or finite-stiffness model) over initial (Phi, Psi).
             The grid and run lengths are capped so that one map takes seconds (at most ~12000
             start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
 
@@ -223,32 +197,28 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, File]]
-     """
-
+        Response[ErrorResponse | File]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-format_=format_,
-accept=accept,
-
+        format_=format_,
+        accept=accept,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotBasinsFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, File]]:
-    """ Basins of attraction
+    client: AuthenticatedClient | Client,
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    format_: None | PlotBasinsFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> ErrorResponse | File | None:
+    """Basins of attraction
 
      Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
     on, from solver.simulate.basins, one colour per attractor with its count of starts. The
@@ -256,12 +226,11 @@ async def asyncio(
     longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
 
     Args:
-        format_ (Union[None, PlotBasinsFormatType0, Unset]): Image format; overrides the Accept
-            header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): A basin-of-attraction map (impacting or finite-stiffness model) over initial
-            (Phi, Psi).
+        format_ (None | PlotBasinsFormatType0 | Unset): Image format; overrides the Accept header.
+            Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (BasinPlotRequestWithDesign | BasinPlotRequestWithModel): A basin-of-attraction map
+            (impacting or finite-stiffness model) over initial (Phi, Psi).
             The grid and run lengths are capped so that one map takes seconds (at most ~12000
             start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
 
@@ -270,14 +239,14 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, File]
-     """
+        ErrorResponse | File
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-format_=format_,
-accept=accept,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+            format_=format_,
+            accept=accept,
+        )
+    ).parsed

@@ -1,41 +1,31 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from io import BytesIO
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
+from ...models.existence_plot_request_with_design import ExistencePlotRequestWithDesign
+from ...models.existence_plot_request_with_model import ExistencePlotRequestWithModel
 from ...models.plot_existence_format_type_0 import PlotExistenceFormatType0
-from ...types import File, FileTypes
-from ...types import UNSET, Unset
-from io import BytesIO
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...types import UNSET, File, Response, Unset
 
 
 def _get_kwargs(
     *,
-    body: Any,
-    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
+    body: ExistencePlotRequestWithDesign | ExistencePlotRequestWithModel,
+    format_: None | PlotExistenceFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(accept, Unset):
         headers["accept"] = accept
 
-
-
-    
-
     params: dict[str, Any] = {}
 
-    json_format_: Union[None, Unset, str]
+    json_format_: None | str | Unset
     if isinstance(format_, Unset):
         json_format_ = UNSET
     elif isinstance(format_, PlotExistenceFormatType0):
@@ -44,9 +34,7 @@ def _get_kwargs(
         json_format_ = format_
     params["format"] = json_format_
 
-
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
-
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -54,9 +42,10 @@ def _get_kwargs(
         "params": params,
     }
 
-    _kwargs["json"]: Any
-    _kwargs["json"] = body
-
+    if isinstance(body, ExistencePlotRequestWithDesign):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -64,28 +53,19 @@ def _get_kwargs(
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, File]]:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorResponse | File | None:
     if response.status_code == 200:
-        response_200 = File(
-             payload = BytesIO(response.content)
-        )
-
-
+        response_200 = File(payload=BytesIO(response.content))
 
         return response_200
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -95,7 +75,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, File]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | File]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -106,13 +88,12 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, File]]:
-    """ Existence diagram epsilon vs delta (Figure 4)
+    client: AuthenticatedClient | Client,
+    body: ExistencePlotRequestWithDesign | ExistencePlotRequestWithModel,
+    format_: None | PlotExistenceFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | File]:
+    """Existence diagram epsilon vs delta (Figure 4)
 
      Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
@@ -121,12 +102,11 @@ def sync_detailed(
     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
 
     Args:
-        format_ (Union[None, PlotExistenceFormatType0, Unset]): Image format; overrides the Accept
+        format_ (None | PlotExistenceFormatType0 | Unset): Image format; overrides the Accept
             header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): The existence diagram (the paper's Figure 4) of one pump: epsilon against
-            delta at the
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (ExistencePlotRequestWithDesign | ExistencePlotRequestWithModel): The existence
+            diagram (the paper's Figure 4) of one pump: epsilon against delta at the
             pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
 
     Raises:
@@ -134,15 +114,13 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, File]]
-     """
-
+        Response[ErrorResponse | File]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-format_=format_,
-accept=accept,
-
+        format_=format_,
+        accept=accept,
     )
 
     response = client.get_httpx_client().request(
@@ -151,15 +129,15 @@ accept=accept,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, File]]:
-    """ Existence diagram epsilon vs delta (Figure 4)
+    client: AuthenticatedClient | Client,
+    body: ExistencePlotRequestWithDesign | ExistencePlotRequestWithModel,
+    format_: None | PlotExistenceFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> ErrorResponse | File | None:
+    """Existence diagram epsilon vs delta (Figure 4)
 
      Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
@@ -168,12 +146,11 @@ def sync(
     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
 
     Args:
-        format_ (Union[None, PlotExistenceFormatType0, Unset]): Image format; overrides the Accept
+        format_ (None | PlotExistenceFormatType0 | Unset): Image format; overrides the Accept
             header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): The existence diagram (the paper's Figure 4) of one pump: epsilon against
-            delta at the
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (ExistencePlotRequestWithDesign | ExistencePlotRequestWithModel): The existence
+            diagram (the paper's Figure 4) of one pump: epsilon against delta at the
             pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
 
     Raises:
@@ -181,27 +158,25 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, File]
-     """
-
+        ErrorResponse | File
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-format_=format_,
-accept=accept,
-
+        body=body,
+        format_=format_,
+        accept=accept,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, File]]:
-    """ Existence diagram epsilon vs delta (Figure 4)
+    client: AuthenticatedClient | Client,
+    body: ExistencePlotRequestWithDesign | ExistencePlotRequestWithModel,
+    format_: None | PlotExistenceFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | File]:
+    """Existence diagram epsilon vs delta (Figure 4)
 
      Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
@@ -210,12 +185,11 @@ async def asyncio_detailed(
     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
 
     Args:
-        format_ (Union[None, PlotExistenceFormatType0, Unset]): Image format; overrides the Accept
+        format_ (None | PlotExistenceFormatType0 | Unset): Image format; overrides the Accept
             header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): The existence diagram (the paper's Figure 4) of one pump: epsilon against
-            delta at the
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (ExistencePlotRequestWithDesign | ExistencePlotRequestWithModel): The existence
+            diagram (the paper's Figure 4) of one pump: epsilon against delta at the
             pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
 
     Raises:
@@ -223,32 +197,28 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, File]]
-     """
-
+        Response[ErrorResponse | File]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-format_=format_,
-accept=accept,
-
+        format_=format_,
+        accept=accept,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotExistenceFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, File]]:
-    """ Existence diagram epsilon vs delta (Figure 4)
+    client: AuthenticatedClient | Client,
+    body: ExistencePlotRequestWithDesign | ExistencePlotRequestWithModel,
+    format_: None | PlotExistenceFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> ErrorResponse | File | None:
+    """Existence diagram epsilon vs delta (Figure 4)
 
      Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
@@ -257,12 +227,11 @@ async def asyncio(
     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
 
     Args:
-        format_ (Union[None, PlotExistenceFormatType0, Unset]): Image format; overrides the Accept
+        format_ (None | PlotExistenceFormatType0 | Unset): Image format; overrides the Accept
             header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): The existence diagram (the paper's Figure 4) of one pump: epsilon against
-            delta at the
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (ExistencePlotRequestWithDesign | ExistencePlotRequestWithModel): The existence
+            diagram (the paper's Figure 4) of one pump: epsilon against delta at the
             pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
 
     Raises:
@@ -270,14 +239,14 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, File]
-     """
+        ErrorResponse | File
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-format_=format_,
-accept=accept,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+            format_=format_,
+            accept=accept,
+        )
+    ).parsed

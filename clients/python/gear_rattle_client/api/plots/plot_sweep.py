@@ -1,42 +1,30 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from io import BytesIO
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
 from ...models.plot_sweep_format_type_0 import PlotSweepFormatType0
 from ...models.sweep_plot_request import SweepPlotRequest
-from ...types import File, FileTypes
-from ...types import UNSET, Unset
-from io import BytesIO
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...types import UNSET, File, Response, Unset
 
 
 def _get_kwargs(
     *,
     body: SweepPlotRequest,
-    format_: Union[None, PlotSweepFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
+    format_: None | PlotSweepFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(accept, Unset):
         headers["accept"] = accept
 
-
-
-    
-
     params: dict[str, Any] = {}
 
-    json_format_: Union[None, Unset, str]
+    json_format_: None | str | Unset
     if isinstance(format_, Unset):
         json_format_ = UNSET
     elif isinstance(format_, PlotSweepFormatType0):
@@ -45,9 +33,7 @@ def _get_kwargs(
         json_format_ = format_
     params["format"] = json_format_
 
-
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
-
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -57,35 +43,25 @@ def _get_kwargs(
 
     _kwargs["json"] = body.to_dict()
 
-
     headers["Content-Type"] = "application/json"
 
     _kwargs["headers"] = headers
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, File]]:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorResponse | File | None:
     if response.status_code == 200:
-        response_200 = File(
-             payload = BytesIO(response.content)
-        )
-
-
+        response_200 = File(payload=BytesIO(response.content))
 
         return response_200
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -95,7 +71,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, File]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | File]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -106,22 +84,20 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
+    client: AuthenticatedClient | Client,
     body: SweepPlotRequest,
-    format_: Union[None, PlotSweepFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, File]]:
-    """ Heat map of a sweep
+    format_: None | PlotSweepFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | File]:
+    """Heat map of a sweep
 
      Colour map of z over (x, y) with a colour bar, optional contour levels (for example
     margin = 1, the silent boundary) and an optional marked point.
 
     Args:
-        format_ (Union[None, PlotSweepFormatType0, Unset]): Image format; overrides the Accept
-            header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
+        format_ (None | PlotSweepFormatType0 | Unset): Image format; overrides the Accept header.
+            Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
         body (SweepPlotRequest): A heat map of sweep results given as (x, y, z) points, e.g. from
             POST /v1/batch or a
             sweep job. Points on a full grid (every x with every y) are drawn as cells with optional
@@ -132,15 +108,13 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, File]]
-     """
-
+        Response[ErrorResponse | File]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-format_=format_,
-accept=accept,
-
+        format_=format_,
+        accept=accept,
     )
 
     response = client.get_httpx_client().request(
@@ -149,24 +123,23 @@ accept=accept,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
+    client: AuthenticatedClient | Client,
     body: SweepPlotRequest,
-    format_: Union[None, PlotSweepFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, File]]:
-    """ Heat map of a sweep
+    format_: None | PlotSweepFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> ErrorResponse | File | None:
+    """Heat map of a sweep
 
      Colour map of z over (x, y) with a colour bar, optional contour levels (for example
     margin = 1, the silent boundary) and an optional marked point.
 
     Args:
-        format_ (Union[None, PlotSweepFormatType0, Unset]): Image format; overrides the Accept
-            header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
+        format_ (None | PlotSweepFormatType0 | Unset): Image format; overrides the Accept header.
+            Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
         body (SweepPlotRequest): A heat map of sweep results given as (x, y, z) points, e.g. from
             POST /v1/batch or a
             sweep job. Points on a full grid (every x with every y) are drawn as cells with optional
@@ -177,36 +150,33 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, File]
-     """
-
+        ErrorResponse | File
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-format_=format_,
-accept=accept,
-
+        body=body,
+        format_=format_,
+        accept=accept,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
+    client: AuthenticatedClient | Client,
     body: SweepPlotRequest,
-    format_: Union[None, PlotSweepFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, File]]:
-    """ Heat map of a sweep
+    format_: None | PlotSweepFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | File]:
+    """Heat map of a sweep
 
      Colour map of z over (x, y) with a colour bar, optional contour levels (for example
     margin = 1, the silent boundary) and an optional marked point.
 
     Args:
-        format_ (Union[None, PlotSweepFormatType0, Unset]): Image format; overrides the Accept
-            header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
+        format_ (None | PlotSweepFormatType0 | Unset): Image format; overrides the Accept header.
+            Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
         body (SweepPlotRequest): A heat map of sweep results given as (x, y, z) points, e.g. from
             POST /v1/batch or a
             sweep job. Points on a full grid (every x with every y) are drawn as cells with optional
@@ -217,41 +187,36 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, File]]
-     """
-
+        Response[ErrorResponse | File]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-format_=format_,
-accept=accept,
-
+        format_=format_,
+        accept=accept,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
+    client: AuthenticatedClient | Client,
     body: SweepPlotRequest,
-    format_: Union[None, PlotSweepFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, File]]:
-    """ Heat map of a sweep
+    format_: None | PlotSweepFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> ErrorResponse | File | None:
+    """Heat map of a sweep
 
      Colour map of z over (x, y) with a colour bar, optional contour levels (for example
     margin = 1, the silent boundary) and an optional marked point.
 
     Args:
-        format_ (Union[None, PlotSweepFormatType0, Unset]): Image format; overrides the Accept
-            header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
+        format_ (None | PlotSweepFormatType0 | Unset): Image format; overrides the Accept header.
+            Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
         body (SweepPlotRequest): A heat map of sweep results given as (x, y, z) points, e.g. from
             POST /v1/batch or a
             sweep job. Points on a full grid (every x with every y) are drawn as cells with optional
@@ -262,14 +227,14 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, File]
-     """
+        ErrorResponse | File
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-format_=format_,
-accept=accept,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+            format_=format_,
+            accept=accept,
+        )
+    ).parsed

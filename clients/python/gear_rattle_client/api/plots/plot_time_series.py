@@ -1,41 +1,31 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from io import BytesIO
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
 from ...models.plot_time_series_format_type_0 import PlotTimeSeriesFormatType0
-from ...types import File, FileTypes
-from ...types import UNSET, Unset
-from io import BytesIO
-from typing import cast
-from typing import cast, Union
-from typing import Union
-
+from ...models.series_plot_request_with_design import SeriesPlotRequestWithDesign
+from ...models.series_plot_request_with_model import SeriesPlotRequestWithModel
+from ...types import UNSET, File, Response, Unset
 
 
 def _get_kwargs(
     *,
-    body: Any,
-    format_: Union[None, PlotTimeSeriesFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
+    body: SeriesPlotRequestWithDesign | SeriesPlotRequestWithModel,
+    format_: None | PlotTimeSeriesFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(accept, Unset):
         headers["accept"] = accept
 
-
-
-    
-
     params: dict[str, Any] = {}
 
-    json_format_: Union[None, Unset, str]
+    json_format_: None | str | Unset
     if isinstance(format_, Unset):
         json_format_ = UNSET
     elif isinstance(format_, PlotTimeSeriesFormatType0):
@@ -44,9 +34,7 @@ def _get_kwargs(
         json_format_ = format_
     params["format"] = json_format_
 
-
     params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
-
 
     _kwargs: dict[str, Any] = {
         "method": "post",
@@ -54,9 +42,10 @@ def _get_kwargs(
         "params": params,
     }
 
-    _kwargs["json"]: Any
-    _kwargs["json"] = body
-
+    if isinstance(body, SeriesPlotRequestWithDesign):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -64,28 +53,19 @@ def _get_kwargs(
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, File]]:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> ErrorResponse | File | None:
     if response.status_code == 200:
-        response_200 = File(
-             payload = BytesIO(response.content)
-        )
-
-
+        response_200 = File(payload=BytesIO(response.content))
 
         return response_200
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -95,7 +75,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, File]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | File]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -106,13 +88,12 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotTimeSeriesFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, File]]:
-    """ Time series of Phi with +-beta (Figure 5)
+    client: AuthenticatedClient | Client,
+    body: SeriesPlotRequestWithDesign | SeriesPlotRequestWithModel,
+    format_: None | PlotTimeSeriesFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | File]:
+    """Time series of Phi with +-beta (Figure 5)
 
      Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
     boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
@@ -120,26 +101,24 @@ def sync_detailed(
     422 naming `periods`.
 
     Args:
-        format_ (Union[None, PlotTimeSeriesFormatType0, Unset]): Image format; overrides the
-            Accept header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): A time series of Phi with the +-beta lines (the paper's Figure 5).
+        format_ (None | PlotTimeSeriesFormatType0 | Unset): Image format; overrides the Accept
+            header. Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (SeriesPlotRequestWithDesign | SeriesPlotRequestWithModel): A time series of Phi with
+            the +-beta lines (the paper's Figure 5).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, File]]
-     """
-
+        Response[ErrorResponse | File]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-format_=format_,
-accept=accept,
-
+        format_=format_,
+        accept=accept,
     )
 
     response = client.get_httpx_client().request(
@@ -148,15 +127,15 @@ accept=accept,
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotTimeSeriesFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, File]]:
-    """ Time series of Phi with +-beta (Figure 5)
+    client: AuthenticatedClient | Client,
+    body: SeriesPlotRequestWithDesign | SeriesPlotRequestWithModel,
+    format_: None | PlotTimeSeriesFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> ErrorResponse | File | None:
+    """Time series of Phi with +-beta (Figure 5)
 
      Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
     boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
@@ -164,38 +143,36 @@ def sync(
     422 naming `periods`.
 
     Args:
-        format_ (Union[None, PlotTimeSeriesFormatType0, Unset]): Image format; overrides the
-            Accept header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): A time series of Phi with the +-beta lines (the paper's Figure 5).
+        format_ (None | PlotTimeSeriesFormatType0 | Unset): Image format; overrides the Accept
+            header. Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (SeriesPlotRequestWithDesign | SeriesPlotRequestWithModel): A time series of Phi with
+            the +-beta lines (the paper's Figure 5).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, File]
-     """
-
+        ErrorResponse | File
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-format_=format_,
-accept=accept,
-
+        body=body,
+        format_=format_,
+        accept=accept,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotTimeSeriesFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Response[Union[ErrorResponse, File]]:
-    """ Time series of Phi with +-beta (Figure 5)
+    client: AuthenticatedClient | Client,
+    body: SeriesPlotRequestWithDesign | SeriesPlotRequestWithModel,
+    format_: None | PlotTimeSeriesFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> Response[ErrorResponse | File]:
+    """Time series of Phi with +-beta (Figure 5)
 
      Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
     boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
@@ -203,43 +180,39 @@ async def asyncio_detailed(
     422 naming `periods`.
 
     Args:
-        format_ (Union[None, PlotTimeSeriesFormatType0, Unset]): Image format; overrides the
-            Accept header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): A time series of Phi with the +-beta lines (the paper's Figure 5).
+        format_ (None | PlotTimeSeriesFormatType0 | Unset): Image format; overrides the Accept
+            header. Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (SeriesPlotRequestWithDesign | SeriesPlotRequestWithModel): A time series of Phi with
+            the +-beta lines (the paper's Figure 5).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, File]]
-     """
-
+        Response[ErrorResponse | File]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-format_=format_,
-accept=accept,
-
+        format_=format_,
+        accept=accept,
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-    format_: Union[None, PlotTimeSeriesFormatType0, Unset] = UNSET,
-    accept: Union[None, Unset, str] = UNSET,
-
-) -> Optional[Union[ErrorResponse, File]]:
-    """ Time series of Phi with +-beta (Figure 5)
+    client: AuthenticatedClient | Client,
+    body: SeriesPlotRequestWithDesign | SeriesPlotRequestWithModel,
+    format_: None | PlotTimeSeriesFormatType0 | Unset = UNSET,
+    accept: None | str | Unset = UNSET,
+) -> ErrorResponse | File | None:
+    """Time series of Phi with +-beta (Figure 5)
 
      Relative angle Phi [rad] against time tau [rev] from solver.simulate, with the freeplay
     boundaries +-beta, each run labelled with the attractor it settled on. The runs share the
@@ -247,25 +220,25 @@ async def asyncio(
     422 naming `periods`.
 
     Args:
-        format_ (Union[None, PlotTimeSeriesFormatType0, Unset]): Image format; overrides the
-            Accept header. Default png.
-        accept (Union[None, Unset, str]): image/png or image/svg+xml (used when `format` is not
-            given).
-        body (Any): A time series of Phi with the +-beta lines (the paper's Figure 5).
+        format_ (None | PlotTimeSeriesFormatType0 | Unset): Image format; overrides the Accept
+            header. Default png.
+        accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
+        body (SeriesPlotRequestWithDesign | SeriesPlotRequestWithModel): A time series of Phi with
+            the +-beta lines (the paper's Figure 5).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, File]
-     """
+        ErrorResponse | File
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-format_=format_,
-accept=accept,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+            format_=format_,
+            accept=accept,
+        )
+    ).parsed

@@ -1,41 +1,27 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.health import Health
-from typing import cast
+from ...types import Response
 
 
-
-def _get_kwargs(
-    
-) -> dict[str, Any]:
-    
-
-    
-
-    
+def _get_kwargs() -> dict[str, Any]:
 
     _kwargs: dict[str, Any] = {
         "method": "get",
         "url": "/healthz",
     }
 
-
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Health]:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Health | None:
     if response.status_code == 200:
         response_200 = Health.from_dict(response.json())
-
-
 
         return response_200
 
@@ -45,7 +31,7 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Health]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Health]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -56,10 +42,9 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-
+    client: AuthenticatedClient | Client,
 ) -> Response[Health]:
-    r""" Liveness check
+    r"""Liveness check
 
      Answers `{\"status\": \"ok\", \"version\": ...}` while the service is up.
 
@@ -69,12 +54,9 @@ def sync_detailed(
 
     Returns:
         Response[Health]
-     """
+    """
 
-
-    kwargs = _get_kwargs(
-        
-    )
+    kwargs = _get_kwargs()
 
     response = client.get_httpx_client().request(
         **kwargs,
@@ -82,12 +64,12 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-
-) -> Optional[Health]:
-    r""" Liveness check
+    client: AuthenticatedClient | Client,
+) -> Health | None:
+    r"""Liveness check
 
      Answers `{\"status\": \"ok\", \"version\": ...}` while the service is up.
 
@@ -97,20 +79,18 @@ def sync(
 
     Returns:
         Health
-     """
-
+    """
 
     return sync_detailed(
         client=client,
-
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-
+    client: AuthenticatedClient | Client,
 ) -> Response[Health]:
-    r""" Liveness check
+    r"""Liveness check
 
      Answers `{\"status\": \"ok\", \"version\": ...}` while the service is up.
 
@@ -120,25 +100,20 @@ async def asyncio_detailed(
 
     Returns:
         Response[Health]
-     """
+    """
 
+    kwargs = _get_kwargs()
 
-    kwargs = _get_kwargs(
-        
-    )
-
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-
-) -> Optional[Health]:
-    r""" Liveness check
+    client: AuthenticatedClient | Client,
+) -> Health | None:
+    r"""Liveness check
 
      Answers `{\"status\": \"ok\", \"version\": ...}` while the service is up.
 
@@ -148,10 +123,10 @@ async def asyncio(
 
     Returns:
         Health
-     """
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+        )
+    ).parsed

@@ -1,39 +1,32 @@
 from http import HTTPStatus
-from typing import Any, Optional, Union, cast
+from typing import Any
 
 import httpx
 
-from ...client import AuthenticatedClient, Client
-from ...types import Response, UNSET
 from ... import errors
-
+from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
+from ...models.simulate_request_with_design import SimulateRequestWithDesign
+from ...models.simulate_request_with_model import SimulateRequestWithModel
 from ...models.simulate_response import SimulateResponse
-from typing import cast
-from typing import cast, Union
-
+from ...types import Response
 
 
 def _get_kwargs(
     *,
-    body: Any,
-
+    body: SimulateRequestWithDesign | SimulateRequestWithModel,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
-
-
-    
-
-    
 
     _kwargs: dict[str, Any] = {
         "method": "post",
         "url": "/v1/simulate",
     }
 
-    _kwargs["json"]: Any
-    _kwargs["json"] = body
-
+    if isinstance(body, SimulateRequestWithDesign):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -41,26 +34,21 @@ def _get_kwargs(
     return _kwargs
 
 
-
-def _parse_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Optional[Union[ErrorResponse, SimulateResponse]]:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> ErrorResponse | SimulateResponse | None:
     if response.status_code == 200:
         response_200 = SimulateResponse.from_dict(response.json())
-
-
 
         return response_200
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
-
-
         return response_413
 
     if response.status_code == 422:
         response_422 = ErrorResponse.from_dict(response.json())
-
-
 
         return response_422
 
@@ -70,7 +58,9 @@ def _parse_response(*, client: Union[AuthenticatedClient, Client], response: htt
         return None
 
 
-def _build_response(*, client: Union[AuthenticatedClient, Client], response: httpx.Response) -> Response[Union[ErrorResponse, SimulateResponse]]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[ErrorResponse | SimulateResponse]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -81,11 +71,10 @@ def _build_response(*, client: Union[AuthenticatedClient, Client], response: htt
 
 def sync_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Response[Union[ErrorResponse, SimulateResponse]]:
-    """ Time simulation: attractor and motion of one pump
+    client: AuthenticatedClient | Client,
+    body: SimulateRequestWithDesign | SimulateRequestWithModel,
+) -> Response[ErrorResponse | SimulateResponse]:
+    """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
     attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
@@ -94,20 +83,19 @@ def sync_detailed(
     simulate job, POST /v1/jobs).
 
     Args:
-        body (Any): One pump, one initial state: simulate and classify where the motion ends up.
+        body (SimulateRequestWithDesign | SimulateRequestWithModel): One pump, one initial state:
+            simulate and classify where the motion ends up.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, SimulateResponse]]
-     """
-
+        Response[ErrorResponse | SimulateResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
     response = client.get_httpx_client().request(
@@ -116,13 +104,13 @@ def sync_detailed(
 
     return _build_response(client=client, response=response)
 
+
 def sync(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Optional[Union[ErrorResponse, SimulateResponse]]:
-    """ Time simulation: attractor and motion of one pump
+    client: AuthenticatedClient | Client,
+    body: SimulateRequestWithDesign | SimulateRequestWithModel,
+) -> ErrorResponse | SimulateResponse | None:
+    """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
     attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
@@ -131,30 +119,29 @@ def sync(
     simulate job, POST /v1/jobs).
 
     Args:
-        body (Any): One pump, one initial state: simulate and classify where the motion ends up.
+        body (SimulateRequestWithDesign | SimulateRequestWithModel): One pump, one initial state:
+            simulate and classify where the motion ends up.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, SimulateResponse]
-     """
-
+        ErrorResponse | SimulateResponse
+    """
 
     return sync_detailed(
         client=client,
-body=body,
-
+        body=body,
     ).parsed
+
 
 async def asyncio_detailed(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Response[Union[ErrorResponse, SimulateResponse]]:
-    """ Time simulation: attractor and motion of one pump
+    client: AuthenticatedClient | Client,
+    body: SimulateRequestWithDesign | SimulateRequestWithModel,
+) -> Response[ErrorResponse | SimulateResponse]:
+    """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
     attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
@@ -163,35 +150,32 @@ async def asyncio_detailed(
     simulate job, POST /v1/jobs).
 
     Args:
-        body (Any): One pump, one initial state: simulate and classify where the motion ends up.
+        body (SimulateRequestWithDesign | SimulateRequestWithModel): One pump, one initial state:
+            simulate and classify where the motion ends up.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Union[ErrorResponse, SimulateResponse]]
-     """
-
+        Response[ErrorResponse | SimulateResponse]
+    """
 
     kwargs = _get_kwargs(
         body=body,
-
     )
 
-    response = await client.get_async_httpx_client().request(
-        **kwargs
-    )
+    response = await client.get_async_httpx_client().request(**kwargs)
 
     return _build_response(client=client, response=response)
 
+
 async def asyncio(
     *,
-    client: Union[AuthenticatedClient, Client],
-    body: Any,
-
-) -> Optional[Union[ErrorResponse, SimulateResponse]]:
-    """ Time simulation: attractor and motion of one pump
+    client: AuthenticatedClient | Client,
+    body: SimulateRequestWithDesign | SimulateRequestWithModel,
+) -> ErrorResponse | SimulateResponse | None:
+    """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
     attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
@@ -200,19 +184,20 @@ async def asyncio(
     simulate job, POST /v1/jobs).
 
     Args:
-        body (Any): One pump, one initial state: simulate and classify where the motion ends up.
+        body (SimulateRequestWithDesign | SimulateRequestWithModel): One pump, one initial state:
+            simulate and classify where the motion ends up.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Union[ErrorResponse, SimulateResponse]
-     """
+        ErrorResponse | SimulateResponse
+    """
 
-
-    return (await asyncio_detailed(
-        client=client,
-body=body,
-
-    )).parsed
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+        )
+    ).parsed

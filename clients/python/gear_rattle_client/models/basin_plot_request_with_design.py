@@ -1,0 +1,127 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar
+
+from attrs import define as _attrs_define
+
+from ..models.basin_plot_request_with_design_stiffness import BasinPlotRequestWithDesignStiffness
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.design_in import DesignIn
+
+
+T = TypeVar("T", bound="BasinPlotRequestWithDesign")
+
+
+@_attrs_define
+class BasinPlotRequestWithDesign:
+    """BasinPlotRequest given by `design`. A basin-of-attraction map (impacting or finite-stiffness model) over initial
+    (Phi, Psi).
+    The grid and run lengths are capped so that one map takes seconds (at most ~12000
+    start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+
+        Attributes:
+            design (DesignIn): A pump design in SI units: two shafts coupled by a 1:1 spur-gear pair with backlash.
+            model (None | Unset): Not allowed together with `design`: give exactly one of `design`, `model`.
+            n_phi (int | Unset): Initial Phi values across [-beta, beta] [-]. Default: 8.
+            n_psi (int | Unset): Initial Psi values [-] (range +-4 P(1,1,0) impact velocities). Default: 8.
+            periods (int | Unset): Revolutions classified [rev]. Default: 10.
+            transient_periods (int | Unset): Revolutions discarded first [rev]. Default: 40.
+            stiffness (BasinPlotRequestWithDesignStiffness | Unset): `impact`: the impacting model (kappa -> infinity);
+                `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute
+                budget only for small maps). Default: "impact".
+            width (int | Unset): Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+    """
+
+    design: DesignIn
+    model: None | Unset = UNSET
+    n_phi: int | Unset = UNSET
+    n_psi: int | Unset = UNSET
+    periods: int | Unset = UNSET
+    transient_periods: int | Unset = UNSET
+    stiffness: BasinPlotRequestWithDesignStiffness | Unset = UNSET
+    width: int | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        design = self.design.to_dict()
+
+        model = self.model
+
+        n_phi = self.n_phi
+
+        n_psi = self.n_psi
+
+        periods = self.periods
+
+        transient_periods = self.transient_periods
+
+        stiffness: str | Unset = UNSET
+        if not isinstance(self.stiffness, Unset):
+            stiffness = self.stiffness.value
+
+        width = self.width
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "design": design,
+            }
+        )
+        if model is not UNSET:
+            field_dict["model"] = model
+        if n_phi is not UNSET:
+            field_dict["n_phi"] = n_phi
+        if n_psi is not UNSET:
+            field_dict["n_psi"] = n_psi
+        if periods is not UNSET:
+            field_dict["periods"] = periods
+        if transient_periods is not UNSET:
+            field_dict["transient_periods"] = transient_periods
+        if stiffness is not UNSET:
+            field_dict["stiffness"] = stiffness
+        if width is not UNSET:
+            field_dict["width"] = width
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.design_in import DesignIn
+
+        d = dict(src_dict)
+        design = DesignIn.from_dict(d.pop("design"))
+
+        model = d.pop("model", UNSET)
+
+        n_phi = d.pop("n_phi", UNSET)
+
+        n_psi = d.pop("n_psi", UNSET)
+
+        periods = d.pop("periods", UNSET)
+
+        transient_periods = d.pop("transient_periods", UNSET)
+
+        _stiffness = d.pop("stiffness", UNSET)
+        stiffness: BasinPlotRequestWithDesignStiffness | Unset
+        if isinstance(_stiffness, Unset):
+            stiffness = UNSET
+        else:
+            stiffness = BasinPlotRequestWithDesignStiffness(_stiffness)
+
+        width = d.pop("width", UNSET)
+
+        basin_plot_request_with_design = cls(
+            design=design,
+            model=model,
+            n_phi=n_phi,
+            n_psi=n_psi,
+            periods=periods,
+            transient_periods=transient_periods,
+            stiffness=stiffness,
+            width=width,
+        )
+
+        return basin_plot_request_with_design

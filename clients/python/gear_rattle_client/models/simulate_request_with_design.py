@@ -1,0 +1,165 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, cast
+
+from attrs import define as _attrs_define
+
+from ..models.simulate_request_with_design_stiffness import SimulateRequestWithDesignStiffness
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.design_in import DesignIn
+    from ..models.initial_state import InitialState
+    from ..models.orbit_start import OrbitStart
+
+
+T = TypeVar("T", bound="SimulateRequestWithDesign")
+
+
+@_attrs_define
+class SimulateRequestWithDesign:
+    """SimulateRequest given by `design`. One pump, one initial state: simulate and classify where the motion ends up.
+
+    Attributes:
+        design (DesignIn): A pump design in SI units: two shafts coupled by a 1:1 spur-gear pair with backlash.
+        model (None | Unset): Not allowed together with `design`: give exactly one of `design`, `model`.
+        stiffness (SimulateRequestWithDesignStiffness | Unset): Mesh model: `finite` (stiffness kappa, eqs. (1), (6)) or
+            `impact` (the impacting limit kappa -> infinity of section 3). Default: "finite".
+        initial (InitialState | Literal['plc'] | OrbitStart | Unset): `plc` (the exact silent steady state; its rigid
+            limit for `impact`), an explicit state {phi, psi, z}, or a rattle orbit {orbit, m, phase | index} (its state
+            carried along the exact flight to an integer time). Default: "plc".
+        periods (int | Unset): Revolutions in the statistics window [rev]; periods + transient_periods at most 100000,
+            and for the finite model (periods + transient_periods) x mesh cycles per revolution at most 5e+07. One request
+            computes for at most 5 s (a 422 naming periods beyond; longer runs: a simulate job, POST /v1/jobs). Default:
+            100.
+        transient_periods (int | Unset): Revolutions discarded before the window [rev]; counts towards the caps of
+            `periods`. Default: 0.
+        points (int | Unset): Samples of the returned series over the window [-]. Default: 500.
+        restitution (float | Unset): Impact restitution r in (0, 1] (impacting model) [-]. Default: 1.0.
+    """
+
+    design: DesignIn
+    model: None | Unset = UNSET
+    stiffness: SimulateRequestWithDesignStiffness | Unset = UNSET
+    initial: InitialState | Literal["plc"] | OrbitStart | Unset = UNSET
+    periods: int | Unset = UNSET
+    transient_periods: int | Unset = UNSET
+    points: int | Unset = UNSET
+    restitution: float | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.initial_state import InitialState
+        from ..models.orbit_start import OrbitStart
+
+        design = self.design.to_dict()
+
+        model = self.model
+
+        stiffness: str | Unset = UNSET
+        if not isinstance(self.stiffness, Unset):
+            stiffness = self.stiffness.value
+
+        initial: dict[str, Any] | Literal["plc"] | Unset
+        if isinstance(self.initial, Unset):
+            initial = UNSET
+        elif isinstance(self.initial, InitialState):
+            initial = self.initial.to_dict()
+        elif isinstance(self.initial, OrbitStart):
+            initial = self.initial.to_dict()
+        else:
+            initial = self.initial
+
+        periods = self.periods
+
+        transient_periods = self.transient_periods
+
+        points = self.points
+
+        restitution = self.restitution
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "design": design,
+            }
+        )
+        if model is not UNSET:
+            field_dict["model"] = model
+        if stiffness is not UNSET:
+            field_dict["stiffness"] = stiffness
+        if initial is not UNSET:
+            field_dict["initial"] = initial
+        if periods is not UNSET:
+            field_dict["periods"] = periods
+        if transient_periods is not UNSET:
+            field_dict["transient_periods"] = transient_periods
+        if points is not UNSET:
+            field_dict["points"] = points
+        if restitution is not UNSET:
+            field_dict["restitution"] = restitution
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.design_in import DesignIn
+        from ..models.initial_state import InitialState
+        from ..models.orbit_start import OrbitStart
+
+        d = dict(src_dict)
+        design = DesignIn.from_dict(d.pop("design"))
+
+        model = d.pop("model", UNSET)
+
+        _stiffness = d.pop("stiffness", UNSET)
+        stiffness: SimulateRequestWithDesignStiffness | Unset
+        if isinstance(_stiffness, Unset):
+            stiffness = UNSET
+        else:
+            stiffness = SimulateRequestWithDesignStiffness(_stiffness)
+
+        def _parse_initial(data: object) -> InitialState | Literal["plc"] | OrbitStart | Unset:
+            if isinstance(data, Unset):
+                return data
+            initial_type_0 = cast(Literal["plc"], data)
+            if initial_type_0 != "plc":
+                raise ValueError(f"initial_type_0 must match const 'plc', got '{initial_type_0}'")
+            return initial_type_0
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                initial_type_1 = InitialState.from_dict(data)
+
+                return initial_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            initial_type_2 = OrbitStart.from_dict(data)
+
+            return initial_type_2
+
+        initial = _parse_initial(d.pop("initial", UNSET))
+
+        periods = d.pop("periods", UNSET)
+
+        transient_periods = d.pop("transient_periods", UNSET)
+
+        points = d.pop("points", UNSET)
+
+        restitution = d.pop("restitution", UNSET)
+
+        simulate_request_with_design = cls(
+            design=design,
+            model=model,
+            stiffness=stiffness,
+            initial=initial,
+            periods=periods,
+            transient_periods=transient_periods,
+            points=points,
+            restitution=restitution,
+        )
+
+        return simulate_request_with_design
