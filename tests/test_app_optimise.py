@@ -64,9 +64,29 @@ def test_infeasible_problem_is_200_with_status_infeasible(client, design):
         "design": design, "objective": "min_modification", "target_margin": 1e3,
         "constraints": {"max_removal_fraction_x": 0.1, "max_removal_fraction_y": 0.1,
                         "max_addition_x": 0.001, "max_addition_y": 0.001}}))
-    assert body["status"] == "infeasible"
+    assert body["status"] == "infeasible" and body["solver"]["missing_limits"] == []
     assert body["design_optimised"] is None and body["epsilon_crit_after"] is None
     assert body["epsilon_crit_before"] > 0
+
+
+def test_no_constraints_is_unbounded_naming_the_limit_to_give(client, design):
+    """The issue's case: no constraints at all, IPOPT's Solve_Succeeded on the domain guard.
+    That is not infeasible (every point is feasible) but unbounded, and the answer says which
+    limit is missing; giving it yields an optimum."""
+    body = _ok(client.post(URL, json={"design": design, "objective": "max_epsilon_crit",
+                                      "constraints": {}}))
+    assert body["status"] == body["solver"]["status"] == "unbounded"
+    assert body["solver"]["return_status"] == "Solve_Succeeded"
+    missing = body["solver"]["missing_limits"]
+    assert len(missing) == 1 and missing[0] in body["solver"]["message"]
+    assert missing[0].startswith(("max_removal_fraction_", "max_addition_"))
+    assert body["design_optimised"] is None
+    cons = {missing[0]: 0.2 if "removal" in missing[0] else 0.01}
+    cons.update({k: 0.2 for k in ("max_removal_fraction_x", "max_removal_fraction_y")})
+    cons.update({k: 0.01 for k in ("max_addition_x", "max_addition_y")})
+    fixed = _ok(client.post(URL, json={"design": design, "objective": "max_epsilon_crit",
+                                       "constraints": cons}))
+    assert fixed["status"] == "optimal" and fixed["solver"]["missing_limits"] == []
 
 
 @pytest.mark.parametrize("payload, field", [

@@ -464,7 +464,13 @@ def test_rattle_row_that_no_mass_change_meets_is_infeasible():
 def test_no_removal_limit_is_reported_unbounded_not_optimal():
     """Without a structural limit the optimiser would strip a shaft: no optimum is reported."""
     res = optimise_mass(STIFF, MassConstraints(max_removal_fraction_y=0.2))
-    assert res.status == "infeasible" and "unbounded" in res.solver.message
+    assert res.status == "unbounded" and "unbounded" in res.solver.message
+    assert res.solver.missing_limits == ("max_removal_fraction_x",)
+    assert res.design_optimised is None and res.epsilon_crit_after is None
+    # giving the limit it names makes it bounded
+    fixed = optimise_mass(STIFF, MassConstraints(max_removal_fraction_x=0.2,
+                                                 max_removal_fraction_y=0.2))
+    assert fixed.status == "optimal"
 
 
 @pytest.mark.parametrize("kw", [
@@ -756,7 +762,9 @@ def test_no_addition_limit_below_resonance_is_reported_unbounded():
     keeps growing, so without max_addition_* there is no optimum (guard I <= 100 I0)."""
     d = design_from(1e-4, 5.0, 0.1, 0.0)
     res = optimise_mass(d, MassConstraints(max_removal_fraction_x=0.1, max_removal_fraction_y=0.1))
-    assert res.status == "infeasible" and "heavier without limit" in res.solver.message
+    assert res.status == "unbounded" and "heavier without limit" in res.solver.message
+    assert set(res.solver.missing_limits) <= {"max_addition_x", "max_addition_y"}
+    assert len(res.solver.missing_limits) == 1
     bounded = optimise_mass(d, MassConstraints(max_removal_fraction_x=0.1,
                                                max_removal_fraction_y=0.1,
                                                max_addition_x=0.05, max_addition_y=0.05))
@@ -800,7 +808,7 @@ def test_random_problems_are_answered_consistently():
         cons = MassConstraints(**kw)
         res = optimise_mass(d, cons, obj, scale_damping=scale, **extra)
         seen.add(res.status)
-        assert res.status in ("optimal", "infeasible", "not_converged", "failed")
+        assert res.status in ("optimal", "infeasible", "unbounded", "not_converged", "failed")
         if res.status != "optimal":
             assert res.design_optimised is None
             continue

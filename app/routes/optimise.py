@@ -27,7 +27,7 @@ router = APIRouter(prefix="/v1", tags=["optimise"], route_class=JSONRoute,
                    responses=ERROR_RESPONSES)
 
 Objective = Literal["max_epsilon_crit", "min_modification", "max_worst_case_margin"]
-Status = Literal["optimal", "infeasible", "not_converged", "failed"]
+Status = Literal["optimal", "infeasible", "unbounded", "not_converged", "failed"]
 
 
 # JSON Schema counts 3.0 as an integer; strict mode would not
@@ -42,8 +42,9 @@ def _f(description: str, example: Any, **kw) -> Any:
 class MassConstraintsIn(BaseModel):
     """Named, optional constraints; an absent key is no constraint, except for the domain
     guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
-    addition limit at most 100 times it, and an optimum on a guard is reported `infeasible`
-    (no optimum exists: the optimiser would strip the shaft or make it ever heavier)."""
+    addition limit at most 100 times it, and an optimum on a guard is reported `unbounded`
+    (no optimum exists: the optimiser would strip the shaft or make it ever heavier), with the
+    limit to give in `solver.missing_limits`."""
 
     model_config = STRICT
 
@@ -149,8 +150,10 @@ class ActiveConstraintOut(BaseModel):
 class SolverInfoOut(BaseModel):
     """How the answer was found (IPOPT via CasADi)."""
 
-    status: Status = _f("optimal only for a converged, feasible IPOPT solve; infeasible also "
-                        "when no optimum exists (unbounded).", "optimal")
+    status: Status = _f("optimal only for a converged, feasible IPOPT solve; infeasible: no "
+                        "point meets the constraints; unbounded: feasible points exist but no "
+                        "optimum (a removal or addition limit is missing, see "
+                        "missing_limits).", "optimal")
     iterations: int = _f("IPOPT iterations of the start that gave the answer [-].", 6)
     iterations_total: int = _f("IPOPT iterations over all starts [-].", 6)
     time: float = _f("Wall time of the optimisation [s].", 0.002)
@@ -158,6 +161,9 @@ class SolverInfoOut(BaseModel):
                      "non-convex) [-].", 1)
     return_status: str = _f("IPOPT's own status string.", "Solve_Succeeded")
     message: str = _f("Why, when not optimal.", "")
+    missing_limits: list[str] = _f(
+        "For status unbounded: the constraint keys of which at least one must be given for an "
+        "optimum to exist (e.g. max_removal_fraction_x); empty otherwise.", [])
 
 
 class OptimiseMassResponse(BaseModel):
@@ -236,6 +242,7 @@ def response_of(res: MassOptimisation) -> dict:
         "active_constraints": [a.__dict__ for a in res.active_constraints],
         "rattle_check": res.rattle_check,
         "solver": {k: getattr(res.solver, k) for k in SolverInfoOut.model_fields},
+        # (missing_limits is a tuple in the solver: json_safe below makes it a list)
         "model": model_out(m0),
         "model_optimised": None if opt is None else model_out(opt.to_model()),
         "reduction": m0.reduction,
@@ -264,7 +271,8 @@ def optimise_mass_route(req: OptimiseMassRequest) -> dict:
     """Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
     margin with the least modification, or maximise the worst-case margin over an eccentricity
     band, under named constraints (removal and addition limits, total change, a kappa band away
-    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point (or
-    without an optimum) answers 200 with `status` `infeasible`; an unconverged solve is never
-    reported as optimal."""
+    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point
+    answers 200 with `status` `infeasible`; one with feasible points but no optimum (a shaft
+    would be stripped or made ever heavier) with `unbounded` and, in `solver.missing_limits`,
+    the limit to give; an unconverged solve is never reported as optimal."""
     return optimise(req)

@@ -233,7 +233,9 @@ class SolverInfo:
 
     Attributes
     ----------
-    status : ``"optimal"``, ``"infeasible"``, ``"not_converged"`` or ``"failed"``. Only an IPOPT
+    status : ``"optimal"``, ``"infeasible"`` (no feasible point), ``"unbounded"`` (feasible points
+        but no optimum: the objective keeps improving towards a shaft stripped of inertia or made
+        ever heavier, so a limit is missing), ``"not_converged"`` or ``"failed"``. Only an IPOPT
         ``Solve_Succeeded`` that also passes our own feasibility check is ``"optimal"``.
     iterations : IPOPT iterations of the start that gave the answer (summed over starts in
         ``iterations_total``)
@@ -244,6 +246,8 @@ class SolverInfo:
     batch_size : number of designs solved together in one block-diagonal NLP
         (:func:`optimise_mass_batch`); the iterations are then the joint solve's, and ``time``
         is this design's own work plus its share of the joint solve
+    missing_limits : for ``"unbounded"``, the constraint keys (``max_removal_fraction_x``,
+        ``max_addition_y``, ...) of which at least one must be given for an optimum to exist
     """
 
     status: str
@@ -254,6 +258,7 @@ class SolverInfo:
     return_status: str
     message: str = ""
     batch_size: int = 1
+    missing_limits: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -262,7 +267,8 @@ class MassOptimisation:
 
     Attributes
     ----------
-    status : ``"optimal"``, ``"infeasible"``, ``"not_converged"`` or ``"failed"`` (= solver.status)
+    status : ``"optimal"``, ``"infeasible"``, ``"unbounded"``, ``"not_converged"`` or ``"failed"``
+        (= solver.status)
     objective : which objective was solved
     design : the design as given
     design_optimised : the design with the optimal inertias (and scaled damping if asked); None
@@ -1008,7 +1014,7 @@ def _solve_avoid_band(design, cons, objective, target_margin, epsilon_range, sca
     info = SolverInfo(info.status, info.iterations,
                       sum(b.solver.iterations_total for b in branches),
                       time.perf_counter() - t0, sum(b.solver.starts for b in branches),
-                      info.return_status, info.message, info.batch_size)
+                      info.return_status, info.message, info.batch_size, info.missing_limits)
     return _replace(best, active_constraints=renamed, solver=info)
 
 
@@ -1026,10 +1032,10 @@ def _before(inst: _Instance):
 
 
 def _answer(inst, status, t0, iters=0, iters_total=0, starts=0, ret="", msg="", batch_size=1,
-            **after):
+            missing_limits=(), **after):
     ec0, m0, wc0 = _before(inst)
     info = SolverInfo(status, iters, iters_total, time.perf_counter() - t0, starts, ret, msg,
-                      batch_size)
+                      batch_size, tuple(missing_limits))
     base = dict(status=status, objective=inst.objective, design=inst.design,
                 design_optimised=None, delta_inertia_x=None, delta_inertia_y=None,
                 epsilon_crit_before=ec0, epsilon_crit_after=None,
@@ -1128,8 +1134,10 @@ def _finish(prep: _Prepared, runs, verify_rattle: bool, t0: float,
                            "no feasible point: IPOPT converged to a point of least "
                            "infeasibility from every start, and no grid point is feasible")
         if any(s in _UNBOUNDED_STATUSES for s in statuses):
-            return _answer(inst, "infeasible", t0, iters, iters_total, len(runs), statuses[0],
-                           "unbounded: the iterates diverged (no optimum)")
+            missing = _unset_limits(inst)
+            return _answer(inst, "unbounded", t0, iters, iters_total, len(runs), statuses[0],
+                           "unbounded: the iterates diverged (no optimum); give "
+                           + (" or ".join(missing) or "tighter limits"), missing_limits=missing)
         proof = "" if grid_feasible else _prove_infeasible(inst)
         if proof:
             return _answer(inst, "infeasible", t0, iters, iters_total, len(runs),
@@ -1143,17 +1151,25 @@ def _finish(prep: _Prepared, runs, verify_rattle: bool, t0: float,
     for i, ax in enumerate("xy"):
         xi = (xx, xy)[i]
         if inst.guard_lo[i] and xi <= inst.x_lo[i] + 1e-6:
-            return _answer(inst, "infeasible", t0, st["iter_count"], iters_total, len(runs),
+            return _answer(inst, "unbounded", t0, st["iter_count"], iters_total, len(runs),
                            st["return_status"],
                            f"unbounded: the optimum strips shaft {ax.upper()} to the domain "
-                           f"guard I >= {MIN_INERTIA_FRACTION} I0; give max_removal_fraction_{ax}")
+                           f"guard I >= {MIN_INERTIA_FRACTION} I0; give max_removal_fraction_{ax}",
+                           missing_limits=(f"max_removal_fraction_{ax}",))
         if inst.guard_hi[i] and xi >= inst.x_hi[i] * (1 - 1e-6):
-            return _answer(inst, "infeasible", t0, st["iter_count"], iters_total, len(runs),
+            return _answer(inst, "unbounded", t0, st["iter_count"], iters_total, len(runs),
                            st["return_status"],
                            f"unbounded: the optimum makes shaft {ax.upper()} heavier without "
-                           f"limit (guard I <= {MAX_INERTIA_FACTOR:g} I0); give max_addition_{ax}")
+                           f"limit (guard I <= {MAX_INERTIA_FACTOR:g} I0); give max_addition_{ax}",
+                           missing_limits=(f"max_addition_{ax}",))
     return _optimal(inst, built, out, st, xx, xy, iters_total, len(runs), verify_rattle, t0,
                     batch_size)
+
+
+def _unset_limits(inst: _Instance) -> tuple[str, ...]:
+    """The removal and addition limits the request left out (each replaced by a domain guard)."""
+    return tuple([f"max_removal_fraction_{ax}" for ax, g in zip("xy", inst.guard_lo) if g]
+                 + [f"max_addition_{ax}" for ax, g in zip("xy", inst.guard_hi) if g])
 
 
 def _prove_infeasible(inst: _Instance) -> str:

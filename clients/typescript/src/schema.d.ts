@@ -125,9 +125,10 @@ export interface paths {
          * @description Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
          *     margin with the least modification, or maximise the worst-case margin over an eccentricity
          *     band, under named constraints (removal and addition limits, total change, a kappa band away
-         *     from the mesh resonance, one-sided rattle orbits). A problem without a feasible point (or
-         *     without an optimum) answers 200 with `status` `infeasible`; an unconverged solve is never
-         *     reported as optimal.
+         *     from the mesh resonance, one-sided rattle orbits). A problem without a feasible point
+         *     answers 200 with `status` `infeasible`; one with feasible points but no optimum (a shaft
+         *     would be stripped or made ever heavier) with `unbounded` and, in `solver.missing_limits`,
+         *     the limit to give; an unconverged solve is never reported as optimal.
          */
         post: operations["optimiseMass"];
         delete?: never;
@@ -1290,8 +1291,9 @@ export interface components {
          * MassConstraintsIn
          * @description Named, optional constraints; an absent key is no constraint, except for the domain
          *     guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
-         *     addition limit at most 100 times it, and an optimum on a guard is reported `infeasible`
-         *     (no optimum exists: the optimiser would strip the shaft or make it ever heavier).
+         *     addition limit at most 100 times it, and an optimum on a guard is reported `unbounded`
+         *     (no optimum exists: the optimiser would strip the shaft or make it ever heavier), with the
+         *     limit to give in `solver.missing_limits`.
          */
         MassConstraintsIn: {
             /**
@@ -1610,7 +1612,7 @@ export interface components {
              * @example optimal
              * @enum {string}
              */
-            status: "optimal" | "infeasible" | "not_converged" | "failed";
+            status: "optimal" | "infeasible" | "unbounded" | "not_converged" | "failed";
             /**
              * Objective
              * @description The objective solved.
@@ -2394,11 +2396,11 @@ export interface components {
         SolverInfoOut: {
             /**
              * Status
-             * @description optimal only for a converged, feasible IPOPT solve; infeasible also when no optimum exists (unbounded).
+             * @description optimal only for a converged, feasible IPOPT solve; infeasible: no point meets the constraints; unbounded: feasible points exist but no optimum (a removal or addition limit is missing, see missing_limits).
              * @example optimal
              * @enum {string}
              */
-            status: "optimal" | "infeasible" | "not_converged" | "failed";
+            status: "optimal" | "infeasible" | "unbounded" | "not_converged" | "failed";
             /**
              * Iterations
              * @description IPOPT iterations of the start that gave the answer [-].
@@ -2435,6 +2437,12 @@ export interface components {
              * @example
              */
             message: string;
+            /**
+             * Missing Limits
+             * @description For status unbounded: the constraint keys of which at least one must be given for an optimum to exist (e.g. max_removal_fraction_x); empty otherwise.
+             * @example []
+             */
+            missing_limits: string[];
         };
         /**
          * StateIn

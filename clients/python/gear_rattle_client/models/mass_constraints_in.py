@@ -15,8 +15,9 @@ T = TypeVar("T", bound="MassConstraintsIn")
 class MassConstraintsIn:
     """Named, optional constraints; an absent key is no constraint, except for the domain
     guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
-    addition limit at most 100 times it, and an optimum on a guard is reported `infeasible`
-    (no optimum exists: the optimiser would strip the shaft or make it ever heavier).
+    addition limit at most 100 times it, and an optimum on a guard is reported `unbounded`
+    (no optimum exists: the optimiser would strip the shaft or make it ever heavier), with the
+    limit to give in `solver.missing_limits`.
 
         Attributes:
             max_removal_fraction_x (float | Unset): Largest inertia that may be removed from shaft X, as a fraction of its

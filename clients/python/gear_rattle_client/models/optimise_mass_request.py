@@ -31,8 +31,9 @@ class OptimiseMassRequest:
         constraints (MassConstraintsIn | Unset): Named, optional constraints; an absent key is no constraint, except for
             the domain
             guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
-            addition limit at most 100 times it, and an optimum on a guard is reported `infeasible`
-            (no optimum exists: the optimiser would strip the shaft or make it ever heavier).
+            addition limit at most 100 times it, and an optimum on a guard is reported `unbounded`
+            (no optimum exists: the optimiser would strip the shaft or make it ever heavier), with the
+            limit to give in `solver.missing_limits`.
         scale_damping (bool | Unset): Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); default: drag as
             designed. Default: false.
     """

@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
@@ -16,14 +16,17 @@ class SolverInfoOut:
     """How the answer was found (IPOPT via CasADi).
 
     Attributes:
-        status (SolverInfoOutStatus): optimal only for a converged, feasible IPOPT solve; infeasible also when no
-            optimum exists (unbounded).
+        status (SolverInfoOutStatus): optimal only for a converged, feasible IPOPT solve; infeasible: no point meets the
+            constraints; unbounded: feasible points exist but no optimum (a removal or addition limit is missing, see
+            missing_limits).
         iterations (int): IPOPT iterations of the start that gave the answer [-].
         iterations_total (int): IPOPT iterations over all starts [-].
         time (float): Wall time of the optimisation [s].
         starts (int): IPOPT starts (one per basin found on a grid; the problem is non-convex) [-].
         return_status (str): IPOPT's own status string.
         message (str): Why, when not optimal.
+        missing_limits (list[str]): For status unbounded: the constraint keys of which at least one must be given for an
+            optimum to exist (e.g. max_removal_fraction_x); empty otherwise.
     """
 
     status: SolverInfoOutStatus
@@ -33,6 +36,7 @@ class SolverInfoOut:
     starts: int
     return_status: str
     message: str
+    missing_limits: list[str]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -50,6 +54,8 @@ class SolverInfoOut:
 
         message = self.message
 
+        missing_limits = self.missing_limits
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -61,6 +67,7 @@ class SolverInfoOut:
                 "starts": starts,
                 "return_status": return_status,
                 "message": message,
+                "missing_limits": missing_limits,
             }
         )
 
@@ -83,6 +90,8 @@ class SolverInfoOut:
 
         message = d.pop("message")
 
+        missing_limits = cast(list[str], d.pop("missing_limits"))
+
         solver_info_out = cls(
             status=status,
             iterations=iterations,
@@ -91,6 +100,7 @@ class SolverInfoOut:
             starts=starts,
             return_status=return_status,
             message=message,
+            missing_limits=missing_limits,
         )
 
         solver_info_out.additional_properties = d

@@ -6,6 +6,7 @@ class SolverInfoOutStatus(str, Enum):
     INFEASIBLE = "infeasible"
     NOT_CONVERGED = "not_converged"
     OPTIMAL = "optimal"
+    UNBOUNDED = "unbounded"
 
     def __str__(self) -> str:
         return str(self.value)

@@ -75,9 +75,10 @@ def sync_detailed(
      Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
     margin with the least modification, or maximise the worst-case margin over an eccentricity
     band, under named constraints (removal and addition limits, total change, a kappa band away
-    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point (or
-    without an optimum) answers 200 with `status` `infeasible`; an unconverged solve is never
-    reported as optimal.
+    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point
+    answers 200 with `status` `infeasible`; one with feasible points but no optimum (a shaft
+    would be stripped or made ever heavier) with `unbounded` and, in `solver.missing_limits`,
+    the limit to give; an unconverged solve is never reported as optimal.
 
     Args:
         body (OptimiseMassRequest): Which inertia to take off or put on each shaft: design,
@@ -112,9 +113,10 @@ def sync(
      Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
     margin with the least modification, or maximise the worst-case margin over an eccentricity
     band, under named constraints (removal and addition limits, total change, a kappa band away
-    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point (or
-    without an optimum) answers 200 with `status` `infeasible`; an unconverged solve is never
-    reported as optimal.
+    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point
+    answers 200 with `status` `infeasible`; one with feasible points but no optimum (a shaft
+    would be stripped or made ever heavier) with `unbounded` and, in `solver.missing_limits`,
+    the limit to give; an unconverged solve is never reported as optimal.
 
     Args:
         body (OptimiseMassRequest): Which inertia to take off or put on each shaft: design,
@@ -144,9 +146,10 @@ async def asyncio_detailed(
      Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
     margin with the least modification, or maximise the worst-case margin over an eccentricity
     band, under named constraints (removal and addition limits, total change, a kappa band away
-    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point (or
-    without an optimum) answers 200 with `status` `infeasible`; an unconverged solve is never
-    reported as optimal.
+    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point
+    answers 200 with `status` `infeasible`; one with feasible points but no optimum (a shaft
+    would be stripped or made ever heavier) with `unbounded` and, in `solver.missing_limits`,
+    the limit to give; an unconverged solve is never reported as optimal.
 
     Args:
         body (OptimiseMassRequest): Which inertia to take off or put on each shaft: design,
@@ -179,9 +182,10 @@ async def asyncio(
      Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
     margin with the least modification, or maximise the worst-case margin over an eccentricity
     band, under named constraints (removal and addition limits, total change, a kappa band away
-    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point (or
-    without an optimum) answers 200 with `status` `infeasible`; an unconverged solve is never
-    reported as optimal.
+    from the mesh resonance, one-sided rattle orbits). A problem without a feasible point
+    answers 200 with `status` `infeasible`; one with feasible points but no optimum (a shaft
+    would be stripped or made ever heavier) with `unbounded` and, in `solver.missing_limits`,
+    the limit to give; an unconverged solve is never reported as optimal.
 
     Args:
         body (OptimiseMassRequest): Which inertia to take off or put on each shaft: design,
