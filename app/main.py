@@ -23,6 +23,7 @@ ROUTERS = [
     __import__("app.routes.web", fromlist=["router"]).router,
     __import__("app.routes.simulate", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
+    __import__("app.routes.continuation", fromlist=["router"]).router,
 ]
 
 TAGS = [
