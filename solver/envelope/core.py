@@ -76,8 +76,8 @@ W2 = W * W
 SPEED_RANGE = (1.0, 1e6)
 EXPONENT_RANGE = (-3.0, 3.0)
 #: Cells per design at the start of the branch and bound, and the split factor.
-INITIAL_CELLS = 16
-SPLIT = 8
+INITIAL_CELLS = 8
+SPLIT = 16
 #: Narrowest cell in t = ln(N/N0) before it counts as a degenerate point.
 T_MIN_WIDTH = 1e-13
 #: Relative widening of every interval enclosure (floating-point rounding).
@@ -285,10 +285,18 @@ def _enclose(law: _Law, ta, tb, lga, lgb):
     return (lg_lo, lg_hi), g1, g2
 
 
-def _newton_bisect(f, law: _Law, a, b, fa, iters: int = 100, xtol: float = 1e-15):
-    """Root of f(law, t) -> (value, derivative) in brackets [a, b] with sign(f(a)) = sign(fa) != sign(f(b))."""
+def _newton_bisect(f, law: _Law, a, b, fa, fb=None, iters: int = 100, xtol: float = 1e-15):
+    """Root of f(law, t) -> (value, derivative) in brackets [a, b] with sign(f(a)) = sign(fa) != sign(f(b)).
+
+    Newton steps that stay inside the bracket, bisection otherwise; started at the secant point
+    when f(b) is given.
+    """
     a, b = a.copy(), b.copy()
     x = 0.5 * (a + b)
+    if fb is not None:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xs = a - fa * (b - a) / (fb - fa)
+        x = np.where(np.isfinite(xs) & (xs > a) & (xs < b), xs, x)
     sa = np.sign(fa)
     for _ in range(iters):
         fx, dfx = f(law, x)
@@ -299,8 +307,12 @@ def _newton_bisect(f, law: _Law, a, b, fa, iters: int = 100, xtol: float = 1e-15
         with np.errstate(divide="ignore", invalid="ignore"):
             xn = x - fx / dfx
         ok = np.isfinite(xn) & (xn > a) & (xn < b)
-        x = np.where(hit, x, np.where(ok, xn, 0.5 * (a + b)))
-        if np.all((b - a) <= xtol * (1.0 + np.abs(x))):
+        xn = np.where(hit, x, np.where(ok, xn, 0.5 * (a + b)))
+        # converged: the bracket or a Newton step (quadratic: the next would be far smaller)
+        small = xtol * (1.0 + np.abs(x))
+        done = hit | ((b - a) <= small) | (ok & (np.abs(xn - x) <= 1e3 * small))
+        x = xn
+        if np.all(done):
             break
     return x
 
@@ -313,8 +325,51 @@ def _split_cells(idx, ta, tb, k):
     return np.repeat(idx, k), edges[:, :-1].ravel(), edges[:, 1:].ravel()
 
 
-def _initial_cells(n, t_lo, t_hi, k):
-    return _split_cells(np.arange(n), t_lo, t_hi, k)
+#: Cell edges seeded around the predicted dip: t* +- width * SEED_RATIO^j, j < SEED_STEPS.
+SEED_RATIO = 6.0
+SEED_STEPS = 10
+
+
+def _dip_estimate(law: _Law):
+    """Predicted centre t* and half-width of the resonance dip (speeds the search only).
+
+    A(t*) = 0 from 2 kappa0 e^(-2t) + (1 - zeta^2) D0 e^(2(p-1)t) = w^2 (1 - eta^2), started at the
+    stiff-drag estimate kappa = w^2 (1 - eta^2)/2 with two Newton steps; half-width where
+    w |A| = 2 delta |C|, |A| ~ |A1| |t - t*|.
+    """
+    pm1 = law.p - 1.0
+    t = 0.5 * (law.lk0 - np.log(0.5 * law.a1))
+    for _ in range(2):
+        k, d = np.exp(law.lk0 - 2.0 * t), np.exp(law.ld0 + 2.0 * pm1 * t)
+        a = (2.0 * k - law.a1) + law.b1 * d
+        a1 = -4.0 * k + 2.0 * pm1 * law.b1 * d
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(a1 != 0, a / a1, 0.0)
+        t = t - np.clip(np.nan_to_num(step), -1.0, 1.0)
+    k, d = np.exp(law.lk0 - 2.0 * t), np.exp(law.ld0 + 2.0 * pm1 * t)
+    a1 = -4.0 * k + 2.0 * pm1 * law.b1 * d
+    with np.errstate(divide="ignore", invalid="ignore"):
+        half = 2.0 * np.sqrt(d) * np.abs(k - law.c1) / (W * np.abs(a1))
+    return t, np.where(np.isfinite(half) & (half > 0), half, 1e-3)
+
+
+def _initial_cells(law: _Law, t_lo, t_hi, k):
+    """k equal cells per design plus edges clustered geometrically around the predicted dip.
+
+    The seeding only makes the branch and bound shorter; completeness never depends on it.
+    """
+    n = t_lo.size
+    frac = np.arange(k + 1) / k
+    uniform = t_lo[:, None] + (t_hi - t_lo)[:, None] * frac[None, :]
+    tc, half = _dip_estimate(law)
+    steps = half[:, None] * SEED_RATIO ** np.arange(SEED_STEPS)[None, :]
+    seeded = np.concatenate([tc[:, None] - steps, tc[:, None], tc[:, None] + steps], axis=1)
+    edges = np.sort(np.concatenate([uniform, np.clip(seeded, t_lo[:, None], t_hi[:, None])], axis=1), axis=1)
+    edges[:, 0], edges[:, -1] = t_lo, t_hi
+    ta, tb = edges[:, :-1], edges[:, 1:]
+    idx = np.broadcast_to(np.arange(n)[:, None], ta.shape)
+    live = tb > ta
+    return idx[live], ta[live], tb[live]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -365,13 +420,13 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
     best = np.minimum(lg_lo_end, lg_hi_end)
     best_t = np.where(lg_lo_end <= lg_hi_end, t_lo, t_hi)
     tiny_idx, tiny_t, tiny_lg = [], [], []
-    idx, ta, tb = _initial_cells(n, t_lo, t_hi, initial_cells)
+    idx, ta, tb = _initial_cells(law, t_lo, t_hi, initial_cells)
     sub = law.take(idx)
     lga, ga = _point(sub, ta)
     lgb, gb = _point(sub, tb)
     cells = np.zeros(n, int)
     stationary = np.zeros(n, int)
-    cand_idx, cand_a, cand_b, cand_fa = [], [], [], []
+    cand_idx, cand_a, cand_b, cand_fa, cand_fb = [], [], [], [], []
     for _level in range(MAX_LEVELS):
         if idx.size == 0:
             break
@@ -385,7 +440,7 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
         minimum = unique & (ga < 0) & (gb > 0)
         if np.any(minimum):
             cand_idx.append(idx[minimum]); cand_a.append(ta[minimum]); cand_b.append(tb[minimum])
-            cand_fa.append(ga[minimum])
+            cand_fa.append(ga[minimum]); cand_fb.append(gb[minimum])
         wide = (tb - ta) > T_MIN_WIDTH * (1.0 + np.abs(ta))
         split = keep & ~unique & wide
         tiny = keep & ~unique & ~wide   # degenerate stationary point: its ends stand for it
@@ -410,7 +465,7 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
         if cand_idx:
             a, b, fa = np.concatenate(cand_a), np.concatenate(cand_b), np.concatenate(cand_fa)
             claw = law.take(ci)
-            x = _newton_bisect(lambda L, t: _point(L, t, 2)[1:], claw, a, b, fa)
+            x = _newton_bisect(lambda L, t: _point(L, t, 2)[1:], claw, a, b, fa, np.concatenate(cand_fb))
             v = _point(claw, x)[0]
             np.add.at(stationary, ci, 1)
         else:
@@ -453,13 +508,13 @@ def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0
     e = np.ravel(np.broadcast_to(np.asarray(eccentricity, float), (n,)))
     with np.errstate(divide="ignore"):
         level = 2.0 * np.log(e / law.radius)
-    idx, ta, tb = _initial_cells(n, t_lo, t_hi, initial_cells)
+    idx, ta, tb = _initial_cells(law, t_lo, t_hi, initial_cells)
     live = np.isfinite(level[idx])
     idx, ta, tb = idx[live], ta[live], tb[live]
     sub = law.take(idx)
     lga, ga = _point(sub, ta)
     lgb, gb = _point(sub, tb)
-    out_i, out_a, out_b, out_fa = [], [], [], []
+    out_i, out_a, out_b, out_fa, out_fb = [], [], [], [], []
     for _level in range(MAX_LEVELS):
         if idx.size == 0:
             break
@@ -470,7 +525,7 @@ def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0
         cross = mono & (np.sign(lga - lv) != np.sign(lgb - lv)) & (lga != lv)
         if np.any(cross):
             out_i.append(idx[cross]); out_a.append(ta[cross]); out_b.append(tb[cross])
-            out_fa.append(lga[cross] - lv[cross])
+            out_fa.append(lga[cross] - lv[cross]); out_fb.append(lgb[cross] - lv[cross])
         # an end exactly on the level is a crossing of the cell that starts there
         split = keep & ~mono & ((tb - ta) > T_MIN_WIDTH * (1.0 + np.abs(ta)))
         if not np.any(split):
@@ -488,7 +543,8 @@ def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0
     a, b, fa = np.concatenate(out_a), np.concatenate(out_b), np.concatenate(out_fa)
     claw = law.take(ci)
     lvc = level[ci]
-    x = _newton_bisect(lambda L, t: (lambda r: (r[0] - lvc, r[1]))(_point(L, t)), claw, a, b, fa)
+    x = _newton_bisect(lambda L, t: (lambda r: (r[0] - lvc, r[1]))(_point(L, t)), claw, a, b, fa,
+                       np.concatenate(out_fb))
     direction = np.where(fa < 0, 1, -1)
     order = np.lexsort((x, ci))
     return ci[order], (law.n0[ci] * np.exp(x))[order], direction[order]
