@@ -23,12 +23,14 @@ ROUTERS = [
     __import__("app.routes.web", fromlist=["router"]).router,
     __import__("app.routes.simulate", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
+    __import__("app.routes.envelope", fromlist=["router"]).router,
 ]
 
 TAGS = [
     {"name": "service", "description": "Liveness."},
     {"name": "analyses", "description": "One pump per request: silent margin, rattle orbits, report."},
     {"name": "batch", "description": "Many pumps per request, vectorised."},
+    {"name": "envelope", "description": "The silent margin over a speed range and over production."},
     {"name": "plots", "description": "Figures (PNG or SVG): existence diagram, time series, "
                                      "basins, sweep heat map."},
 ]

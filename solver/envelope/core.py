@@ -557,11 +557,14 @@ def rattle_intervals(design: Design, speed_lo, speed_hi, eccentricity, exponent=
     Returns a list of [lo, hi] pairs, sorted.
     """
     _, speeds, direction = level_crossings(design, speed_lo, speed_hi, eccentricity, exponent)
-    lo = float(speed_lo)
-    hi = float(speed_hi)
-    e_lo = float(eccentricity_crit_at(design, lo, exponent))
-    rattling = e_lo < eccentricity
-    out, start = [], (lo if rattling else None)
+    lo, hi = float(speed_lo), float(speed_hi)
+    rattling = float(eccentricity_crit_at(design, lo, exponent)) < eccentricity
+    return intervals_from_crossings(lo, hi, rattling, speeds, direction)
+
+
+def intervals_from_crossings(lo, hi, rattling_at_lo: bool, speeds, direction) -> list:
+    """[lo, hi] pairs where margin < 1 from the sorted crossings and the state at the low end."""
+    out, start = [], (lo if rattling_at_lo else None)
     for s, dr in zip(speeds, direction):
         if dr < 0 and start is None:        # margin falls through 1: rattle starts
             start = float(s)
