@@ -21,33 +21,68 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from solver.errors import DomainError, SolverError
 from solver.model import DESIGN_FIELDS, MODEL_FIELDS
 
-#: Inputs echoed back are elided above this many characters (a 30 MB batch is not echoed).
+#: Inputs echoed back are elided above this many characters (a 30 MB batch is not echoed);
+#: field names, location parts and rule texts are cut the same way (a 50 MB unknown key is a
+#: key name too).
 MAX_ECHO_CHARS = 200
+#: Most entries in one error body: the first ones found, then one entry that gives the count.
+MAX_ERRORS = 100
+
+
+def cut(text: str, limit: int = MAX_ECHO_CHARS) -> str:
+    """``text`` elided to at most ``limit`` characters (plus "...")."""
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def _loc_part(p: Any) -> Any:
+    return p if isinstance(p, int) and not isinstance(p, bool) else cut(str(p))
 
 
 def echo_value(value: Any) -> Any:
     """A JSON-safe, size-bounded copy of an offending input value."""
     if isinstance(value, float) and not math.isfinite(value):
         return repr(value).replace("inf", "Infinity").replace("nan", "NaN")
-    if (
-        isinstance(value, bool)
-        or value is None
-        or isinstance(value, str)
-        and len(value) <= MAX_ECHO_CHARS
-    ):
+    if isinstance(value, str):
+        # a lone surrogate cannot be written as UTF-8: echo its escaped form
+        value = value if value.isascii() else value.encode("utf-8", "backslashreplace").decode()
+        if len(value) <= MAX_ECHO_CHARS:
+            return value
+    if isinstance(value, bool) or value is None:
         return value
     if isinstance(value, float):
         return value
     if isinstance(value, int):  # beyond 64 bits some JSON clients lose it: send the digits
         return value if abs(value) < 2**63 else repr(value)[:MAX_ECHO_CHARS]
-    if isinstance(value, (dict, list)) and len(repr(value)) <= MAX_ECHO_CHARS:
+    if isinstance(value, (dict, list)) and len(value) <= 20 and _short_repr(value):
         return (
             [echo_value(v) for v in value]
             if isinstance(value, list)
-            else {str(k): echo_value(v) for k, v in value.items()}
+            else {cut(str(k)): echo_value(v) for k, v in value.items()}
         )
-    text = repr(value)
-    return text[:MAX_ECHO_CHARS] + ("..." if len(text) > MAX_ECHO_CHARS else "")
+    if isinstance(value, dict):  # a large object: its first keys, never its repr
+        keys = [cut(str(k), 40) for k in list(value)[:5]]
+        return cut(f"an object with {len(value)} keys: {keys}")
+    if isinstance(value, list):
+        return cut(f"an array of {len(value)} values: " + _bounded_repr(value))
+    return cut(_bounded_repr(value))
+
+
+def _bounded_repr(value: Any) -> str:
+    """repr of at most the first MAX_ECHO_CHARS characters' worth of a value (no O(input) work
+    on a 10^6-element list or a 50 MB string)."""
+    if isinstance(value, str):
+        return repr(value[: MAX_ECHO_CHARS + 1]).encode("utf-8", "backslashreplace").decode()
+    if isinstance(value, list):
+        return "[" + ", ".join(_bounded_repr(v) for v in value[:10]) + (
+            ", ...]" if len(value) > 10 else "]")
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{_bounded_repr(k)}: ..." for k in list(value)[:5]) + "}"
+    return repr(value)[: MAX_ECHO_CHARS + 1]
+
+
+def _short_repr(value: Any, budget: int = MAX_ECHO_CHARS) -> bool:
+    """Whether ``repr(value)`` fits in ``budget`` characters (without building a long one)."""
+    return len(_bounded_repr(value)) <= budget
 
 
 def _field(loc: Iterable) -> str:
@@ -59,23 +94,41 @@ def _field(loc: Iterable) -> str:
 
 def detail(type_: str, loc: Iterable, value: Any, rule: str) -> dict:
     """One entry of an error body."""
-    loc = [p if isinstance(p, int) else str(p) for p in loc]
-    field = _field(loc)
+    loc = [_loc_part(p) for p in loc]
+    if len(loc) > 32:
+        loc = [*loc[:31], "..."]
+    field = cut(_field(loc))
     value = echo_value(value)
+    rule = cut(str(rule), 2 * MAX_ECHO_CHARS)
     return {
-        "type": type_,
+        "type": cut(str(type_), 64),
         "loc": loc,
         "field": field,
         "value": value,
         "rule": rule,
-        "msg": f"{field} = {value!r}: {rule}",
+        "msg": f"{field} = {cut(repr(value))}: {rule}",
     }
 
 
+def capped(details: list[dict], total: int | None = None) -> list[dict]:
+    """The first :data:`MAX_ERRORS` entries, then one ``too_many_errors`` entry giving the
+    count (``total`` when known, else ``len(details)``)."""
+    total = len(details) if total is None else total
+    if total <= MAX_ERRORS:
+        return details
+    return [*details[:MAX_ERRORS], detail(
+        "too_many_errors", ["body"], total,
+        f"{total} problems found; only the first {MAX_ERRORS} are listed (validation of a "
+        "list stops at its first bad value)")]
+
+
 def pydantic_details(errors: Iterable[dict], prefix: tuple = ()) -> list[dict]:
-    """Error entries from pydantic's ``errors()`` (or FastAPI's) list."""
+    """Error entries from pydantic's ``errors()`` (or FastAPI's) list, at most
+    :data:`MAX_ERRORS` of them plus a count (:func:`capped`)."""
     out = []
-    for e in errors:
+    errors = list(errors) if not isinstance(errors, list) else errors
+    total = len(errors)
+    for e in errors[:MAX_ERRORS]:
         rule = e.get("msg", "invalid")
         ctx = e.get("ctx") or {}
         if e.get("type") == "json_invalid" and "error" in ctx:
@@ -89,9 +142,10 @@ def pydantic_details(errors: Iterable[dict], prefix: tuple = ()) -> list[dict]:
             # FastAPI puts the character offset into loc; report it as the value instead
             value, loc = f"character {loc[-1]}" if len(loc) > 1 else None, loc[:1]
         elif isinstance(value, dict):
-            value = {"keys": list(value)}  # a whole object is not echoed back, only its keys
+            # a whole object is not echoed back, only its keys (the first 20 of them)
+            value = {"keys": [cut(str(k), 40) for k in list(value)[:20]]}
         out.append(detail(e.get("type", "invalid"), (*prefix, *loc), value, rule))
-    return out
+    return capped(out, total)
 
 
 def domain_detail(exc: DomainError, prefix: tuple = ("body",)) -> dict:
@@ -142,7 +196,7 @@ async def _not_implemented_handler(request: Request, exc: NotImplementedError) -
 
 async def _http_handler(request: Request, exc: StarletteHTTPException) -> JSONResponse:
     where = ["path"] if exc.status_code in (404, 405) else ["body"]
-    value = f"{request.method} {request.url.path}" if where == ["path"] else None
+    value = cut(f"{request.method} {request.url.path}") if where == ["path"] else None
     return _json(
         exc.status_code,
         [detail(f"http_{exc.status_code}", where, value, str(exc.detail))],

@@ -54,7 +54,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     for router in ROUTERS:
         app.include_router(router)
     # the last added is outermost: CORS wraps the body limit, so a 413 still carries CORS headers
-    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes)
+    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_body_bytes,
+                       large_bytes=settings.offload_body_bytes,
+                       max_large=settings.max_large_bodies,
+                       large_wait=settings.large_body_wait_seconds,
+                       idle_timeout=settings.body_idle_timeout_seconds,
+                       read_timeout=settings.body_read_timeout_seconds)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=settings.cors_origins,
                            allow_methods=["GET", "POST", "DELETE"], allow_headers=["*"])

@@ -428,7 +428,8 @@ class ReportResponse(RattleResult, PlcResponse):
 
 
 def _col(description: str, **constraints) -> Any:
-    return Field(description=description, **constraints)
+    # fail_fast: a column of 10^6 bad values is one error, not 10^6 (issue 15, item 1)
+    return Field(description=description, fail_fast=True, **constraints)
 
 
 def _range_col(name: str) -> Any:

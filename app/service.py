@@ -7,7 +7,9 @@ Every function here calls the solver once and shapes its answer; non-finite numb
 
 from __future__ import annotations
 
+import logging
 import math
+import time
 from dataclasses import fields as dc_fields
 from typing import Any
 
@@ -34,6 +36,8 @@ from .schemas import (
     to_solver_model,
 )
 from .settings import Settings
+
+log = logging.getLogger("gear_rattle.service")
 
 PLC_SCALARS = (
     "epsilon_crit",
@@ -313,17 +317,60 @@ def _batch_plc_items(items: list) -> list[dict]:
     return results
 
 
-def _batch_each(items: list, cls, fn, settings: Settings) -> list[dict]:
+def internal_detail(exc: BaseException) -> dict:
+    """The error of an item whose computation raised something other than a SolverError (a
+    defect, logged): that item carries it, the others of its batch or job are computed."""
+    log.exception("batch item failed", exc_info=exc)
+    return {"type": "internal_error", "loc": ["body"], "field": "body", "value": None,
+            "rule": f"this item could not be computed ({type(exc).__name__}: "
+                    f"{str(exc)[:200]}); the other items are unaffected"}
+
+
+def _budget_error(budget: float) -> dict:
+    return _item_error([{"field": "body", "value": None,
+                         "rule": f"budget_exceeded: not started within the {budget:g} s "
+                                 "wall-clock budget of one batch (GEAR_RATTLE_BATCH_BUDGET_SECONDS)"
+                                 "; send it again, or submit long batches as a job "
+                                 "(POST /v1/jobs)"}])
+
+
+def _batch_each(items: list, cls, fn, settings: Settings, budget: float | None = None
+                ) -> list[dict]:
+    """Each item validated and computed on its own (a failing one carries its `error`); with a
+    ``budget`` [s], items not started within it carry a budget_exceeded error."""
     out = []
+    deadline = None if budget is None else time.monotonic() + budget
     for item in items:
+        if deadline is not None and time.monotonic() > deadline:
+            out.append(_budget_error(budget))
+            continue
         req, err = _validate_item(cls, item)
         if err is None:
             try:
                 err = fn(req, settings)
             except SolverError as exc:
                 err = _item_error([solver_detail(exc)])
+            except Exception as exc:  # noqa: BLE001 - isolate the item (issue 15, item 4)
+                err = _item_error([internal_detail(exc)])
         out.append(err)
     return out
+
+
+def batch_plc_isolated(items: list) -> list[dict]:
+    """:func:`_batch_plc_items`, and when the vectorised call raises, every item on its own so
+    that only the failing ones carry an error."""
+    try:
+        return _batch_plc_items(items)
+    except Exception as exc:  # noqa: BLE001 - retried item by item below
+        if len(items) == 1:
+            return [_item_error([internal_detail(exc)])]
+        out = []
+        for item in items:
+            try:
+                out += _batch_plc_items([item])
+            except Exception as exc:  # noqa: BLE001
+                out.append(_item_error([internal_detail(exc)]))
+        return out
 
 
 def _columns_model(req: BatchRequest, settings: Settings) -> tuple[Model, np.ndarray | None]:
@@ -367,12 +414,13 @@ def batch(req: BatchRequest, settings: Settings) -> dict:
         raise RequestDomainError(
             ("items",), n, f"at most {limit} items for analysis '{req.analysis}'"
         )
+    budget = settings.batch_budget_seconds
     if req.analysis == "plc":
-        results = _batch_plc_items(req.items)
+        results = batch_plc_isolated(req.items)
     elif req.analysis == "rattle":
-        results = _batch_each(req.items, RattleRequest, rattle, settings)
+        results = _batch_each(req.items, RattleRequest, rattle, settings, budget)
     else:
-        results = _batch_each(req.items, ReportRequest, report, settings)
+        results = _batch_each(req.items, ReportRequest, report, settings, budget)
     failed = sum(1 for r in results if "error" in r)
     return {
         "analysis": req.analysis,

@@ -37,6 +37,29 @@ class Settings(BaseSettings):
         1_000_000, ge=1, description="Most rows in one columnar POST /v1/batch request.")
     max_m_max: int = Field(
         M_MAX_LIMIT, ge=1, le=M_MAX_LIMIT, description="Largest accepted `m_max` for rattle orbits.")
+    # Limits that keep one request from holding the server (issue 15); see the README section
+    # "Limits and guarantees".
+    offload_body_bytes: int = Field(
+        256 * 1024, ge=0,
+        description="Bodies of at least this size [bytes] are parsed, validated, computed and "
+                    "encoded in a separate worker process (the event loop does no O(body) "
+                    "work); 0 keeps every request in the server process.")
+    offload_workers: int = Field(
+        2, ge=1, description="Processes serving large requests (at most this many run at once).")
+    max_large_bodies: int = Field(
+        4, ge=1,
+        description="Large bodies (>= offload_body_bytes) read or processed at once; later ones "
+                    "wait up to large_body_wait_seconds for a slot, then get 429.")
+    large_body_wait_seconds: float = Field(
+        10.0, gt=0, description="How long a large body waits for a slot [s] before its 429.")
+    body_idle_timeout_seconds: float = Field(
+        10.0, gt=0, description="Longest pause between two parts of a request body [s]; 408 beyond.")
+    body_read_timeout_seconds: float = Field(
+        60.0, gt=0, description="Longest time to receive a whole request body [s]; 408 beyond.")
+    batch_budget_seconds: float = Field(
+        30.0, gt=0,
+        description="Wall-clock budget of one rattle or report POST /v1/batch [s], checked between "
+                    "items: the items not started within it carry a `budget_exceeded` error.")
     cors_origins: Annotated[list[str], NoDecode] = Field(
         default_factory=list,
         description="Origins allowed by CORS: a JSON list or comma-separated.")
@@ -57,6 +80,17 @@ class Settings(BaseSettings):
         100, ge=1, description="Most unfinished (queued or running) jobs per API key; 429 beyond.")
     jobs_retention_days: float = Field(
         7.0, gt=0, description="Finished jobs and their results are purged this long after they end [days].")
+    jobs_quota_bytes: int = Field(
+        1024**3, ge=0,
+        description="Most stored result bytes per API key [bytes] (finished and estimated "
+                    "unfinished jobs); a submission beyond it is refused (413 or 429).")
+    jobs_max_stored: int = Field(
+        1000, ge=1, description="Most stored jobs (any status) per API key; 429 beyond.")
+    jobs_chunk_budget_seconds: float = Field(
+        60.0, gt=0,
+        description="Base wall-clock budget of one job chunk [s]; each item adds its analysis' "
+                    "own allowance. A chunk over budget is stopped and its items carry a "
+                    "`budget_exceeded` error.")
     jobs_workers: int = Field(
         0, ge=0, description="Processes of the local executor; 0 means one per CPU core.")
 

@@ -93,6 +93,8 @@ def _resolve_batch(spec: BatchJobSpec, settings: Settings) -> dict:
         raise _bad(("items",), len(spec.items), f"at most {limit} items for analysis "
                                                 f"'{a.name}' ({name})", 413)
     out = spec.model_dump()
+    # validated exactly as POST /v1/batch validates its items, before anything is stored
+    out["items"], _ = checked_items(a, out["items"])
     out["chunk_size"] = spec.chunk_size or (CHUNK_ORBIT if a.orbit else CHUNK_PLC)
     out["total"] = len(spec.items)
     return out
@@ -282,3 +284,118 @@ def inputs_reader(spec: dict):
         return {f: v[start:start + count] for f, v in points.items()}
 
     return read
+
+
+# --------------------------------------------------------------------------------------------
+# Items validated before storing (issue 15, items 6 and 11)
+
+#: Key of a stored batch item that failed validation at submission: its value is the item's
+#: `error` result (so that no invalid input, such as an integer beyond 64 bits, NaN or deep
+#: nesting, is ever stored; the chunk answers it without computing).
+ITEM_ERROR_KEY = "__item_error__"
+#: Items validated per pydantic call (one call holds the GIL; 10^4 PLC items take ~10 ms).
+_VALIDATE_SLICE = 10_000
+
+
+def checked_items(analysis: analyses.Analysis, items: list) -> tuple[list, int]:
+    """The items to store: each valid item as given, each invalid one replaced by
+    ``{ITEM_ERROR_KEY: error}`` (the error exactly as POST /v1/batch gives it); and how many
+    were invalid. An item that is valid but cannot be stored as JSON (orjson: integers beyond
+    64 bits) is invalid too."""
+    import orjson
+
+    from .. import service
+
+    out = list(items)
+    bad: dict[int, dict] = {}
+    if analysis.name == "plc":
+        for a in range(0, len(items), _VALIDATE_SLICE):
+            _, errors = service._validate_plc_items(items[a:a + _VALIDATE_SLICE])
+            bad.update({a + i: e for i, e in errors.items()})
+    else:
+        for i, item in enumerate(items):
+            _, err = service._validate_item(analysis.request, item)
+            if err is not None:
+                bad[i] = err
+    for i, err in bad.items():
+        out[i] = {ITEM_ERROR_KEY: err}
+    try:
+        orjson.dumps(out)
+    except (TypeError, orjson.JSONEncodeError):
+        for i, item in enumerate(out):
+            try:
+                orjson.dumps(item)
+            except (TypeError, orjson.JSONEncodeError) as exc:
+                out[i] = {ITEM_ERROR_KEY: service._item_error([detail(
+                    "not_representable", (), None,
+                    f"this item cannot be stored as JSON ({exc}); numbers must fit in 64 bits")])}
+                bad[i] = out[i]
+    return out, len(bad)
+
+
+# --------------------------------------------------------------------------------------------
+# Result sizes and chunk budgets (issue 15, items 2 and 3)
+
+#: Estimated JSON bytes of one result row (measured on typical pumps: plc 590-660, rattle
+#: 6.3 kB at m_max 4 and 27 kB at 20, simulate 42 kB at 500 points), with headroom.
+_ROW_BYTES = {"plc": 800, "optimise": 2_000}
+#: Wall-clock allowance of one item of a chunk [s] (on top of the base budget): the slowest
+#: items seen (rattle/report at m_max 20 on extreme models ~1.5 s; simulate items stop at their
+#: own 30 s budget; an optimisation ~10 s; a basin row at the solver's work cap).
+ITEM_SECONDS = {"plc": 1e-3, "rattle": 10.0, "report": 10.0, "optimise": 60.0,
+                "simulate": 40.0, "basins": 300.0}
+
+
+def _row_bytes(analysis: str, options: dict) -> int:
+    if analysis in ("rattle", "report"):
+        m_max = options.get("m_max", 4) if isinstance(options.get("m_max", 4), int) else 20
+        return 2_000 + 1_400 * (2 * m_max + 4) + (800 if analysis == "report" else 0)
+    if analysis == "simulate":
+        pts = options.get("points", 500) if isinstance(options.get("points", 500), int) else 10**5
+        return 4_000 + 90 * pts + 60 * 10_000  # the series, and up to 10^4 listed impacts
+    return _ROW_BYTES.get(analysis, 2_000)
+
+
+def _plc_sweep_row_bytes(spec: dict) -> int:
+    """Bytes per sample of a PLC sweep stored as binary columns (exact: from one sample)."""
+    from .work import _plc_columns
+
+    cols = _plc_columns(spec["group"], spec["base"], {}, 1)
+    if cols is None:
+        return 200
+    outputs = spec["outputs"] or list(cols)
+    n = 0
+    for k in outputs:
+        v = cols[k]
+        for a in (v.values() if isinstance(v, dict) else [v]):
+            a = np.asarray(a)
+            n += 1 if a.dtype.kind in "bUS" else 8
+    return n
+
+
+def estimate_bytes(spec: dict) -> int:
+    """Estimated stored size of a resolved job's results [bytes] (an upper estimate: the quota
+    counts it until the job ends, then the bytes really stored)."""
+    total = spec["total"]
+    if spec["kind"] == "basins":
+        return total * (1_000 + 60 * spec["n_phi"])
+    if spec["kind"] == "sweep":
+        if spec["analysis"] == "plc" and not spec["options"]:
+            return total * _plc_sweep_row_bytes(spec) + 1_000
+        per = _row_bytes(spec["analysis"], spec["options"])
+        if spec["outputs"]:
+            per = min(per, 200 * len(spec["outputs"]) + 400)
+        return total * (per + 60 * len(spec["axes"]))
+    per = _row_bytes(spec["analysis"], {})
+    if spec["analysis"] in ("rattle", "report", "simulate"):
+        opts = [it for it in spec["items"][:1000] if isinstance(it, dict)]
+        key = "m_max" if spec["analysis"] != "simulate" else "points"
+        vals = [it.get(key) for it in opts if isinstance(it.get(key), int)]
+        per = _row_bytes(spec["analysis"], {key: max(vals)} if vals else {})
+    return total * per
+
+
+def chunk_budget(spec: dict, count: int, settings: Settings) -> float:
+    """Wall-clock budget of a chunk of ``count`` items [s]: the base budget plus each item's
+    allowance (:data:`ITEM_SECONDS`)."""
+    return settings.jobs_chunk_budget_seconds + count * ITEM_SECONDS.get(spec["analysis"], 60.0)

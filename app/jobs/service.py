@@ -7,18 +7,19 @@ once); the runner thread stops with the app.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import threading
 import time
 from collections import OrderedDict
-from typing import Iterator
+from typing import Any, Iterator
 
 import orjson
 
 from ..settings import Settings
 from . import plan, work
 from .runner import Runner
-from .store import FINISHED, JobStore
+from .store import FINISHED, IdempotencyConflict, JobStore, QuotaError
 
 _create_lock = threading.Lock()
 
@@ -90,19 +91,71 @@ def job_out(row: dict, settings: Settings) -> dict:
     }
 
 
-def submit(jobs: Jobs, owner: str, spec, idempotency_key: str | None) -> tuple[dict, bool]:
-    """Resolve and store a spec (raises :class:`plan.SpecError`); (job row, created)."""
+def prepare(spec, settings: Settings) -> dict:
+    """A parsed spec resolved for storing (raises :class:`plan.SpecError`): its JSON
+    encoding, the few columns the store keeps beside it, its estimated result size and the hash
+    that an Idempotency-Key is compared by (the spec as the client sent it, items validated)."""
+    resolved = plan.resolve(spec, settings)
+    given = {**resolved, "seed": getattr(spec, "seed", None)}  # a chosen seed is not the client's
+    return {"blob": orjson.dumps(resolved),
+            "meta": {k: resolved.get(k) for k in ("kind", "analysis", "total", "seed")},
+            "chunks": len(plan.chunk_bounds(resolved["total"], resolved["chunk_size"])),
+            "estimate": int(plan.estimate_bytes(resolved)),
+            "hash": hashlib.sha256(orjson.dumps(given, option=orjson.OPT_SORT_KEYS)).hexdigest()}
+
+
+def prepare_body(body: bytes, settings: Settings) -> tuple[str, Any, Any]:
+    """A raw POST /v1/jobs body parsed, validated and prepared (in an offload worker):
+    ``("ok", prepared, None)`` or ``("error", status, error body bytes)``."""
+    from fastapi.exceptions import RequestValidationError
+    from pydantic import TypeAdapter, ValidationError
+
+    from ..errors import error_body, pydantic_details
+    from ..jsonio import dumps, parse_body
+    from .specs import JobSpec
+
+    try:
+        spec = TypeAdapter(JobSpec).validate_python(parse_body(body))
+        return "ok", prepare(spec, settings), None
+    except RequestValidationError as exc:
+        return "error", 422, dumps(error_body(pydantic_details(exc.errors())))
+    except ValidationError as exc:
+        return "error", 422, dumps(error_body(pydantic_details(exc.errors(include_url=False),
+                                                              prefix=("body",))))
+    except plan.SpecError as exc:
+        return "error", exc.status, dumps(error_body(exc.details))
+
+
+def submit_prepared(jobs: Jobs, owner: str, prepared: dict, idempotency_key: str | None
+                    ) -> tuple[dict, bool]:
+    """Store a prepared spec (raises :class:`plan.SpecError` for the per-key limits and an
+    Idempotency-Key reused with another spec); (job row, created)."""
     s = jobs.settings
-    resolved = plan.resolve(spec, s)
     if jobs.store.count_unfinished(owner) >= s.jobs_max_queued:
         raise plan.SpecError(429, [plan.detail(
             "too_many_jobs", ["body"], s.jobs_max_queued,
             f"at most {s.jobs_max_queued} unfinished jobs per API key "
             "(GEAR_RATTLE_JOBS_MAX_QUEUED); wait for one to finish or cancel one")])
-    n_chunks = len(plan.chunk_bounds(resolved["total"], resolved["chunk_size"]))
-    job_id, created = jobs.store.create(owner, resolved, n_chunks, idempotency_key)
+    try:
+        job_id, created = jobs.store.create(
+            owner, prepared["blob"], prepared["chunks"], idempotency_key, meta=prepared["meta"],
+            request_hash=prepared["hash"], estimate=prepared["estimate"],
+            quota_bytes=s.jobs_quota_bytes, max_jobs=s.jobs_max_stored)
+    except QuotaError as exc:
+        raise plan.SpecError(exc.status, [plan.detail(
+            "quota_exceeded", ["body"], exc.value, exc.rule)]) from None
+    except IdempotencyConflict as exc:
+        raise plan.SpecError(409, [plan.detail(
+            "idempotency_conflict", ["header", "idempotency-key"], idempotency_key,
+            f"this Idempotency-Key was used for job {exc.job_id} with a different spec; use a "
+            "new key for a new job")]) from None
     jobs.runner.notify()
     return jobs.store.get(job_id), created
+
+
+def submit(jobs: Jobs, owner: str, spec, idempotency_key: str | None) -> tuple[dict, bool]:
+    """Resolve and store a spec (raises :class:`plan.SpecError`); (job row, created)."""
+    return submit_prepared(jobs, owner, prepare(spec, jobs.settings), idempotency_key)
 
 
 #: Rows of a binary-column chunk turned into objects at a time while streaming NDJSON (a PLC

@@ -62,8 +62,9 @@ class Axis(BaseModel):
                                                    {"required": ["num"]}]}},
         {"required": ["start", "stop"], "not": {"required": ["values"]}}]})
 
+    # fail_fast: 10^6 bad values are one error, not 10^6 (issue 15, item 1)
     values: list[float] = _f("Explicit values [unit of the field].", [1e-6, 2e-6], default=None,
-                             min_length=1)
+                             min_length=1, fail_fast=True)
     start: float = _f("First value of the range [unit of the field].", 1e-7, default=None)
     stop: float = _f("Last value of the range (included in a grid) [unit of the field].", 2e-6,
                      default=None)

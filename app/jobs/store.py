@@ -15,6 +15,16 @@ New stores use 64 KiB pages: a chunk's results are one large BLOB, and committin
 10^5 PLC designs (1.7 MB) as 27 WAL frames instead of 415 halves the commit's cost.
 
 Each thread uses its own connection; SQLite serialises the writers.
+
+Quotas (issue 15, item 3): each job row carries its estimated result size (``estimate_bytes``,
+from :func:`app.jobs.plan.estimate_bytes`), the bytes of its stored chunks (``stored_bytes``)
+and its owner's quota when it was created. A submission is refused when the owner's use (stored
+bytes, or the estimate while a job is unfinished, whichever is larger) plus the new estimate
+passes the quota (:meth:`JobStore.create`, in the same transaction as the insert), and a chunk
+that would take its owner past the quota is not written: its job fails naming the quota
+(:meth:`JobStore.finish_chunk`), so the store stays within it even when an estimate is low.
+New stores use ``auto_vacuum=INCREMENTAL``: the pages of purged jobs are given back to the file
+system (:meth:`JobStore.reclaim`).
 """
 
 from __future__ import annotations
@@ -48,7 +58,11 @@ CREATE TABLE IF NOT EXISTS jobs (
     run_started_at REAL,
     run_done0 INTEGER NOT NULL DEFAULT 0,
     seed INTEGER,
-    idempotency_key TEXT
+    idempotency_key TEXT,
+    request_hash TEXT,
+    estimate_bytes INTEGER NOT NULL DEFAULT 0,
+    stored_bytes INTEGER NOT NULL DEFAULT 0,
+    quota_bytes INTEGER
 );
 CREATE UNIQUE INDEX IF NOT EXISTS jobs_idempotency ON jobs (owner, idempotency_key);
 CREATE INDEX IF NOT EXISTS jobs_status ON jobs (status, created_at);
@@ -77,7 +91,31 @@ UNFINISHED = ("queued", "running")
 FINISHED = ("done", "failed", "cancelled")
 _COLUMNS = ("id", "owner", "kind", "analysis", "status", "total", "done", "chunks_total",
             "chunks_done", "failed_items", "error", "created_at", "started_at", "finished_at",
-            "run_started_at", "run_done0", "seed")
+            "run_started_at", "run_done0", "seed", "estimate_bytes", "stored_bytes")
+#: Columns added after the first stores were written (added to an old store on open).
+_ADDED = {"request_hash": "TEXT", "estimate_bytes": "INTEGER NOT NULL DEFAULT 0",
+          "stored_bytes": "INTEGER NOT NULL DEFAULT 0", "quota_bytes": "INTEGER"}
+#: An owner's use of the store [bytes]: stored chunks, or the estimate while a job runs.
+_USED = ("SELECT COALESCE(SUM(CASE WHEN status IN ('queued', 'running') THEN "
+         "MAX(stored_bytes, estimate_bytes) ELSE stored_bytes END), 0), COUNT(*) "
+         "FROM jobs WHERE owner = ?")
+
+
+class QuotaError(Exception):
+    """A submission beyond its owner's quota: ``status`` (413: this job alone is too large;
+    429: with the owner's stored jobs), field ``what``, ``value`` and ``rule``."""
+
+    def __init__(self, status: int, what: str, value, rule: str):
+        super().__init__(rule)
+        self.status, self.what, self.value, self.rule = status, what, value, rule
+
+
+class IdempotencyConflict(Exception):
+    """An Idempotency-Key reused with a different job spec."""
+
+    def __init__(self, job_id: str):
+        super().__init__(job_id)
+        self.job_id = job_id
 
 
 class JobStore:
@@ -86,7 +124,18 @@ class JobStore:
     def __init__(self, path: str) -> None:
         self.path = path
         self._local = threading.local()
-        self._db().executescript(_SCHEMA)
+        db = self._db()
+        if not db.execute("SELECT COUNT(*) FROM sqlite_master").fetchone()[0]:
+            db.execute("PRAGMA auto_vacuum=INCREMENTAL")  # a new file: before the first table
+        db.executescript(_SCHEMA)
+        have = {r[1] for r in db.execute("PRAGMA table_info(jobs)")}
+        for col, decl in _ADDED.items():
+            if col not in have:
+                with self._tx() as tx:
+                    tx.execute(f"ALTER TABLE jobs ADD COLUMN {col} {decl}")
+                    if col == "stored_bytes":
+                        tx.execute("UPDATE jobs SET stored_bytes = (SELECT COALESCE(SUM("
+                                   "length(data)), 0) FROM chunks WHERE job_id = jobs.id)")
 
     def _db(self) -> sqlite3.Connection:
         db = getattr(self._local, "db", None)
@@ -142,23 +191,64 @@ class JobStore:
     # ----------------------------------------------------------------------------------------
     # jobs
 
-    def create(self, owner: str, spec: dict, chunks_total: int,
-               idempotency_key: str | None = None) -> tuple[str, bool]:
-        """(job id, created): an ``idempotency_key`` already used by ``owner`` gives that job."""
+    def create(self, owner: str, spec: dict | bytes, chunks_total: int,
+               idempotency_key: str | None = None, *, meta: dict | None = None,
+               request_hash: str | None = None, estimate: int = 0,
+               quota_bytes: int | None = None, max_jobs: int | None = None
+               ) -> tuple[str, bool]:
+        """(job id, created): an ``idempotency_key`` already used by ``owner`` gives that job
+        (:class:`IdempotencyConflict` when its ``request_hash`` differs). ``spec`` is the
+        resolved spec, or its JSON encoding with its ``meta`` (kind, analysis, total, seed).
+        Raises :class:`QuotaError` when ``estimate`` [bytes] does not fit the owner's quota
+        or the owner already has ``max_jobs`` stored jobs."""
         job_id = "j_" + uuid.uuid4().hex[:16]
+        blob = spec if isinstance(spec, (bytes, bytearray)) else orjson.dumps(spec)
+        meta = meta if meta is not None else spec
         with self._tx() as db:
             if idempotency_key is not None:
-                row = db.execute("SELECT id FROM jobs WHERE owner = ? AND idempotency_key = ?",
-                                 (owner, idempotency_key)).fetchone()
+                row = db.execute("SELECT id, request_hash FROM jobs WHERE owner = ? AND "
+                                 "idempotency_key = ?", (owner, idempotency_key)).fetchone()
                 if row is not None:
+                    if request_hash is not None and row[1] is not None and row[1] != request_hash:
+                        raise IdempotencyConflict(row[0])
                     return row[0], False
+            used, count = db.execute(_USED, (owner,)).fetchone()
+            if max_jobs is not None and count >= max_jobs:
+                raise QuotaError(429, "jobs", count,
+                                 f"at most {max_jobs} stored jobs per API key "
+                                 "(GEAR_RATTLE_JOBS_MAX_STORED); delete finished jobs with "
+                                 "DELETE /v1/jobs/{id}?purge=true")
+            if quota_bytes is not None and estimate > quota_bytes:
+                raise QuotaError(413, "estimated_result_bytes", estimate,
+                                 f"this job's results are estimated at {estimate} bytes, more "
+                                 f"than the per-key quota of {quota_bytes} bytes "
+                                 "(GEAR_RATTLE_JOBS_QUOTA_BYTES); split it or keep fewer "
+                                 "outputs")
+            if quota_bytes is not None and used + estimate > quota_bytes:
+                raise QuotaError(429, "estimated_result_bytes", estimate,
+                                 f"this key stores {used} bytes of results; with this job's "
+                                 f"estimated {estimate} bytes that passes the quota of "
+                                 f"{quota_bytes} bytes (GEAR_RATTLE_JOBS_QUOTA_BYTES); purge "
+                                 "finished jobs (DELETE /v1/jobs/{id}?purge=true) or wait for "
+                                 "running ones")
             db.execute("INSERT INTO jobs (id, owner, kind, analysis, spec, status, total, "
-                       "chunks_total, created_at, seed, idempotency_key) "
-                       "VALUES (?, ?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?)",
-                       (job_id, owner, spec["kind"], spec["analysis"], orjson.dumps(spec),
-                        spec["total"], chunks_total, time.time(), spec.get("seed"),
-                        idempotency_key))
+                       "chunks_total, created_at, seed, idempotency_key, request_hash, "
+                       "estimate_bytes, quota_bytes) "
+                       "VALUES (?, ?, ?, ?, ?, 'queued', ?, ?, ?, ?, ?, ?, ?, ?)",
+                       (job_id, owner, meta["kind"], meta["analysis"], blob,
+                        meta["total"], chunks_total, time.time(), meta.get("seed"),
+                        idempotency_key, request_hash, estimate, quota_bytes))
         return job_id, True
+
+    def used_bytes(self, owner: str) -> int:
+        """The owner's use of the store [bytes] (as the quota counts it)."""
+        return self._db().execute(_USED, (owner,)).fetchone()[0]
+
+    def reclaim(self) -> None:
+        """Give the free pages back to the file system (incremental vacuum), then truncate the
+        WAL if no reader is busy."""
+        self._db().execute("PRAGMA incremental_vacuum")
+        self.checkpoint_if_large(0)
 
     def get(self, job_id: str, owner: str | None = None) -> dict | None:
         q = f"SELECT {', '.join(_COLUMNS)} FROM jobs WHERE id = ?"
@@ -225,6 +315,7 @@ class JobStore:
         with self._tx() as db:
             db.execute("DELETE FROM chunks WHERE job_id = ?", (job_id,))
             db.execute("DELETE FROM jobs WHERE id = ?", (job_id,))
+        self.reclaim()
 
     def purge(self, older_than: float) -> int:
         """Delete finished jobs that ended before ``older_than`` [s since epoch]."""
@@ -235,6 +326,8 @@ class JobStore:
             for job_id in ids:
                 db.execute("DELETE FROM chunks WHERE job_id = ?", (job_id,))
                 db.execute("DELETE FROM jobs WHERE id = ?", (job_id,))
+        if ids:
+            self.reclaim()
         return len(ids)
 
     # ----------------------------------------------------------------------------------------
@@ -252,19 +345,31 @@ class JobStore:
         deleted meanwhile: nothing is written).
         """
         with self._tx() as db:
-            row = db.execute("SELECT status, chunks_done, chunks_total FROM jobs WHERE id = ?",
-                             (job_id,)).fetchone()
+            row = db.execute("SELECT status, chunks_done, chunks_total, owner, quota_bytes "
+                             "FROM jobs WHERE id = ?", (job_id,)).fetchone()
             if row is None or row[0] != "running":
                 return None
+            if row[4] is not None:
+                stored = db.execute("SELECT COALESCE(SUM(stored_bytes), 0) FROM jobs WHERE "
+                                    "owner = ?", (row[3],)).fetchone()[0]
+                if stored + len(data) > row[4]:
+                    db.execute("UPDATE jobs SET status = 'failed', error = ?, finished_at = ? "
+                               "WHERE id = ?",
+                               (f"quota: storing chunk {idx} ({len(data)} bytes) would take this "
+                                f"key's stored results past {row[4]} bytes "
+                                "(GEAR_RATTLE_JOBS_QUOTA_BYTES); the chunks stored so far are "
+                                "kept", time.time(), job_id))
+                    return "failed"
             cur = db.execute("INSERT OR IGNORE INTO chunks (job_id, idx, start, count, data) "
                              "VALUES (?, ?, ?, ?, ?)", (job_id, idx, start, count, data))
             if cur.rowcount == 0:  # already stored (cannot happen in one runner; stay exact)
                 return row[0]
             done = row[1] + 1 == row[2]
             db.execute("UPDATE jobs SET done = done + ?, chunks_done = chunks_done + 1, "
-                       "failed_items = failed_items + ?, status = ?, finished_at = ? WHERE id = ?",
+                       "failed_items = failed_items + ?, status = ?, finished_at = ?, "
+                       "stored_bytes = stored_bytes + ? WHERE id = ?",
                        (count, failed, "done" if done else "running",
-                        time.time() if done else None, job_id))
+                        time.time() if done else None, len(data), job_id))
             return "done" if done else "running"
 
     def chunk_index(self, job_id: str) -> list[tuple[int, int, int]]:

@@ -55,9 +55,24 @@ def _failed(rows: list[dict]) -> int:
 
 
 def _run_items(analysis: str, items: list, settings: Settings) -> list[dict]:
-    """Per-item results, exactly as POST /v1/batch computes them."""
+    """Per-item results, exactly as POST /v1/batch computes them; an item that failed
+    validation at submission (:data:`app.jobs.plan.ITEM_ERROR_KEY`) gets its stored error, and
+    an item whose computation raises carries its own error (the others are computed)."""
+    from .plan import ITEM_ERROR_KEY
+
+    stored = {i: it[ITEM_ERROR_KEY] for i, it in enumerate(items)
+              if type(it) is dict and ITEM_ERROR_KEY in it}
+    if stored:
+        keep = [i for i in range(len(items)) if i not in stored]
+        rows = _run_items(analysis, [items[i] for i in keep], settings)
+        out: list = [None] * len(items)
+        for i, r in zip(keep, rows):
+            out[i] = r
+        for i, e in stored.items():
+            out[i] = e
+        return out
     if analysis == "plc":
-        return service._batch_plc_items(items)
+        return service.batch_plc_isolated(items)
     a = analyses.get(analysis)
 
     def run(req, s):
@@ -139,7 +154,10 @@ def sweep_chunk(analysis: str, group: str, base: dict, options: dict, outputs: l
     if analysis == "plc" and not options:
         parts = []
         for a, b in plc_blocks(n):
-            cols = _plc_columns(group, base, {k: v[a:b] for k, v in inputs.items()}, b - a)
+            try:
+                cols = _plc_columns(group, base, {k: v[a:b] for k, v in inputs.items()}, b - a)
+            except Exception:  # noqa: BLE001 - the per-item path isolates the failing sample
+                cols = None
             if cols is None:
                 break
             parts.append({k: cols[k] for k in (outputs or list(cols))})
@@ -177,8 +195,9 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
                          z=spec["z"], restitution=spec["restitution"],
                          # specs stored before the option existed are impacting-model maps
                          stiffness=spec.get("stiffness", "impact"))
-        except SolverError as exc:
-            info = detail("domain_error", ["body"], None, str(exc))
+        except Exception as exc:  # noqa: BLE001 - one failing row carries its own error
+            info = (detail("domain_error", ["body"], None, str(exc)) if isinstance(
+                exc, SolverError) else service.internal_detail(exc))
             rows.append({"row": start + j, "psi": p,
                          "error": {k: info[k] for k in ("field", "value", "rule")}})
             continue

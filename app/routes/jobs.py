@@ -75,8 +75,16 @@ def _json(obj, status: int = 200) -> Response:
              summary="Submit a batch, sweep or basins job",
              responses={200: {"model": JobOut, "description": "A job with this Idempotency-Key "
                                                               "exists already: that job."},
+                        409: {"model": ErrorResponse,
+                              "description": "This Idempotency-Key was used for a job with a "
+                                             "different spec."},
+                        413: {"model": ErrorResponse,
+                              "description": "Beyond an items limit, or the job's estimated "
+                                             "results alone exceed the per-key quota."},
                         429: {"model": ErrorResponse,
-                              "description": "Too many unfinished jobs for this API key."}})
+                              "description": "Too many unfinished or stored jobs for this API "
+                                             "key, or its stored results plus this job's "
+                                             "estimate pass the per-key quota."}})
 def submit_job(request: Request, spec: Annotated[JobSpec, Body()], who: Owner,
                idempotency_key: Annotated[str | None, Header(
                    description="Resubmitting with the same key returns the first job (200) "
@@ -85,7 +93,8 @@ def submit_job(request: Request, spec: Annotated[JobSpec, Body()], who: Owner,
     """Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
     invalid item carries its own `error`); a sweep yields one result per sample. 413 beyond
-    the items limit, 422 for a bad spec (naming field, value and rule)."""
+    the items limit, 422 for a bad spec (naming field, value and rule), 409 for an
+    Idempotency-Key reused with another spec, 413/429 beyond the per-key storage quota."""
     jobs = service.jobs_of(request.app)
     try:
         row, created = service.submit(jobs, who, spec, idempotency_key)
@@ -171,6 +180,30 @@ def cancel_job(request: Request, job_id: str, who: Owner,
     if purge:
         jobs.store.delete(job_id)
     return _json(out)
+
+
+async def submit_large(request: Request, body: bytes, settings: Settings) -> Response:
+    """POST /v1/jobs with a large body: parsed, validated and resolved in an offload worker
+    (app/offload.py), stored here."""
+    import anyio
+
+    from .. import offload
+    from ..errors import detail
+
+    who = owner(settings, request.headers.get("x-api-key"))
+    key = request.headers.get("idempotency-key")
+    if key is not None and len(key) > 200:
+        return JSONResponse(error_body([detail("string_too_long", ["header", "idempotency-key"],
+                                               key, "at most 200 characters")]), status_code=422)
+    kind, a, b = await offload.submit(settings, offload.call_prepare_job, settings, body)
+    if kind == "error":
+        return Response(b, status_code=a, media_type="application/json")
+    jobs = service.jobs_of(request.app)
+    try:
+        row, created = await anyio.to_thread.run_sync(service.submit_prepared, jobs, who, a, key)
+    except SpecError as exc:
+        return JSONResponse(error_body(exc.details), status_code=exc.status)
+    return _json(service.job_out(row, jobs.settings), 202 if created else 200)
 
 
 # Two operations share /v1/jobs and /v1/jobs/{job_id}; Starlette's own 405 would name only the

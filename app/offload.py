@@ -1,0 +1,173 @@
+"""Large requests run in separate worker processes, so that the server's event loop never does
+O(body) work (issue 15, items 1 and 10).
+
+Parsing 32 MB of JSON (orjson: 0.8 s), validating 10^6 values (pydantic: 0.1-1 s) and building
+their error list (1 s per 10^6) are each ONE call into compiled code that holds the GIL the
+whole time: in a thread of the server process it would still stop /healthz for that long. A
+request body of at least ``settings.offload_body_bytes`` is therefore sent, as bytes, to a
+process of a small pool (``settings.offload_workers``) that runs the same app on it (the same
+routes, validation, error handlers and encoders) and sends back the response bytes. The server
+process only moves bytes through a pipe (which releases the GIL).
+
+POST /v1/jobs needs the server's job store: its worker only parses, validates and resolves the
+spec (:func:`app.jobs.service.prepare_body`) and returns the encoded spec; the server process
+then checks the quotas and stores it.
+
+The pool also bounds the memory of large requests: at most ``offload_workers`` are processed at
+once, each in its own process (documented per worker in the README).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import multiprocessing
+import os
+import threading
+import time
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any
+
+from fastapi import Request
+from fastapi.responses import Response
+
+#: True inside an offload worker: its app serves every request itself.
+IN_WORKER = False
+
+_pool: ProcessPoolExecutor | None = None
+_pool_key: int | None = None
+_pool_lock = threading.Lock()
+_apps: dict[str, Any] = {}
+
+#: Headers the server process adds itself.
+_HOP = {b"content-length", b"connection", b"transfer-encoding"}
+
+
+def wanted(request: Request, body: bytes, settings) -> bool:
+    """Whether this request goes to an offload worker."""
+    return (not IN_WORKER and settings is not None and settings.offload_body_bytes > 0
+            and len(body) >= settings.offload_body_bytes)
+
+
+def _init_worker(server_pid: int) -> None:
+    global IN_WORKER
+    IN_WORKER = True
+
+    def watch() -> None:  # leave when the server is gone (even after kill -9)
+        while True:
+            time.sleep(1.0)
+            try:
+                os.kill(server_pid, 0)
+            except ProcessLookupError:
+                os._exit(0)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
+def _get_pool(workers: int) -> ProcessPoolExecutor:
+    global _pool, _pool_key
+    with _pool_lock:
+        if _pool is None or _pool_key != workers:
+            ctx = multiprocessing.get_context("forkserver")
+            ctx.set_forkserver_preload(["app.main"])
+            from .jobs.executors import _main_module_hidden
+
+            _pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
+                                        initializer=_init_worker, initargs=(os.getpid(),))
+            _pool_key = workers
+            with _main_module_hidden():
+                for f in [_pool.submit(time.sleep, 0.05) for _ in range(workers)]:
+                    f.result()
+        return _pool
+
+
+def _reset_pool() -> None:
+    global _pool
+    with _pool_lock:
+        pool, _pool = _pool, None
+    if pool is not None:
+        pool.shutdown(wait=False, cancel_futures=True)
+
+
+def _worker_app(settings):
+    key = settings.model_dump_json()
+    app = _apps.get(key)
+    if app is None:
+        from .main import create_app
+
+        app = _apps[key] = create_app(settings)
+    return app
+
+
+async def _drive(app, scope: dict, body: bytes) -> tuple[int, list, bytes]:
+    """Run one request through an ASGI app; (status, headers, body)."""
+    given = False
+    never = asyncio.get_running_loop().create_future()
+    status, headers, chunks = 500, [], []
+
+    async def receive() -> dict:
+        nonlocal given
+        if not given:
+            given = True
+            return {"type": "http.request", "body": body, "more_body": False}
+        await never  # the client "stays connected" until the response is complete
+        return {"type": "http.disconnect"}
+
+    async def send(message: dict) -> None:
+        nonlocal status, headers
+        if message["type"] == "http.response.start":
+            status, headers = message["status"], list(message.get("headers", []))
+        elif message["type"] == "http.response.body":
+            chunks.append(message.get("body", b""))
+
+    await app(scope, receive, send)
+    return status, headers, b"".join(chunks)
+
+
+def serve(settings, scope: dict, body: bytes) -> tuple[int, list, bytes]:
+    """In a worker: the whole request through this process' app."""
+    return asyncio.run(_drive(_worker_app(settings), scope, body))
+
+
+def call_prepare_job(settings, body: bytes):
+    """In a worker: parse, validate and resolve a job spec (see app.jobs.service)."""
+    from .jobs.service import prepare_body
+
+    return prepare_body(body, settings)
+
+
+def _scope_of(request: Request) -> dict:
+    s = request.scope
+    return {"type": "http", "asgi": {"version": "3.0"}, "http_version": s.get("http_version", "1.1"),
+            "method": s["method"], "scheme": s.get("scheme", "http"), "path": s["path"],
+            "raw_path": s.get("raw_path"), "root_path": s.get("root_path", ""),
+            "query_string": s.get("query_string", b""), "headers": list(s.get("headers", [])),
+            "client": s.get("client"), "server": s.get("server")}
+
+
+async def submit(settings, fn, *args):
+    """Run ``fn(*args)`` in the offload pool without blocking the event loop (the pool itself
+    is built in a thread: starting its processes takes a second)."""
+    loop = asyncio.get_running_loop()
+    for attempt in range(2):
+        pool = await loop.run_in_executor(None, _get_pool, settings.offload_workers)
+        try:
+            return await asyncio.wrap_future(pool.submit(fn, *args))
+        except BrokenProcessPool:  # a worker died (killed): a fresh pool, once
+            _reset_pool()
+            if attempt:
+                raise
+
+
+async def run(request: Request, body: bytes, settings) -> Response:
+    """The response of a large request, computed in an offload worker."""
+    if request.method == "POST" and request.url.path.rstrip("/") == "/v1/jobs":
+        from .routes.jobs import submit_large
+
+        return await submit_large(request, body, settings)
+    status, headers, content = await submit(settings, serve, settings, _scope_of(request), body)
+    keep = [(k, v) for k, v in headers
+            if k.lower() not in _HOP and not k.lower().startswith(b"access-control-")]
+    response = Response(content=content, status_code=status)
+    response.raw_headers = [h for h in response.raw_headers if h[0] == b"content-length"] + keep
+    return response
