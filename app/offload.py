@@ -29,7 +29,7 @@ from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
 from fastapi import Request
-from fastapi.responses import Response
+from fastapi.responses import Response, StreamingResponse
 
 #: True inside an offload worker: its app serves every request itself.
 IN_WORKER = False
@@ -39,6 +39,8 @@ _pool_key: int | None = None
 _pool_lock = threading.Lock()
 _apps: dict[str, Any] = {}
 
+#: Responses longer than this are sent in parts of this size [bytes].
+STREAM_PART = 1 << 20
 #: Headers the server process adds itself.
 _HOP = {b"content-length", b"connection", b"transfer-encoding"}
 
@@ -168,6 +170,19 @@ async def run(request: Request, body: bytes, settings) -> Response:
     status, headers, content = await submit(settings, serve, settings, _scope_of(request), body)
     keep = [(k, v) for k, v in headers
             if k.lower() not in _HOP and not k.lower().startswith(b"access-control-")]
-    response = Response(content=content, status_code=status)
-    response.raw_headers = [h for h in response.raw_headers if h[0] == b"content-length"] + keep
+    if len(content) <= STREAM_PART:
+        response = Response(content=content, status_code=status)
+        response.raw_headers = [h for h in response.raw_headers
+                                if h[0] == b"content-length"] + keep
+        return response
+    # a 300 MB answer is written in parts: one write of it all would copy it into the
+    # transport's buffer on the event loop (~0.1 s per 300 MB)
+    view = memoryview(content)
+
+    async def parts():
+        for a in range(0, len(view), STREAM_PART):
+            yield bytes(view[a:a + STREAM_PART])
+
+    response = StreamingResponse(parts(), status_code=status)
+    response.raw_headers = [(b"content-length", str(len(content)).encode()), *keep]
     return response

@@ -130,16 +130,44 @@ class LocalExecutor:
 
     def __init__(self, workers: int = 0) -> None:
         self.workers = workers or os.cpu_count() or 1
-        self.capacity = 2 * self.workers  # chunks in flight: keep every worker fed
+        # chunks in flight: one per worker plus one ready, so that a worker never waits for the
+        # runner, yet a chunk of another key's job, submitted next, is never queued behind more
+        # than one chunk (fair scheduling, issue 15 item 2)
+        self.capacity = self.workers + 1
 
     def submit(self, fn: Callable, *args: Any) -> Future:
-        return _shared_pool(self.workers).submit(fn, *args)
+        pool = _shared_pool(self.workers)
+        fut = pool.submit(fn, *args)
+        fut.gr_pool = pool  # type: ignore[attr-defined]
+        return fut
 
     def cancel(self, fut: Future) -> None:
-        fut.cancel()  # only a chunk that has not started; a running one is discarded when done
+        fut.cancel()  # only a chunk that has not started; a running one is stopped by kill()
 
-    def reset(self) -> None:
-        """Replace a broken pool (a worker died)."""
+    #: Running chunks can be stopped (:meth:`kill`).
+    can_kill = True
+
+    def kill(self, pid: int) -> bool:
+        """Stop the worker process ``pid`` now (SIGKILL): the pool breaks, the runner rebuilds
+        it and resubmits the other chunks that were in flight. Returns whether it was one of
+        this pool's workers."""
+        import signal
+
+        pool = _pools.get(self.workers)
+        procs = getattr(pool, "_processes", None) or {}
+        if pid not in procs:
+            return False
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            return False
+        return True
+
+    def reset(self, fut: Future | None = None) -> None:
+        """Replace a broken pool (a worker died); with ``fut``, only if the pool that ran it is
+        still the current one (several chunks report one break)."""
+        if fut is not None and getattr(fut, "gr_pool", None) is not _pools.get(self.workers):
+            return
         _discard_pool(self.workers)
 
     def close(self) -> None:
@@ -178,7 +206,10 @@ class DaskExecutor:
     def cancel(self, fut: Future) -> None:
         fut.dask_future.cancel()  # type: ignore[attr-defined]
 
-    def reset(self) -> None:
+    #: A Dask task runs to its end (its result is discarded).
+    can_kill = False
+
+    def reset(self, fut: Future | None = None) -> None:
         """Nothing to rebuild: the cluster reschedules lost tasks itself."""
 
     def close(self) -> None:

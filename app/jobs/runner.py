@@ -5,12 +5,21 @@ runs the jobs (other server processes on the same store only answer requests, an
 when the runner's process dies: the kernel drops its lock at once, even on kill -9). On start
 the runner picks up every job left ``running`` (a crash) and runs only its missing chunks.
 
-Loop: promote queued jobs while fewer than ``jobs_max_running`` run; keep up to the executor's
-capacity of chunks in flight, round robin over the running jobs; store each finished chunk
-with its progress in one transaction (on the local pool the worker commits it itself, see
+Loop: promote queued jobs while fewer than ``jobs_max_running`` run, and always one job of an
+API key that has none running (so one key's long jobs never hold back another's); keep up to
+the executor's capacity of chunks in flight, each next chunk from the least-served key (fewest
+chunks in flight), round robin over its jobs; store each finished chunk with its progress in
+one transaction (on the local pool the worker commits it itself, see
 :func:`app.jobs.work.store_chunk`; a Dask worker returns it and the runner commits it); drop
-jobs that were cancelled (their chunks in flight are discarded, or not written when they
-finish: work stops at the next chunk); purge expired jobs.
+jobs that were cancelled; purge expired jobs.
+
+Stopping running work (issue 15, item 2): a local worker marks the chunk it runs
+(:func:`app.jobs.work.running_marker`: its pid, and the start by the file's mtime). When a job
+is cancelled, the workers running its chunks are killed (SIGKILL) at once; the pool is rebuilt
+and the other jobs' chunks that were in flight are resubmitted (not counted as failed
+attempts). Every chunk has a wall-clock budget (:func:`app.jobs.plan.chunk_budget`, from its
+items); a chunk over it is killed the same way and stored with a ``budget_exceeded`` error for
+each of its items, so that its job goes on with its next chunk.
 """
 
 from __future__ import annotations
@@ -46,8 +55,9 @@ POLL = 0.2
 class Job:
     """A running job as the runner sees it."""
 
-    def __init__(self, job_id: str, spec: dict, done: set[int]) -> None:
+    def __init__(self, job_id: str, spec: dict, done: set[int], owner: str = "") -> None:
         self.id = job_id
+        self.owner = owner
         self.spec = spec
         self.bounds = plan.chunk_bounds(self.spec["total"], self.spec["chunk_size"])
         self.pending = deque(i for i in range(len(self.bounds)) if i not in done)
@@ -102,6 +112,8 @@ class Runner:
         self._executor = None
         self._jobs: dict[str, Job] = {}
         self._futures: dict[Future, tuple[str, int, bool]] = {}  # job, chunk, stored by worker
+        self._spared: set[Future] = set()  # in flight when the runner killed a worker
+        self._over_budget: dict[Future, float] = {}  # killed for their budget [s]
         self._lock_file = None
         self.holds_lock = False
         self._look = True  # look at the store for new and cancelled jobs now
@@ -159,6 +171,7 @@ class Runner:
                     self._drop_cancelled()
                 self._submit()
                 self._drain(POLL)
+                self._watch()
                 if not self._futures:  # idle: checkpoint now rather than inside a chunk commit
                     self.store.checkpoint_if_large()
             except Exception:  # noqa: BLE001 - the runner must survive a bad job or a busy DB
@@ -166,16 +179,21 @@ class Runner:
                 self._stop.wait(0.5)
 
     def _activate(self) -> None:
-        running = sum(1 for _ in self._jobs)
+        running = len(self._jobs)
+        per_owner: dict[str, int] = {}
+        for j in self._jobs.values():
+            per_owner[j.owner] = per_owner.get(j.owner, 0) + 1
         for row in self.store.unfinished():
             if row["id"] in self._jobs:
                 continue
-            if row["status"] == "queued" and running >= self.settings.jobs_max_running:
-                continue
+            if (row["status"] == "queued" and running >= self.settings.jobs_max_running
+                    and per_owner.get(row["owner"], 0) > 0):
+                continue  # full, and this key has a job running: wait
             if self.store.start(row["id"]):
                 self._jobs[row["id"]] = Job(row["id"], self.store.spec(row["id"]),
-                                             self.store.done_chunks(row["id"]))
+                                             self.store.done_chunks(row["id"]), row["owner"])
                 running += 1
+                per_owner[row["owner"]] = per_owner.get(row["owner"], 0) + 1
 
     def _drop_cancelled(self) -> None:
         statuses = self.store.statuses(list(self._jobs))
@@ -189,10 +207,69 @@ class Runner:
             self._look = True  # a queued job may start now
             for fut in list(job.inflight):
                 self._cancel(fut)
+                if not fut.cancelled():  # running: stop its worker now
+                    self._kill(job_id, self._futures.get(fut, (None, None))[1])
+
+    def _marker_pid(self, job_id: str, idx: int) -> tuple[int, float] | None:
+        """(pid, start time) of the local worker running chunk ``idx``, if it has started."""
+        path = work.running_marker(self._db_path, job_id, idx)
+        try:
+            with open(path) as f:
+                return int(f.read().strip() or 0), os.stat(path).st_mtime
+        except (OSError, ValueError):
+            return None
+
+    def _kill(self, job_id: str, idx: int | None) -> bool:
+        ex = self._executor
+        if idx is None or ex is None or not getattr(ex, "can_kill", False):
+            return False
+        found = self._marker_pid(job_id, idx)
+        if found is None or not found[0]:
+            return False
+        # every chunk in flight fails with BrokenProcessPool: resubmitted, not counted as failed
+        self._spared |= set(self._futures)
+        killed = ex.kill(found[0])
+        if killed:
+            log.info("stopped worker %d (job %s, chunk %d)", found[0], job_id, idx)
+        return killed
+
+    def _watch(self) -> None:
+        """Stop chunks that run past their wall-clock budget."""
+        ex = self._executor
+        if ex is None or not getattr(ex, "can_kill", False):
+            return
+        now = time.time()
+        for fut, (job_id, idx, stored) in list(self._futures.items()):
+            job = self._jobs.get(job_id)
+            if job is None or not stored or fut in self._over_budget or fut.done():
+                continue
+            found = self._marker_pid(job_id, idx)
+            if found is None:
+                continue
+            budget = plan.chunk_budget(job.spec, job.bounds[idx][1], self.settings)
+            if now - found[1] > budget and self._kill(job_id, idx):
+                self._over_budget[fut] = budget
+                log.warning("job %s chunk %d passed its %.0f s budget: stopped", job_id, idx,
+                            budget)
 
     def _cancel(self, fut: Future) -> None:
         if self._executor is not None:
             self._executor.cancel(fut)
+
+    def _next_job(self, skip: set[str]) -> Job | None:
+        """The job whose chunk goes next: of the key with the fewest chunks in flight, and of
+        its jobs the one with the fewest in flight (round robin)."""
+        load: dict[str, int] = {}
+        for j in self._jobs.values():
+            load[j.owner] = load.get(j.owner, 0) + len(j.inflight)
+        best, key = None, None
+        for order, j in enumerate(self._jobs.values()):
+            if not j.pending or j.id in skip:
+                continue
+            k = (load[j.owner], len(j.inflight), order)
+            if key is None or k < key:
+                best, key = j, k
+        return best
 
     def _submit(self) -> None:
         if not any(j.pending for j in self._jobs.values()):
@@ -200,11 +277,12 @@ class Runner:
         if self._executor is None:
             self._executor = make_executor(self.settings)
         cap = self._executor.capacity
+        skip: set[str] = set()
         while len(self._futures) < cap:
             progressed = False
-            for job in list(self._jobs.values()):  # round robin: one chunk per job per pass
-                if len(self._futures) >= cap or not job.pending:
-                    continue
+            for job in [self._next_job(skip)]:
+                if job is None:
+                    return
                 idx = job.pending.popleft()
                 stored = self._executor.stores_chunks
                 try:
@@ -220,6 +298,8 @@ class Runner:
                     return
                 except Exception as exc:  # noqa: BLE001 - a bad spec fails its job only
                     self._fail(job.id, exc)
+                    skip.add(job.id)
+                    progressed = True
                     continue
                 job.inflight.add(fut)
                 self._futures[fut] = (job.id, idx, stored)
@@ -243,6 +323,9 @@ class Runner:
 
     def _finish(self, fut: Future) -> None:
         job_id, idx, stored = self._futures.pop(fut, (None, None, False))
+        spared = fut in self._spared
+        self._spared.discard(fut)
+        budget = self._over_budget.pop(fut, None)
         job = self._jobs.get(job_id)
         if job is None:
             return  # cancelled or failed meanwhile: the result is discarded
@@ -251,11 +334,23 @@ class Runner:
             job.pending.appendleft(idx)
             return
         exc = fut.exception()
+        if exc is not None and budget is not None:  # stopped at its budget: items as errors
+            start, n = job.bounds[idx]
+            self._executor.reset(fut)
+            status = self.store.finish_chunk(job_id, idx, start, n,
+                                             work.budget_rows(job.spec, start, n, budget), n)
+            if status != "running":
+                self._drop(job_id)
+            return
+        if isinstance(exc, BrokenProcessPool) and spared:  # the runner killed a worker
+            job.pending.appendleft(idx)
+            self._executor.reset(fut)
+            return
         if exc is not None:
             if isinstance(exc, BrokenProcessPool) and job.attempts.get(idx, 0) + 1 < CHUNK_ATTEMPTS:
                 job.attempts[idx] = job.attempts.get(idx, 0) + 1
                 job.pending.appendleft(idx)
-                self._executor.reset()
+                self._executor.reset(fut)
                 return
             self._fail(job_id, exc)
             return

@@ -26,6 +26,7 @@ from __future__ import annotations
 import fcntl
 import gc
 import math
+import os
 import threading
 from collections import OrderedDict
 from contextlib import contextmanager
@@ -208,6 +209,28 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
     return _encode({"rows": rows}), len(rows), _failed(rows)
 
 
+def budget_rows(spec: dict, start: int, n: int, budget: float) -> bytes:
+    """The stored results of a chunk stopped at its wall-clock budget: each item carries a
+    ``budget_exceeded`` error (the job goes on with its other chunks)."""
+    rule = (f"budget_exceeded: this item's chunk ran past its {budget:.0f} s wall-clock budget "
+            "(GEAR_RATTLE_JOBS_CHUNK_BUDGET_SECONDS plus each item's allowance) and was stopped; "
+            "submit it with fewer items per chunk or a smaller problem")
+    err = {"field": "body", "value": None, "rule": rule}
+    item = {"error": err, "errors": [err]}
+    if spec["kind"] == "batch":
+        rows = [item] * n
+    elif spec["kind"] == "sweep":
+        from .plan import sweep_points
+
+        pts = sweep_points(spec, start, n)
+        cols = {f: np.asarray(v, dtype=float).tolist() for f, v in pts.items()}
+        rows = [{"index": start + j, "inputs": {f: cols[f][j] for f in cols}, "result": item}
+                for j in range(n)]
+    else:
+        rows = [{"row": start + j, "psi": None, "error": err} for j in range(n)]
+    return _encode({"rows": rows})
+
+
 #: Job stores a worker process keeps open (tests use a store per test).
 _STORES_OPEN = 4
 _stores: "OrderedDict[str, tuple[JobStore, Any]]" = OrderedDict()
@@ -226,6 +249,12 @@ def _store(path: str) -> tuple[JobStore, Any]:
     return entry
 
 
+def running_marker(db_path: str, job_id: str, idx: int) -> str:
+    """The file a local worker holds while it runs chunk ``idx`` of ``job_id``: its pid, and by
+    its mtime the chunk's start, so that the runner can stop it (cancel, budget)."""
+    return os.path.join(db_path + "-running", f"{job_id}.{idx}")
+
+
 def store_chunk(db_path: str, job_id: str, idx: int, start: int, n: int, fn, *args
                 ) -> tuple[str | None, int, int]:
     """Run chunk function ``fn(*args)`` and commit its results to the job store at ``db_path``
@@ -236,7 +265,21 @@ def store_chunk(db_path: str, job_id: str, idx: int, start: int, n: int, fn, *ar
     (equal chunks started together) would otherwise meet on SQLite's write lock, whose busy
     handler sleeps 1, 2, 5, 10 ms... where the lock hands over at once.
     """
-    data, count, failed = fn(*args)
+    marker = running_marker(db_path, job_id, idx)
+    try:
+        os.makedirs(os.path.dirname(marker), exist_ok=True)
+        with open(marker, "w") as f:
+            f.write(str(os.getpid()))
+    except OSError:
+        marker = None
+    try:
+        data, count, failed = fn(*args)
+    finally:
+        if marker is not None:
+            try:
+                os.unlink(marker)
+            except OSError:
+                pass
     store, lock = _store(db_path)
     fcntl.flock(lock.fileno(), fcntl.LOCK_EX)
     try:
