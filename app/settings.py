@@ -91,6 +91,11 @@ class Settings(BaseSettings):
         description="Base wall-clock budget of one job chunk [s]; each item adds its analysis' "
                     "own allowance. A chunk over budget is stopped and its items carry a "
                     "`budget_exceeded` error.")
+    jobs_item_budget_factor: float = Field(
+        1.0, gt=0,
+        description="Scales each item's wall-clock allowance in a chunk budget [-] (allowances "
+                    "per item: plc 1 ms, rattle and report 10 s, simulate 40 s, optimise 60 s, "
+                    "a basin row 300 s).")
     jobs_workers: int = Field(
         0, ge=0, description="Processes of the local executor; 0 means one per CPU core.")
 

@@ -130,10 +130,11 @@ class LocalExecutor:
 
     def __init__(self, workers: int = 0) -> None:
         self.workers = workers or os.cpu_count() or 1
-        # chunks in flight: one per worker plus one ready, so that a worker never waits for the
-        # runner, yet a chunk of another key's job, submitted next, is never queued behind more
-        # than one chunk (fair scheduling, issue 15 item 2)
-        self.capacity = self.workers + 1
+        # chunks in flight: one per worker, none queued inside the pool, so that the next free
+        # worker takes the chunk the runner picks then (the least-served API key's: fair
+        # scheduling, issue 15 item 2), not one queued earlier; the hand-over costs the runner's
+        # wake-up (~1 ms) per chunk
+        self.capacity = self.workers
 
     def submit(self, fn: Callable, *args: Any) -> Future:
         pool = _shared_pool(self.workers)

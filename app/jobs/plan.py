@@ -398,4 +398,5 @@ def estimate_bytes(spec: dict) -> int:
 def chunk_budget(spec: dict, count: int, settings: Settings) -> float:
     """Wall-clock budget of a chunk of ``count`` items [s]: the base budget plus each item's
     allowance (:data:`ITEM_SECONDS`)."""
-    return settings.jobs_chunk_budget_seconds + count * ITEM_SECONDS.get(spec["analysis"], 60.0)
+    per = ITEM_SECONDS.get(spec["analysis"], 60.0) * settings.jobs_item_budget_factor
+    return settings.jobs_chunk_budget_seconds + count * per

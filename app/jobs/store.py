@@ -87,6 +87,9 @@ CHECKPOINT_BYTES = 256 * 1024 * 1024
 #: WAL size above which the idle runner checkpoints and truncates the WAL [bytes].
 IDLE_CHECKPOINT_BYTES = 4 * 1024 * 1024
 
+#: Largest store converted to incremental vacuum when opened [bytes].
+VACUUM_CONVERT_BYTES = 256 * 1024 * 1024
+
 UNFINISHED = ("queued", "running")
 FINISHED = ("done", "failed", "cancelled")
 _COLUMNS = ("id", "owner", "kind", "analysis", "status", "total", "done", "chunks_total",
@@ -125,9 +128,15 @@ class JobStore:
         self.path = path
         self._local = threading.local()
         db = self._db()
-        if not db.execute("SELECT COUNT(*) FROM sqlite_master").fetchone()[0]:
-            db.execute("PRAGMA auto_vacuum=INCREMENTAL")  # a new file: before the first table
         db.executescript(_SCHEMA)
+        if db.execute("PRAGMA auto_vacuum").fetchone()[0] != 2:
+            # a store from before incremental vacuum: converted once, if small enough to copy
+            # quickly (VACUUM rewrites the file); a larger one keeps its size after purges
+            try:
+                if os.path.getsize(self.path) <= VACUUM_CONVERT_BYTES:
+                    db.execute("VACUUM")
+            except (OSError, sqlite3.OperationalError):
+                pass
         have = {r[1] for r in db.execute("PRAGMA table_info(jobs)")}
         for col, decl in _ADDED.items():
             if col not in have:
@@ -143,6 +152,7 @@ class JobStore:
             db = sqlite3.connect(self.path, timeout=60, isolation_level=None,
                                  check_same_thread=False)
             db.execute(f"PRAGMA page_size={PAGE_SIZE}")  # before WAL; a no-op on an old file
+            db.execute("PRAGMA auto_vacuum=INCREMENTAL")  # likewise (an old file: see __init__)
             db.execute("PRAGMA journal_mode=WAL")
             db.execute("PRAGMA synchronous=NORMAL")
             # no automatic checkpoint before CHECKPOINT_BYTES of WAL (SQLite's default, 1000
@@ -247,7 +257,8 @@ class JobStore:
     def reclaim(self) -> None:
         """Give the free pages back to the file system (incremental vacuum), then truncate the
         WAL if no reader is busy."""
-        self._db().execute("PRAGMA incremental_vacuum")
+        # executescript steps the pragma to its end (execute() frees one page per call)
+        self._db().executescript("PRAGMA incremental_vacuum;")
         self.checkpoint_if_large(0)
 
     def get(self, job_id: str, owner: str | None = None) -> dict | None:

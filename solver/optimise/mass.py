@@ -645,7 +645,9 @@ class _Instance:
         """log(target epsilon / epsilon_crit0), the margin row's lower bound (-inf: epsilon = 0)."""
         if self.eps == 0:
             return -np.inf
-        return math.log(self.target_margin * self.eps) - self.log_ec0
+        # a sum of logs: the product of a subnormal target and a small epsilon underflows to 0
+        # (target_margin = 5e-324 was a math domain error, issue 15 item 7)
+        return math.log(self.target_margin) + math.log(self.eps) - self.log_ec0
 
     def merit(self, xx, xy):
         """Objective to minimise, in the NLP's scaling, evaluated in numpy."""
