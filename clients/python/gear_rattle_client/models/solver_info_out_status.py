@@ -1,10 +1,12 @@
 from enum import Enum
 
+
 class SolverInfoOutStatus(str, Enum):
     FAILED = "failed"
     INFEASIBLE = "infeasible"
     NOT_CONVERGED = "not_converged"
     OPTIMAL = "optimal"
+    UNBOUNDED = "unbounded"
 
     def __str__(self) -> str:
         return str(self.value)
