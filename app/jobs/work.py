@@ -26,6 +26,7 @@ from __future__ import annotations
 import fcntl
 import gc
 import math
+import os
 import threading
 from collections import OrderedDict
 from contextlib import contextmanager
@@ -55,9 +56,24 @@ def _failed(rows: list[dict]) -> int:
 
 
 def _run_items(analysis: str, items: list, settings: Settings) -> list[dict]:
-    """Per-item results, exactly as POST /v1/batch computes them."""
+    """Per-item results, exactly as POST /v1/batch computes them; an item that failed
+    validation at submission (:data:`app.jobs.plan.ITEM_ERROR_KEY`) gets its stored error, and
+    an item whose computation raises carries its own error (the others are computed)."""
+    from .plan import ITEM_ERROR_KEY
+
+    stored = {i: it[ITEM_ERROR_KEY] for i, it in enumerate(items)
+              if type(it) is dict and ITEM_ERROR_KEY in it}
+    if stored:
+        keep = [i for i in range(len(items)) if i not in stored]
+        rows = _run_items(analysis, [items[i] for i in keep], settings)
+        out: list = [None] * len(items)
+        for i, r in zip(keep, rows):
+            out[i] = r
+        for i, e in stored.items():
+            out[i] = e
+        return out
     if analysis == "plc":
-        return service._batch_plc_items(items)
+        return service.batch_plc_isolated(items)
     a = analyses.get(analysis)
 
     def run(req, s):
@@ -139,7 +155,10 @@ def sweep_chunk(analysis: str, group: str, base: dict, options: dict, outputs: l
     if analysis == "plc" and not options:
         parts = []
         for a, b in plc_blocks(n):
-            cols = _plc_columns(group, base, {k: v[a:b] for k, v in inputs.items()}, b - a)
+            try:
+                cols = _plc_columns(group, base, {k: v[a:b] for k, v in inputs.items()}, b - a)
+            except Exception:  # noqa: BLE001 - the per-item path isolates the failing sample
+                cols = None
             if cols is None:
                 break
             parts.append({k: cols[k] for k in (outputs or list(cols))})
@@ -177,8 +196,9 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
                          z=spec["z"], restitution=spec["restitution"],
                          # specs stored before the option existed are impacting-model maps
                          stiffness=spec.get("stiffness", "impact"))
-        except SolverError as exc:
-            info = detail("domain_error", ["body"], None, str(exc))
+        except Exception as exc:  # noqa: BLE001 - one failing row carries its own error
+            info = (detail("domain_error", ["body"], None, str(exc)) if isinstance(
+                exc, SolverError) else service.internal_detail(exc))
             rows.append({"row": start + j, "psi": p,
                          "error": {k: info[k] for k in ("field", "value", "rule")}})
             continue
@@ -187,6 +207,28 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
                      "max_impact_velocity": res.max_impact_velocity[0],
                      "chatter": res.chatter[0], "counts": res.counts})
     return _encode({"rows": rows}), len(rows), _failed(rows)
+
+
+def budget_rows(spec: dict, start: int, n: int, budget: float) -> bytes:
+    """The stored results of a chunk stopped at its wall-clock budget: each item carries a
+    ``budget_exceeded`` error (the job goes on with its other chunks)."""
+    rule = (f"budget_exceeded: this item's chunk ran past its {budget:.0f} s wall-clock budget "
+            "(GEAR_RATTLE_JOBS_CHUNK_BUDGET_SECONDS plus each item's allowance) and was stopped; "
+            "submit it with fewer items per chunk or a smaller problem")
+    err = {"field": "body", "value": None, "rule": rule}
+    item = {"error": err, "errors": [err]}
+    if spec["kind"] == "batch":
+        rows = [item] * n
+    elif spec["kind"] == "sweep":
+        from .plan import sweep_points
+
+        pts = sweep_points(spec, start, n)
+        cols = {f: np.asarray(v, dtype=float).tolist() for f, v in pts.items()}
+        rows = [{"index": start + j, "inputs": {f: cols[f][j] for f in cols}, "result": item}
+                for j in range(n)]
+    else:
+        rows = [{"row": start + j, "psi": None, "error": err} for j in range(n)]
+    return _encode({"rows": rows})
 
 
 #: Job stores a worker process keeps open (tests use a store per test).
@@ -207,6 +249,12 @@ def _store(path: str) -> tuple[JobStore, Any]:
     return entry
 
 
+def running_marker(db_path: str, job_id: str, idx: int) -> str:
+    """The file a local worker holds while it runs chunk ``idx`` of ``job_id``: its pid, and by
+    its mtime the chunk's start, so that the runner can stop it (cancel, budget)."""
+    return os.path.join(db_path + "-running", f"{job_id}.{idx}")
+
+
 def store_chunk(db_path: str, job_id: str, idx: int, start: int, n: int, fn, *args
                 ) -> tuple[str | None, int, int]:
     """Run chunk function ``fn(*args)`` and commit its results to the job store at ``db_path``
@@ -217,7 +265,21 @@ def store_chunk(db_path: str, job_id: str, idx: int, start: int, n: int, fn, *ar
     (equal chunks started together) would otherwise meet on SQLite's write lock, whose busy
     handler sleeps 1, 2, 5, 10 ms... where the lock hands over at once.
     """
-    data, count, failed = fn(*args)
+    marker = running_marker(db_path, job_id, idx)
+    try:
+        os.makedirs(os.path.dirname(marker), exist_ok=True)
+        with open(marker, "w") as f:
+            f.write(str(os.getpid()))
+    except OSError:
+        marker = None
+    try:
+        data, count, failed = fn(*args)
+    finally:
+        if marker is not None:
+            try:
+                os.unlink(marker)
+            except OSError:
+                pass
     store, lock = _store(db_path)
     fcntl.flock(lock.fileno(), fcntl.LOCK_EX)
     try:
