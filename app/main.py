@@ -23,11 +23,8 @@ ROUTERS = [
     __import__("app.routes.web", fromlist=["router"]).router,
     __import__("app.routes.simulate", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
-<<<<<<< HEAD
-    __import__("app.routes.continuation", fromlist=["router"]).router,
-=======
     __import__("app.routes.envelope", fromlist=["router"]).router,
->>>>>>> main
+    __import__("app.routes.continuation", fromlist=["router"]).router,
 ]
 
 TAGS = [
@@ -35,6 +32,8 @@ TAGS = [
     {"name": "analyses", "description": "One pump per request: silent margin, rattle orbits, report."},
     {"name": "batch", "description": "Many pumps per request, vectorised."},
     {"name": "envelope", "description": "The silent margin over a speed range and over production."},
+    {"name": "boundaries", "description": "Orbit branches followed through a parameter range, and "
+                                          "boundaries traced over two parameters."},
     {"name": "plots", "description": "Figures (PNG or SVG): existence diagram, time series, "
                                      "basins, sweep heat map."},
 ]
