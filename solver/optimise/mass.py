@@ -87,7 +87,8 @@ MIN_INERTIA_FRACTION = 1e-3
 MAX_INERTIA_FACTOR = 100.0
 #: Relative additions above this are covered by a few log-spaced grid points only.
 GRID_ADDITION_CAP = 3.0
-OBJECTIVES = ("max_epsilon_crit", "min_modification", "max_worst_case_margin")
+OBJECTIVES = ("max_epsilon_crit", "min_modification", "max_worst_case_margin",
+              "max_probability_silent")
 RATTLE_FORMS = ("leading_order", "eq22_23")
 #: IPOPT return statuses that are an answer ("infeasible") rather than a failure.
 _INFEASIBLE_STATUSES = {"Infeasible_Problem_Detected"}
@@ -299,6 +300,9 @@ class MassOptimisation:
     active_constraints: tuple = ()
     rattle_check: dict | None = None
     solver: SolverInfo = field(default=None)  # type: ignore[assignment]
+    #: speed-robust and chance-constrained problems (:mod:`.robust`): worst speeds and exact
+    #: worst eccentricity_crit before and after, the exchange set, probabilities; else None
+    speed_robust: dict | None = None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -780,8 +784,15 @@ def _grid_minima(score: np.ndarray):
 def optimise_mass(design: Design, constraints: MassConstraints | dict | None = None,
                   objective: str = "max_epsilon_crit", *, target_margin: float | None = None,
                   epsilon_range: Sequence[float] | None = None, scale_damping: bool = False,
-                  n_starts: int = 3, verify_rattle: bool = True) -> MassOptimisation:
+                  n_starts: int = 3, verify_rattle: bool = True, speed_rpm_range=None,
+                  drag_law=None, eccentricity_distribution=None,
+                  min_probability_silent=None) -> MassOptimisation:
     """Optimal inertia changes dI_X, dI_Y [kg m^2] for one design.
+
+    With ``speed_rpm_range`` [lo, hi] [rpm] and ``drag_law`` ({"exponent": p}), an
+    ``eccentricity_distribution`` with ``min_probability_silent`` (the chance constraint), or the
+    objective ``max_probability_silent``, the speed-robust problem of :mod:`.robust` is solved
+    instead (a semi-infinite program by the exchange method, verified by the exact envelope).
 
     Parameters
     ----------
@@ -823,6 +834,14 @@ def optimise_mass(design: Design, constraints: MassConstraints | dict | None = N
         Bad constraints (removal fraction outside [0, 1), lower > upper, ...), a bad objective,
         target or band.
     """
+    if (speed_rpm_range is not None or drag_law is not None or eccentricity_distribution is not None
+            or min_probability_silent is not None or objective == "max_probability_silent"):
+        from .robust import optimise_mass_robust
+        return optimise_mass_robust(
+            design, constraints, objective, speed_rpm_range=speed_rpm_range, drag_law=drag_law,
+            target_margin=target_margin, epsilon_range=epsilon_range,
+            eccentricity_distribution=eccentricity_distribution,
+            min_probability_silent=min_probability_silent, scale_damping=scale_damping)
     t0 = time.perf_counter()
     if not isinstance(design, Design):
         design = Design(**design)
