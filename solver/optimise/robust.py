@@ -53,11 +53,17 @@ from . import mass as _m
 MAX_SPEEDS = 24
 #: relative tolerance of "the worst speed is on the set" (on epsilon_crit)
 EXCHANGE_RTOL = 1e-9
+#: moving (local-reduction) speed variables of the finite NLP, and their bracket [ln N]
+MAX_MOVING = 1
+#: the dip variable's range [dip widths], and how near the resonance a worst speed is a dip
+DIP_RANGE = 20.0
 #: exchange rounds before giving up (status not_converged)
 MAX_ROUNDS = 20
 DISTRIBUTIONS = ("rayleigh", "normal", "uniform")
 
 _KIND_MAX, _KIND_MIN = "max", "min"
+#: IPOPT settings beyond mass.py's
+_IPOPT_EXTRA = {"ipopt.tol": 1e-9, "ipopt.max_iter": 300}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -168,41 +174,61 @@ def check_exponent(p, field="drag_law.exponent") -> float:
 # ---------------------------------------------------------------------------------------------
 # The finite NLP over a speed set, built once per structure
 
-# parameters: design values, then per speed row (period T_j [s], drag scale (N_j / N_d)^p)
-_P_HEAD = ("inertia_x", "inertia_y", "damping_x", "damping_y", "k_r2", "log_ref", "inertia_ref")
+# parameters: design values, then per fixed speed row (period T_j [s], drag scale
+# (N_j / N_d)^p), then per moving speed (the bracket is in the variable bounds)
+_P_HEAD = ("inertia_x", "inertia_y", "damping_x", "damping_y", "k_r2", "log_ref", "inertia_ref",
+           "period_d", "exponent")
 _NH = len(_P_HEAD)
 
 
 class _Built:
-    """IPOPT on the finite problem: max t (kind "max") or min modification (kind "min")."""
+    """IPOPT on the finite problem: max t (kind "max") or min modification (kind "min").
+
+    Fixed rows: L(x, N_j) >= t (or >= threshold) at MAX_SPEEDS parameter speeds. Moving rows
+    (local reduction of the mesh-resonance dip, which a fixed set only blocks point by point as
+    it moves with the design): the dip's speed is a variable a, in dip widths from the resonance
+    s_res(x) (:func:`_dip`), held at the dip's minimum by dL/da = 0 (the dip is one well over
+    |a| <= DIP_RANGE, so its stationary point is its minimum), with L(x, s) >= t there."""
 
     def __init__(self, kind: str, scale_damping: bool, total_row: bool):
         self.lock = threading.Lock()
         p = ca.SX.sym("p", _NH + 2 * MAX_SPEEDS)
         pv = {n: p[i] for i, n in enumerate(_P_HEAD)}
-        if kind == _KIND_MIN:
-            z = ca.SX.sym("z", 4)                     # a_X, a_Y, b_X, b_Y >= 0; x = a - b
+        ncore = 4 if kind == _KIND_MIN else 3
+        z = ca.SX.sym("z", ncore + MAX_MOVING)
+        if kind == _KIND_MIN:                         # a_X, a_Y, b_X, b_Y >= 0; x = a - b
             xx, xy = z[0] - z[2], z[1] - z[3]
             f = (pv["inertia_x"] * (z[0] + z[2]) + pv["inertia_y"] * (z[1] + z[3])) \
                 / pv["inertia_ref"]
-        else:
-            z = ca.SX.sym("z", 3)                     # x_X, x_Y, tau = log worst epsilon_crit - ref
+        else:                                         # x_X, x_Y, tau = log worst eps_crit - ref
             xx, xy = z[0], z[1]
             f = -z[2]
         ix, iy, cx, cy = _m._modified(pv["inertia_x"], pv["inertia_y"], pv["damping_x"],
                                       pv["damping_y"], xx, xy, scale_damping)
+
+        def ell(tp, ds):   # derived: mass.py's exact log epsilon_crit at speed 60/tp
+            return _m._log_epsilon_crit(ix, iy, cx * ds, cy * ds, pv["k_r2"] * tp**2, tp, ca) \
+                - pv["log_ref"]
+
         rows = []
         if total_row:
             rows.append((pv["inertia_x"] * xx + pv["inertia_y"] * xy) / pv["inertia_ref"])
         for j in range(MAX_SPEEDS):
-            tp, ds = p[_NH + 2 * j], p[_NH + 2 * j + 1]
-            lj = _m._log_epsilon_crit(ix, iy, cx * ds, cy * ds, pv["k_r2"] * tp**2, tp, ca) \
-                - pv["log_ref"]                         # derived: mass.py's exact form at N_j
+            lj = ell(p[_NH + 2 * j], p[_NH + 2 * j + 1])
             rows.append(lj - z[2] if kind == _KIND_MAX else lj)
-        self.nz, self.total_row = z.numel(), total_row
+        w2 = (2.0 * math.pi) ** 2
+        sres, wid = _dip(ix, iy, cx, cy, pv["k_r2"], pv["period_d"], pv["exponent"], ca)
+        for k in range(MAX_MOVING):
+            sk = sres + wid * z[ncore + k]            # the dip's speed, in dip widths
+            lk = ell(pv["period_d"] * ca.exp(-sk), ca.exp(pv["exponent"] * sk))
+            rows.append(ca.gradient(lk, z[ncore + k]))   # stationarity across the dip
+            rows.append(lk - z[2] if kind == _KIND_MAX else lk)
+            rows.append(sk)                            # the dip stays inside the speed range
+        del w2
+        self.nz, self.ncore, self.total_row = z.numel(), ncore, total_row
         self.solver = ca.nlpsol(f"robust_{kind}", "ipopt",
                                 {"x": z, "p": p, "f": f, "g": ca.vertcat(*rows)},
-                                dict(_m._IPOPT_OPTIONS))
+                                {**_m._IPOPT_OPTIONS, **_IPOPT_EXTRA})
 
     def solve(self, **kw):
         with self.lock:     # one IPOPT object called from two threads at once crashes
@@ -212,6 +238,19 @@ class _Built:
                 {"return_status": st.get("return_status", "unknown"),
                  "success": bool(st.get("success", False)),
                  "iter_count": int(st.get("iter_count", -1))})
+
+
+def _dip(ix, iy, cx, cy, k_r2, period_d, exponent, lib):
+    """Log speed s_res = ln(N_res / N_d) of the mesh resonance A = 0 (kappa(N) = kappa_d e^-2s,
+    2 kappa = w^2 (1 - eta^2), the D term of A dropped: it moves s_res by O(delta^2)) and the dip's
+    width in s, delta(N_res) / (2 pi) (derived from S = w^2 A^2 + 4 D C^2 of
+    solver.envelope.core: the A^2 term rises over |A| ~ 2 delta |C| / w, dA/ds = -4 kappa)."""
+    ibar = 0.5 * (ix + iy)
+    kap_d = k_r2 * period_d**2 / ibar
+    ome2 = 4.0 * ix * iy / (ix + iy) ** 2
+    sres = 0.5 * lib.log(2.0 * kap_d / ((2.0 * math.pi) ** 2 * ome2))
+    delta_d = 0.5 * (cx + cy) * period_d / ibar
+    return sres, delta_d * lib.exp((exponent - 1.0) * sres) / (2.0 * math.pi)
 
 
 _SOLVERS: dict = {}
@@ -268,14 +307,16 @@ class _Problem:
     def params(self, speeds):
         i = self.inst
         p = np.zeros(_NH + 2 * MAX_SPEEDS)
-        p[:_NH] = (i.ix0, i.iy0, i.cx0, i.cy0, self.kr2, self.log_ref, i.iref)
+        p[:_NH] = (i.ix0, i.iy0, i.cx0, i.cy0, self.kr2, self.log_ref, i.iref,
+                   60.0 / self.n_d, self.p)
         for j in range(MAX_SPEEDS):
             n = speeds[min(j, len(speeds) - 1)]
             p[_NH + 2 * j] = 60.0 / n
             p[_NH + 2 * j + 1] = (n / self.n_d) ** self.p
         return p
 
-    def bounds(self, speeds):
+    def bounds(self, speeds, moving):
+        """Variable and row bounds; ``moving`` are the bracket centres s_k = ln(N_k / N_d)."""
         i = self.inst
         if self.kind == _KIND_MIN:
             lbx, ubx = np.zeros(4), np.concatenate([i.x_hi, -i.x_lo])
@@ -285,6 +326,10 @@ class _Problem:
             lbx = np.concatenate([i.x_lo, [lo_tau]])
             ubx = np.concatenate([i.x_hi, [np.inf]])
             row_lb = 0.0
+        s_lo, s_hi = math.log(self.lo / self.n_d), math.log(self.hi / self.n_d)
+        mlo, mhi = np.zeros(MAX_MOVING), np.zeros(MAX_MOVING)
+        mlo[:len(moving)], mhi[:len(moving)] = -DIP_RANGE, DIP_RANGE
+        lbx, ubx = np.concatenate([lbx, mlo]), np.concatenate([ubx, mhi])
         lbg, ubg = [], []
         if self.built.total_row:
             lbg.append(-np.inf if i.s_lo is None else i.s_lo[1] / i.iref)
@@ -292,12 +337,37 @@ class _Problem:
         for j in range(MAX_SPEEDS):
             lbg.append(row_lb if j < len(speeds) else -np.inf)
             ubg.append(np.inf)
+        for k in range(MAX_MOVING):
+            on = k < len(moving)
+            lbg += [0.0 if on else -np.inf, row_lb if on else -np.inf, s_lo if on else -np.inf]
+            ubg += [0.0 if on else np.inf, np.inf, s_hi if on else np.inf]
         return lbx, ubx, np.array(lbg), np.array(ubg)
 
-    def z0(self, xx, xy, speeds):
+    def z0(self, xx, xy, speeds, moving=()):
+        s = np.zeros(MAX_MOVING)
+        s[:len(moving)] = moving
         if self.kind == _KIND_MIN:
-            return np.array([max(xx, 0), max(xy, 0), max(-xx, 0), max(-xy, 0)])
-        return np.array([xx, xy, float(np.min(self.logs(xx, xy, speeds)))])
+            core = [max(xx, 0), max(xy, 0), max(-xx, 0), max(-xy, 0)]
+        else:
+            pts = list(speeds) + [self.dip_speed(xx, xy, a) for a in moving]
+            core = [xx, xy, float(np.min(self.logs(xx, xy, pts)))]
+        return np.concatenate([core, s])
+
+    def dip(self, xx, xy):
+        """(s_res, width) of :func:`_dip` for the design at x."""
+        i = self.inst
+        ix, iy, cx, cy = _m._modified(i.ix0, i.iy0, i.cx0, i.cy0, xx, xy, self.scale_damping)
+        return _dip(ix, iy, cx, cy, self.kr2, 60.0 / self.n_d, self.p, np)
+
+    def dip_speed(self, xx, xy, a):
+        sres, wid = self.dip(xx, xy)
+        return self.n_d * math.exp(sres + wid * a)
+
+    def dip_offset(self, xx, xy, n):
+        """The speed n [rpm] in dip widths from the resonance, or None if it is not in the dip."""
+        sres, wid = self.dip(xx, xy)
+        a = (math.log(n / self.n_d) - sres) / wid
+        return a if abs(a) < 0.5 * DIP_RANGE else None
 
     def x_of(self, z):
         if self.kind == _KIND_MIN:
@@ -356,8 +426,8 @@ class _Problem:
             v = np.maximum(v, s - i.s_hi[1] / i.iref)
         return v
 
-    def run(self, z0, speeds):
-        lbx, ubx, lbg, ubg = self.bounds(speeds)
+    def run(self, z0, speeds, moving):
+        lbx, ubx, lbg, ubg = self.bounds(speeds, moving)
         try:
             return self.built.solve(x0=np.clip(z0, lbx, ubx), p=self.params(speeds), lbx=lbx,
                                     ubx=ubx, lbg=lbg, ubg=ubg)
@@ -458,15 +528,22 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
     if reason:
         return _result(prob, objective, dist, epsilon_range, t0, "infeasible", None, [lo], 0, 0,
                        0, "", reason, min_probability_silent)
-    speeds = sorted({lo, hi, prob.worst0[0]})
-    starts = prob.starts(speeds, n_starts)
+    speeds = sorted({lo, hi})
+    starts = prob.starts(speeds + [prob.worst0[0]], n_starts)
     best, iters_total, rounds, runs = None, 0, 0, 0
     last_status = ""
-    for start in starts:
-        z = prob.z0(*start, speeds)
-        sp = list(speeds)
+    attempts = [(st_, True) for st_ in starts] + [(st_, False) for st_ in starts]
+    for start, use_moving in attempts:
+        if best is not None and not use_moving:
+            break            # the fixed-set exchange is the fallback when local reduction fails
+        sp, mv = list(speeds), []
+        if use_moving:       # the start design's own worst speed, when it is the resonance dip
+            n_s, _ = worst_over_speed(prob.design_at(*start), lo, hi, p)
+            a = prob.dip_offset(*start, n_s) if lo < n_s < hi else None
+            mv = [] if a is None else [a]
+        z = prob.z0(*start, sp, mv)
         for rounds_here in range(1, MAX_ROUNDS + 1):
-            out, st = prob.run(z, sp)
+            out, st = prob.run(z, sp, mv)
             runs += 1
             iters_total += max(st["iter_count"], 0)
             last_status = st["return_status"]
@@ -474,15 +551,24 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
                 break
             z = out["x"]
             xx, xy = prob.x_of(z)
+            mv = [float(c) for c in z[prob.built.ncore:prob.built.ncore + len(mv)]]
             n_w, e_w = worst_over_speed(prob.design_at(xx, xy), lo, hi, p)
             need = (z[2] + prob.log_ref) if kind == _KIND_MAX else thr_log
-            if math.log(e_w / r) >= need - EXCHANGE_RTOL or len(sp) >= MAX_SPEEDS:
-                done = math.log(e_w / r) >= need - EXCHANGE_RTOL
-                cand = (float(out["f"][0]), (xx, xy), sp, st, done, rounds_here)
-                if done and (best is None or cand[0] < best[0]):
-                    best = cand
+            done = math.log(e_w / r) >= need - EXCHANGE_RTOL
+            if done or len(sp) >= MAX_SPEEDS:
+                if done and (best is None or float(out["f"][0]) < best[0]):
+                    best = (float(out["f"][0]), (xx, xy),
+                            sp + [prob.dip_speed(xx, xy, a) for a in mv], st, rounds_here)
                 break
-            sp = sorted(set(sp) | {n_w})
+            # exchange: the worst speed joins the set (the resonance dip as the moving speed)
+            a = prob.dip_offset(xx, xy, n_w) if (use_moving and lo < n_w < hi) else None
+            if a is not None and mv:
+                mv[0] = a
+            elif a is not None:
+                mv.append(a)
+            else:
+                sp = sorted(set(sp) | {n_w})
+            z = np.concatenate([z[:prob.built.ncore], mv, np.zeros(MAX_MOVING - len(mv))])
         rounds = max(rounds, rounds_here)
     if best is None:
         if last_status == "Infeasible_Problem_Detected":
@@ -494,7 +580,7 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
                        rounds, iters_total, runs, last_status,
                        "IPOPT or the exchange method did not converge from any start",
                        min_probability_silent)
-    _, (xx, xy), sp, st, _, rounds_best = best
+    _, (xx, xy), sp, st, rounds_best = best
     inst = prob.inst
     for k, ax in enumerate("xy"):
         xi = (xx, xy)[k]

@@ -78,8 +78,8 @@ from .run import CAPS
 
 TWO_PI = 2.0 * math.pi
 #: RK4 steps per mesh (contact) period, and per revolution of the forcing
-STEPS_PER_CONTACT = 48
-STEPS_PER_REV = 64
+STEPS_PER_CONTACT = 64
+STEPS_PER_REV = 128
 #: absolute tolerance of a contact-change time [design revolutions]
 ROOT_TOL = 1e-12
 #: a class change counts as a jump when the new class lasts this many revolutions
