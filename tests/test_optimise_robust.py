@@ -143,3 +143,27 @@ def test_bad_input_raises_domain_error_naming_the_field(kw, field):
     with pytest.raises(DomainError) as e:
         optimise_mass(PUMP, BOX, "max_worst_case_margin", **kw)
     assert e.value.quantity == field
+
+
+def test_optimise_route_speed_robust_and_its_422s():
+    from fastapi.testclient import TestClient
+
+    from app.main import app
+    c = TestClient(app)
+    d = {k: float(v) for k, v in PUMP.as_dict().items()}
+    r = c.post("/v1/optimise/mass", json={"design": d, "objective": "max_worst_case_margin",
+                                          "constraints": BOX, "speed_rpm_range": [1000, 6000],
+                                          "drag_law": {"exponent": 0}})
+    assert r.status_code == 200
+    sr = r.json()["speed_robust"]
+    assert sr["verified"] and sr["worst_speed_rpm_after"] == pytest.approx(6000.0)
+    assert sr["worst_margin_after"] == pytest.approx(r.json()["worst_case_margin_after"])
+    for extra, field in (({"speed_rpm_range": [6000, 1000]}, "speed_rpm_range"),
+                         ({"speed_rpm_range": [1000, 6000], "drag_law": {"exponent": 4}},
+                          "drag_law.exponent"),
+                         ({"speed_rpm_range": [1000, 6000], "min_probability_silent": 1.0,
+                           "eccentricity_distribution": {"kind": "rayleigh", "scale": 5e-7}},
+                          "min_probability_silent")):
+        r = c.post("/v1/optimise/mass", json={"design": d, "objective": "max_worst_case_margin",
+                                              "constraints": BOX, **extra})
+        assert r.status_code == 422 and r.json()["detail"][0]["field"] == field

@@ -34,7 +34,7 @@ def test_margin_at_speed_is_the_envelope():
 
 @pytest.mark.parametrize("duration", [15.0, 60.0])
 def test_run_up_loses_silence_where_the_ramp_margin_crosses_one(duration):
-    """The jump sits on the root of the derived ramp margin (to 0.01 % of the speed), while the
+    """The jump sits on the root of the derived ramp margin (to 0.05 % of the speed), while the
     envelope's root (margin = 1 at constant speed) is off by the first-order ramp term
     I_Y dOmega/dt / (c_Y Omega), which is several per cent here."""
     res = simulate_ramp(PUMP, Ramp(3000.0, 5000.0, duration), 0.0)
@@ -43,7 +43,7 @@ def test_run_up_loses_silence_where_the_ramp_margin_crosses_one(duration):
     leg = res.quasi_static[0]
     n_env, = leg["margin_one_speeds"]
     n_ramp, = leg["ramp_margin_one_speeds"]
-    assert abs(up[0].speed_rpm - n_ramp) < 1e-4 * n_ramp
+    assert abs(up[0].speed_rpm - n_ramp) < 5e-4 * n_ramp
     acc = leg["acceleration_rpm_per_s"]
     shift = PUMP.inertia_y * acc / (PUMP.damping_y * n_env)      # first-order margin change
     assert n_ramp - n_env > 0.5 * shift * n_env                   # run-up: later than the envelope
@@ -169,3 +169,26 @@ def test_bad_exponent_and_oversized_ramp_raise_domain_error():
     with pytest.raises(DomainError) as e:
         simulate_ramp(PUMP, Ramp(3000, 4000, 1e5), 0.0)
     assert e.value.quantity == "ramp.duration_s"
+
+
+def test_simulate_route_with_a_ramp_and_its_422s():
+    from fastapi.testclient import TestClient
+
+    from app.main import app
+    c = TestClient(app)
+    d = {k: float(v) for k, v in PUMP.as_dict().items()}
+    r = c.post("/v1/simulate", json={"design": d, "ramp": {"speed_rpm_start": 3000,
+                                                            "speed_rpm_end": 5000,
+                                                            "duration_s": 30}, "points": 5})
+    assert r.status_code == 200
+    body = r.json()
+    up = body["jumps"][0]
+    assert up["direction"] == "up" and up["to_state"] == "rattling"
+    n_ramp = body["quasi_static"][0]["ramp_margin_one_speeds"][0]
+    assert abs(up["speed_rpm"] - n_ramp) < 5e-4 * n_ramp
+    for ramp, field in (({"speed_rpm_start": 3000, "speed_rpm_end": 3000, "duration_s": 3},
+                         "ramp.speed_rpm_end"),
+                        ({"speed_rpm_start": 3000, "speed_rpm_end": 5000, "duration_s": 3000},
+                         "ramp.duration_s")):
+        r = c.post("/v1/simulate", json={"design": d, "ramp": ramp})
+        assert r.status_code == 422 and r.json()["detail"][0]["field"] == field

@@ -26,7 +26,8 @@ from ..schemas import (ERROR_RESPONSES, EXAMPLE_DESIGN, RESPONSE, STRICT, Design
 router = APIRouter(prefix="/v1", tags=["optimise"], route_class=JSONRoute,
                    responses=ERROR_RESPONSES)
 
-Objective = Literal["max_epsilon_crit", "min_modification", "max_worst_case_margin"]
+Objective = Literal["max_epsilon_crit", "min_modification", "max_worst_case_margin",
+                    "max_probability_silent"]
 Status = Literal["optimal", "infeasible", "unbounded", "not_converged", "failed"]
 
 
@@ -82,6 +83,30 @@ class MassConstraintsIn(BaseModel):
         default="leading_order")
 
 
+class OptimiseDragLaw(BaseModel):
+    """Drag law over speed: c_i(N) = c_i (N / speed_rpm)^exponent for each shaft."""
+
+    model_config = STRICT
+
+    exponent: float = _f("p in [-3, 3] [-]: 0 viscous drag, -1 constant drag torque, 1 drag "
+                         "torque growing with the square of speed.", 0.0, default=0.0)
+
+
+class OptimiseEccentricityDistribution(BaseModel):
+    """Production spread of the eccentricity e [m] (one distributed quantity)."""
+
+    model_config = STRICT
+
+    kind: Literal["rayleigh", "normal", "uniform"] = _f(
+        "rayleigh (scale), normal truncated at 0 (mean, std) or uniform (low, high) [-].",
+        "rayleigh")
+    scale: float = _f("Rayleigh scale [m], > 0.", 5e-7, default=None)
+    mean: float = _f("Normal mean [m] (before truncation at 0).", 8e-7, default=None)
+    std: float = _f("Normal standard deviation [m], > 0.", 3e-7, default=None)
+    low: float = _f("Uniform lower end [m], >= 0.", 2e-7, default=None)
+    high: float = _f("Uniform upper end [m], > low.", 1.6e-6, default=None)
+
+
 class OptimiseMassRequest(BaseModel):
     """Which inertia to take off or put on each shaft: design, objective and constraints."""
 
@@ -92,8 +117,11 @@ class OptimiseMassRequest(BaseModel):
                     "required": ["objective"]},
              "then": {"required": ["target_margin"]}},
             {"if": {"properties": {"objective": {"const": "max_worst_case_margin"}},
-                    "required": ["objective"]},
+                    "required": ["objective"], "not": {"required": ["speed_rpm_range"]}},
              "then": {"required": ["epsilon_range"]}},
+            {"if": {"properties": {"objective": {"const": "max_probability_silent"}},
+                    "required": ["objective"]},
+             "then": {"required": ["eccentricity_distribution"]}},
         ],
         "examples": [{
         "design": EXAMPLE_DESIGN, "objective": "max_epsilon_crit",
@@ -115,6 +143,21 @@ class OptimiseMassRequest(BaseModel):
                                            description="Named constraints; absent ones are off.")
     scale_damping: bool = _f("Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); "
                              "default: drag as designed.", False, default=False)
+    speed_rpm_range: list[float] = _f(
+        "Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6: the margins become the worst over "
+        "every speed of the range (a semi-infinite program, solved by the exchange method and "
+        "verified by the exact envelope); max_epsilon_crit then maximises the worst "
+        "epsilon_crit, min_modification reaches target_margin at every speed.", [1000.0, 6000.0],
+        default=None, min_length=2, max_length=2)
+    drag_law: OptimiseDragLaw = Field(None, description="Drag law over the speed range "
+                                      "(default exponent 0: viscous drag).")
+    eccentricity_distribution: OptimiseEccentricityDistribution = Field(
+        None, description="Production spread of the eccentricity, for max_probability_silent "
+                          "and min_probability_silent.")
+    min_probability_silent: float = _f(
+        "Chance constraint: the probability that a pump drawn from eccentricity_distribution is "
+        "silent at every speed of the range must be at least this [-], in (0, 1).", 0.9,
+        default=None, gt=0, lt=1)
 
 
 class DesignOut(BaseModel):
@@ -166,6 +209,29 @@ class SolverInfoOut(BaseModel):
         "optimum to exist (e.g. max_removal_fraction_x); empty otherwise.", [])
 
 
+class SpeedRobustOut(BaseModel):
+    """The speed-robust answer: worst speeds and exact worst values before and after."""
+
+    speed_rpm_range: list[float] = _f("The speed range [rpm].", [1000.0, 6000.0])
+    drag_law: dict[str, float] = _f("The drag law used: {exponent} [-].", {"exponent": 0.0})
+    worst_speed_rpm_before: float = _f("Speed of the design's worst margin [rpm].", 6000.0)
+    worst_eccentricity_crit_before: float = _f("The design's exact worst eccentricity_crit "
+                                               "over the range [m].", 7.7e-7)
+    worst_margin_before: float | None = _f("Its worst margin [-] (null: eccentricity 0).", 0.77)
+    worst_speed_rpm_after: float | None = _f("Speed of the optimum's worst margin, from its "
+                                             "exact envelope [rpm].", 6000.0)
+    worst_eccentricity_crit_after: float | None = _f("The optimum's exact worst "
+                                                     "eccentricity_crit [m].", 9.7e-7)
+    worst_margin_after: float | None = _f("The optimum's exact worst margin [-].", 0.97)
+    verified: bool = _f("The optimum was verified by the exact envelope [-].", True)
+    speeds: list[float] = _f("The final speed set of the exchange method [rpm].", [1000.0, 6000.0])
+    exchange_rounds: int = _f("Exchange rounds of the start that gave the answer [-].", 1)
+    probability_silent_before: float | None = _f("P(silent at every speed) of the design, for "
+                                                 "eccentricity_distribution [-].", None)
+    probability_silent_after: float | None = _f("The same for the optimum [-].", None)
+    min_probability_silent: float | None = _f("The chance constraint asked [-].", None)
+
+
 class OptimiseMassResponse(BaseModel):
     """Optimal inertia changes, epsilon_crit and margins before and after, active constraints."""
 
@@ -201,13 +267,17 @@ class OptimiseMassResponse(BaseModel):
                           "rattle_m_max is given and that solver is available: one_sided (bool), "
                           "two_sided_orbits, min_clearance = min(min_phi) + beta [rad].")
     solver: SolverInfoOut = Field(description="Solver status, iterations and time.")
+    speed_robust: SpeedRobustOut | None = Field(
+        None, description="With speed_rpm_range, eccentricity_distribution or "
+                          "min_probability_silent: worst speeds and exact worst values.")
     model: ModelOut = Field(description="The non-dimensional model of the design.")
     model_optimised: ModelOut | None = Field(description="The model of design_optimised.")
     reduction: Reduction = _f("Which reduction is exact for the design: 1-dof (4), 2-dof (6) "
                               "or general.", "2dof")
 
 
-_TOP_LEVEL = {"objective", "target_margin", "epsilon_range"}
+_TOP_LEVEL = {"objective", "target_margin", "epsilon_range", "speed_rpm_range",
+              "min_probability_silent", "eccentricity_distribution"}
 
 
 def _request_error(exc: DomainError) -> RequestDomainError:
@@ -217,6 +287,8 @@ def _request_error(exc: DomainError) -> RequestDomainError:
         return RequestDomainError(("constraints", q), exc.value, exc.rule)
     if q in _TOP_LEVEL:
         return RequestDomainError((q,), exc.value, exc.rule)
+    if q.split(".")[0] in ("drag_law", "eccentricity_distribution"):
+        return RequestDomainError(tuple(q.split(".")), exc.value, exc.rule)
     return RequestDomainError(("design",), exc.value, f"{exc.quantity} {exc.rule}")
 
 
@@ -241,6 +313,7 @@ def response_of(res: MassOptimisation) -> dict:
         "objective_value": res.objective_value,
         "active_constraints": [a.__dict__ for a in res.active_constraints],
         "rattle_check": res.rattle_check,
+        "speed_robust": res.speed_robust,
         "solver": {k: getattr(res.solver, k) for k in SolverInfoOut.model_fields},
         # (missing_limits is a tuple in the solver: json_safe below makes it a list)
         "model": model_out(m0),
@@ -259,7 +332,12 @@ def optimise(req: OptimiseMassRequest) -> dict:
         design = Design(**req.design.model_dump())
         res = optimise_mass(design, MassConstraints(**cons), req.objective,
                             target_margin=req.target_margin, epsilon_range=req.epsilon_range,
-                            scale_damping=req.scale_damping)
+                            scale_damping=req.scale_damping, speed_rpm_range=req.speed_rpm_range,
+                            drag_law=None if req.drag_law is None else req.drag_law.exponent,
+                            eccentricity_distribution=(
+                                None if req.eccentricity_distribution is None
+                                else req.eccentricity_distribution.model_dump(exclude_none=True)),
+                            min_probability_silent=req.min_probability_silent)
     except DomainError as exc:
         raise _request_error(exc) from exc
     return response_of(res)

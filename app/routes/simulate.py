@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal
 
+import numpy as np
 from fastapi import APIRouter
 from pydantic import BaseModel, BeforeValidator, Field
 
@@ -78,6 +79,30 @@ class OrbitStart(BaseModel):
                         default=0, ge=0, le=1000)
 
 
+class RampIn(BaseModel):
+    """A slow speed ramp in dimensional time (design requests only): from speed_rpm_start to
+    speed_rpm_end in duration_s, held for hold_s, then (with back) back to speed_rpm_start."""
+
+    model_config = STRICT
+
+    speed_rpm_start: float = _f("Speed at the start [rpm], 1 to 1e6.", 3000.0, ge=1, le=1e6)
+    speed_rpm_end: float = _f("Speed at the end of the first leg [rpm], 1 to 1e6, != start.",
+                              5000.0, ge=1, le=1e6)
+    duration_s: float = _f("Duration of one leg [s], > 0.", 30.0, gt=0)
+    hold_s: float = _f("Dwell at speed_rpm_end between the legs [s], >= 0.", 0.0, default=0.0,
+                       ge=0)
+    back: bool = _f("Run the return leg too (run-up then run-down) [-].", True, default=True)
+
+
+class RampDragLaw(BaseModel):
+    """Drag law along the ramp: c_i(N) = c_i (N / speed_rpm)^exponent."""
+
+    model_config = STRICT
+
+    exponent: float = _f("p in [-3, 3] [-]: 0 viscous drag, -1 constant drag torque, 1 drag "
+                         "torque growing with the square of speed.", 0.0, default=0.0)
+
+
 class SimulateRequest(PumpRequest):
     """One pump, one initial state: simulate and classify where the motion ends up."""
 
@@ -101,6 +126,56 @@ class SimulateRequest(PumpRequest):
                          ge=2, le=CAPS["points"])
     restitution: float = _f("Impact restitution r in (0, 1] (impacting model) [-].", 1.0,
                             default=1.0, gt=0, le=1)
+    ramp: RampIn = Field(None, description="Run-up / run-down through a speed ramp (design "
+                         "requests, finite-stiffness model): the response is then the ramp's "
+                         "(jumps between silent and rattling, per-revolution record); `initial` "
+                         "is `plc` or {phi, psi}; periods, transient_periods and restitution are "
+                         "not used.")
+    drag_law: RampDragLaw = Field(None, description="Drag law along the ramp (default viscous).")
+
+
+class JumpOut(BaseModel):
+    """One jump between silent and rattling motion along the ramp."""
+
+    time_s: float = _f("When [s] (first loss of contact, or last contact change before the "
+                       "silence).", 31.6)
+    speed_rpm: float = _f("Scheduled speed then [rpm].", 4054.1)
+    direction: Literal["up", "down", "hold"] = _f("Speed rising, falling or held [-].", "up")
+    from_state: Literal["silent", "rattling"] = _f("Motion before [-].", "silent")
+    to_state: Literal["silent", "rattling"] = _f("Motion after [-].", "rattling")
+
+
+class RampLegOut(BaseModel):
+    """The quasi-static prediction on one leg of the schedule."""
+
+    direction: Literal["up", "down"] = _f("Run-up or run-down [-].", "up")
+    speed_rpm: list[float] = _f("Start and end speed of the leg [rpm].", [3000.0, 5000.0])
+    acceleration_rpm_per_s: float = _f("dN/dt on the leg [rpm/s].", 66.7)
+    margin_one_speeds: list[float] = _f("Speeds where the envelope margin (constant speed) "
+                                        "crosses 1 [rpm].", [4004.7])
+    ramp_margin_one_speeds: list[float] = _f(
+        "Speeds where the ramp margin margin(N) (1 + I_Y dOmega/dt / (c_Y(N) Omega)) crosses 1 "
+        "[rpm]: where the silent state is lost at this acceleration.", [4053.9])
+
+
+class RampSimulateResponse(BaseModel):
+    """Run-up / run-down: jumps, the quasi-static prediction and a per-revolution record."""
+
+    model: ModelOut = Field(description="The non-dimensional model of the design (at its speed).")
+    reduction: Reduction = _f("Which reduction is exact at the design speed [-].", "2dof")
+    jumps: list[JumpOut] = Field(description="Every jump between silent and rattling, in order.")
+    quasi_static: list[RampLegOut] = Field(description="Per leg, the predicted loss speeds.")
+    initial_state: Literal["silent", "rattling"] = _f("Motion over the first revolutions [-].",
+                                                      "silent")
+    final_state: Literal["silent", "rattling"] = _f("Motion over the last revolutions [-].",
+                                                    "rattling")
+    revolutions: int = _f("Revolutions of shaft X over the schedule [-].", 8000)
+    contact_changes: int = _f("Contact changes over the schedule [-].", 12000)
+    time_s: list[float] = _f("Per sampled revolution: its end time [s].", [0.02])
+    speed_rpm: list[float] = _f("Scheduled speed [rpm].", [3000.0])
+    silent: list[bool] = _f("Teeth on one face for the whole revolution [-].", [True])
+    contact_changes_per_revolution: list[int] = _f("Contact changes in the revolution [-].", [0])
+    free_fraction: list[float] = _f("Share of the revolution in freeplay [-].", [0.0])
 
 
 class AttractorOut(BaseModel):
@@ -164,9 +239,58 @@ def budget_error(exc: WallClockExceeded, loc: tuple, value, work: str, smaller: 
                     f"as {job} (POST /v1/jobs)")
 
 
+def ramp_route(req: SimulateRequest, wall_seconds: float) -> dict:
+    """A run-up / run-down (solver.simulate.ramp) shaped as :class:`RampSimulateResponse`."""
+    from solver.errors import DomainError
+    from solver.model import Design
+    from solver.simulate.ramp import Ramp, simulate_ramp
+
+    if req.design is None:
+        raise RequestDomainError(("ramp",), req.ramp.model_dump(),
+                                 "a ramp runs in dimensional time: give a design, not a model")
+    if not (isinstance(req.initial, str) or isinstance(req.initial, InitialState)):
+        raise RequestDomainError(("initial",), req.initial.model_dump(),
+                                 "a ramp starts from plc or {phi, psi}")
+    initial = req.initial if isinstance(req.initial, str) else {
+        "phi": req.initial.phi, "psi": req.initial.psi}
+    try:
+        design = Design(**req.design.model_dump())
+        ramp = Ramp(**req.ramp.model_dump())
+        res = simulate_ramp(design, ramp, 0.0 if req.drag_law is None else req.drag_law.exponent,
+                            initial, wall_seconds=wall_seconds)
+    except WallClockExceeded as exc:
+        raise RequestDomainError(("ramp", "duration_s"), req.ramp.duration_s,
+                                 f"this ramp needs more than the {exc.seconds:g} s compute budget "
+                                 "(stopped early); ask for a shorter ramp, or submit it as a "
+                                 "simulate job (POST /v1/jobs)") from exc
+    except DomainError as exc:
+        loc = tuple(exc.quantity.split(".")) if exc.quantity.startswith(("ramp", "drag_law")) \
+            else ("design",)
+        raise RequestDomainError(loc, exc.value, exc.rule) from exc
+    m = design.to_model()
+    n = res.revolution_time_s.size
+    take = np.unique(np.linspace(0, n - 1, min(n, req.points)).astype(int)) if n else []
+    out = {
+        "model": model_out(m), "reduction": m.reduction,
+        "jumps": [{"time_s": j.time_s, "speed_rpm": j.speed_rpm, "direction": j.direction,
+                   "from_state": j.from_state, "to_state": j.to_state} for j in res.jumps],
+        "quasi_static": res.quasi_static, "initial_state": res.initial_state,
+        "final_state": res.final_state, "revolutions": int(n),
+        "contact_changes": int(res.change_time_s.size),
+        "time_s": _floats(res.revolution_time_s[take]),
+        "speed_rpm": _floats(res.revolution_speed_rpm[take]),
+        "silent": [bool(x) for x in res.revolution_silent[take]],
+        "contact_changes_per_revolution": [int(x) for x in res.revolution_contact_changes[take]],
+        "free_fraction": _floats(res.revolution_free_fraction[take]),
+    }
+    return out
+
+
 def simulate_route(req: SimulateRequest, wall_seconds: float = JOB_WALL_SECONDS) -> dict:
     """Run one simulation and shape the response; the jobs' simulate analysis calls this with
     the job budget, POST /v1/simulate with :data:`REQUEST_WALL_SECONDS`."""
+    if req.ramp is not None:
+        return ramp_route(req, wall_seconds)
     m = to_solver_model(req)
     if isinstance(req.initial, str):
         initial = req.initial
@@ -220,7 +344,8 @@ def _require_finite(out: dict, req: SimulateRequest) -> None:
                                  "(non-finite values); start closer to the silent state")
 
 
-@router.post("/simulate", response_model=SimulateResponse, operation_id="simulate",
+@router.post("/simulate", response_model=SimulateResponse | RampSimulateResponse,
+             operation_id="simulate",
              summary="Time simulation: attractor and motion of one pump",
              description="Exact event-driven simulation (finite-stiffness or impacting model) "
                          "from `initial`, then the attractor after `transient_periods`: `PLC`, "
@@ -228,7 +353,12 @@ def _require_finite(out: dict, req: SimulateRequest) -> None:
                          "`points` samples over the window. The computation of one request has a "
                          f"compute budget (wall clock) of {REQUEST_WALL_SECONDS:g} s: a run "
                          "that needs longer is a 422 naming `periods` (longer runs belong in a "
-                         "simulate job, POST /v1/jobs).")
+                         "simulate job, POST /v1/jobs). With `ramp` (a design request): "
+                         "run-up / run-down through a slow speed ramp in dimensional time, the "
+                         "motor torque following the ramp and the eccentricity tied to the shaft "
+                         "angle; the response then lists the jumps between silent and rattling "
+                         "on the way up and down (hysteresis) beside the quasi-static "
+                         "prediction.")
 def simulate_endpoint(req: SimulateRequest) -> dict:
     """POST /v1/simulate: :func:`simulate_route` within the budget of one request."""
     return simulate_route(req, REQUEST_WALL_SECONDS)

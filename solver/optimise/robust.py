@@ -585,24 +585,25 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
     for k, ax in enumerate("xy"):
         xi = (xx, xy)[k]
         if inst.guard_lo[k] and xi <= inst.x_lo[k] + 1e-6:
-            return _result(prob, objective, dist, epsilon_range, t0, "infeasible", None, sp,
+            return _result(prob, objective, dist, epsilon_range, t0, "unbounded", None, sp,
                            rounds_best, iters_total, runs, st["return_status"],
                            f"unbounded: the optimum strips shaft {ax.upper()} to the domain guard "
                            f"I >= {_m.MIN_INERTIA_FRACTION} I0; give max_removal_fraction_{ax}",
-                           min_probability_silent)
+                           min_probability_silent, missing=(f"max_removal_fraction_{ax}",))
         if inst.guard_hi[k] and xi >= inst.x_hi[k] * (1 - 1e-6):
-            return _result(prob, objective, dist, epsilon_range, t0, "infeasible", None, sp,
+            return _result(prob, objective, dist, epsilon_range, t0, "unbounded", None, sp,
                            rounds_best, iters_total, runs, st["return_status"],
                            f"unbounded: the optimum makes shaft {ax.upper()} heavier without "
                            f"limit (guard I <= {_m.MAX_INERTIA_FACTOR:g} I0); give "
-                           f"max_addition_{ax}", min_probability_silent)
+                           f"max_addition_{ax}", min_probability_silent,
+                           missing=(f"max_addition_{ax}",))
     return _result(prob, objective, dist, epsilon_range, t0, "optimal", (xx, xy), sp,
                    rounds_best, iters_total, runs, st["return_status"], "", min_probability_silent,
                    iterations=st["iter_count"])
 
 
 def _result(prob: _Problem, objective, dist, epsilon_range, t0, status, x, speeds, rounds,
-            iters_total, runs, ret, msg, min_probability_silent, iterations=0):
+            iters_total, runs, ret, msg, min_probability_silent, iterations=0, missing=()):
     d, r = prob.design, prob.r
     eps = float(d.eccentricity) / r
     ec0 = math.exp(prob.inst.log_ec0)
@@ -645,7 +646,7 @@ def _result(prob: _Problem, objective, dist, epsilon_range, t0, status, x, speed
                      margin_after=ec1 / eps if eps > 0 else math.inf,
                      worst_case_margin_after=wc1, objective_value=value)
     info = _m.SolverInfo(status, int(iterations), int(iters_total), time.perf_counter() - t0,
-                         int(runs), ret, msg)
+                         int(runs), ret, msg, 1, tuple(missing))
     base = dict(status=status, objective=objective, design=d, design_optimised=None,
                 delta_inertia_x=None, delta_inertia_y=None, epsilon_crit_before=ec0,
                 epsilon_crit_after=None, eccentricity_crit_before=ec0 * r,
