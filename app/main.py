@@ -25,6 +25,7 @@ ROUTERS = [
     __import__("app.routes.jobs", fromlist=["router"]).router,
     __import__("app.routes.envelope", fromlist=["router"]).router,
     __import__("app.routes.continuation", fromlist=["router"]).router,
+    __import__("app.routes.plots_boundaries", fromlist=["router"]).router,
 ]
 
 TAGS = [

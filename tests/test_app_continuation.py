@@ -73,3 +73,20 @@ def test_curves_endpoint_returns_vertices_on_their_conditions(client):
     bad = client.post("/v1/boundaries/curves", json={"model": MODEL, "parameters": ["delta", "delta"],
                                                      "ranges": [[1e-5, 3e-3], [1e-5, 3e-3]]})
     assert bad.status_code == 422
+
+
+@pytest.mark.parametrize("path,body", [
+    ("/v1/plots/bifurcation", {"model": {"delta": 1e-2, "kappa": 1e3, "beta": 5e-2, "epsilon": 1e-3},
+                               "parameter": "epsilon", "range": [1e-3, 6e-3],
+                               "orbit": {"orbit": "P(m,1,0)", "m": 1, "phase": "in"},
+                               "quantity": "min_phi"}),
+    ("/v1/plots/boundaries", {"model": MODEL, "parameters": ["delta", "epsilon"],
+                              "ranges": [[1e-5, 3e-3], [1e-10, 5e-4]], "periods": [1]}),
+    ("/v1/plots/existence", {"model": MODEL, "periods": [1, 2]}),
+])
+@pytest.mark.parametrize("fmt,magic", [("png", b"\x89PNG"), ("svg", b"<?xml")])
+def test_boundary_plots_are_images(client, path, body, fmt, magic, tmp_path):
+    r = client.post(f"{path}?format={fmt}", json=body)
+    assert r.status_code == 200, r.text
+    assert r.content.startswith(magic)
+    assert r.headers["content-type"].startswith("image/")

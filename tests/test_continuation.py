@@ -233,3 +233,23 @@ def test_branch_ends_cleanly_with_a_reason():
     with pytest.raises(DomainError, match="orbit"):
         # P(1,1,0) does not exist anywhere below its fold
         cont.continue_orbit(FAST, "epsilon", (1e-7, 1e-6), {"orbit": "P(m,1,0)", "m": 1})
+
+
+@pytest.mark.parametrize("m,eta,zeta", [(1, 0.2, 0.0), (2, 0.2, 0.0), (1, -0.3, 0.4)])
+def test_in_phase_period_doubling_sits_on_the_stiff_limit_plc_bound(m, eta, zeta):
+    """Found by the continuation (not in the paper): the in-phase P(m,1,0) loses stability by
+    period doubling at epsilon = delta (1 - zeta) / (pi (1 - eta^2)), the stiff-limit PLC bound,
+    for every m, with relative error O(delta^2) (fitted slope 2 +- 0.05)."""
+    ds = np.array([3e-3, 1e-3, 3e-4])
+    errs = []
+    for d in ds:
+        ref = d * (1 - zeta) / (np.pi * (1 - eta**2))
+        mod = Model(d, 1e3, 1.0, ref, eta, zeta)
+        br = cont.continue_orbit(mod, "epsilon", (0.7 * ref, 1.3 * ref),
+                                 {"orbit": "P(m,1,0)", "m": m, "phase": "in"}, points=40,
+                                 wall_seconds=60, switch=False)
+        pd = [e for e in br.events if e["kind"] == "period_doubling" and e["phase"] == "in"]
+        assert len(pd) == 1 and pd[0]["becomes"] == "unstable"
+        errs.append(pd[0]["value"] / ref - 1)
+    slope = np.polyfit(np.log(ds), np.log(np.abs(errs)), 1)[0]
+    assert abs(slope - 2) < 0.05 and abs(errs[-1]) < 1e-4

@@ -23,7 +23,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
 
 from solver.simulate import WallClockExceeded
 
-from .. import plots
+from .. import plots, plots_boundaries
 from ..jsonio import JSONRoute
 from ..schemas import (ERROR_RESPONSES, EXAMPLE_MODEL, STRICT, JSONInt, PumpRequest,
                        _integral_float, to_solver_model)
@@ -151,12 +151,16 @@ def plot_existence(req: ExistencePlotRequest, format: FormatQuery = None,
     """Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
     |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
-    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    admissible (exact, on a grid), every boundary (PLC, existence, each face, period doubling)
+    as a curve traced by continuation, and the (22)-(23) boundaries, one panel per period m; the
     pump is the star (at the bottom edge, a triangle, when epsilon = 0)."""
     m = to_solver_model(req)
-    data = plots.existence_data(m, tuple(sorted(set(req.periods))), _axis_range(req.delta_range),
-                                _axis_range(req.epsilon_range), req.grid)
-    return _draw(plots.existence_figure, data, req.width, choose_format(format, accept), accept)
+    # every boundary traced by continuation (app/plots_boundaries.py); the grid shades regions
+    data = plots_boundaries.existence_curves_data(
+        m, tuple(sorted(set(req.periods))), _axis_range(req.delta_range),
+        _axis_range(req.epsilon_range), req.grid)
+    return _draw(plots_boundaries.existence_curves_figure, data, req.width,
+                 choose_format(format, accept), accept)
 
 
 # ---------------------------------------------------------------------------------------------
