@@ -345,8 +345,12 @@ def test_basin_caps_raise_domain_error():
         basins(m, n_phi=300, n_psi=300)
     with pytest.raises(DomainError):
         basins(m, phi_range=(-1.0, 1.0))
-    with pytest.raises(DomainError):
-        basins(m, n_phi=100, n_psi=100, periods=10_000, transient_periods=5_000)
+    with pytest.raises(DomainError) as err:     # 4.4e8 start-revolutions > CAPS["basin_work"]
+        basins(m, n_phi=200, n_psi=200, periods=5_000, transient_periods=6_000)
+    assert err.value.quantity == "n_phi * n_psi * revolutions"
+    with pytest.raises(DomainError) as err:     # a start's budget
+        basins(m, n_phi=2, n_psi=2, periods=10_000, transient_periods=10_001)
+    assert err.value.quantity == "periods"
     with pytest.raises(DomainError) as err:
         basins(m, stiffness="rigid")
     assert err.value.quantity == "stiffness"
@@ -519,9 +523,12 @@ def test_finite_silent_for_ever_stop_is_exact():
     plc_start, _ = initial_state(sys, "finite", "plc")
     for start in ((0.0, 0.05, 4 * np.pi), plc_start):
         full = integrate_finite(sys, 0.0, start, 400.0)
-        ct, cr, sp, reg0, settled, end = basin_start(sys, kernel_inputs(sys), 0.0, start, 400.0,
-                                                     1e-7, 8, np.inf, 1.0)
-        assert settled == 0 and end < 200.0          # stopped early, silent for ever
+        ct, cr, sp, reg0, settled, end, silent, final = basin_start(
+            sys, kernel_inputs(sys), 0.0, start, 400.0, 1e-7, 8, np.inf, 1.0)
+        assert settled == 0 and silent and end < 200.0          # stopped early, silent for ever
+        # the state where it stopped is that of the full run at that time
+        at_end = integrate_finite(sys, 0.0, start, end).final_state
+        np.testing.assert_allclose(final, at_end, rtol=1e-12, atol=1e-15)
         np.testing.assert_array_equal(ct, full.change_times)
         np.testing.assert_array_equal(cr, full.change_regimes)
         np.testing.assert_allclose(sp, np.abs(full.change_states[:, 1]), rtol=0, atol=1e-15)

@@ -12,9 +12,10 @@ import numpy as np
 
 from ..errors import DomainError
 from .finite import basin_start, kernel_inputs
-from .impact import STUCK_PLUS, integrate_impact
+from .impact import integrate_impact, stuck_for_ever
 from .system import TWO_PI, ShaftSystem
-from .run import CAPS, _finite_impacts, SETTLE_FRACTION, _check_common, _int_in, classify_impacts
+from .run import (CAPS, SETTLE_FRACTION, UNSETTLED, _check_common, _finite_impacts, _int_in,
+                  classify_impacts)
 
 #: How basins() uses workers > 1: "threads" (numba prange over the starts in this process) or
 #: "processes" (interleaved parts of the grid in a process pool).
@@ -29,11 +30,15 @@ class BasinResult:
     ----------
     phi : grid of initial Phi [rad], shape (n_phi,)
     psi : grid of initial Psi [rad/rev], shape (n_psi,)
-    types : attractor type of each start, shape (n_psi, n_phi) (str)
+    types : attractor type of each start, shape (n_psi, n_phi) (str): "PLC", "P(m,n+,n-)" or
+        "unsettled" (not identified within the start's revolutions)
     basin_stability : fraction of starts ending silent (type "PLC") [-]
     counts : number of starts per attractor type
     max_impact_velocity : per start [rad/rev], shape (n_psi, n_phi)
     chatter : per start, the chatter cap was hit, shape (n_psi, n_phi)
+    identified_at : per start, the time [rev] by which its attractor was identified (PLC: the
+        time from which it provably stays in contact; a periodic orbit: when its impacts had
+        converged, or the end of its budget if they recurred only there); NaN for unsettled
     """
 
     phi: np.ndarray
@@ -43,31 +48,45 @@ class BasinResult:
     counts: dict
     max_impact_velocity: np.ndarray
     chatter: np.ndarray
+    identified_at: np.ndarray
+
+
+def _label(per) -> str:
+    return UNSETTLED if per is None else f"P({per[0]},{per[1]},{per[2]})"
 
 
 def _basin_chunk(args):
     sys, phis, psis, z, tau0, t_stat, t_end, r, stick_velocity, chatter_cap, tol, wall, threads = args
-    # settled starts retire early (simulate_impact._retire_settled): same verdict, less work
+    # identified starts retire early: a converged periodic orbit (simulate_impact._retire_settled)
+    # or a start stuck at +beta for ever (the kernel's stuck-force test)
     run = integrate_impact(sys, tau0, phis, psis, np.full(phis.shape, z), 0, t_end, t_stat,
                            restitution=r, stick_velocity=stick_velocity, chatter_cap=chatter_cap,
                            ring=64, wall_seconds=wall, settle_tol=SETTLE_FRACTION * tol,
                            m_max=CAPS["m_max"], threads=threads)
     window = t_end - t_stat
-    types = []
+    types = np.empty(phis.size, object)
+    at = np.full(phis.size, np.nan)
     vmax = np.where(run.settled > 0, np.max(run.ring_v, axis=1), run.v_max)
+    # PLC is proven, never inferred from a quiet window: stuck at +beta with a stuck force that
+    # keeps its sign for ever (impact.stuck_for_ever)
+    plc = stuck_for_ever(sys, run.final_mode, run.end_time, run.final_state[:, 2]) & ~run.chatter
     for i in range(phis.size):
-        rt = run.ring_t[i]
-        # a settled start is classified on its converged orbit, wherever it retired
-        keep = np.isfinite(rt) & ((rt >= t_stat) | (run.settled[i] > 0))
-        plc = (run.final_mode[i] == STUCK_PLUS and run.stuck_since[i] <= t_stat and not run.chatter[i])
-        n_win = int(run.n_plus[i] + run.n_minus[i])
-        if plc and n_win == 0:
-            types.append("PLC")
+        if plc[i]:
+            types[i], at[i] = "PLC", run.stuck_since[i]
             continue
-        per = None if run.chatter[i] else classify_impacts(rt[keep], run.ring_face[i][keep],
-                                                           run.ring_v[i][keep], window, tol)
-        types.append("other" if per is None else f"P({per[0]},{per[1]},{per[2]})")
-    return np.array(types, dtype=object), vmax, run.chatter
+        if run.chatter[i]:
+            types[i] = UNSETTLED
+            continue
+        rt = run.ring_t[i]
+        settled = run.settled[i] > 0
+        # a settled start is classified on its converged orbit, wherever it retired; any other
+        # on the impacts of the last `periods` revolutions of its budget
+        keep = np.isfinite(rt) & ((rt >= t_stat) | settled)
+        per = classify_impacts(rt[keep], run.ring_face[i][keep], run.ring_v[i][keep], window, tol)
+        types[i] = _label(per)
+        if per is not None:
+            at[i] = run.end_time[i] if settled else t_end
+    return types, vmax, run.chatter, at
 
 
 def _basin_chunk_finite(args):
@@ -76,24 +95,27 @@ def _basin_chunk_finite(args):
     window = t_end - t_stat
     types = np.empty(phis.size, object)
     vmax = np.zeros(phis.size)
+    at = np.full(phis.size, np.nan)
     for i in range(phis.size):
-        ct, cr, sp, reg0, settled, _ = basin_start(sys, kin, tau0, (phis[i], psis[i], z), t_end,
-                                                   SETTLE_FRACTION * tol, CAPS["m_max"],
-                                                   deadline, wall, max_changes=2 * CAPS["impacts"])
+        ct, cr, sp, reg0, settled, t_now, silent, _ = basin_start(
+            sys, kin, tau0, (phis[i], psis[i], z), t_end, SETTLE_FRACTION * tol, CAPS["m_max"],
+            deadline, wall, max_changes=2 * CAPS["impacts"])
+        if silent:
+            # proven: in contact and provably never losing it (finite.silent_for_ever)
+            types[i], at[i] = "PLC", t_now
+            continue
         if settled:
             # classified on its converged orbit (its last impacts), wherever it stopped
             entry = (cr != 0) & (np.concatenate(([reg0], cr[:-1])) == 0)
             t, face, v = ct[entry][-64:], cr[entry][-64:], sp[entry][-64:]
-            per = classify_impacts(t, face, v, window, tol, CAPS["m_max"])
         else:
-            t, face, v, plc = _finite_impacts(ct, cr, sp, reg0, t_stat)
-            if plc:
-                types[i] = "PLC"
-                continue
-            per = classify_impacts(t, face, v, window, tol, CAPS["m_max"])
+            t, face, v, _ = _finite_impacts(ct, cr, sp, reg0, t_stat)
+        per = classify_impacts(t, face, v, window, tol, CAPS["m_max"])
         vmax[i] = float(np.max(v)) if v.size else 0.0
-        types[i] = "other" if per is None else f"P({per[0]},{per[1]},{per[2]})"
-    return types, vmax, np.zeros(phis.size, bool)
+        types[i] = _label(per)
+        if per is not None:
+            at[i] = t_now
+    return types, vmax, np.zeros(phis.size, bool), at
 
 
 def check_basin_size(sys: ShaftSystem, n_phi: int, n_psi: int, revs: int, stiffness: str) -> None:
@@ -212,10 +234,11 @@ def _basins_finite(sys, flat_phi, flat_psi, z, tau0, t_stat, t_end, tol, wall, w
 
 def _basin_result(phi, psi, n_phi, n_psi, parts, outs):
     n_all = n_phi * n_psi
-    types, vmax, chat = np.empty(n_all, object), np.empty(n_all), np.empty(n_all, bool)
+    types, vmax, chat, at = (np.empty(n_all, object), np.empty(n_all), np.empty(n_all, bool),
+                             np.empty(n_all))
     for p, o in zip(parts, outs):
-        types[p], vmax[p], chat[p] = o
-    types, vmax, chat = (a.reshape(n_psi, n_phi) for a in (types, vmax, chat))
+        types[p], vmax[p], chat[p], at[p] = o
+    types, vmax, chat, at = (a.reshape(n_psi, n_phi) for a in (types, vmax, chat, at))
     labels, counts = np.unique(types.astype(str), return_counts=True)
     return BasinResult(phi, psi, types, float(np.mean(types == "PLC")),
-                       {str(k): int(v) for k, v in zip(labels, counts)}, vmax, chat)
+                       {str(k): int(v) for k, v in zip(labels, counts)}, vmax, chat, at)

@@ -213,6 +213,30 @@ def kernel_inputs(sys: ShaftSystem):
     return LAM, VV, VI, YC, YW, YN, fpar
 
 
+def silent_for_ever(sys: ShaftSystem, kin, t: float, state) -> bool:
+    """True when the state (Phi, Psi, Z) at t is in X-drives-Y contact and provably stays there
+    for ever: the certificate of :func:`solver.simulate.finite_kernel.finite_chunk` ("Silent
+    for ever"), min Phi_p - beta (less its rounding allowance,
+    :func:`~solver.simulate.finite_kernel.silent_margin`) above the bound sum_j |a0_j| of the
+    decaying homogeneous part. Such a state converges to the exact PLC steady state (plc.py)
+    without losing contact again (tests/test_basins.py::test_silent_certificate_is_sound)."""
+    from .finite_kernel import silent_margin
+
+    LAM, VV, VI, YC, YW, YN, fpar = kin
+    phi, psi, z = (float(x) for x in state)
+    if regime_of(sys, phi, psi) != 1:
+        return False
+    margin = silent_margin(YC, YW, YN, sys.beta)
+    if not margin > 0.0:
+        return False
+    y = np.array(sys.to_uv(float(t), phi, psi, z), float)
+    tf = float(t) - np.floor(float(t))
+    yp = (YC[0] + np.real(YW[0] * np.exp(1j * TWO_PI * tf))
+          + np.real(YN[0] * np.exp(1j * fpar[4] * tf)) * (fpar[5] != 0.0))
+    q = VI[0] @ (y - yp)
+    return bool(margin > float(np.sum(np.abs(VV[0, 0, :] * q))))
+
+
 def kernel_state(sys: ShaftSystem, t0: float, state0):
     """Initial resumable state (st, ist) of the compiled loop from (Phi, Psi, Z) at t0."""
     phi, psi, z = (float(x) for x in state0)
@@ -350,7 +374,9 @@ def basin_start(sys: ShaftSystem, kin, t0: float, state0, t_end: float, settle_t
     have settled on a period m <= m_max to settle_tol (:func:`settled_period`).
 
     Returns (change_times, change_regimes, change_speeds |Psi|, initial_regime, settled m or 0,
-    end time); raises :class:`WallClockExceeded` past ``deadline`` (time.monotonic()).
+    end time, silent, final (Phi, Psi, Z)); ``silent`` says the run stopped (or ended) with the
+    silent-for-ever certificate (:func:`silent_for_ever`), the only PLC proof of the finite model.
+    Raises :class:`WallClockExceeded` past ``deadline`` (time.monotonic()).
     """
     from .finite_kernel import DONE, SILENT, finite_chunk
 
@@ -388,4 +414,18 @@ def basin_start(sys: ShaftSystem, kin, t0: float, state0, t_end: float, settle_t
         if time.monotonic() > deadline:
             raise WallClockExceeded(wall_seconds, float(st[0]))
     cat = lambda parts, dt: np.concatenate(parts) if parts else np.empty(0, dt)  # noqa: E731
-    return cat(times, float), cat(regs, np.int64), cat(speeds, float), reg0, settled, float(st[0])
+    t_now = float(st[0] + st[4])
+    y = st[1:4].copy()
+    if st[4] > 0.0:
+        # the scan stopped inside a segment (SILENT or a budget stop) at st[4]: its state there
+        from .finite_kernel import _setup, _state
+        sf, sc, q = np.zeros(12), np.zeros(12, np.complex128), np.zeros(3, np.complex128)
+        LAM, VV, VI, YC, YW, YN, fpar = kin
+        _setup(int(ist[0]), float(st[0]), y, LAM, VV, VI, YC, YW, YN, fpar, sf, sc, q)
+        out = np.empty((1, 3))
+        _state(int(ist[0]), sf, sc, q, VV, YC, YW, YN, float(st[4]), out, 0)
+        y = out[0]
+    final = np.array(sys.to_psiz(t_now, *y), float)
+    silent = status == SILENT or (not settled and silent_for_ever(sys, kin, t_now, final))
+    return (cat(times, float), cat(regs, np.int64), cat(speeds, float), reg0, settled, t_now,
+            silent, final)

@@ -216,6 +216,21 @@ def _state(regime, sf, sc, q, VV, YC, YW, YN, s, out, row):
     out[row, 2] = v0 * math.exp(-b * s)
 
 
+@numba.njit(cache=True)
+def silent_margin(YC, YW, YN, beta):
+    """Lower bound of min Phi_p - beta over all times, Phi_p the X-drives-Y particular
+    solution (constant + harmonics): c0 - |hw| - |hn| - beta, less a rounding allowance.
+
+    The allowance (derived: rounding of the solves that give YC, YW, YN, relative ~1e-15 of
+    their Phi terms, and of the modal projection q = V^-1 (y - y_p), absolute ~1e-16 of the
+    shaft speeds u, v) is taken 1000x larger, 1e-12 of the Phi terms plus 1e-14 of the speeds,
+    so that a positive margin minus the transient bound proves Phi > beta for ever (see
+    :func:`finite_chunk`, "Silent for ever")."""
+    c0, hw, hn = YC[0, 0], abs(YW[0, 0]), abs(YN[0, 0])
+    allowance = 1e-12 * (abs(c0) + hw + hn + beta) + 1e-14 * (abs(YC[0, 1]) + abs(YC[0, 2]))
+    return c0 - hw - hn - beta - allowance
+
+
 @numba.njit(cache=True, nogil=True)
 def finite_chunk(LAM, VV, VI, YC, YW, YN, fpar, st, ist, t_end, probes, pstate, preg,
                  out_t, out_reg, out_y, max_steps, tol, stop_silent):
@@ -239,9 +254,11 @@ def finite_chunk(LAM, VV, VI, YC, YW, YN, fpar, st, ist, t_end, probes, pstate, 
     Silent for ever (derived here): in X-drives-Y contact Phi(t0 + s) = Phi_p(t0 + s)
     + Re sum_j a0_j e^{lam_j s} with Phi_p >= c0 - |hw| - |hn| (the constant and the two
     harmonics of the particular solution) and |Re sum| <= sum_j |a0_j| e^{Re(lam_j) s}, which
-    never grows (Re lam_j <= 0 for delta >= 0). So once c0 - |hw| - |hn| - beta exceeds that sum,
-    Phi > beta for all later times: the teeth never separate. (c0 - |hw| - |hn| > beta is the
-    existence of the silent state, epsilon < epsilon_crit.)
+    never grows (Re lam_j <= 0 for delta >= 0). So once c0 - |hw| - |hn| - beta (less a rounding
+    allowance, :func:`silent_margin`) exceeds that sum, Phi > beta for all later times: the teeth
+    never separate, and the state converges to the exact steady state of plc.py at the contact
+    rate max Re lam_j < 0. (c0 - |hw| - |hn| > beta is the existence of the silent state,
+    epsilon < epsilon_crit.) This is the only way the finite model is classified PLC.
     """
     beta = fpar[6]
     sf = np.zeros(12)
@@ -259,7 +276,7 @@ def finite_chunk(LAM, VV, VI, YC, YW, YN, fpar, st, ist, t_end, probes, pstate, 
     n_out = ist[2]
     cap = out_t.shape[0]
     nprobe = probes.shape[0]
-    plc_margin = YC[0, 0] - abs(YW[0, 0]) - abs(YN[0, 0]) - beta
+    plc_margin = silent_margin(YC, YW, YN, beta)
     while True:
         regime = ist[0]
         t = st[0]

@@ -208,6 +208,19 @@ class _Coefs:
         return np.real(self.W * np.exp(1j * OMEGA * np.mod(t, 1.0)))
 
 
+def stuck_for_ever(sys: ShaftSystem, mode, t, z):
+    """True where a start stuck at +beta (``mode`` STUCK_PLUS) at time t with sum of shaft
+    speeds Z provably stays stuck for ever: the stuck force is F = F_p(tau) + fz cz e^{-delta s}
+    with F_p >= F0 - Famp (the constant and harmonic parts of the steady force, see the module
+    docstring), so F0 - Famp (less a rounding allowance of 1e-12 of its terms) > |fz cz| keeps
+    F > 0 at every later time: the rigid limit of PLC, reached exactly (the only PLC proof of
+    the impacting model). Arrays broadcast."""
+    c = _Coefs(sys)
+    margin = c.F0 - c.Famp - 1e-12 * (abs(c.F0) + c.Famp)
+    trans = np.abs(c.fz * c.stuck_init(np.asarray(t, float), np.asarray(z, float)))
+    return (np.asarray(mode) == STUCK_PLUS) & (margin > 0) & (trans < margin)
+
+
 def _retire_settled(active, settled, n_imp, ring_t, ring_face, ring_v, t_org, t_stat, ring,
                     tol, m_max, end_time):
     """Stop the active starts whose last impacts repeat with a period m <= m_max: with N the

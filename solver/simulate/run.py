@@ -10,12 +10,18 @@ import numpy as np
 
 from ..errors import DomainError
 from ..model import Model
-from .finite import FiniteRun, WallClockExceeded, integrate_finite
-from .impact import STUCK_PLUS, _Coefs, integrate_impact
+from .finite import FiniteRun, WallClockExceeded, integrate_finite, kernel_inputs, silent_for_ever
+from .impact import STUCK_PLUS, _Coefs, integrate_impact, stuck_for_ever
 from .system import TWO_PI, ContactRegime, ShaftSystem
 
 __all__ = ["simulate", "SimulationResult", "Attractor", "Series",
-           "classify_impacts", "initial_state", "WallClockExceeded", "CAPS"]
+           "classify_impacts", "initial_state", "WallClockExceeded", "CAPS", "UNSETTLED"]
+
+#: Attractor type of a motion not identified (neither proven PLC nor periodic with m <= m_max
+#: to tolerance) within its revolutions: a transient still running, or a motion that does not
+#: repeat (chaotic or quasi-periodic), which no finite run can tell apart without a proof. It
+#: replaces the earlier ``"other"``, which is no longer produced.
+UNSETTLED = "unsettled"
 
 #: A basin start retires early once its impacts repeat to this fraction of period_tol.
 SETTLE_FRACTION = 1e-1
@@ -26,9 +32,9 @@ CAPS = {
     "contact_cycles": 50_000_000,    # revolutions x mesh cycles per revolution (finite model)
     "points": 100_000,
     "grid": 40_000,                  # n_phi x n_psi
-    "basin_revolutions": 20_000,
-    "basin_work": 100_000_000,       # starts x revolutions
-    "basin_contact_cycles": 5e8,     # starts x revolutions x mesh cycles per revolution (finite)
+    "basin_revolutions": 20_000,     # revolutions per start at most (its budget)
+    "basin_work": 400_000_000,       # starts x revolutions (200 x 200 starts x 10^4 rev)
+    "basin_contact_cycles": 4e9,     # starts x revolutions x mesh cycles per revolution (finite)
     "impacts": 1_000_000,            # recorded impacts of one simulation
     "wall_seconds": 3600.0,
     "m_max": 8,
@@ -41,8 +47,9 @@ class Attractor:
 
     Attributes
     ----------
-    type : "PLC", "P(m,n+,n-)" or "other"
-    m : period [revolutions] (None for PLC and other)
+    type : "PLC" (proven: the start provably never loses contact again), "P(m,n+,n-)"
+        (impacts recur with period m to tolerance) or "unsettled" (neither, see UNSETTLED)
+    m : period [revolutions] (None for PLC and unsettled)
     impacts_per_period_plus, impacts_per_period_minus : impacts per period on +beta / -beta
     impacts_per_revolution : all impacts in the window / window length [1/rev]
     max_impact_velocity, rms_impact_velocity : impact speeds |Psi| [rad/rev] (0 without impacts)
@@ -240,11 +247,11 @@ def _attractor(plc: bool, t, face, v, window, tol, out_frac, dissipated, chatter
         energy_dissipated_per_revolution=None if dissipated is None else float(dissipated) / window,
         chatter=bool(chatter),
     )
-    if plc and n_imp == 0 and not chatter:
+    if plc and not chatter:
         return Attractor("PLC", None, 0, 0, **stats)
     per = None if chatter else classify_impacts(t, face, v, window, tol, CAPS["m_max"])
     if per is None:
-        return Attractor("other", None, 0, 0, **stats)
+        return Attractor(UNSETTLED, None, 0, 0, **stats)
     m, npl, nmi = per
     return Attractor(f"P({m},{npl},{nmi})", m, npl, nmi, **stats)
 
@@ -314,8 +321,10 @@ def _finite_impacts(ct, cr, speeds, initial_regime, t_stat):
 
 def _finite_result(sys, run: FiniteRun, state0, tau0, t_stat, t_end, probes, tol):
     ct, cr = run.change_times, run.change_regimes
-    t, face, v, plc = _finite_impacts(ct, cr, np.abs(run.change_states[:, 1]), run.initial_regime,
-                                      t_stat)
+    t, face, v, _ = _finite_impacts(ct, cr, np.abs(run.change_states[:, 1]), run.initial_regime,
+                                    t_stat)
+    # PLC only with the proof that the end state never loses contact again
+    plc = silent_for_ever(sys, kernel_inputs(sys), run.final_time, run.final_state)
     # freeplay time in the window from the regime timeline
     edges = np.concatenate(([tau0], ct, [run.final_time]))
     regs = np.concatenate(([run.initial_regime], cr))
@@ -361,7 +370,9 @@ def _impact_result(sys, run, state0, tau0, t_stat, t_end, probes, tol, r):
     t, face, v = tb, np.where(b[sel, 2] > 0, 1, -1), np.abs(d)
     window = t_end - t_stat
     end = float(run.end_time[0])
-    plc = (run.final_mode[0] == STUCK_PLUS and run.stuck_since[0] <= t_stat and not run.chatter[0])
+    # PLC only with the proof that the end state stays stuck at +beta for ever
+    plc = bool(stuck_for_ever(sys, run.final_mode[0], end, run.final_state[0][2])) \
+        and not run.chatter[0]
     att = _attractor(plc, t, face, v, window, tol, run.flight_time[0] / window,
                      run.dissipated[0], bool(run.chatter[0]))
     series = _impact_series(sys, events, probes)
