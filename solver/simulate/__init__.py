@@ -15,12 +15,26 @@ Two models of the mesh, both integrated exactly between events:
   (:mod:`solver.simulate.impact`).
 
 After ``transient_periods`` revolutions, the next ``periods`` revolutions are the statistics
-window. The attractor is classified there: ``"PLC"`` (no loss of contact: in the finite model the
-teeth stay in X-drives-Y contact; in the impacting model they stay stuck at +beta, the rigid limit
-of PLC), ``"P(m,n+,n-)"`` when the impact sequence repeats after m <= 8 revolutions (each impact's
-time recurs m revolutions later, within ``period_tol``, on the same face and with the same speed;
-n+- impacts per period on each face, notation of section 3), else ``"other"``. An impact of the
-finite model is an entry into contact from freeplay; its speed is |Psi| there.
+window. The attractor is classified: ``"PLC"`` only with a proof that the end state never loses
+contact again (finite model: the state is in X-drives-Y contact and the bound on its decaying
+transient, sum_j |a0_j| e^{Re(lam_j) s}, stays below the margin min Phi_p - beta of the exact
+steady state, :func:`solver.simulate.finite.silent_for_ever`; impacting model: stuck at +beta with
+a stuck force that keeps its sign for ever, :func:`solver.simulate.impact.stuck_for_ever`, the
+rigid limit of PLC), ``"P(m,n+,n-)"`` when the impact sequence repeats after m <= 8 revolutions
+(each impact's time recurs m revolutions later, within ``period_tol``, on the same face and with
+the same speed; n+- impacts per period on each face, notation of section 3), else
+``"unsettled"``: not identified within the run. A quiet window without that proof is not PLC, and
+a motion that does not repeat is not called chaotic (no finite run can tell a long transient from
+a non-periodic attractor without a proof of the latter), so the earlier ``"other"`` is no longer
+produced. An impact of the finite model is an entry into contact from freeplay; its speed is |Psi|
+there.
+
+Basin maps (:func:`basins`) classify each start as soon as it is identified (a proven PLC, or
+impacts that have converged onto a period m <= 8 to 0.1 ``period_tol`` over three periods) and
+run the others to the end of their budget of ``transient_periods + periods`` revolutions, where
+the last ``periods`` revolutions get the periodicity test above; the rest are ``"unsettled"``.
+The budget is in revolutions, never in wall-clock time, so the map is deterministic (the wall
+clock only stops a run with an error).
 
 Times are in revolutions, angles in rad, velocities in rad per revolution, energies in
 Ibar rad^2 / T_p^2 (the non-dimensionalisation of ``model.py``).
@@ -47,7 +61,9 @@ Findings (tests/test_simulate.py):
 
 from .basin_maps import BasinResult, basins, check_basin_size
 from .finite import WallClockExceeded
-from .run import CAPS, Attractor, Series, SimulationResult, classify_impacts, initial_state, simulate
+from .run import (CAPS, UNSETTLED, Attractor, Series, SimulationResult, classify_impacts,
+                  initial_state, simulate)
 
 __all__ = ["simulate", "basins", "SimulationResult", "Attractor", "Series", "BasinResult",
-           "classify_impacts", "initial_state", "WallClockExceeded", "CAPS", "check_basin_size"]
+           "classify_impacts", "initial_state", "WallClockExceeded", "CAPS", "check_basin_size",
+           "UNSETTLED"]

@@ -146,18 +146,26 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     """Classify the attractor from a grid of initial (Phi, Psi) at tau0 (impacting model, or
     with ``stiffness="finite"`` the finite-stiffness model).
 
+    Each start runs until its attractor is identified, for at most ``transient_periods +
+    periods`` revolutions (its budget; in revolutions, not seconds, so that the map is
+    deterministic): a start whose impact sequence has converged (repeats over three periods to
+    0.1 period_tol) retires at once with that orbit's class; a start proven silent for ever
+    retires as ``"PLC"`` (impacting model: stuck at +beta with a stuck force that can no longer
+    change sign, :func:`solver.simulate.impact.stuck_for_ever`); a start that reaches the end of
+    its budget is ``"P(m,n+,n-)"`` if its impacts in the last ``periods`` revolutions recur to
+    period_tol (:func:`classify_impacts`), else ``"unsettled"``. ``identified_at`` says when each
+    start was identified: a map whose identified_at approaches the budget needs a larger one.
+
     Every start runs the compiled event loop of :func:`solver.simulate.impact.integrate_impact`;
     ``workers`` > 1 shares the starts among that many threads (numba ``prange``, the default
     ``BASIN_PARALLEL = "threads"``) or, with ``BASIN_PARALLEL = "processes"``, among that many
-    processes (interleaved parts of the grid). A start whose impact sequence has
-    converged (repeats over three periods to 0.1 period_tol) retires early with that orbit's
-    class; stuck starts whose contact force can no longer change sign retire as PLC.
+    processes (interleaved parts of the grid).
 
     ``stiffness="finite"``: every start is a compiled finite-model run
     (:func:`solver.simulate.finite.basin_start`, classified as :func:`simulate` classifies a
     finite run; impacts are entries into contact from freeplay), retiring early once its impacts
-    have settled as above or once an X-drives-Y contact provably never ends (then the rest of
-    the run has no contact change, so the class is that of the full run); ``workers`` > 1
+    have settled as above or once an X-drives-Y contact provably never ends (the certificate of
+    :func:`solver.simulate.finite.silent_for_ever`: the only way to ``"PLC"``); ``workers`` > 1
     shares the starts among threads (the compiled loop releases the GIL). ``restitution``,
     ``stick_velocity`` and ``chatter_cap`` belong to the impacting model and are ignored;
     ``chatter`` is all False. Its work is capped in starts x revolutions x mesh cycles per
@@ -169,7 +177,8 @@ def basins(model, phi_range=None, psi_range=None, n_phi: int = 100, n_psi: int =
     phi_range : (lo, hi) of initial Phi [rad], within [-beta, beta]; default (-beta, beta)
     psi_range : (lo, hi) of initial Psi [rad/rev]; default +-4 x the P(1,1,0) impact velocity
     n_phi, n_psi : grid size (n_phi n_psi <= 40000)
-    periods, transient_periods : statistics window and discarded transient [rev]
+    periods, transient_periods : their sum is each start's budget [rev]; the last ``periods``
+        revolutions of the budget are the window of the final periodicity test
     z : initial Z = theta_X' + theta_Y' [rad/rev] of every start
     workers : threads or processes (1 or 2 on this machine)
     stiffness : "impact" (default) or "finite"
