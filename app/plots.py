@@ -259,7 +259,8 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
 @dataclass(frozen=True)
 class BasinData:
     """Basin map: initial Phi [rad] (n_phi,), Psi [rad/rev] (n_psi,), attractor type per start
-    (n_psi, n_phi), counts per type, basin stability (share ending silent) and beta [rad]."""
+    (n_psi, n_phi), counts per type, basin stability (share ending silent), beta [rad], and
+    the revolutions each start could run (its budget) [rev]."""
 
     phi: np.ndarray
     psi: np.ndarray
@@ -268,20 +269,40 @@ class BasinData:
     basin_stability: float
     beta: float
     stiffness: str = "impact"
+    revolutions: int | None = None
 
 
 def basin_data(model, n_phi=24, n_psi=24, periods=20, transient_periods=200,
-               wall_seconds: float = 600.0, stiffness: str = "impact") -> BasinData:
+               wall_seconds: float = 600.0, stiffness: str = "impact",
+               workers: int = 1) -> BasinData:
     """Basins of attraction of the impacting (or finite-stiffness) model from
-    solver.simulate.basins (beyond ``wall_seconds`` :class:`solver.simulate.WallClockExceeded`
-    is raised)."""
+    solver.simulate.basins, each start run until identified within periods +
+    transient_periods revolutions (beyond ``wall_seconds``
+    :class:`solver.simulate.WallClockExceeded` is raised)."""
     from solver.simulate import basins
 
     b = basins(model, n_phi=n_phi, n_psi=n_psi, periods=periods,
                transient_periods=transient_periods, wall_seconds=wall_seconds,
-               stiffness=stiffness)
+               stiffness=stiffness, workers=workers)
     return BasinData(np.asarray(b.phi), np.asarray(b.psi), np.asarray(b.types).astype(str),
-                     dict(b.counts), float(b.basin_stability), float(model.beta), stiffness)
+                     dict(b.counts), float(b.basin_stability), float(model.beta), stiffness,
+                     int(periods + transient_periods))
+
+
+def basin_data_from_job(spec: dict, rows: list[dict]) -> BasinData:
+    """The basin map of a finished basins job (POST /v1/jobs): its stored spec and its result
+    rows (one per initial Psi, in order). A row that failed counts its starts as ``failed``."""
+    n_phi = int(spec["n_phi"])
+    lo, hi = spec["phi_range"]
+    phi = np.linspace(float(lo), float(hi), n_phi)
+    psi = np.array([float(r["psi"]) for r in rows])
+    types = np.array([r["types"] if "types" in r else ["failed"] * n_phi for r in rows],
+                     dtype=object).astype(str).reshape(len(rows), n_phi)
+    labels, counts = np.unique(types, return_counts=True)
+    return BasinData(phi, psi, types, {str(k): int(v) for k, v in zip(labels, counts)},
+                     float(np.mean(types == "PLC")), float(spec["model_used"]["beta"]),
+                     spec.get("stiffness", "impact"),
+                     int(spec["periods"]) + int(spec["transient_periods"]))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -381,8 +402,12 @@ def series_figure(data: SeriesData, width_px: int = 800) -> Rendered:
     return Rendered(fig)
 
 
+#: classes that are no attractor of their own: grey, after the attractors
+_UNIDENTIFIED = {"other": "#BBBBBB", "unsettled": "#DDDDDD", "failed": "#FFFFFF"}
+
+
 def _type_order(t: str) -> tuple:
-    return (0,) if t == "PLC" else (2,) if t == "other" else (1, t)
+    return (0,) if t == "PLC" else (2, t) if t in _UNIDENTIFIED else (1, t)
 
 
 BASIN_COLOURS = ["#56B4E9", "#E69F00", "#009E73", "#CC79A7", "#F0E442", "#0072B2", "#D55E00",
@@ -394,14 +419,17 @@ def basin_figure(data: BasinData, width_px: int = 800) -> Rendered:
     fig = _figure(width_px, 0.62)
     ax = fig.subplots()
     kinds = sorted(set(data.types.ravel().tolist()), key=_type_order)
-    colours = [BASIN_COLOURS[i % len(BASIN_COLOURS)] if k != "other" else "#BBBBBB"
+    colours = [_UNIDENTIFIED.get(k) or BASIN_COLOURS[i % len(BASIN_COLOURS)]
                for i, k in enumerate(kinds)]
     codes = np.vectorize({k: i for i, k in enumerate(kinds)}.get)(data.types)
     ax.pcolormesh(data.phi, data.psi, codes, cmap=ListedColormap(colours), vmin=-0.5,
                   vmax=len(kinds) - 0.5, shading="nearest")
     for s in (1, -1):
         ax.axvline(s * data.beta, color="k", lw=1.2, ls="--")
-    handles = [Patch(facecolor=c, label=f"{k}: {data.counts.get(k, 0)} starts")
+    within = f" after {data.revolutions} rev" if data.revolutions else ""
+    handles = [Patch(facecolor=c, edgecolor="#888888" if k in _UNIDENTIFIED else c,
+                     label=f"{k}{within if k == 'unsettled' else ''}: "
+                           f"{data.counts.get(k, 0)} starts")
                for k, c in zip(kinds, colours)]
     handles.append(Line2D([], [], color="k", lw=1.2, ls="--", label=r"$\pm\beta$"))
     fig.legend(handles=handles, loc="outside right upper", fontsize="small")

@@ -232,10 +232,14 @@ class BasinsJobSpec(BaseModel):
     psi_range: list[float] = _f("Range of initial Psi [rad/rev] (in either order); default "
                                 "+-4 x the P(1,1,0) impact velocity.", [-0.01, 0.01],
                                 default=None, min_length=2, max_length=2)
-    # with these caps every grid stays within the solver's work limit (40000 starts x 2500 rev)
-    periods: JSONInt = _f("Statistics window [rev].", 100, default=100, ge=1, le=500)
-    transient_periods: JSONInt = _f("Discarded transient [rev].", 1900, default=1900, ge=0,
-                                    le=2000)
+    # with these caps every grid stays within the solver's work limit (40000 starts x 10^4 rev)
+    periods: JSONInt = _f("The last revolutions of each start's budget, where a start not yet "
+                          "identified gets the periodicity test [rev].", 100, default=100, ge=1,
+                          le=500)
+    transient_periods: JSONInt = _f(
+        "Revolutions each start may run before those `periods` [rev]; a start identified "
+        "earlier (proven PLC, or converged impacts) stops there, one not identified within "
+        "periods + transient_periods is `unsettled`.", 1900, default=1900, ge=0, le=9500)
     restitution: float = _f("Impact restitution r in (0, 1] [-] (impacting model only).", 1.0,
                             default=1.0, gt=0, le=1)
     z: float = _f("Initial Z = theta_X' + theta_Y' of every start [rad/rev].", 12.566,

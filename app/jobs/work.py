@@ -185,7 +185,10 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
         rows.append({"row": start + j, "psi": float(p), "phi": res.phi,
                      "types": [str(t) for t in res.types[0]],
                      "max_impact_velocity": res.max_impact_velocity[0],
-                     "chatter": res.chatter[0], "counts": res.counts})
+                     "chatter": res.chatter[0], "counts": res.counts,
+                     # when each start was identified [rev] (null: unsettled)
+                     "identified_at": [None if np.isnan(x) else float(x)
+                                       for x in res.identified_at[0]]})
     return _encode({"rows": rows}), len(rows), _failed(rows)
 
 

@@ -18,15 +18,18 @@ import threading
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from fastapi import APIRouter, Header, Query, Response
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+from fastapi import APIRouter, Depends, Header, HTTPException, Query, Request, Response
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
 from solver.simulate import WallClockExceeded
 
 from .. import plots
+from ..errors import RequestDomainError
 from ..jsonio import JSONRoute
-from ..schemas import (ERROR_RESPONSES, EXAMPLE_MODEL, STRICT, JSONInt, PumpRequest,
-                       _integral_float, to_solver_model)
+from ..schemas import (ERROR_RESPONSES, EXAMPLE_MODEL, STRICT, ErrorResponse, JSONInt,
+                       PumpRequest, _integral_float, to_solver_model)
+from ..settings import Settings, get_settings
+from .jobs import owner as job_owner
 from . import simulate as _simulate_route
 from .simulate import STATE_LIMITS, budget_error
 
@@ -223,23 +226,49 @@ def plot_time_series(req: SeriesPlotRequest, format: FormatQuery = None,
 # Basins
 
 
+#: start-revolutions of one basin figure computed within a request (n_phi x n_psi x (periods +
+#: transient_periods)): 12 x 12 starts of 2000 revolutions, a few seconds when no start settles
+BASIN_PLOT_WORK = 288_000
+
+_ONLY = lambda k, others: {"required": [k], "not": {"anyOf": [{"required": [o]}  # noqa: E731
+                                                             for o in others]}}
+
+
 class BasinPlotRequest(PumpRequest):
-    """A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
-    The grid and run lengths are capped so that one map takes seconds (at most ~12000
-    start-revolutions); finer maps belong in a basins job (POST /v1/jobs)."""
+    """A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+    exactly one of `design`, `model` (the map is computed within the request's compute budget:
+    at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+    POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+    attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+    spent (`unsettled`)."""
 
-    model_config = _pump_config({"model": EXAMPLE_MODEL, "n_phi": 8, "n_psi": 8,
-                                 "periods": 10, "transient_periods": 40})
+    model_config = ConfigDict(**STRICT, json_schema_extra={
+        "oneOf": [_ONLY("design", ("model", "job_id")), _ONLY("model", ("design", "job_id")),
+                  _ONLY("job_id", ("design", "model"))],
+        "examples": [{"model": EXAMPLE_MODEL, "n_phi": 8, "n_psi": 8, "periods": 20,
+                      "transient_periods": 1980}, {"job_id": "j_0123456789abcdef"}]})
 
+    job_id: str = Field(None, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$",
+                        examples=["j_0123456789abcdef"],
+                        description="A finished basins job (POST /v1/jobs, kind basins) to draw, "
+                                    "instead of `design` or `model`; visible only to the API key "
+                                    "that created it. The grid options below are then the "
+                                    "job's own and are ignored here.")
     n_phi: JSONInt = Field(8, ge=2, le=12, examples=[8],
                            description="Initial Phi values across [-beta, beta] [-].")
     n_psi: JSONInt = Field(8, ge=2, le=12, examples=[8],
                            description="Initial Psi values [-] (range +-4 P(1,1,0) impact "
                                        "velocities).")
-    periods: JSONInt = Field(10, ge=1, le=20, examples=[10],
-                             description="Revolutions classified [rev].")
-    transient_periods: JSONInt = Field(40, ge=0, le=60, examples=[40],
-                                       description="Revolutions discarded first [rev].")
+    periods: JSONInt = Field(20, ge=1, le=100, examples=[20],
+                             description="The last revolutions of each start's budget, where a "
+                                         "start not yet identified gets the periodicity test "
+                                         "[rev].")
+    transient_periods: JSONInt = Field(
+        1980, ge=0, le=5000, examples=[1980],
+        description="Revolutions each start may run before those `periods` [rev]; a start "
+                    "identified earlier (proven PLC, or converged impacts) stops there. "
+                    "n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming "
+                    "transient_periods beyond; larger maps: a basins job).")
     stiffness: Literal["impact", "finite"] = Field(
         "impact", examples=["impact"],
         description="`impact`: the impacting model (kappa -> infinity); `finite`: the "
@@ -247,15 +276,59 @@ class BasinPlotRequest(PumpRequest):
                     "the request's compute budget only for small maps).")
     width: JSONInt = _width()
 
+    @model_validator(mode="after")
+    def _exactly_one(self):  # replaces PumpRequest's: job_id is the third choice
+        given = [k for k in ("design", "model", "job_id") if getattr(self, k) is not None]
+        if len(given) != 1:
+            got = " and ".join(given) if given else "none"
+            raise ValueError(f"exactly one of 'design', 'model' or 'job_id' is required, got {got}")
+        return self
+
+
+def _job_basins(request: Request, job_id: str, who: str) -> plots.BasinData:
+    """The stored map of the caller's finished basins job (404 unknown, 422 not a finished
+    basins job)."""
+    from ..jobs import service as job_service
+
+    jobs = job_service.jobs_of(request.app)
+    row = jobs.store.get(job_id, who)
+    if row is None:
+        raise HTTPException(404, f"no job {job_id!r}")
+    if row["kind"] != "basins" or row["status"] != "done":
+        what = f"a {row['kind']} job" if row["kind"] != "basins" else f"{row['status']}"
+        raise RequestDomainError(("job_id",), job_id,
+                                 f"must be a finished (done) basins job; it is {what}")
+    rows = job_service.results_page(jobs, row, 0, int(row["total"]))["results"]
+    return plots.basin_data_from_job(jobs.store.spec(job_id), rows)
+
 
 @router.post("/basins", operation_id="plotBasins", response_class=Response,
-             responses=IMAGE_RESPONSE, summary="Basins of attraction")
-def plot_basins(req: BasinPlotRequest, format: FormatQuery = None,
-                accept: AcceptHeader = None) -> Response:
-    """Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
-    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
-    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs)."""
+             responses={**IMAGE_RESPONSE, 404: {"model": ErrorResponse,
+                                                "description": "No such job (for this API key)."}},
+             summary="Basins of attraction")
+def plot_basins(req: BasinPlotRequest, request: Request,
+                settings: Annotated[Settings, Depends(get_settings)],
+                format: FormatQuery = None, accept: AcceptHeader = None,
+                x_api_key: Annotated[str | None, Header(
+                    description="API key (when GEAR_RATTLE_API_KEYS is set), needed with "
+                                "`job_id`: a job is visible only to the key that created it.")]
+                = None) -> Response:
+    """Which attractor (silent PLC, P(m,n+,n-), or `unsettled`: not identified within the
+    start's revolutions) each initial (Phi, Psi) at tau = 0 ends on, from
+    solver.simulate.basins, one colour per attractor with its count of starts. Each start runs
+    until identified, so a silent pump shows its silent basin once the revolutions cover its
+    transients. A map of a `design` or `model` has the compute budget of one request (that of
+    POST /v1/simulate): one that needs longer is a 422 naming `n_phi`; finer or longer maps are
+    a basins job (POST /v1/jobs), drawn here with `job_id`."""
+    if req.job_id is not None:
+        data = _job_basins(request, req.job_id, job_owner(settings, x_api_key))
+        return _draw(plots.basin_figure, data, req.width, choose_format(format, accept))
+    work = req.n_phi * req.n_psi * (req.periods + req.transient_periods)
+    if work > BASIN_PLOT_WORK:
+        raise RequestDomainError(("transient_periods",), req.transient_periods,
+                                 f"n_phi x n_psi x (periods + transient_periods) = {work} must be "
+                                 f"<= {BASIN_PLOT_WORK} in one request (larger maps: a basins "
+                                 "job, POST /v1/jobs, drawn here with job_id)")
     m = to_solver_model(req)
     try:
         data = plots.basin_data(m, req.n_phi, req.n_psi, req.periods, req.transient_periods,

@@ -106,9 +106,14 @@ class SimulateRequest(PumpRequest):
 class AttractorOut(BaseModel):
     """Classification and statistics of the motion in the statistics window."""
 
-    type: str = _f("`PLC` (silent), `P(m,n+,n-)` (period m revolutions, n+- impacts per period "
-                   "on +-beta), or `other` [-].", "P(1,1,0)")
-    m: int | None = _f("Period in revolutions; null for PLC and other [rev].", 1)
+    type: str = _f("`PLC` (silent, proven: at the end of the run the teeth provably never "
+                   "lose contact again; impacting model: stuck at +beta for ever), `P(m,n+,n-)` "
+                   "(the impacts of the window recur with period m <= 8 revolutions to "
+                   "tolerance, n+- impacts per period on +-beta), or `unsettled` (neither "
+                   "within the run: a transient still running or a motion that does not "
+                   "repeat; run longer, e.g. a larger transient_periods). `other`, of earlier "
+                   "versions, is no longer produced [-].", "P(1,1,0)")
+    m: int | None = _f("Period in revolutions; null for PLC and unsettled [rev].", 1)
     impacts_per_period_plus: int = _f("Impacts per period on the +beta face [-].", 1)
     impacts_per_period_minus: int = _f("Impacts per period on the -beta face (torque reversal) "
                                        "[-].", 0)
@@ -224,7 +229,7 @@ def _require_finite(out: dict, req: SimulateRequest) -> None:
              summary="Time simulation: attractor and motion of one pump",
              description="Exact event-driven simulation (finite-stiffness or impacting model) "
                          "from `initial`, then the attractor after `transient_periods`: `PLC`, "
-                         "`P(m,n+,n-)` or `other`, with impact statistics and a `series` of "
+                         "`P(m,n+,n-)` or `unsettled`, with impact statistics and a `series` of "
                          "`points` samples over the window. The computation of one request has a "
                          f"compute budget (wall clock) of {REQUEST_WALL_SECONDS:g} s: a run "
                          "that needs longer is a 422 naming `periods` (longer runs belong in a "
