@@ -378,7 +378,7 @@ def estimate_bytes(spec: dict) -> int:
     counts it until the job ends, then the bytes really stored)."""
     total = spec["total"]
     if spec["kind"] == "basins":
-        return total * (1_000 + 60 * spec["n_phi"])
+        return total * (1_000 + 100 * spec["n_phi"])  # phi, type, speed, identified_at per start
     if spec["kind"] == "sweep":
         if spec["analysis"] == "plc" and not spec["options"]:
             return total * _plc_sweep_row_bytes(spec) + 1_000
