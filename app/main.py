@@ -24,6 +24,7 @@ ROUTERS = [
     __import__("app.routes.simulate", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
     __import__("app.routes.envelope", fromlist=["router"]).router,
+    __import__("app.routes.plots_envelope", fromlist=["router"]).router,
 ]
 
 TAGS = [

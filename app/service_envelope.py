@@ -43,8 +43,9 @@ def _list(x) -> list:
     return [finite_or_none(v) for v in np.asarray(x, float).tolist()]
 
 
-def envelope_result(req: EnvelopeRequest):
-    """The solver's :class:`~solver.envelope.Envelope` of a request."""
+def envelope_result(req: EnvelopeRequest, production_sample: int = 0):
+    """The solver's :class:`~solver.envelope.Envelope` of a request (``production_sample``: see
+    :func:`solver.envelope.envelope`)."""
     design = _design(req)
     spread = req.production
     distributions = None
@@ -57,12 +58,17 @@ def envelope_result(req: EnvelopeRequest):
             distributions=distributions,
             samples=spread.samples if spread else 1024,
             scramblings=spread.scramblings if spread else 8,
-            seed=spread.seed if spread else 0)
+            seed=spread.seed if spread else 0, production_sample=production_sample)
     except DomainError as exc:
         if exc.quantity in DESIGN_FIELDS:  # a sampled pump outside the design's domain
             raise RequestDomainError(("production", "distributions", exc.quantity), exc.value,
                                      exc.rule) from exc
         raise
+
+
+def production_envelope(req: EnvelopeRequest, sample: int):
+    """The envelope with the worst-case margins of production (for the production plot)."""
+    return envelope_result(req, production_sample=sample)
 
 
 def envelope(req: EnvelopeRequest) -> dict:
