@@ -53,14 +53,23 @@ class ExistenceCurvesData:
 
 
 def existence_curves_data(model, ms=(1, 2), delta_range=None, epsilon_range=None, grid: int = 60,
-                          wall_seconds: float = 5.0) -> ExistenceCurvesData:
+                          wall_seconds: float = 3.0) -> ExistenceCurvesData:
     from solver.boundaries.curves import boundary_curves
 
+    from solver.errors import SolverError
+
     g = plots.existence_data(model, ms, delta_range, epsilon_range, grid)
-    d, e = g.delta, g.epsilon
-    with np.errstate(all="ignore"):
-        res = boundary_curves(model, "delta", (float(d[0]), float(d[-1])), "epsilon",
-                              (float(e[0]), float(e[-1])), ms=tuple(ms), wall_seconds=wall_seconds)
+    d = np.clip([g.delta[0], g.delta[-1]], 1e-12, 1e6)
+    e = np.clip([g.epsilon[0], g.epsilon[-1]], 0.0, 1.0)
+    if not (d[0] < d[1] and e[0] < e[1]):
+        return ExistenceCurvesData(g, [], "empty")
+    try:
+        with np.errstate(all="ignore"):
+            res = boundary_curves(model, "delta", tuple(map(float, d)), "epsilon",
+                                  tuple(map(float, e)), ms=tuple(ms), wall_seconds=wall_seconds)
+    except (SolverError, np.linalg.LinAlgError):
+        # a model at the edge of double precision: the shaded regions are still drawn
+        return ExistenceCurvesData(g, [], "failed")
     return ExistenceCurvesData(g, res["curves"], res["reason"])
 
 
@@ -113,7 +122,8 @@ def existence_curves_figure(data: ExistenceCurvesData, width_px: int = 800) -> R
         Line2D([], [], color=C_PUMP, marker="*", ms=12, ls="none", label="this pump"),
     ]
     fig.legend(handles=handles, loc="outside lower center", ncol=4, fontsize="small")
-    note = "" if data.reason == "complete" else " (curves cut by the time budget)"
+    note = {"complete": "", "budget": " (curves cut by the time budget)"}.get(
+        data.reason, " (no curves: the model is at the edge of double precision)")
     fig.suptitle(rf"Existence diagram, boundaries traced by continuation: $\beta$ = {g.beta:.3g} "
                  rf"rad, $\eta$ = {g.eta:.3g}, $\zeta$ = {g.zeta:.3g}, $\kappa$ = {g.kappa:.3g}"
                  + note, fontsize="medium")
