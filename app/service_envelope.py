@@ -156,7 +156,7 @@ def _envelope_vectorised(reqs: list[EnvelopeRequest], where: list[int], out: lis
                 out[i] = _item_error([solver_detail(exc)])
         return
     e = cols["eccentricity"]
-    ci, cs, cd = level_crossings(design, lo, hi, e, p)
+    ci, cs, cd = level_crossings(design, lo, hi, e, p, worst_eccentricity_crit=w.eccentricity_crit)
     starts = np.searchsorted(ci, np.arange(len(reqs) + 1))
     rattling_lo = eccentricity_crit_at(design, lo, p) < e
     r_ = cols["pitch_radius"]

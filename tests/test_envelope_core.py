@@ -230,3 +230,29 @@ def test_epsilon_crit_at_worst_speed_uses_solver_plc():
     w = worst_point(PUMP, 1000.0, 30000.0, 1.0)
     m = core.models_along_speed(PUMP, w.speed_rpm, 1.0)
     assert w.eccentricity_crit[0] == pytest.approx(epsilon_crit(m)[0] * 0.05, rel=1e-15)
+
+
+def test_compiled_kernels_equal_the_numpy_reference():
+    """solver/envelope/kernel.py (the compiled loops the branch and bound runs) gives the same
+    point values and enclosures as the numpy reference _point / _enclose (rel. 1e-13) on random
+    designs and cells, wide and narrow, across the dip."""
+    for _ in range(20):
+        d = random_design(RNG)
+        p = RNG.uniform(-3, 3)
+        law = _Law.of(d, p)
+        tres = np.log(resonance_rpm(d) / d.speed_rpm)
+        centre = tres + RNG.uniform(-1, 1, 50) * 10 ** RNG.uniform(-6, 0, 50)
+        width = 10 ** RNG.uniform(-8, -1, 50)
+        ta, tb = centre - width / 2, centre + width / 2
+        idx = np.zeros(50, int)
+        big = law.take(idx)
+        ref = _point(big, ta, 2)
+        got = core._pt(law, idx, ta, True)
+        for r, g in zip(ref, got):
+            np.testing.assert_allclose(g, r, rtol=1e-13, atol=1e-13)
+        lga, lgb = _point(big, ta)[0], _point(big, tb)[0]
+        ref = _enclose(big, ta, tb, lga, lgb)
+        got = core._enc(law, idx, ta, tb, lga, lgb)
+        for r, g in zip(ref, got):
+            for a, b in zip(r, g):
+                np.testing.assert_allclose(b, a, rtol=1e-13, atol=1e-13)

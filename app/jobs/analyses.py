@@ -61,6 +61,14 @@ def get(name: str) -> Analysis | None:
 
         return Analysis("optimise", OptimiseMassRequest, OptimiseMassResponse, _optimise,
                         orbit=True, groups=("design",))
+    if name == "envelope":
+        from .. import service_envelope
+        from ..schemas_envelope import EnvelopeRequest, EnvelopeResponse
+
+        # vectorised over a chunk's items in app/jobs/work.py (service_envelope.envelope_items)
+        return Analysis("envelope", EnvelopeRequest, EnvelopeResponse,
+                        lambda req, settings: service_envelope.envelope(req), orbit=False,
+                        groups=("design",))
     if name == "simulate":
         try:
             from ..routes import simulate as route
@@ -71,4 +79,4 @@ def get(name: str) -> Analysis | None:
     return None
 
 
-NAMES = ("plc", "rattle", "report", "optimise", "simulate")
+NAMES = ("plc", "rattle", "report", "optimise", "simulate", "envelope")

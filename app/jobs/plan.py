@@ -50,7 +50,7 @@ def _bad(loc: tuple, value: Any, rule: str, status: int = 422) -> SpecError:
 
 
 def _limit(analysis: str, settings: Settings) -> tuple[int, str]:
-    if analysis == "plc":
+    if analysis in ("plc", "envelope"):  # both vectorised over a chunk's items
         return settings.jobs_max_items, "GEAR_RATTLE_JOBS_MAX_ITEMS"
     return settings.jobs_max_orbit_items, "GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS"
 
@@ -343,13 +343,19 @@ _ROW_BYTES = {"plc": 800, "optimise": 2_000}
 #: items seen (rattle/report at m_max 20 on extreme models ~1.5 s; simulate items stop at their
 #: own 30 s budget; an optimisation ~10 s; a basin row at the solver's work cap).
 ITEM_SECONDS = {"plc": 1e-3, "rattle": 10.0, "report": 10.0, "optimise": 60.0,
-                "simulate": 40.0, "basins": 300.0}
+                "simulate": 40.0, "basins": 300.0,
+                # an envelope item takes ~0.1 ms vectorised; one with a QMC spread at its cap
+                # of 65536 pumps a few seconds
+                "envelope": 5.0}
 
 
 def _row_bytes(analysis: str, options: dict) -> int:
     if analysis in ("rattle", "report"):
         m_max = options.get("m_max", 4) if isinstance(options.get("m_max", 4), int) else 20
         return 2_000 + 1_400 * (2 * m_max + 4) + (800 if analysis == "report" else 0)
+    if analysis == "envelope":  # ~100 bytes per curve point (4 arrays) plus the fixed part
+        pts = options.get("points", 201) if isinstance(options.get("points", 201), int) else 10**4
+        return 1_500 + 100 * (pts + 3)
     if analysis == "simulate":
         pts = options.get("points", 500) if isinstance(options.get("points", 500), int) else 10**5
         return 4_000 + 90 * pts + 60 * 10_000  # the series, and up to 10^4 listed impacts

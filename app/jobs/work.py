@@ -74,6 +74,10 @@ def _run_items(analysis: str, items: list, settings: Settings) -> list[dict]:
         return out
     if analysis == "plc":
         return service.batch_plc_isolated(items)
+    if analysis == "envelope":  # one vectorised solver call per stage for the whole chunk
+        from .. import service_envelope
+
+        return service_envelope.envelope_items(items)
     a = analyses.get(analysis)
 
     def run(req, s):

@@ -85,7 +85,8 @@ def envelope(design: Design, speed_range, exponent: float = 0.0, points: int = 2
     w = worst_point(design, lo, hi, exponent)
     ws, wec = float(w.speed_rpm[0]), float(w.eccentricity_crit[0])
     if e > 0:
-        _, cross, direction = level_crossings(design, lo, hi, e, exponent)
+        _, cross, direction = level_crossings(design, lo, hi, e, exponent,
+                                              worst_eccentricity_crit=w.eccentricity_crit)
         e_lo = float(eccentricity_crit_at(design, lo, exponent))
         rattle = intervals_from_crossings(lo, hi, e_lo < e, cross, direction)
     else:

@@ -69,6 +69,7 @@ import numpy as np
 from ..errors import DomainError
 from ..model import Design, Model, as_model
 from ..plc import epsilon_crit
+from . import kernel
 
 W = 2.0 * np.pi
 W2 = W * W
@@ -76,7 +77,7 @@ W2 = W * W
 SPEED_RANGE = (1.0, 1e6)
 EXPONENT_RANGE = (-3.0, 3.0)
 #: Cells per design at the start of the branch and bound, and the split factor.
-INITIAL_CELLS = 8
+INITIAL_CELLS = 4
 SPLIT = 16
 #: Narrowest cell in t = ln(N/N0) before it counts as a degenerate point.
 T_MIN_WIDTH = 1e-13
@@ -172,6 +173,24 @@ class _Law:
 
     def take(self, idx) -> "_Law":
         return _Law(**{k: getattr(self, k)[idx] for k in self.__dataclass_fields__})
+
+
+def _arrays(law: _Law) -> tuple:
+    return (law.p, law.lk0, law.ld0, law.a1, law.b1, law.c1, law.px, law.qx, law.py, law.qy, law.lz)
+
+
+def _pt(law: _Law, idx, t, second: bool = False):
+    """(ln g, G[, G']) at t[i] of design idx[i]: the compiled form of :func:`_point`."""
+    out = np.empty((idx.size, 3))
+    kernel.points(idx, np.ascontiguousarray(t, dtype=float), *_arrays(law), second, out)
+    return (out[:, 0], out[:, 1], out[:, 2]) if second else (out[:, 0], out[:, 1])
+
+
+def _enc(law: _Law, idx, ta, tb, lga, lgb, second: bool = True):
+    """Enclosures of ln g, G (and G') over the cells: the compiled form of :func:`_enclose`."""
+    out = np.empty((idx.size, 6))
+    kernel.enclose(idx, ta, tb, lga, lgb, *_arrays(law), second, out)
+    return (out[:, 0], out[:, 1]), (out[:, 2], out[:, 3]), (out[:, 4], out[:, 5])
 
 
 def _point(law: _Law, t, derivative: int = 1):
@@ -326,8 +345,8 @@ def _split_cells(idx, ta, tb, k):
 
 
 #: Cell edges seeded around the predicted dip: t* +- width * SEED_RATIO^j, j < SEED_STEPS.
-SEED_RATIO = 6.0
-SEED_STEPS = 10
+SEED_RATIO = 8.0
+SEED_STEPS = 7
 
 
 def _dip_estimate(law: _Law):
@@ -353,23 +372,28 @@ def _dip_estimate(law: _Law):
     return t, np.where(np.isfinite(half) & (half > 0), half, 1e-3)
 
 
-def _initial_cells(law: _Law, t_lo, t_hi, k):
-    """k equal cells per design plus edges clustered geometrically around the predicted dip.
+def _initial_cells(law: _Law, t_lo, t_hi, k, which=None):
+    """k equal cells per design plus edges clustered geometrically around the predicted dip,
+    with ln g and G at their ends: (idx, ta, tb, lga, ga, lgb, gb), cells grouped by design.
 
-    The seeding only makes the branch and bound shorter; completeness never depends on it.
+    ``which`` (design indices) restricts the cells to those designs. The seeding only makes the
+    branch and bound shorter; completeness never depends on it.
     """
-    n = t_lo.size
+    which = np.arange(t_lo.size) if which is None else which
+    lo, hi = t_lo[which], t_hi[which]
     frac = np.arange(k + 1) / k
-    uniform = t_lo[:, None] + (t_hi - t_lo)[:, None] * frac[None, :]
-    tc, half = _dip_estimate(law)
+    uniform = lo[:, None] + (hi - lo)[:, None] * frac[None, :]
+    tc, half = _dip_estimate(law.take(which))
     steps = half[:, None] * SEED_RATIO ** np.arange(SEED_STEPS)[None, :]
     seeded = np.concatenate([tc[:, None] - steps, tc[:, None], tc[:, None] + steps], axis=1)
-    edges = np.sort(np.concatenate([uniform, np.clip(seeded, t_lo[:, None], t_hi[:, None])], axis=1), axis=1)
-    edges[:, 0], edges[:, -1] = t_lo, t_hi
-    ta, tb = edges[:, :-1], edges[:, 1:]
-    idx = np.broadcast_to(np.arange(n)[:, None], ta.shape)
-    live = tb > ta
-    return idx[live], ta[live], tb[live]
+    edges = np.sort(np.concatenate([uniform, np.clip(seeded, lo[:, None], hi[:, None])], axis=1), axis=1)
+    edges[:, 0], edges[:, -1] = lo, hi
+    owner = np.broadcast_to(which[:, None], edges.shape)
+    lg, g = _pt(law, owner.ravel(), edges.ravel())      # each edge once
+    lg, g = lg.reshape(edges.shape), g.reshape(edges.shape)
+    live = edges[:, 1:] > edges[:, :-1]
+    return (owner[:, 1:][live], edges[:, :-1][live], edges[:, 1:][live],
+            lg[:, :-1][live], g[:, :-1][live], lg[:, 1:][live], g[:, 1:][live])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -415,15 +439,13 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
     """
     law, t_lo, t_hi, n_lo, n_hi = _law_and_range(design, speed_lo, speed_hi, exponent)
     n = law.n0.size
-    lg_lo_end = _point(law, t_lo)[0]
-    lg_hi_end = _point(law, t_hi)[0]
+    every = np.arange(n)
+    lg_lo_end = _pt(law, every, t_lo)[0]
+    lg_hi_end = _pt(law, every, t_hi)[0]
     best = np.minimum(lg_lo_end, lg_hi_end)
     best_t = np.where(lg_lo_end <= lg_hi_end, t_lo, t_hi)
     tiny_idx, tiny_t, tiny_lg = [], [], []
-    idx, ta, tb = _initial_cells(law, t_lo, t_hi, initial_cells)
-    sub = law.take(idx)
-    lga, ga = _point(sub, ta)
-    lgb, gb = _point(sub, tb)
+    idx, ta, tb, lga, ga, lgb, gb = _initial_cells(law, t_lo, t_hi, initial_cells)
     cells = np.zeros(n, int)
     stationary = np.zeros(n, int)
     cand_idx, cand_a, cand_b, cand_fa, cand_fb = [], [], [], [], []
@@ -434,7 +456,7 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
         # every evaluated end bounds the minimum from above (the prune); the minimum itself is
         # at a range end or a stationary point, located below
         np.minimum.at(best, idx, np.minimum(lga, lgb))
-        lgi, g1, g2 = _enclose(sub, ta, tb, lga, lgb)
+        lgi, g1, g2 = _enc(law, idx, ta, tb, lga, lgb)
         keep = (lgi[0] <= best[idx]) & (g1[0] <= 0) & (g1[1] >= 0)
         unique = keep & ((g2[0] > 0) | (g2[1] < 0))
         minimum = unique & (ga < 0) & (gb > 0)
@@ -450,23 +472,22 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
         if not np.any(split):
             break
         idx, ta, tb = _split_cells(idx[split], ta[split], tb[split], SPLIT)
-        sub = law.take(idx)
         # ends of the new cells: cell j's right end is cell j+1's left end within one parent
-        lga, ga = _point(sub, ta)
+        lga, ga = _pt(law, idx, ta)
         lgb = np.empty_like(lga)
         gb = np.empty_like(ga)
         lgb[:-1], gb[:-1] = lga[1:], ga[1:]
         last = np.arange(SPLIT - 1, idx.size, SPLIT)
-        lgb[last], gb[last] = _point(law.take(idx[last]), tb[last])
+        lgb[last], gb[last] = _pt(law, idx[last], tb[last])
     # candidates: the range ends (above), the located stationary minima, degenerate cells' ends
     best = np.minimum(lg_lo_end, lg_hi_end)
     if cand_idx or tiny_idx:
         ci = np.concatenate(cand_idx) if cand_idx else np.zeros(0, int)
         if cand_idx:
             a, b, fa = np.concatenate(cand_a), np.concatenate(cand_b), np.concatenate(cand_fa)
-            claw = law.take(ci)
-            x = _newton_bisect(lambda L, t: _point(L, t, 2)[1:], claw, a, b, fa, np.concatenate(cand_fb))
-            v = _point(claw, x)[0]
+            x = _newton_bisect(lambda L, t: _pt(law, ci, t, True)[1:], law, a, b, fa,
+                               np.concatenate(cand_fb))
+            v = _pt(law, ci, x)[0]
             np.add.at(stationary, ci, 1)
         else:
             x = v = np.zeros(0)
@@ -495,11 +516,13 @@ def _ecc_crit_at_speed(design: Design, speed, p):
 
 
 def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0.0,
-                    initial_cells: int = INITIAL_CELLS):
+                    initial_cells: int = INITIAL_CELLS, worst_eccentricity_crit=None):
     """Every speed where eccentricity_crit(N) = eccentricity (margin = 1) in the range [rpm].
 
     Complete by the branch and bound of the module docstring; each crossing located by
     Newton-bisection on ln g - 2 ln(e / r) to full precision (far inside 1e-10 relative).
+    ``worst_eccentricity_crit`` (the designs' exact minima, e.g. from :func:`worst_point`) skips
+    the designs with e below it: there eccentricity_crit > e at every speed, no crossing.
     Returns (design index, speed [rpm], direction) arrays sorted by design then speed;
     direction +1 where the margin rises through 1 as speed increases, -1 where it falls.
     """
@@ -508,18 +531,16 @@ def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0
     e = np.ravel(np.broadcast_to(np.asarray(eccentricity, float), (n,)))
     with np.errstate(divide="ignore"):
         level = 2.0 * np.log(e / law.radius)
-    idx, ta, tb = _initial_cells(law, t_lo, t_hi, initial_cells)
-    live = np.isfinite(level[idx])
-    idx, ta, tb = idx[live], ta[live], tb[live]
-    sub = law.take(idx)
-    lga, ga = _point(sub, ta)
-    lgb, gb = _point(sub, tb)
+    alive = np.isfinite(level)
+    if worst_eccentricity_crit is not None:
+        alive &= ~(e < np.ravel(worst_eccentricity_crit))
+    idx, ta, tb, lga, _, lgb, _ = _initial_cells(law, t_lo, t_hi, initial_cells, np.flatnonzero(alive))
     out_i, out_a, out_b, out_fa, out_fb = [], [], [], [], []
     for _level in range(MAX_LEVELS):
         if idx.size == 0:
             break
         lv = level[idx]
-        lgi, g1, _ = _enclose(sub, ta, tb, lga, lgb)
+        lgi, g1, _ = _enc(law, idx, ta, tb, lga, lgb, second=False)
         keep = (lgi[0] <= lv) & (lgi[1] >= lv)
         mono = keep & ((g1[0] > 0) | (g1[1] < 0))
         cross = mono & (np.sign(lga - lv) != np.sign(lgb - lv)) & (lga != lv)
@@ -531,19 +552,17 @@ def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0
         if not np.any(split):
             break
         idx, ta, tb = _split_cells(idx[split], ta[split], tb[split], SPLIT)
-        sub = law.take(idx)
-        lga, ga = _point(sub, ta)
+        lga, _ = _pt(law, idx, ta)
         lgb = np.empty_like(lga)
         lgb[:-1] = lga[1:]
         last = np.arange(SPLIT - 1, idx.size, SPLIT)
-        lgb[last] = _point(law.take(idx[last]), tb[last])[0]
+        lgb[last] = _pt(law, idx[last], tb[last])[0]
     if not out_i:
         return np.zeros(0, int), np.zeros(0), np.zeros(0, int)
     ci = np.concatenate(out_i)
     a, b, fa = np.concatenate(out_a), np.concatenate(out_b), np.concatenate(out_fa)
-    claw = law.take(ci)
     lvc = level[ci]
-    x = _newton_bisect(lambda L, t: (lambda r: (r[0] - lvc, r[1]))(_point(L, t)), claw, a, b, fa,
+    x = _newton_bisect(lambda L, t: (lambda r: (r[0] - lvc, r[1]))(_pt(law, ci, t)), law, a, b, fa,
                        np.concatenate(out_fb))
     direction = np.where(fa < 0, 1, -1)
     order = np.lexsort((x, ci))
