@@ -33,6 +33,7 @@ def warm() -> dict[str, float]:
                                                   transient_periods=2, stiffness="finite"),
         "basins, threaded": lambda: simulate.basins(model, n_phi=2, n_psi=2, periods=2,
                                                     transient_periods=2, workers=2),
+        "ramp (run-up / run-down)": _warm_ramp,
     }
     took = {}
     for name, fn in steps.items():
@@ -40,6 +41,13 @@ def warm() -> dict[str, float]:
         fn()
         took[name] = time.perf_counter() - t0
     return took
+
+
+def _warm_ramp():
+    from .model import Design
+    from .simulate.ramp import Ramp, simulate_ramp
+    simulate_ramp(Design(0.06, 0.04, 0.025, 0.025, 5e7, 0.05, 1.5e-3, 1.2e-4, 3000.0),
+                  Ramp(3000.0, 3100.0, 0.05, back=False))
 
 
 def main() -> None:

@@ -192,3 +192,27 @@ def test_simulate_route_with_a_ramp_and_its_422s():
                          "ramp.duration_s")):
         r = c.post("/v1/simulate", json={"design": d, "ramp": ramp})
         assert r.status_code == 422 and r.json()["detail"][0]["field"] == field
+
+
+def test_ramp_job_analysis_equals_the_route(tmp_path):
+    import time as _time
+
+    import orjson
+    from fastapi.testclient import TestClient
+
+    from app.main import create_app
+    from app.settings import Settings
+    d = {k: float(v) for k, v in PUMP.as_dict().items()}
+    item = {"design": d, "ramp": {"speed_rpm_start": 3000, "speed_rpm_end": 4500,
+                                  "duration_s": 5, "back": False}, "points": 8}
+    with TestClient(create_app(Settings(db_path=str(tmp_path / "j.sqlite3")))) as c:
+        jid = c.post("/v1/jobs", json={"kind": "batch", "analysis": "simulate_ramp",
+                                       "items": [item, {"design": d}]}).json()["id"]
+        t0 = _time.time()
+        while c.get(f"/v1/jobs/{jid}").json()["status"] not in ("done", "failed", "cancelled"):
+            assert _time.time() - t0 < 120
+            _time.sleep(0.05)
+        rows = [orjson.loads(x) for x in c.get(f"/v1/jobs/{jid}/results",
+                                                params={"format": "ndjson"}).content.splitlines()]
+        assert rows[0] == c.post("/v1/simulate", json=item).json()
+        assert rows[1]["error"]["field"] == "ramp"

@@ -46,6 +46,15 @@ def _simulate(req, settings) -> dict:
     return simulate_route(req)
 
 
+def _simulate_ramp(req, settings) -> dict:
+    from ..errors import RequestDomainError
+    from ..routes.simulate import JOB_WALL_SECONDS, ramp_route
+
+    if req.ramp is None:
+        raise RequestDomainError(("ramp",), None, "is required for the simulate_ramp analysis")
+    return ramp_route(req, JOB_WALL_SECONDS)
+
+
 def get(name: str) -> Analysis | None:
     """The analysis called ``name``, or None when it is not available in this build."""
     if name == "plc":
@@ -68,7 +77,14 @@ def get(name: str) -> Analysis | None:
             return None
         return Analysis("simulate", route.SimulateRequest, route.SimulateResponse,
                         _simulate, orbit=True)
+    if name == "simulate_ramp":     # run-up / run-down (solver.simulate.ramp), design items
+        try:
+            from ..routes import simulate as route
+        except ImportError:
+            return None
+        return Analysis("simulate_ramp", route.SimulateRequest, route.RampSimulateResponse,
+                        _simulate_ramp, orbit=True, groups=("design",))
     return None
 
 
-NAMES = ("plc", "rattle", "report", "optimise", "simulate")
+NAMES = ("plc", "rattle", "report", "optimise", "simulate", "simulate_ramp")

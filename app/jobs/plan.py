@@ -338,7 +338,7 @@ def checked_items(analysis: analyses.Analysis, items: list) -> tuple[list, int]:
 
 #: Estimated JSON bytes of one result row (measured on typical pumps: plc 590-660, rattle
 #: 6.3 kB at m_max 4 and 27 kB at 20, simulate 42 kB at 500 points), with headroom.
-_ROW_BYTES = {"plc": 800, "optimise": 2_000}
+_ROW_BYTES = {"plc": 800, "optimise": 2_000, "simulate_ramp": 60_000}
 #: Wall-clock allowance of one item of a chunk [s] (on top of the base budget): the slowest
 #: items seen (rattle/report at m_max 20 on extreme models ~1.5 s; simulate items stop at their
 #: own 30 s budget; an optimisation ~10 s; a basin row at the solver's work cap).
