@@ -51,6 +51,8 @@ from . import mass as _m
 
 #: speed rows of the finite NLP (the exchange set can grow to this)
 MAX_SPEEDS = 24
+#: NLP sizes built (fixed speed rows): the smallest that holds the set is used
+ROW_SIZES = (4, 12, MAX_SPEEDS)
 #: relative tolerance of "the worst speed is on the set" (on epsilon_crit)
 EXCHANGE_RTOL = 1e-9
 #: moving (local-reduction) speed variables of the finite NLP, and their bracket [ln N]
@@ -190,9 +192,10 @@ class _Built:
     s_res(x) (:func:`_dip`), held at the dip's minimum by dL/da = 0 (the dip is one well over
     |a| <= DIP_RANGE, so its stationary point is its minimum), with L(x, s) >= t there."""
 
-    def __init__(self, kind: str, scale_damping: bool, total_row: bool):
+    def __init__(self, kind: str, scale_damping: bool, total_row: bool, nrows: int):
         self.lock = threading.Lock()
-        p = ca.SX.sym("p", _NH + 2 * MAX_SPEEDS)
+        self.nrows = nrows
+        p = ca.SX.sym("p", _NH + 2 * nrows)
         pv = {n: p[i] for i, n in enumerate(_P_HEAD)}
         ncore = 4 if kind == _KIND_MIN else 3
         z = ca.SX.sym("z", ncore + MAX_MOVING)
@@ -213,7 +216,7 @@ class _Built:
         rows = []
         if total_row:
             rows.append((pv["inertia_x"] * xx + pv["inertia_y"] * xy) / pv["inertia_ref"])
-        for j in range(MAX_SPEEDS):
+        for j in range(nrows):
             lj = ell(p[_NH + 2 * j], p[_NH + 2 * j + 1])
             rows.append(lj - z[2] if kind == _KIND_MAX else lj)
         w2 = (2.0 * math.pi) ** 2
@@ -226,7 +229,7 @@ class _Built:
             rows.append(sk)                            # the dip stays inside the speed range
         del w2
         self.nz, self.ncore, self.total_row = z.numel(), ncore, total_row
-        self.solver = ca.nlpsol(f"robust_{kind}", "ipopt",
+        self.solver = ca.nlpsol(f"robust_{kind}_{nrows}", "ipopt",
                                 {"x": z, "p": p, "f": f, "g": ca.vertcat(*rows)},
                                 {**_m._IPOPT_OPTIONS, **_IPOPT_EXTRA})
 
@@ -257,8 +260,9 @@ _SOLVERS: dict = {}
 _SOLVERS_LOCK = threading.Lock()
 
 
-def _solver_for(kind, scale_damping, total_row) -> _Built:
-    key = (kind, bool(scale_damping), bool(total_row))
+def _solver_for(kind, scale_damping, total_row, nspeeds) -> _Built:
+    nrows = next(n for n in ROW_SIZES if n >= nspeeds)
+    key = (kind, bool(scale_damping), bool(total_row), nrows)
     with _SOLVERS_LOCK:
         if key not in _SOLVERS:
             _SOLVERS[key] = _Built(*key)
@@ -283,11 +287,11 @@ class _Problem:
         self.r = float(d.pitch_radius)
         self.eps_top = eps_top          # epsilon of the worst-case margin [rad] (None: none)
         self.thr_log = thr_log          # log epsilon_crit each speed must reach (None: none)
-        self.built = _solver_for(kind, scale_damping, self.inst.s_lo is not None
-                                 or self.inst.s_hi is not None)
-        n0, e0 = worst_over_speed(design, lo, hi, p)
-        self.worst0 = (n0, e0)
-        self.log_ref = math.log(e0 / self.r)
+        self.total_row = self.inst.s_lo is not None or self.inst.s_hi is not None
+        self.ncore = 4 if kind == _KIND_MIN else 3
+        self._cache: dict = {}
+        self.worst0 = self.worsts([(0.0, 0.0)])[0]
+        self.log_ref = math.log(self.worst0[1] / self.r)
 
     # numpy evaluation of L(x, N) - log_ref on arrays (x broadcast against speeds)
     def logs(self, xx, xy, speeds):
@@ -304,12 +308,33 @@ class _Problem:
     def design_at(self, xx, xy) -> Design:
         return self.inst.design_at(xx, xy)
 
+    def worsts(self, xs):
+        """Exact worst (speed [rpm], eccentricity_crit [m]) of the designs at each x, in one
+        vectorised envelope call (cached: the verification reuses the last round's)."""
+        todo = [x for x in dict.fromkeys(xs) if x not in self._cache]
+        if todo:
+            xx = np.array([x[0] for x in todo])
+            xy = np.array([x[1] for x in todo])
+            d = self.design_at(xx, xy)
+            if self.lo == self.hi:
+                from ..envelope import eccentricity_crit_at
+                e = np.ravel(eccentricity_crit_at(d, self.lo, self.p))
+                n = np.full(e.shape, self.lo)
+            else:
+                from ..envelope import worst_point
+                w = worst_point(d, self.lo, self.hi, self.p)
+                n, e = w.speed_rpm, w.eccentricity_crit
+            for x, ni, ei in zip(todo, np.ravel(n), np.ravel(e)):
+                self._cache[x] = (float(ni), float(ei))
+        return [self._cache[x] for x in xs]
+
     def params(self, speeds):
         i = self.inst
-        p = np.zeros(_NH + 2 * MAX_SPEEDS)
+        nrows = next(n for n in ROW_SIZES if n >= len(speeds))
+        p = np.zeros(_NH + 2 * nrows)
         p[:_NH] = (i.ix0, i.iy0, i.cx0, i.cy0, self.kr2, self.log_ref, i.iref,
                    60.0 / self.n_d, self.p)
-        for j in range(MAX_SPEEDS):
+        for j in range(nrows):
             n = speeds[min(j, len(speeds) - 1)]
             p[_NH + 2 * j] = 60.0 / n
             p[_NH + 2 * j + 1] = (n / self.n_d) ** self.p
@@ -331,10 +356,10 @@ class _Problem:
         mlo[:len(moving)], mhi[:len(moving)] = -DIP_RANGE, DIP_RANGE
         lbx, ubx = np.concatenate([lbx, mlo]), np.concatenate([ubx, mhi])
         lbg, ubg = [], []
-        if self.built.total_row:
+        if self.total_row:
             lbg.append(-np.inf if i.s_lo is None else i.s_lo[1] / i.iref)
             ubg.append(np.inf if i.s_hi is None else i.s_hi[1] / i.iref)
-        for j in range(MAX_SPEEDS):
+        for j in range(next(n for n in ROW_SIZES if n >= len(speeds))):
             lbg.append(row_lb if j < len(speeds) else -np.inf)
             ubg.append(np.inf)
         for k in range(MAX_MOVING):
@@ -404,11 +429,14 @@ class _Problem:
         viol = np.where(np.isfinite(merit), viol, np.inf)
         feasible = viol <= (1e-12 if equality else 0.0)
         score = np.where(feasible, merit, np.inf) if feasible.any() else viol
-        minima, _ = _m._grid_minima(score)
+        minima, spread = _m._grid_minima(score)
         flat, fx, fy = score.ravel(), gx.ravel(), gy.ravel()
         picks, seen = [], []
+        best = flat[minima[0]] if minima.size else 0.0
         for k in minima:
-            if len(picks) == n_starts:
+            # a further basin only if its grid value, less the largest change to a grid
+            # neighbour (a bound on how much better its minimum can be), beats the best
+            if len(picks) == n_starts or (picks and flat[k] - spread[k] >= best):
                 break
             if any(abs(flat[k] - v) <= 1e-12 * max(1.0, abs(v)) for v in seen):
                 continue
@@ -428,8 +456,9 @@ class _Problem:
 
     def run(self, z0, speeds, moving):
         lbx, ubx, lbg, ubg = self.bounds(speeds, moving)
+        built = _solver_for(self.kind, self.scale_damping, self.total_row, len(speeds))
         try:
-            return self.built.solve(x0=np.clip(z0, lbx, ubx), p=self.params(speeds), lbx=lbx,
+            return built.solve(x0=np.clip(z0, lbx, ubx), p=self.params(speeds), lbx=lbx,
                                     ubx=ubx, lbg=lbg, ubg=ubg)
         except RuntimeError as exc:
             return None, {"return_status": f"error: {exc}", "success": False, "iter_count": 0}
@@ -530,6 +559,7 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
                        0, "", reason, min_probability_silent)
     speeds = sorted({lo, hi})
     starts = prob.starts(speeds + [prob.worst0[0]], n_starts)
+    start_worst = dict(zip(starts, prob.worsts(starts)))
     best, iters_total, rounds, runs = None, 0, 0, 0
     last_status = ""
     attempts = [(st_, True) for st_ in starts] + [(st_, False) for st_ in starts]
@@ -538,7 +568,7 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
             break            # the fixed-set exchange is the fallback when local reduction fails
         sp, mv = list(speeds), []
         if use_moving:       # the start design's own worst speed, when it is the resonance dip
-            n_s, _ = worst_over_speed(prob.design_at(*start), lo, hi, p)
+            n_s, _ = start_worst[start]
             a = prob.dip_offset(*start, n_s) if lo < n_s < hi else None
             mv = [] if a is None else [a]
         z = prob.z0(*start, sp, mv)
@@ -551,8 +581,8 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
                 break
             z = out["x"]
             xx, xy = prob.x_of(z)
-            mv = [float(c) for c in z[prob.built.ncore:prob.built.ncore + len(mv)]]
-            n_w, e_w = worst_over_speed(prob.design_at(xx, xy), lo, hi, p)
+            mv = [float(c) for c in z[prob.ncore:prob.ncore + len(mv)]]
+            n_w, e_w = prob.worsts([(xx, xy)])[0]
             need = (z[2] + prob.log_ref) if kind == _KIND_MAX else thr_log
             done = math.log(e_w / r) >= need - EXCHANGE_RTOL
             if done or len(sp) >= MAX_SPEEDS:
@@ -568,7 +598,7 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
                 mv.append(a)
             else:
                 sp = sorted(set(sp) | {n_w})
-            z = np.concatenate([z[:prob.built.ncore], mv, np.zeros(MAX_MOVING - len(mv))])
+            z = np.concatenate([z[:prob.ncore], mv, np.zeros(MAX_MOVING - len(mv))])
         rounds = max(rounds, rounds_here)
     if best is None:
         if last_status == "Infeasible_Problem_Detected":
@@ -624,7 +654,7 @@ def _result(prob: _Problem, objective, dist, epsilon_range, t0, status, x, speed
     after = {}
     if x is not None:
         opt = prob.design_at(*x)
-        n1, e1 = worst_over_speed(opt, prob.lo, prob.hi, prob.p)   # the exact verification
+        n1, e1 = prob.worsts([tuple(x)])[0]   # the exact verification (envelope of the optimum)
         ec1 = math.exp(float(prob.inst.log_ratio(*x)) + prob.inst.log_ec0)
         wc1 = (e1 / r) / top if top else None
         robust.update(worst_speed_rpm_after=n1, worst_eccentricity_crit_after=e1,
