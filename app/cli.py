@@ -13,41 +13,46 @@ import logging
 import sys
 import threading
 from pathlib import Path
-from typing import Callable
 
-from pydantic import BaseModel, ValidationError
-
-from solver.errors import SolverError
-
-from . import service
-from .errors import error_body, pydantic_details, solver_detail
-from .jsonio import dumps, loads
-from .jobs import cli as jobs_cli
-from .schemas import (
-    BatchRequest,
-    PlcRequest,
-    PlcResponse,
-    RattleRequest,
-    RattleResponse,
-    ReportRequest,
-    ReportResponse,
-)
-from .settings import Settings, get_settings
+# Only the standard library at import: `gear-rattle plc FILE` must answer in well under a
+# second, so the solver's numba/scipy/CasADi modules, matplotlib and the job machinery are
+# imported by the commands that use them (benchmarks/bench_cli.py measures it).
 
 DEFAULT_SPEC = Path(__file__).resolve().parent.parent / "openapi" / "openapi.json"
 
-#: command -> (request model, service function, response model or None for raw dicts)
-ANALYSES: dict[str, tuple[type[BaseModel], Callable, type[BaseModel] | None]] = {
-    "plc": (PlcRequest, lambda req, s: service.plc(req), PlcResponse),
-    "rattle": (RattleRequest, service.rattle, RattleResponse),
-    "report": (ReportRequest, service.report, ReportResponse),
-    "batch": (BatchRequest, service.batch, None),
+#: command -> (request model, response model or None for raw dicts), by name in app.schemas
+ANALYSES: dict[str, tuple[str, str | None]] = {
+    "plc": ("PlcRequest", "PlcResponse"),
+    "rattle": ("RattleRequest", "RattleResponse"),
+    "report": ("ReportRequest", "ReportResponse"),
+    "batch": ("BatchRequest", None),
 }
 
+#: Exit status of a command-line usage error (argparse's own), also for an unreadable file.
+USAGE_ERROR = 2
 
-def run_analysis(command: str, text: bytes, settings: Settings) -> tuple[int, bytes]:
+
+def _analysis(command: str):
+    """(request model, service function, response model or None) of one analysis command."""
+    from . import schemas, service
+
+    request_name, response_name = ANALYSES[command]
+    fn = {"plc": lambda req, s: service.plc(req), "rattle": service.rattle,
+          "report": service.report, "batch": service.batch}[command]
+    return (getattr(schemas, request_name), fn,
+            None if response_name is None else getattr(schemas, response_name))
+
+
+def run_analysis(command: str, text: bytes, settings) -> tuple[int, bytes]:
     """(HTTP-equivalent status, JSON body) for one analysis request given as JSON text."""
-    request_model, fn, response_model = ANALYSES[command]
+    from pydantic import ValidationError
+
+    from solver.errors import SolverError
+
+    from .errors import error_body, pydantic_details, solver_detail
+    from .jsonio import dumps, loads
+
+    request_model, fn, response_model = _analysis(command)
     try:
         data = loads(text)
     except json.JSONDecodeError as exc:
@@ -80,6 +85,7 @@ def run_analysis(command: str, text: bytes, settings: Settings) -> tuple[int, by
 def openapi_json() -> str:
     """The served OpenAPI document, as committed in openapi/openapi.json."""
     from .main import create_app
+    from .settings import Settings
 
     return json.dumps(create_app(Settings()).openapi(), indent=2, ensure_ascii=False) + "\n"
 
@@ -93,9 +99,32 @@ def _warm_quietly() -> None:
         logging.getLogger("gear_rattle").exception("solver warm-up failed")
 
 
+def _add_job_arguments(p: argparse.ArgumentParser, argv: list[str]) -> None:
+    # the job options come from app/jobs/cli.py, imported only when the command is batch
+    if argv[:1] == ["batch"]:
+        from .jobs import cli as jobs_cli
+
+        jobs_cli.add_arguments(p)
+
+
+def _wants_job(args: argparse.Namespace) -> bool:
+    if args.file != "-" and not (getattr(args, "output", None) or getattr(args, "server", None)):
+        try:
+            with open(args.file, "rb"):
+                pass
+        except OSError:
+            return False  # reported below as the one-line read error
+    from .jobs import cli as jobs_cli
+
+    return jobs_cli.wants(args)
+
+
 def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
     parser = argparse.ArgumentParser(prog="gear-rattle", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
+    from .settings import get_settings
+
     settings = get_settings()
     p = sub.add_parser("serve", help="run the HTTP service (uvicorn app.main:app)")
     p.add_argument("--host", default=settings.host, help="default: GEAR_RATTLE_HOST or %(default)s")
@@ -108,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
         p = sub.add_parser(name, help=f"run POST /v1/{name} on a JSON file and print the response")
         p.add_argument("file", help="request JSON file, or - for stdin")
         if name == "batch":  # a job spec (with `kind`) runs as a job: app/jobs/cli.py
-            jobs_cli.add_arguments(p)
+            _add_job_arguments(p, argv)
     p = sub.add_parser(
         "export-openapi", help="write the OpenAPI spec (default openapi/openapi.json)"
     )
@@ -137,9 +166,16 @@ def main(argv: list[str] | None = None) -> int:
             Path(args.output).write_text(text, encoding="utf-8")
             print(f"wrote {args.output}", file=sys.stderr)
         return 0
-    if args.command == "batch" and jobs_cli.wants(args):
+    if args.command == "batch" and _wants_job(args):
+        from .jobs import cli as jobs_cli
+
         return jobs_cli.run(args, settings)
-    text = sys.stdin.buffer.read() if args.file == "-" else Path(args.file).read_bytes()
+    try:
+        text = sys.stdin.buffer.read() if args.file == "-" else Path(args.file).read_bytes()
+    except OSError as exc:  # missing, unreadable, a directory: one line, no traceback
+        reason = exc.strerror or type(exc).__name__
+        print(f"gear-rattle {args.command}: cannot read {args.file}: {reason}", file=sys.stderr)
+        return USAGE_ERROR
     status, body = run_analysis(args.command, text, settings)
     sys.stdout.buffer.write(body + b"\n")
     return 0 if status == 200 else 1

@@ -9,16 +9,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import fields as dc_fields
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from pydantic import TypeAdapter, ValidationError
 
 from solver.errors import DomainError, SolverError
 from solver.model import DESIGN_FIELDS, MODEL_FIELDS, Design, Model
-from solver.orbits import Orbit, rattle_orbits
 from solver.plc import PLCResult, analyse_plc
-from solver.report import has_stable_rattle, verdict, verdict_reason
 
 from .errors import RequestDomainError, domain_detail, pydantic_details, solver_detail
 from .schemas import (
@@ -34,6 +32,9 @@ from .schemas import (
     to_solver_model,
 )
 from .settings import Settings
+
+if TYPE_CHECKING:  # the orbit solver (numba, scipy) is imported where it is used, so that
+    from solver.orbits import Orbit  # the CLI's plc path starts without compiling anything
 
 PLC_SCALARS = (
     "epsilon_crit",
@@ -154,6 +155,8 @@ def plc(req: PumpRequest) -> dict:
 
 
 def _rattle_orbits(m: Model, m_max: int) -> list[Orbit]:
+    from solver.orbits import rattle_orbits
+
     # flights of extreme (valid) models overflow harmlessly in exp(); the output is sanitised
     with np.errstate(all="ignore"):
         return rattle_orbits(m, m_max=m_max)
@@ -197,6 +200,8 @@ def report(req: ReportRequest, settings: Settings) -> dict:
     row = plc_row(res, m, r)
     if row["epsilon_crit"] is None:
         raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
+    from solver.report import has_stable_rattle, verdict, verdict_reason
+
     orbits = _rattle_orbits(m, req.m_max)
     v = verdict(res.silent, has_stable_rattle(orbits))
     return {

@@ -70,3 +70,33 @@ def test_warmup_runs_every_compiled_path(capsys):
     for step in ("P(m,1,0) table", "P(1,1,1) search", "simulate, impacting", "simulate, finite",
                  "basins, impacting", "basins, finite", "basins, threaded"):
         assert f"{step}: " in out
+
+
+@pytest.mark.parametrize("command", ["plc", "rattle", "report", "batch"])
+@pytest.mark.parametrize("what", ["missing", "directory"])
+def test_unreadable_file_is_one_line_and_exit_status_2(tmp_path, command, what):
+    path = tmp_path / "missing.json" if what == "missing" else tmp_path
+    proc = subprocess.run([sys.executable, "-m", "app.cli", command, str(path)], cwd=REPO,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and proc.stdout == ""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in proc.stderr
+    assert lines[0].startswith(f"gear-rattle {command}: cannot read {path}")
+    assert ("No such file" if what == "missing" else "Is a directory") in lines[0]
+
+
+def test_plc_command_loads_no_compiler_plotting_or_optimiser():
+    """What made `gear-rattle plc` take seconds: numba, scipy, matplotlib and CasADi were
+    imported at start-up. The plc path must not import any of them (bench_cli.py times it)."""
+    code = ("import sys, io, json; from app.cli import main; sys.stdin = io.TextIOWrapper("
+            "io.BytesIO(json.dumps({'model': {'delta': 1e-4, 'kappa': 1e3, 'beta': 1e-4, "
+            "'epsilon': 2e-5}}).encode())); rc = main(['plc', '-']); "
+            "heavy = sorted({m.split('.')[0] for m in sys.modules} & "
+            "{'numba', 'scipy', 'matplotlib', 'casadi', 'dask', 'llvmlite'}); "
+            "print(json.dumps({'rc': rc, 'heavy': heavy}), file=sys.stderr)")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=REPO, capture_output=True,
+                          text=True, timeout=120)
+    out = json.loads(proc.stderr.strip().splitlines()[-1])
+    assert out == {"rc": 0, "heavy": []}
+    assert json.loads(proc.stdout)["epsilon_crit"] == pytest.approx(3.120267008371084e-05,
+                                                                    rel=1e-14)
