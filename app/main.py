@@ -21,6 +21,7 @@ ROUTERS = [
     __import__("app.routes.optimise", fromlist=["router"]).router,
     __import__("app.routes.plots", fromlist=["router"]).router,
     __import__("app.routes.web", fromlist=["router"]).router,
+    __import__("app.routes.docs", fromlist=["router"]).router,
     __import__("app.routes.simulate", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
 ]
@@ -47,8 +48,9 @@ Infinity: a quantity that is not defined (or is unbounded) is `null`.
 def create_app(settings: Settings | None = None) -> FastAPI:
     """Build the app; ``settings`` defaults to the environment (GEAR_RATTLE_*)."""
     settings = settings or get_settings()
+    # /docs and /redoc are served from local assets by app/routes/docs.py (no CDN)
     app = FastAPI(title="gear-rattle", version=__version__, description=DESCRIPTION,
-                  openapi_tags=TAGS)
+                  openapi_tags=TAGS, docs_url=None, redoc_url=None)
     app.dependency_overrides[get_settings] = lambda: settings
     errors.install(app)
     spec.install(app)

@@ -34,17 +34,27 @@ def test_page_and_assets_are_served(client):
     assert "/" not in client.get("/openapi.json").json()["paths"]
 
 
-def dump_dom(url: str) -> str:
-    """The DOM after the page's scripts ran (virtual time waits for its fetches)."""
+#: No network but this machine: every host name except 127.0.0.1 fails to resolve, so a page
+#: that needs a CDN (FastAPI's default /docs) cannot load it.
+OFFLINE = "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1"
+
+
+def chromium(url: str, *extra: str, budget_ms: int = 30000) -> subprocess.CompletedProcess:
+    """Headless Chromium on ``url`` with the network blocked (virtual time waits for fetches)."""
     with tempfile.TemporaryDirectory(prefix="gear-rattle-chromium-") as profile:
         proc = subprocess.run(
             [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
              "--no-first-run", "--disable-background-networking", "--disable-component-update",
-             "--disable-sync", "--disable-dev-shm-usage", f"--user-data-dir={profile}",
-             "--virtual-time-budget=30000", "--dump-dom", url],
-            capture_output=True, text=True, timeout=90)
+             "--disable-sync", "--disable-dev-shm-usage", f"--user-data-dir={profile}", OFFLINE,
+             f"--virtual-time-budget={budget_ms}", *extra, url],
+            capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr[-2000:]
-    return proc.stdout
+    return proc
+
+
+def dump_dom(url: str) -> str:
+    """The DOM after the page's scripts ran."""
+    return chromium(url, "--dump-dom").stdout
 
 
 def _text(dom: str, element_id: str) -> str:
@@ -93,3 +103,49 @@ def test_page_shows_the_422_of_a_bad_design(live_server):
     dom = dump_dom(f"{live_server}/?auto=1&kind=model&delta=-1")
     assert re.search(r'<body[^>]*data-state="error"', dom)
     assert "model.delta" in _text(dom, "status")
+
+
+# ---------------------------------------------------------------------------------------------
+# /docs and /redoc without internet
+
+
+def test_docs_pages_reference_only_local_assets(client):
+    for path in ("/docs", "/redoc"):
+        html = client.get(path).text
+        urls = re.findall(r'(?:src|href|url)\s*[=:]\s*["\']([^"\']+)', html)
+        assert urls and all(u.startswith("/") for u in urls), (path, urls)
+        assert "http://" not in html and "https://" not in html
+    for name in ("swagger-ui-bundle.js", "swagger-ui.css", "redoc.standalone.js"):
+        r = client.get(f"/docs-assets/{name}")
+        assert r.status_code == 200 and len(r.content) > 100_000
+    assert client.get("/docs-assets/..%2Fcore.py").status_code == 404
+
+
+@needs_chromium
+def test_the_network_is_really_blocked():
+    """Control: under OFFLINE a script from a CDN does not load (so the tests below would see a
+    blank page if /docs still needed one)."""
+    page = ("data:text/html,<script src='https://cdn.jsdelivr.net/npm/swagger-ui-dist@5/"
+            "swagger-ui-bundle.js'></script><body><p id='x'></p><script>"
+            "document.getElementById('x').textContent = typeof SwaggerUIBundle</script>")
+    assert _text(dump_dom(page), "x") == "undefined"
+
+
+@needs_chromium
+def test_swagger_ui_renders_offline_and_expands_an_operation(live_server):
+    # deepLinking (FastAPI's default) opens the operation named in the fragment
+    dom = dump_dom(f"{live_server}/docs#/analyses/analysePlc")
+    assert 'class="swagger-ui"' in dom
+    assert len(re.findall(r'class="opblock opblock-(?:post|get|delete)', dom)) >= 15
+    opened = re.findall(r'id="operations-analyses-analysePlc"[^>]*class="[^"]*is-open', dom) or \
+        re.findall(r'class="[^"]*is-open[^"]*"[^>]*id="operations-analyses-analysePlc"', dom)
+    assert opened, "the /v1/plc operation is not expanded"
+    assert "opblock-body" in dom and "Request body" in dom and "inertia_x" in dom
+
+
+@needs_chromium
+def test_redoc_renders_offline_with_the_operation(live_server):
+    dom = dump_dom(f"{live_server}/redoc#operation/analysePlc")
+    assert "Silent-operation margin (permanent linear contact)" in dom
+    assert "PlcRequestWithDesign" in dom and "PlcRequestWithModel" in dom  # the oneOf tabs
+    assert "REQUEST BODY SCHEMA" in dom.upper() and "epsilon_crit" in dom
