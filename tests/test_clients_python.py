@@ -94,7 +94,8 @@ def test_every_request_body_is_a_named_model(gen):
         ann = inspect.signature(mod.sync_detailed).parameters.get("body")
         if ann is not None:
             bodies[mod.__name__.rsplit(".", 1)[1]] = ann.annotation
-    assert set(bodies) == {"analyse_plc", "analyse_rattle", "analyse_report", "analyse_batch",
+    # every operation with a JSON body (endpoints added later are checked the same way)
+    assert set(bodies) >= {"analyse_plc", "analyse_rattle", "analyse_report", "analyse_batch",
                            "optimise_mass", "simulate", "submit_job", "plot_existence",
                            "plot_time_series", "plot_basins", "plot_sweep"}
     for op, ann in bodies.items():

@@ -239,7 +239,7 @@ export interface paths {
         put?: never;
         /**
          * Time simulation: attractor and motion of one pump
-         * @description Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a `series` of `points` samples over the window. The computation of one request has a compute budget (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a simulate job, POST /v1/jobs).
+         * @description Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a `series` of `points` samples over the window. The computation of one request has a compute budget (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft angle; the response then lists the jumps between silent and rattling on the way up and down (hysteresis) beside the quasi-static prediction.
          */
         post: operations["simulate"];
         delete?: never;
@@ -266,7 +266,8 @@ export interface paths {
          * @description Store the job and run it in the background; 202 with the job (`id`, `status` queued).
          *     Results of a batch are in item order, each shaped like the single-analysis response (an
          *     invalid item carries its own `error`); a sweep yields one result per sample. 413 beyond
-         *     the items limit, 422 for a bad spec (naming field, value and rule).
+         *     the items limit, 422 for a bad spec (naming field, value and rule), 409 for an
+         *     Idempotency-Key reused with another spec, 413/429 beyond the per-key storage quota.
          */
         post: operations["submitJob"];
         delete?: never;
@@ -337,6 +338,31 @@ export interface paths {
         get: operations["getJobSummary"];
         put?: never;
         post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/envelope": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Silent margin over a speed range and over production
+         * @description The margin along speed with a drag law c_i(N) = c_i (N/N0)^p: its exact global minimum
+         *     `worst` (not a grid point: the mesh resonance can hide a sharp dip between grid speeds),
+         *     the `curve`, every speed interval where the pump must rattle (`rattle_speeds`, margin < 1),
+         *     and with a distribution the probability that a pump from production is silent at every
+         *     speed (closed form for the eccentricity alone, quasi-Monte Carlo with a standard error for
+         *     several quantities).
+         */
+        post: operations["analyseEnvelope"];
         delete?: never;
         options?: never;
         head?: never;
@@ -703,6 +729,25 @@ export interface components {
             } | null;
         };
         /**
+         * CertificateOut
+         * @description Size of the proof that `worst` is the global minimum (branch and bound on interval
+         *     enclosures of the curve and its first two derivatives in log-speed).
+         */
+        CertificateOut: {
+            /**
+             * Cells
+             * @description Speed cells examined [-].
+             * @example 41
+             */
+            cells: number;
+            /**
+             * Stationary Points
+             * @description Interior local minima located by Newton on d(ln margin)/d(ln N) [-].
+             * @example 1
+             */
+            stationary_points: number;
+        };
+        /**
          * ClosedForms
          * @description The paper's printed forms for epsilon_crit evaluated for this model [rad]; null where a form
          *     is not defined (e.g. a negative square root). Reported beside the exact value, never instead.
@@ -752,6 +797,48 @@ export interface components {
             stiff_limit: number | null;
         } & {
             [key: string]: unknown;
+        };
+        /**
+         * CurveOut
+         * @description The margin along speed (for plotting): equal-length arrays sorted by speed.
+         */
+        CurveOut: {
+            /**
+             * Speed Rpm
+             * @description Speeds [rpm].
+             * @example [
+             *       1000,
+             *       1145
+             *     ]
+             */
+            speed_rpm: number[];
+            /**
+             * Eccentricity Crit
+             * @description Critical eccentricity at each speed [m].
+             * @example [
+             *       0.000004,
+             *       0.0000039
+             *     ]
+             */
+            eccentricity_crit: number[];
+            /**
+             * Margin
+             * @description eccentricity_crit / eccentricity [-] (null: unbounded).
+             * @example [
+             *       4,
+             *       3.9
+             *     ]
+             */
+            margin: (number | null)[];
+            /**
+             * Silent
+             * @description A silent state exists at that speed (margin > 1).
+             * @example [
+             *       true,
+             *       true
+             *     ]
+             */
+            silent: boolean[];
         };
         /**
          * DesignColumns
@@ -970,6 +1057,196 @@ export interface components {
              * @example 3000
              */
             speed_rpm: number;
+        };
+        /**
+         * DistributionIn
+         * @description A distribution of one non-negative quantity: `rayleigh` (`scale`), `normal` truncated at 0
+         *     (`mean`, `sd`) or `uniform` (`lo`, `hi`); parameters in the quantity's unit.
+         * @example {
+         *       "kind": "rayleigh",
+         *       "scale": 8e-7
+         *     }
+         * @example {
+         *       "kind": "normal",
+         *       "mean": 0.000001,
+         *       "sd": 3e-7
+         *     }
+         * @example {
+         *       "hi": 0.000002,
+         *       "kind": "uniform",
+         *       "lo": 0
+         *     }
+         */
+        DistributionIn: {
+            /**
+             * Kind
+             * @description Distribution family: rayleigh (the length of a radial offset with independent normal components), normal truncated at 0, or uniform.
+             * @example rayleigh
+             * @enum {string}
+             */
+            kind: "rayleigh" | "normal" | "uniform";
+            /**
+             * Scale
+             * @description Rayleigh scale s [unit of the quantity, m for eccentricity], > 0.
+             * @example 8e-7
+             */
+            scale?: number;
+            /**
+             * Mean
+             * @description Mean of the untruncated normal [unit of the quantity].
+             * @example 0.000001
+             */
+            mean?: number;
+            /**
+             * Sd
+             * @description Standard deviation of the untruncated normal [unit of the quantity], > 0.
+             * @example 3e-7
+             */
+            sd?: number;
+            /**
+             * Lo
+             * @description Lower end of the uniform [unit of the quantity], >= 0.
+             * @example 0
+             */
+            lo?: number;
+            /**
+             * Hi
+             * @description Upper end of the uniform [unit of the quantity], > lo.
+             * @example 0.000002
+             */
+            hi?: number;
+        };
+        /**
+         * DragLaw
+         * @description How each shaft's viscous drag coefficient scales with speed: c_i(N) = c_i (N / N0)^p,
+         *     N0 the design's `speed_rpm`.
+         */
+        DragLaw: {
+            /**
+             * Exponent
+             * @description Drag exponent p [-], -3 to 3: 0 constant viscous drag, -1 constant drag torque, 1 drag torque growing with the square of speed.
+             * @default 0
+             * @example 0
+             */
+            exponent: number;
+        };
+        /**
+         * EnvelopeRequest
+         * @description The silent state of one design over a speed range with a drag law, and over production.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       },
+         *       "drag_law": {
+         *         "exponent": 1
+         *       },
+         *       "eccentricity_distribution": {
+         *         "kind": "rayleigh",
+         *         "scale": 8e-7
+         *       },
+         *       "points": 201,
+         *       "speed_rpm": [
+         *         1000,
+         *         30000
+         *       ]
+         *     }
+         */
+        EnvelopeRequest: {
+            /** @description The pump in SI units at its own speed `speed_rpm`, the reference speed N0 of the drag law. */
+            design: components["schemas"]["DesignIn"];
+            /**
+             * Speed Rpm
+             * @description Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6.
+             * @example [
+             *       1000,
+             *       30000
+             *     ]
+             */
+            speed_rpm: number[];
+            /** @description Drag law c_i(N) = c_i (N/N0)^p. */
+            drag_law?: components["schemas"]["DragLaw"];
+            /** @description Eccentricity over production [m]: probability_silent in closed form. */
+            eccentricity_distribution?: components["schemas"]["DistributionIn"];
+            /** @description Several quantities over production: probability_silent by quasi-Monte Carlo (replaces eccentricity_distribution; give one or the other). */
+            production?: components["schemas"]["ProductionSpread"];
+            /**
+             * Points
+             * @description Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle ends are added. Default: 201.
+             * @example 201
+             */
+            points?: number;
+        };
+        /**
+         * EnvelopeResponse
+         * @description The operating envelope of one design.
+         */
+        EnvelopeResponse: {
+            /**
+             * Speed Rpm
+             * @description The speed range [lo, hi] [rpm].
+             * @example [
+             *       1000,
+             *       30000
+             *     ]
+             */
+            speed_rpm: number[];
+            /** @description The drag law used. */
+            drag_law: components["schemas"]["DragLaw"];
+            /** @description The global minimum of the margin over the range. */
+            worst: components["schemas"]["WorstPointOut"];
+            /**
+             * Silent Everywhere
+             * @description margin > 1 at every speed of the range.
+             * @example false
+             */
+            silent_everywhere: boolean;
+            /** @description The margin along speed. */
+            curve: components["schemas"]["CurveOut"];
+            /**
+             * Rattle Speeds
+             * @description Every interval [lo, hi] [rpm] where margin < 1, sorted; interior ends located to full double precision (far inside 1e-10 relative), range ends where the margin is < 1 there.
+             * @example [
+             *       [
+             *         13728.22,
+             *         27593.88
+             *       ]
+             *     ]
+             */
+            rattle_speeds: number[][];
+            /**
+             * Probability Silent
+             * @description Probability that a pump drawn from the distribution is silent at every speed of the range [-]; null without a distribution.
+             * @example 0
+             */
+            probability_silent: number | null;
+            /**
+             * Probability Standard Error
+             * @description Standard error of probability_silent [-]: 0 for the closed form; the spread of the scramblings for quasi-Monte Carlo.
+             * @example 0
+             */
+            probability_standard_error: number | null;
+            /**
+             * Probability Method
+             * @description closed_form (one distributed quantity, the eccentricity) or qmc.
+             * @example closed_form
+             */
+            probability_method: ("closed_form" | "qmc") | null;
+            /**
+             * Probability Samples
+             * @description Pumps sampled by quasi-Monte Carlo [-] (0 for the closed form).
+             * @example 0
+             */
+            probability_samples: number;
+            /** @description Size of the global-minimum proof. */
+            certificate: components["schemas"]["CertificateOut"];
         };
         /**
          * EpsilonStats
@@ -1288,6 +1565,45 @@ export interface components {
             results_url: string;
         };
         /**
+         * JumpOut
+         * @description One jump between silent and rattling motion along the ramp.
+         */
+        JumpOut: {
+            /**
+             * Time S
+             * @description When [s] (first loss of contact, or last contact change before the silence).
+             * @example 31.6
+             */
+            time_s: number;
+            /**
+             * Speed Rpm
+             * @description Scheduled speed then [rpm].
+             * @example 4054.1
+             */
+            speed_rpm: number;
+            /**
+             * Direction
+             * @description Speed rising, falling or held [-].
+             * @example up
+             * @enum {string}
+             */
+            direction: "up" | "down" | "hold";
+            /**
+             * From State
+             * @description Motion before [-].
+             * @example silent
+             * @enum {string}
+             */
+            from_state: "silent" | "rattling";
+            /**
+             * To State
+             * @description Motion after [-].
+             * @example rattling
+             * @enum {string}
+             */
+            to_state: "silent" | "rattling";
+        };
+        /**
          * MassConstraintsIn
          * @description Named, optional constraints; an absent key is no constraint, except for the domain
          *     guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
@@ -1544,6 +1860,61 @@ export interface components {
             abs: number | null;
         };
         /**
+         * OptimiseDragLaw
+         * @description Drag law over speed: c_i(N) = c_i (N / speed_rpm)^exponent for each shaft.
+         */
+        OptimiseDragLaw: {
+            /**
+             * Exponent
+             * @description p in [-3, 3] [-]: 0 viscous drag, -1 constant drag torque, 1 drag torque growing with the square of speed. Default: 0.0.
+             * @example 0
+             */
+            exponent?: number;
+        };
+        /**
+         * OptimiseEccentricityDistribution
+         * @description Production spread of the eccentricity e [m] (one distributed quantity).
+         */
+        OptimiseEccentricityDistribution: {
+            /**
+             * Kind
+             * @description rayleigh (scale), normal truncated at 0 (mean, std) or uniform (low, high) [-].
+             * @example rayleigh
+             * @enum {string}
+             */
+            kind: "rayleigh" | "normal" | "uniform";
+            /**
+             * Scale
+             * @description Rayleigh scale [m], > 0.
+             * @example 5e-7
+             */
+            scale?: number;
+            /**
+             * Mean
+             * @description Normal mean [m] (before truncation at 0).
+             * @example 8e-7
+             */
+            mean?: number;
+            /**
+             * Std
+             * @description Normal standard deviation [m], > 0.
+             * @example 3e-7
+             */
+            std?: number;
+            /**
+             * Low
+             * @description Uniform lower end [m], >= 0.
+             * @example 2e-7
+             */
+            low?: number;
+            /**
+             * High
+             * @description Uniform upper end [m], > low.
+             * @example 0.0000016
+             */
+            high?: number;
+        };
+        /**
          * OptimiseMassRequest
          * @description Which inertia to take off or put on each shaft: design, objective and constraints.
          * @example {
@@ -1576,7 +1947,7 @@ export interface components {
              * @example max_epsilon_crit
              * @enum {string}
              */
-            objective?: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin";
+            objective?: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin" | "max_probability_silent";
             /**
              * Target Margin
              * @description Required margin epsilon_crit / epsilon [-], > 0 (min_modification).
@@ -1600,7 +1971,26 @@ export interface components {
              * @example false
              */
             scale_damping?: boolean;
-        } & (unknown & unknown);
+            /**
+             * Speed Rpm Range
+             * @description Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6: the margins become the worst over every speed of the range (a semi-infinite program, solved by the exchange method and verified by the exact envelope); max_epsilon_crit then maximises the worst epsilon_crit, min_modification reaches target_margin at every speed.
+             * @example [
+             *       1000,
+             *       6000
+             *     ]
+             */
+            speed_rpm_range?: number[];
+            /** @description Drag law over the speed range (default exponent 0: viscous drag). */
+            drag_law?: components["schemas"]["OptimiseDragLaw"];
+            /** @description Production spread of the eccentricity, for max_probability_silent and min_probability_silent. */
+            eccentricity_distribution?: components["schemas"]["OptimiseEccentricityDistribution"];
+            /**
+             * Min Probability Silent
+             * @description Chance constraint: the probability that a pump drawn from eccentricity_distribution is silent at every speed of the range must be at least this [-], in (0, 1).
+             * @example 0.9
+             */
+            min_probability_silent?: number;
+        } & (unknown & unknown & unknown);
         /**
          * OptimiseMassResponse
          * @description Optimal inertia changes, epsilon_crit and margins before and after, active constraints.
@@ -1619,7 +2009,7 @@ export interface components {
              * @example max_epsilon_crit
              * @enum {string}
              */
-            objective: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin";
+            objective: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin" | "max_probability_silent";
             /** @description The design with the optimal inertias (and drags, with scale_damping); null unless optimal. */
             design_optimised: components["schemas"]["DesignOut"] | null;
             /**
@@ -1708,6 +2098,8 @@ export interface components {
             } | null;
             /** @description Solver status, iterations and time. */
             solver: components["schemas"]["SolverInfoOut"];
+            /** @description With speed_rpm_range, eccentricity_distribution or min_probability_silent: worst speeds and exact worst values. */
+            speed_robust: components["schemas"]["SpeedRobustOut"] | null;
             /** @description The non-dimensional model of the design. */
             model: components["schemas"]["ModelOut"];
             /** @description The model of design_optimised. */
@@ -1948,6 +2340,61 @@ export interface components {
             reduction: "1dof" | "2dof" | "general";
         };
         /**
+         * ProductionSpread
+         * @description Several design quantities distributed independently over production: probability_silent by
+         *     quasi-Monte Carlo (scrambled Sobol' points, several independent scramblings).
+         * @example {
+         *       "distributions": [
+         *         {
+         *           "kind": "rayleigh",
+         *           "quantity": "eccentricity",
+         *           "scale": 8e-7
+         *         },
+         *         {
+         *           "kind": "normal",
+         *           "mean": 0.00025,
+         *           "quantity": "damping_x",
+         *           "sd": 0.00002
+         *         }
+         *       ],
+         *       "samples": 1024,
+         *       "scramblings": 8,
+         *       "seed": 1
+         *     }
+         */
+        ProductionSpread: {
+            /**
+             * Distributions
+             * @description The distributed quantities, each at most once; the others keep the design's values.
+             * @example [
+             *       {
+             *         "kind": "rayleigh",
+             *         "quantity": "eccentricity",
+             *         "scale": 8e-7
+             *       }
+             *     ]
+             */
+            distributions: components["schemas"]["QuantityDistribution"][];
+            /**
+             * Samples
+             * @description Sobol' points per scrambling [-], a power of 2, 64 to 16384. Default: 1024.
+             * @example 1024
+             */
+            samples?: number;
+            /**
+             * Scramblings
+             * @description Independent scramblings [-], 2 to 32 (their spread gives the standard error). Default: 8.
+             * @example 8
+             */
+            scramblings?: number;
+            /**
+             * Seed
+             * @description Seed of the scramblings [-]. Default: 0.
+             * @example 1
+             */
+            seed?: number;
+        };
+        /**
          * Progress
          * @description How far a job is.
          */
@@ -1988,6 +2435,254 @@ export interface components {
              * @example 2.1
              */
             eta_seconds: number | null;
+        };
+        /**
+         * QuantityDistribution
+         * @description One distributed design quantity of the production spread.
+         * @example {
+         *       "kind": "rayleigh",
+         *       "scale": 8e-7
+         *     }
+         * @example {
+         *       "kind": "normal",
+         *       "mean": 0.000001,
+         *       "sd": 3e-7
+         *     }
+         * @example {
+         *       "hi": 0.000002,
+         *       "kind": "uniform",
+         *       "lo": 0
+         *     }
+         */
+        QuantityDistribution: {
+            /**
+             * Kind
+             * @description Distribution family: rayleigh (the length of a radial offset with independent normal components), normal truncated at 0, or uniform.
+             * @example rayleigh
+             * @enum {string}
+             */
+            kind: "rayleigh" | "normal" | "uniform";
+            /**
+             * Scale
+             * @description Rayleigh scale s [unit of the quantity, m for eccentricity], > 0.
+             * @example 8e-7
+             */
+            scale?: number;
+            /**
+             * Mean
+             * @description Mean of the untruncated normal [unit of the quantity].
+             * @example 0.000001
+             */
+            mean?: number;
+            /**
+             * Sd
+             * @description Standard deviation of the untruncated normal [unit of the quantity], > 0.
+             * @example 3e-7
+             */
+            sd?: number;
+            /**
+             * Lo
+             * @description Lower end of the uniform [unit of the quantity], >= 0.
+             * @example 0
+             */
+            lo?: number;
+            /**
+             * Hi
+             * @description Upper end of the uniform [unit of the quantity], > lo.
+             * @example 0.000002
+             */
+            hi?: number;
+            /**
+             * Quantity
+             * @description The design key that varies from pump to pump.
+             * @example damping_x
+             * @enum {string}
+             */
+            quantity: "eccentricity" | "backlash" | "damping_x" | "damping_y" | "inertia_x" | "inertia_y" | "mesh_stiffness" | "pitch_radius";
+        };
+        /**
+         * RampDragLaw
+         * @description Drag law along the ramp: c_i(N) = c_i (N / speed_rpm)^exponent.
+         */
+        RampDragLaw: {
+            /**
+             * Exponent
+             * @description p in [-3, 3] [-]: 0 viscous drag, -1 constant drag torque, 1 drag torque growing with the square of speed. Default: 0.0.
+             * @example 0
+             */
+            exponent?: number;
+        };
+        /**
+         * RampIn
+         * @description A slow speed ramp in dimensional time (design requests only): from speed_rpm_start to
+         *     speed_rpm_end in duration_s, held for hold_s, then (with back) back to speed_rpm_start.
+         */
+        RampIn: {
+            /**
+             * Speed Rpm Start
+             * @description Speed at the start [rpm], 1 to 1e6.
+             * @example 3000
+             */
+            speed_rpm_start: number;
+            /**
+             * Speed Rpm End
+             * @description Speed at the end of the first leg [rpm], 1 to 1e6, != start.
+             * @example 5000
+             */
+            speed_rpm_end: number;
+            /**
+             * Duration S
+             * @description Duration of one leg [s], > 0.
+             * @example 30
+             */
+            duration_s: number;
+            /**
+             * Hold S
+             * @description Dwell at speed_rpm_end between the legs [s], >= 0. Default: 0.0.
+             * @example 0
+             */
+            hold_s?: number;
+            /**
+             * Back
+             * @description Run the return leg too (run-up then run-down) [-]. Default: true.
+             * @example true
+             */
+            back?: boolean;
+        };
+        /**
+         * RampLegOut
+         * @description The quasi-static prediction on one leg of the schedule.
+         */
+        RampLegOut: {
+            /**
+             * Direction
+             * @description Run-up or run-down [-].
+             * @example up
+             * @enum {string}
+             */
+            direction: "up" | "down";
+            /**
+             * Speed Rpm
+             * @description Start and end speed of the leg [rpm].
+             * @example [
+             *       3000,
+             *       5000
+             *     ]
+             */
+            speed_rpm: number[];
+            /**
+             * Acceleration Rpm Per S
+             * @description dN/dt on the leg [rpm/s].
+             * @example 66.7
+             */
+            acceleration_rpm_per_s: number;
+            /**
+             * Margin One Speeds
+             * @description Speeds where the envelope margin (constant speed) crosses 1 [rpm].
+             * @example [
+             *       4004.7
+             *     ]
+             */
+            margin_one_speeds: number[];
+            /**
+             * Ramp Margin One Speeds
+             * @description Speeds where the ramp margin margin(N) (1 + I_Y dOmega/dt / (c_Y(N) Omega)) crosses 1 [rpm]: where the silent state is lost at this acceleration.
+             * @example [
+             *       4053.9
+             *     ]
+             */
+            ramp_margin_one_speeds: number[];
+        };
+        /**
+         * RampSimulateResponse
+         * @description Run-up / run-down: jumps, the quasi-static prediction and a per-revolution record.
+         */
+        RampSimulateResponse: {
+            /** @description The non-dimensional model of the design (at its speed). */
+            model: components["schemas"]["ModelOut"];
+            /**
+             * Reduction
+             * @description Which reduction is exact at the design speed [-].
+             * @example 2dof
+             * @enum {string}
+             */
+            reduction: "1dof" | "2dof" | "general";
+            /**
+             * Jumps
+             * @description Every jump between silent and rattling, in order.
+             */
+            jumps: components["schemas"]["JumpOut"][];
+            /**
+             * Quasi Static
+             * @description Per leg, the predicted loss speeds.
+             */
+            quasi_static: components["schemas"]["RampLegOut"][];
+            /**
+             * Initial State
+             * @description Motion over the first revolutions [-].
+             * @example silent
+             * @enum {string}
+             */
+            initial_state: "silent" | "rattling";
+            /**
+             * Final State
+             * @description Motion over the last revolutions [-].
+             * @example rattling
+             * @enum {string}
+             */
+            final_state: "silent" | "rattling";
+            /**
+             * Revolutions
+             * @description Revolutions of shaft X over the schedule [-].
+             * @example 8000
+             */
+            revolutions: number;
+            /**
+             * Contact Changes
+             * @description Contact changes over the schedule [-].
+             * @example 12000
+             */
+            contact_changes: number;
+            /**
+             * Time S
+             * @description Per sampled revolution: its end time [s].
+             * @example [
+             *       0.02
+             *     ]
+             */
+            time_s: number[];
+            /**
+             * Speed Rpm
+             * @description Scheduled speed [rpm].
+             * @example [
+             *       3000
+             *     ]
+             */
+            speed_rpm: number[];
+            /**
+             * Silent
+             * @description Teeth on one face for the whole revolution [-].
+             * @example [
+             *       true
+             *     ]
+             */
+            silent: boolean[];
+            /**
+             * Contact Changes Per Revolution
+             * @description Contact changes in the revolution [-].
+             * @example [
+             *       0
+             *     ]
+             */
+            contact_changes_per_revolution: number[];
+            /**
+             * Free Fraction
+             * @description Share of the revolution in freeplay [-].
+             * @example [
+             *       0
+             *     ]
+             */
+            free_fraction: number[];
         };
         /**
          * RattleRequest
@@ -2445,6 +3140,106 @@ export interface components {
             missing_limits: string[];
         };
         /**
+         * SpeedRobustOut
+         * @description The speed-robust answer: worst speeds and exact worst values before and after.
+         */
+        SpeedRobustOut: {
+            /**
+             * Speed Rpm Range
+             * @description The speed range [rpm].
+             * @example [
+             *       1000,
+             *       6000
+             *     ]
+             */
+            speed_rpm_range: number[];
+            /**
+             * Drag Law
+             * @description The drag law used: {exponent} [-].
+             * @example {
+             *       "exponent": 0
+             *     }
+             */
+            drag_law: {
+                [key: string]: number;
+            };
+            /**
+             * Worst Speed Rpm Before
+             * @description Speed of the design's worst margin [rpm].
+             * @example 6000
+             */
+            worst_speed_rpm_before: number;
+            /**
+             * Worst Eccentricity Crit Before
+             * @description The design's exact worst eccentricity_crit over the range [m].
+             * @example 7.7e-7
+             */
+            worst_eccentricity_crit_before: number;
+            /**
+             * Worst Margin Before
+             * @description Its worst margin [-] (null: eccentricity 0).
+             * @example 0.77
+             */
+            worst_margin_before: number | null;
+            /**
+             * Worst Speed Rpm After
+             * @description Speed of the optimum's worst margin, from its exact envelope [rpm].
+             * @example 6000
+             */
+            worst_speed_rpm_after: number | null;
+            /**
+             * Worst Eccentricity Crit After
+             * @description The optimum's exact worst eccentricity_crit [m].
+             * @example 9.7e-7
+             */
+            worst_eccentricity_crit_after: number | null;
+            /**
+             * Worst Margin After
+             * @description The optimum's exact worst margin [-].
+             * @example 0.97
+             */
+            worst_margin_after: number | null;
+            /**
+             * Verified
+             * @description The optimum was verified by the exact envelope [-].
+             * @example true
+             */
+            verified: boolean;
+            /**
+             * Speeds
+             * @description The final speed set of the exchange method [rpm].
+             * @example [
+             *       1000,
+             *       6000
+             *     ]
+             */
+            speeds: number[];
+            /**
+             * Exchange Rounds
+             * @description Exchange rounds of the start that gave the answer [-].
+             * @example 1
+             */
+            exchange_rounds: number;
+            /**
+             * Probability Silent Before
+             * @description P(silent at every speed) of the design, for eccentricity_distribution [-].
+             * @example null
+             */
+            probability_silent_before: number | null;
+            /**
+             * Probability Silent After
+             * @description The same for the optimum [-].
+             * @example null
+             */
+            probability_silent_after: number | null;
+            /**
+             * Min Probability Silent
+             * @description The chance constraint asked [-].
+             * @example null
+             */
+            min_probability_silent: number | null;
+        };
+        /**
          * StateIn
          * @description An initial state of the simulation.
          */
@@ -2780,6 +3575,36 @@ export interface components {
              * @description Per axis.
              */
             axes: components["schemas"]["AxisSummary"][];
+        };
+        /**
+         * WorstPointOut
+         * @description The global minimum of the margin over the speed range (exact, not a grid point).
+         */
+        WorstPointOut: {
+            /**
+             * Speed Rpm
+             * @description Speed of the smallest margin [rpm].
+             * @example 21793.19
+             */
+            speed_rpm: number;
+            /**
+             * Eccentricity Crit
+             * @description Critical eccentricity there [m]: the exact epsilon_crit of the model at that speed times the pitch radius.
+             * @example 2.86e-11
+             */
+            eccentricity_crit: number;
+            /**
+             * Margin
+             * @description eccentricity_crit / eccentricity [-]; null when unbounded (eccentricity 0).
+             * @example 0.000029
+             */
+            margin: number | null;
+            /**
+             * Epsilon Crit
+             * @description Critical eccentricity as an angle there [rad].
+             * @example 5.7e-10
+             */
+            epsilon_crit: number;
         };
         /**
          * AxisWithValues
@@ -3711,6 +4536,10 @@ export interface components {
              * @example 1
              */
             restitution?: number;
+            /** @description Run-up / run-down through a speed ramp (design requests, finite-stiffness model): the response is then the ramp's (jumps between silent and rattling, per-revolution record); `initial` is `plc` or {phi, psi}; periods, transient_periods and restitution are not used. */
+            ramp?: components["schemas"]["RampIn"];
+            /** @description Drag law along the ramp (default viscous). */
+            drag_law?: components["schemas"]["RampDragLaw"];
         };
         /**
          * SimulateRequestWithModel
@@ -3768,6 +4597,10 @@ export interface components {
              * @example 1
              */
             restitution?: number;
+            /** @description Run-up / run-down through a speed ramp (design requests, finite-stiffness model): the response is then the ramp's (jumps between silent and rattling, per-revolution record); `initial` is `plc` or {phi, psi}; periods, transient_periods and restitution are not used. */
+            ramp?: components["schemas"]["RampIn"];
+            /** @description Drag law along the ramp (default viscous). */
+            drag_law?: components["schemas"]["RampDragLaw"];
         };
         /**
          * SweepBaseWithDesign
@@ -4255,7 +5088,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SimulateResponse"];
+                    "application/json": components["schemas"]["SimulateResponse"] | components["schemas"]["RampSimulateResponse"];
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -4380,7 +5213,16 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
-            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            /** @description This Idempotency-Key was used for a job with a different spec. */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Beyond an items limit, or the job's estimated results alone exceed the per-key quota. */
             413: {
                 headers: {
                     [name: string]: unknown;
@@ -4398,7 +5240,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
-            /** @description Too many unfinished jobs for this API key. */
+            /** @description Too many unfinished or stored jobs for this API key, or its stored results plus this job's estimate pass the per-key quota. */
             429: {
                 headers: {
                     [name: string]: unknown;
@@ -4645,6 +5487,48 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    analyseEnvelope: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EnvelopeRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EnvelopeResponse"];
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */

@@ -28,10 +28,18 @@ from .batch_request_with_items_analysis import BatchRequestWithItemsAnalysis
 from .batch_response import BatchResponse
 from .batch_response_analysis import BatchResponseAnalysis
 from .batch_response_columns_type_0 import BatchResponseColumnsType0
+from .certificate_out import CertificateOut
 from .closed_forms import ClosedForms
+from .curve_out import CurveOut
 from .design_columns import DesignColumns
 from .design_in import DesignIn
 from .design_out import DesignOut
+from .distribution_in import DistributionIn
+from .distribution_in_kind import DistributionInKind
+from .drag_law import DragLaw
+from .envelope_request import EnvelopeRequest
+from .envelope_response import EnvelopeResponse
+from .envelope_response_probability_method_type_0 import EnvelopeResponseProbabilityMethodType0
 from .epsilon_stats import EpsilonStats
 from .error_detail import ErrorDetail
 from .error_response import ErrorResponse
@@ -47,6 +55,10 @@ from .job_list import JobList
 from .job_out import JobOut
 from .job_out_kind import JobOutKind
 from .job_out_status import JobOutStatus
+from .jump_out import JumpOut
+from .jump_out_direction import JumpOutDirection
+from .jump_out_from_state import JumpOutFromState
+from .jump_out_to_state import JumpOutToState
 from .list_jobs_status_type_0 import ListJobsStatusType0
 from .mass_constraints_in import MassConstraintsIn
 from .mass_constraints_in_rattle_form import MassConstraintsInRattleForm
@@ -54,6 +66,9 @@ from .model_columns import ModelColumns
 from .model_in import ModelIn
 from .model_out import ModelOut
 from .multiplier import Multiplier
+from .optimise_drag_law import OptimiseDragLaw
+from .optimise_eccentricity_distribution import OptimiseEccentricityDistribution
+from .optimise_eccentricity_distribution_kind import OptimiseEccentricityDistributionKind
 from .optimise_mass_request import OptimiseMassRequest
 from .optimise_mass_request_objective import OptimiseMassRequestObjective
 from .optimise_mass_response import OptimiseMassResponse
@@ -76,7 +91,19 @@ from .plot_basins_format_type_0 import PlotBasinsFormatType0
 from .plot_existence_format_type_0 import PlotExistenceFormatType0
 from .plot_sweep_format_type_0 import PlotSweepFormatType0
 from .plot_time_series_format_type_0 import PlotTimeSeriesFormatType0
+from .production_spread import ProductionSpread
 from .progress import Progress
+from .quantity_distribution import QuantityDistribution
+from .quantity_distribution_kind import QuantityDistributionKind
+from .quantity_distribution_quantity import QuantityDistributionQuantity
+from .ramp_drag_law import RampDragLaw
+from .ramp_in import RampIn
+from .ramp_leg_out import RampLegOut
+from .ramp_leg_out_direction import RampLegOutDirection
+from .ramp_simulate_response import RampSimulateResponse
+from .ramp_simulate_response_final_state import RampSimulateResponseFinalState
+from .ramp_simulate_response_initial_state import RampSimulateResponseInitialState
+from .ramp_simulate_response_reduction import RampSimulateResponseReduction
 from .rattle_request_with_design import RattleRequestWithDesign
 from .rattle_request_with_model import RattleRequestWithModel
 from .rattle_response import RattleResponse
@@ -107,6 +134,8 @@ from .simulate_response_reduction import SimulateResponseReduction
 from .simulate_response_stiffness import SimulateResponseStiffness
 from .solver_info_out import SolverInfoOut
 from .solver_info_out_status import SolverInfoOutStatus
+from .speed_robust_out import SpeedRobustOut
+from .speed_robust_out_drag_law import SpeedRobustOutDragLaw
 from .state_in import StateIn
 from .sweep_axis_in import SweepAxisIn
 from .sweep_base_with_design import SweepBaseWithDesign
@@ -120,6 +149,7 @@ from .sweep_plot_request import SweepPlotRequest
 from .sweep_point_in import SweepPointIn
 from .sweep_summary import SweepSummary
 from .sweep_summary_status import SweepSummaryStatus
+from .worst_point_out import WorstPointOut
 
 __all__ = (
     "ActiveConstraintOut",
@@ -150,10 +180,18 @@ __all__ = (
     "BatchResponse",
     "BatchResponseAnalysis",
     "BatchResponseColumnsType0",
+    "CertificateOut",
     "ClosedForms",
+    "CurveOut",
     "DesignColumns",
     "DesignIn",
     "DesignOut",
+    "DistributionIn",
+    "DistributionInKind",
+    "DragLaw",
+    "EnvelopeRequest",
+    "EnvelopeResponse",
+    "EnvelopeResponseProbabilityMethodType0",
     "EpsilonStats",
     "ErrorDetail",
     "ErrorResponse",
@@ -169,6 +207,10 @@ __all__ = (
     "JobOut",
     "JobOutKind",
     "JobOutStatus",
+    "JumpOut",
+    "JumpOutDirection",
+    "JumpOutFromState",
+    "JumpOutToState",
     "ListJobsStatusType0",
     "MassConstraintsIn",
     "MassConstraintsInRattleForm",
@@ -176,6 +218,9 @@ __all__ = (
     "ModelIn",
     "ModelOut",
     "Multiplier",
+    "OptimiseDragLaw",
+    "OptimiseEccentricityDistribution",
+    "OptimiseEccentricityDistributionKind",
     "OptimiseMassRequest",
     "OptimiseMassRequestObjective",
     "OptimiseMassResponse",
@@ -198,7 +243,19 @@ __all__ = (
     "PlotExistenceFormatType0",
     "PlotSweepFormatType0",
     "PlotTimeSeriesFormatType0",
+    "ProductionSpread",
     "Progress",
+    "QuantityDistribution",
+    "QuantityDistributionKind",
+    "QuantityDistributionQuantity",
+    "RampDragLaw",
+    "RampIn",
+    "RampLegOut",
+    "RampLegOutDirection",
+    "RampSimulateResponse",
+    "RampSimulateResponseFinalState",
+    "RampSimulateResponseInitialState",
+    "RampSimulateResponseReduction",
     "RattleRequestWithDesign",
     "RattleRequestWithModel",
     "RattleResponse",
@@ -229,6 +286,8 @@ __all__ = (
     "SimulateResponseStiffness",
     "SolverInfoOut",
     "SolverInfoOutStatus",
+    "SpeedRobustOut",
+    "SpeedRobustOutDragLaw",
     "StateIn",
     "SweepAxisIn",
     "SweepBaseWithDesign",
@@ -242,4 +301,5 @@ __all__ = (
     "SweepPointIn",
     "SweepSummary",
     "SweepSummaryStatus",
+    "WorstPointOut",
 )

@@ -11,6 +11,8 @@ from ..types import UNSET, Unset
 if TYPE_CHECKING:
     from ..models.design_in import DesignIn
     from ..models.mass_constraints_in import MassConstraintsIn
+    from ..models.optimise_drag_law import OptimiseDragLaw
+    from ..models.optimise_eccentricity_distribution import OptimiseEccentricityDistribution
 
 
 T = TypeVar("T", bound="OptimiseMassRequest")
@@ -36,6 +38,15 @@ class OptimiseMassRequest:
             limit to give in `solver.missing_limits`.
         scale_damping (bool | Unset): Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); default: drag as
             designed. Default: false.
+        speed_rpm_range (list[float] | Unset): Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6: the margins become the
+            worst over every speed of the range (a semi-infinite program, solved by the exchange method and verified by the
+            exact envelope); max_epsilon_crit then maximises the worst epsilon_crit, min_modification reaches target_margin
+            at every speed.
+        drag_law (OptimiseDragLaw | Unset): Drag law over speed: c_i(N) = c_i (N / speed_rpm)^exponent for each shaft.
+        eccentricity_distribution (OptimiseEccentricityDistribution | Unset): Production spread of the eccentricity e
+            [m] (one distributed quantity).
+        min_probability_silent (float | Unset): Chance constraint: the probability that a pump drawn from
+            eccentricity_distribution is silent at every speed of the range must be at least this [-], in (0, 1).
     """
 
     design: DesignIn
@@ -44,6 +55,10 @@ class OptimiseMassRequest:
     epsilon_range: list[float] | Unset = UNSET
     constraints: MassConstraintsIn | Unset = UNSET
     scale_damping: bool | Unset = UNSET
+    speed_rpm_range: list[float] | Unset = UNSET
+    drag_law: OptimiseDragLaw | Unset = UNSET
+    eccentricity_distribution: OptimiseEccentricityDistribution | Unset = UNSET
+    min_probability_silent: float | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         design = self.design.to_dict()
@@ -64,6 +79,20 @@ class OptimiseMassRequest:
 
         scale_damping = self.scale_damping
 
+        speed_rpm_range: list[float] | Unset = UNSET
+        if not isinstance(self.speed_rpm_range, Unset):
+            speed_rpm_range = self.speed_rpm_range
+
+        drag_law: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.drag_law, Unset):
+            drag_law = self.drag_law.to_dict()
+
+        eccentricity_distribution: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.eccentricity_distribution, Unset):
+            eccentricity_distribution = self.eccentricity_distribution.to_dict()
+
+        min_probability_silent = self.min_probability_silent
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -81,6 +110,14 @@ class OptimiseMassRequest:
             field_dict["constraints"] = constraints
         if scale_damping is not UNSET:
             field_dict["scale_damping"] = scale_damping
+        if speed_rpm_range is not UNSET:
+            field_dict["speed_rpm_range"] = speed_rpm_range
+        if drag_law is not UNSET:
+            field_dict["drag_law"] = drag_law
+        if eccentricity_distribution is not UNSET:
+            field_dict["eccentricity_distribution"] = eccentricity_distribution
+        if min_probability_silent is not UNSET:
+            field_dict["min_probability_silent"] = min_probability_silent
 
         return field_dict
 
@@ -88,6 +125,8 @@ class OptimiseMassRequest:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.design_in import DesignIn
         from ..models.mass_constraints_in import MassConstraintsIn
+        from ..models.optimise_drag_law import OptimiseDragLaw
+        from ..models.optimise_eccentricity_distribution import OptimiseEccentricityDistribution
 
         d = dict(src_dict)
         design = DesignIn.from_dict(d.pop("design"))
@@ -112,6 +151,24 @@ class OptimiseMassRequest:
 
         scale_damping = d.pop("scale_damping", UNSET)
 
+        speed_rpm_range = cast(list[float], d.pop("speed_rpm_range", UNSET))
+
+        _drag_law = d.pop("drag_law", UNSET)
+        drag_law: OptimiseDragLaw | Unset
+        if isinstance(_drag_law, Unset):
+            drag_law = UNSET
+        else:
+            drag_law = OptimiseDragLaw.from_dict(_drag_law)
+
+        _eccentricity_distribution = d.pop("eccentricity_distribution", UNSET)
+        eccentricity_distribution: OptimiseEccentricityDistribution | Unset
+        if isinstance(_eccentricity_distribution, Unset):
+            eccentricity_distribution = UNSET
+        else:
+            eccentricity_distribution = OptimiseEccentricityDistribution.from_dict(_eccentricity_distribution)
+
+        min_probability_silent = d.pop("min_probability_silent", UNSET)
+
         optimise_mass_request = cls(
             design=design,
             objective=objective,
@@ -119,6 +176,10 @@ class OptimiseMassRequest:
             epsilon_range=epsilon_range,
             constraints=constraints,
             scale_damping=scale_damping,
+            speed_rpm_range=speed_rpm_range,
+            drag_law=drag_law,
+            eccentricity_distribution=eccentricity_distribution,
+            min_probability_silent=min_probability_silent,
         )
 
         return optimise_mass_request

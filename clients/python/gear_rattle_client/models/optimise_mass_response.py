@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from ..models.model_out import ModelOut
     from ..models.optimise_mass_response_rattle_check_type_0 import OptimiseMassResponseRattleCheckType0
     from ..models.solver_info_out import SolverInfoOut
+    from ..models.speed_robust_out import SpeedRobustOut
 
 
 T = TypeVar("T", bound="OptimiseMassResponse")
@@ -49,6 +50,8 @@ class OptimiseMassResponse:
             solver when rattle_m_max is given and that solver is available: one_sided (bool), two_sided_orbits,
             min_clearance = min(min_phi) + beta [rad].
         solver (SolverInfoOut): How the answer was found (IPOPT via CasADi).
+        speed_robust (None | SpeedRobustOut): With speed_rpm_range, eccentricity_distribution or min_probability_silent:
+            worst speeds and exact worst values.
         model (ModelOut): The non-dimensional model the analysis used (echoed in every response).
         model_optimised (ModelOut | None): The model of design_optimised.
         reduction (OptimiseMassResponseReduction): Which reduction is exact for the design: 1-dof (4), 2-dof (6) or
@@ -73,6 +76,7 @@ class OptimiseMassResponse:
     active_constraints: list[ActiveConstraintOut]
     rattle_check: None | OptimiseMassResponseRattleCheckType0
     solver: SolverInfoOut
+    speed_robust: None | SpeedRobustOut
     model: ModelOut
     model_optimised: ModelOut | None
     reduction: OptimiseMassResponseReduction
@@ -82,6 +86,7 @@ class OptimiseMassResponse:
         from ..models.design_out import DesignOut
         from ..models.model_out import ModelOut
         from ..models.optimise_mass_response_rattle_check_type_0 import OptimiseMassResponseRattleCheckType0
+        from ..models.speed_robust_out import SpeedRobustOut
 
         status = self.status.value
 
@@ -141,6 +146,12 @@ class OptimiseMassResponse:
 
         solver = self.solver.to_dict()
 
+        speed_robust: dict[str, Any] | None
+        if isinstance(self.speed_robust, SpeedRobustOut):
+            speed_robust = self.speed_robust.to_dict()
+        else:
+            speed_robust = self.speed_robust
+
         model = self.model.to_dict()
 
         model_optimised: dict[str, Any] | None
@@ -173,6 +184,7 @@ class OptimiseMassResponse:
                 "active_constraints": active_constraints,
                 "rattle_check": rattle_check,
                 "solver": solver,
+                "speed_robust": speed_robust,
                 "model": model,
                 "model_optimised": model_optimised,
                 "reduction": reduction,
@@ -188,6 +200,7 @@ class OptimiseMassResponse:
         from ..models.model_out import ModelOut
         from ..models.optimise_mass_response_rattle_check_type_0 import OptimiseMassResponseRattleCheckType0
         from ..models.solver_info_out import SolverInfoOut
+        from ..models.speed_robust_out import SpeedRobustOut
 
         d = dict(src_dict)
         status = OptimiseMassResponseStatus(d.pop("status"))
@@ -312,6 +325,21 @@ class OptimiseMassResponse:
 
         solver = SolverInfoOut.from_dict(d.pop("solver"))
 
+        def _parse_speed_robust(data: object) -> None | SpeedRobustOut:
+            if data is None:
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                speed_robust_type_0 = SpeedRobustOut.from_dict(data)
+
+                return speed_robust_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SpeedRobustOut, data)
+
+        speed_robust = _parse_speed_robust(d.pop("speed_robust"))
+
         model = ModelOut.from_dict(d.pop("model"))
 
         def _parse_model_optimised(data: object) -> ModelOut | None:
@@ -350,6 +378,7 @@ class OptimiseMassResponse:
             active_constraints=active_constraints,
             rattle_check=rattle_check,
             solver=solver,
+            speed_robust=speed_robust,
             model=model,
             model_optimised=model_optimised,
             reduction=reduction,

@@ -12,6 +12,8 @@ if TYPE_CHECKING:
     from ..models.initial_state import InitialState
     from ..models.model_in import ModelIn
     from ..models.orbit_start import OrbitStart
+    from ..models.ramp_drag_law import RampDragLaw
+    from ..models.ramp_in import RampIn
 
 
 T = TypeVar("T", bound="SimulateRequestWithModel")
@@ -37,6 +39,9 @@ class SimulateRequestWithModel:
             `periods`. Default: 0.
         points (int | Unset): Samples of the returned series over the window [-]. Default: 500.
         restitution (float | Unset): Impact restitution r in (0, 1] (impacting model) [-]. Default: 1.0.
+        ramp (RampIn | Unset): A slow speed ramp in dimensional time (design requests only): from speed_rpm_start to
+            speed_rpm_end in duration_s, held for hold_s, then (with back) back to speed_rpm_start.
+        drag_law (RampDragLaw | Unset): Drag law along the ramp: c_i(N) = c_i (N / speed_rpm)^exponent.
     """
 
     model: ModelIn
@@ -47,6 +52,8 @@ class SimulateRequestWithModel:
     transient_periods: int | Unset = UNSET
     points: int | Unset = UNSET
     restitution: float | Unset = UNSET
+    ramp: RampIn | Unset = UNSET
+    drag_law: RampDragLaw | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.initial_state import InitialState
@@ -78,6 +85,14 @@ class SimulateRequestWithModel:
 
         restitution = self.restitution
 
+        ramp: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.ramp, Unset):
+            ramp = self.ramp.to_dict()
+
+        drag_law: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.drag_law, Unset):
+            drag_law = self.drag_law.to_dict()
+
         field_dict: dict[str, Any] = {}
 
         field_dict.update(
@@ -99,6 +114,10 @@ class SimulateRequestWithModel:
             field_dict["points"] = points
         if restitution is not UNSET:
             field_dict["restitution"] = restitution
+        if ramp is not UNSET:
+            field_dict["ramp"] = ramp
+        if drag_law is not UNSET:
+            field_dict["drag_law"] = drag_law
 
         return field_dict
 
@@ -107,6 +126,8 @@ class SimulateRequestWithModel:
         from ..models.initial_state import InitialState
         from ..models.model_in import ModelIn
         from ..models.orbit_start import OrbitStart
+        from ..models.ramp_drag_law import RampDragLaw
+        from ..models.ramp_in import RampIn
 
         d = dict(src_dict)
         model = ModelIn.from_dict(d.pop("model"))
@@ -151,6 +172,20 @@ class SimulateRequestWithModel:
 
         restitution = d.pop("restitution", UNSET)
 
+        _ramp = d.pop("ramp", UNSET)
+        ramp: RampIn | Unset
+        if isinstance(_ramp, Unset):
+            ramp = UNSET
+        else:
+            ramp = RampIn.from_dict(_ramp)
+
+        _drag_law = d.pop("drag_law", UNSET)
+        drag_law: RampDragLaw | Unset
+        if isinstance(_drag_law, Unset):
+            drag_law = UNSET
+        else:
+            drag_law = RampDragLaw.from_dict(_drag_law)
+
         simulate_request_with_model = cls(
             model=model,
             design=design,
@@ -160,6 +195,8 @@ class SimulateRequestWithModel:
             transient_periods=transient_periods,
             points=points,
             restitution=restitution,
+            ramp=ramp,
+            drag_law=drag_law,
         )
 
         return simulate_request_with_model

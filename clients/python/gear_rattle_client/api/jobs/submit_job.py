@@ -63,6 +63,11 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_401
 
+    if response.status_code == 409:
+        response_409 = ErrorResponse.from_dict(response.json())
+
+        return response_409
+
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
 
@@ -107,7 +112,8 @@ def sync_detailed(
      Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
     invalid item carries its own `error`); a sweep yields one result per sample. 413 beyond
-    the items limit, 422 for a bad spec (naming field, value and rule).
+    the items limit, 422 for a bad spec (naming field, value and rule), 409 for an
+    Idempotency-Key reused with another spec, 413/429 beyond the per-key storage quota.
 
     Args:
         idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
@@ -149,7 +155,8 @@ def sync(
      Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
     invalid item carries its own `error`); a sweep yields one result per sample. 413 beyond
-    the items limit, 422 for a bad spec (naming field, value and rule).
+    the items limit, 422 for a bad spec (naming field, value and rule), 409 for an
+    Idempotency-Key reused with another spec, 413/429 beyond the per-key storage quota.
 
     Args:
         idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
@@ -186,7 +193,8 @@ async def asyncio_detailed(
      Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
     invalid item carries its own `error`); a sweep yields one result per sample. 413 beyond
-    the items limit, 422 for a bad spec (naming field, value and rule).
+    the items limit, 422 for a bad spec (naming field, value and rule), 409 for an
+    Idempotency-Key reused with another spec, 413/429 beyond the per-key storage quota.
 
     Args:
         idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
@@ -226,7 +234,8 @@ async def asyncio(
      Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
     invalid item carries its own `error`); a sweep yields one result per sample. 413 beyond
-    the items limit, 422 for a bad spec (naming field, value and rule).
+    the items limit, 422 for a bad spec (naming field, value and rule), 409 for an
+    Idempotency-Key reused with another spec, 413/429 beyond the per-key storage quota.
 
     Args:
         idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job

@@ -6,6 +6,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.error_response import ErrorResponse
+from ...models.ramp_simulate_response import RampSimulateResponse
 from ...models.simulate_request_with_design import SimulateRequestWithDesign
 from ...models.simulate_request_with_model import SimulateRequestWithModel
 from ...models.simulate_response import SimulateResponse
@@ -36,9 +37,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> ErrorResponse | SimulateResponse | None:
+) -> ErrorResponse | RampSimulateResponse | SimulateResponse | None:
     if response.status_code == 200:
-        response_200 = SimulateResponse.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> RampSimulateResponse | SimulateResponse:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                response_200_type_0 = SimulateResponse.from_dict(data)
+
+                return response_200_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            response_200_type_1 = RampSimulateResponse.from_dict(data)
+
+            return response_200_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -60,7 +77,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ErrorResponse | SimulateResponse]:
+) -> Response[ErrorResponse | RampSimulateResponse | SimulateResponse]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -73,14 +90,17 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: SimulateRequestWithDesign | SimulateRequestWithModel,
-) -> Response[ErrorResponse | SimulateResponse]:
+) -> Response[ErrorResponse | RampSimulateResponse | SimulateResponse]:
     """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
     attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
     `series` of `points` samples over the window. The computation of one request has a compute budget
     (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
-    simulate job, POST /v1/jobs).
+    simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed
+    ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft
+    angle; the response then lists the jumps between silent and rattling on the way up and down
+    (hysteresis) beside the quasi-static prediction.
 
     Args:
         body (SimulateRequestWithDesign | SimulateRequestWithModel): One pump, one initial state:
@@ -91,7 +111,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorResponse | SimulateResponse]
+        Response[ErrorResponse | RampSimulateResponse | SimulateResponse]
     """
 
     kwargs = _get_kwargs(
@@ -109,14 +129,17 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
     body: SimulateRequestWithDesign | SimulateRequestWithModel,
-) -> ErrorResponse | SimulateResponse | None:
+) -> ErrorResponse | RampSimulateResponse | SimulateResponse | None:
     """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
     attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
     `series` of `points` samples over the window. The computation of one request has a compute budget
     (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
-    simulate job, POST /v1/jobs).
+    simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed
+    ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft
+    angle; the response then lists the jumps between silent and rattling on the way up and down
+    (hysteresis) beside the quasi-static prediction.
 
     Args:
         body (SimulateRequestWithDesign | SimulateRequestWithModel): One pump, one initial state:
@@ -127,7 +150,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorResponse | SimulateResponse
+        ErrorResponse | RampSimulateResponse | SimulateResponse
     """
 
     return sync_detailed(
@@ -140,14 +163,17 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
     body: SimulateRequestWithDesign | SimulateRequestWithModel,
-) -> Response[ErrorResponse | SimulateResponse]:
+) -> Response[ErrorResponse | RampSimulateResponse | SimulateResponse]:
     """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
     attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
     `series` of `points` samples over the window. The computation of one request has a compute budget
     (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
-    simulate job, POST /v1/jobs).
+    simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed
+    ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft
+    angle; the response then lists the jumps between silent and rattling on the way up and down
+    (hysteresis) beside the quasi-static prediction.
 
     Args:
         body (SimulateRequestWithDesign | SimulateRequestWithModel): One pump, one initial state:
@@ -158,7 +184,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ErrorResponse | SimulateResponse]
+        Response[ErrorResponse | RampSimulateResponse | SimulateResponse]
     """
 
     kwargs = _get_kwargs(
@@ -174,14 +200,17 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
     body: SimulateRequestWithDesign | SimulateRequestWithModel,
-) -> ErrorResponse | SimulateResponse | None:
+) -> ErrorResponse | RampSimulateResponse | SimulateResponse | None:
     """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
     attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
     `series` of `points` samples over the window. The computation of one request has a compute budget
     (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
-    simulate job, POST /v1/jobs).
+    simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed
+    ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft
+    angle; the response then lists the jumps between silent and rattling on the way up and down
+    (hysteresis) beside the quasi-static prediction.
 
     Args:
         body (SimulateRequestWithDesign | SimulateRequestWithModel): One pump, one initial state:
@@ -192,7 +221,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ErrorResponse | SimulateResponse
+        ErrorResponse | RampSimulateResponse | SimulateResponse
     """
 
     return (

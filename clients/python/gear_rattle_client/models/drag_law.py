@@ -1,0 +1,45 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar
+
+from attrs import define as _attrs_define
+
+from ..types import UNSET, Unset
+
+T = TypeVar("T", bound="DragLaw")
+
+
+@_attrs_define
+class DragLaw:
+    """How each shaft's viscous drag coefficient scales with speed: c_i(N) = c_i (N / N0)^p,
+    N0 the design's `speed_rpm`.
+
+        Attributes:
+            exponent (float | Unset): Drag exponent p [-], -3 to 3: 0 constant viscous drag, -1 constant drag torque, 1 drag
+                torque growing with the square of speed. Default: 0.0.
+    """
+
+    exponent: float | Unset = 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        exponent = self.exponent
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({})
+        if exponent is not UNSET:
+            field_dict["exponent"] = exponent
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        exponent = d.pop("exponent", UNSET)
+
+        drag_law = cls(
+            exponent=exponent,
+        )
+
+        return drag_law

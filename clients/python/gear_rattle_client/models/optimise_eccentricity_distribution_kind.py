@@ -1,0 +1,10 @@
+from enum import Enum
+
+
+class OptimiseEccentricityDistributionKind(str, Enum):
+    NORMAL = "normal"
+    RAYLEIGH = "rayleigh"
+    UNIFORM = "uniform"
+
+    def __str__(self) -> str:
+        return str(self.value)
