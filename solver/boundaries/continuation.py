@@ -61,7 +61,7 @@ from ..errors import DomainError
 from ..orbits.flight import TWO_PI, _Par, flight, flight_extremes, map_jacobian
 from ..orbits.pm10 import M_MAX_LIMIT, pm10_initial_state, pm10_orbits
 from .params import Along, along, check_range, parameter_range
-from .shooting_kernel import approach_speeds, shoot
+from .shooting_kernel import approach_speeds, bordered_solve, shoot
 
 #: Largest number of points of one branch.
 MAX_POINTS = 2000
@@ -200,8 +200,8 @@ def _diagnostics(pars: list, spec: OrbitSpec, xs: np.ndarray):
     _, thd, _, _ = flight(big, tau.ravel(), w.ravel(), mom.ravel(), u)
     psi_pre = thd - TWO_PI * big.eps * np.sin(TWO_PI * tnext.ravel())
     approach = (psi_pre * np.tile(np.roll(faces, -1), k)).reshape(k, n)   # > 0: a real impact
-    mn, mx, _, _ = flight_extremes(big, face0, tau.ravel(), w.ravel(), mom.ravel(), u)
-    mn, mx = mn.reshape(k, n), mx.reshape(k, n)
+    mn, mx, umn, umx = flight_extremes(big, face0, tau.ravel(), w.ravel(), mom.ravel(), u)
+    mn, mx, umn, umx = (a.reshape(k, n) for a in (mn, mx, umn, umx))
     beta = np.array([float(p.beta) for p in pars])
     g_minus = np.min(np.where(np.isfinite(mn), mn, 3 * beta[:, None]), axis=1) + beta
     g_plus = beta - np.max(np.where(np.isfinite(mx), mx, -3 * beta[:, None]), axis=1)
@@ -218,6 +218,7 @@ def _diagnostics(pars: list, spec: OrbitSpec, xs: np.ndarray):
     mult = np.take_along_axis(ev, np.argsort(-np.abs(ev), axis=-1), axis=-1)
     tests = _stability_tests(mono)
     return {"min_phi": min_phi, "max_phi": max_phi, "admissible": admissible,
+            "flight_min": mn, "flight_max": mx, "u_min": umn, "u_max": umx,
             "approach": approach, "g_minus": g_minus, "g_plus": g_plus, "g_approach": g_approach,
             "multipliers": mult, "pd": tests[:, 0], "fold": tests[:, 1], "torus": tests[:, 2]}
 
@@ -280,6 +281,7 @@ class _Problem:
         self.n = spec.n
         self.faces = np.asarray(spec.faces, float)
         self._cache = {}
+        self._prange = parameter_range(al.parameter)
         self._base = ({f: float(getattr(al.model, f)) for f in ("delta", "kappa", "beta",
                       "epsilon", "eta", "zeta")} if al.design is None or al.parameter in
                       ("delta", "kappa", "beta", "epsilon", "eta", "zeta") else {})
@@ -290,42 +292,45 @@ class _Problem:
         self.wts = wts
 
     def par(self, p):
-        return self._entry(p)[0]
+        """The flight constants (_Par) of the model at p."""
+        c = self._consts(p)
+        if c[1] is None:
+            f = lambda v: np.asarray(float(v))  # noqa: E731
+            d = c[2]
+            c[1] = _Par(eta=f(d["eta"]), zeta=f(d["zeta"]), delta=f(d["delta"]), beta=f(d["beta"]),
+                        eps=f(d["epsilon"]), lam_x=f(c[0][1]), lam_y=f(c[0][2]), w0x=f(c[0][3]))
+        return c[1]
 
     def _entry(self, p):
-        """(_Par, the scalar constants of the compiled kernel) of the model at p (cached)."""
+        return (None, self._consts(p)[0])
+
+    def _consts(self, p):
+        """[kernel constants (eta, lam_x, lam_y, w0x, eps, beta), _Par or None, model dict] of the
+        model at p (cached). A model key moves that quantity alone, without the Model's array
+        validation (the formulas of _Par.of); a design key goes through the design's model."""
         key = float(p)
         got = self._cache.get(key)
         if got is None:
-            par = self._fast_par(key)
-            if par is None:
+            name = self.al.parameter
+            if name in self._base:
+                lo, hi, open_ = self._prange
+                if not ((lo < key < hi) if open_ else (lo <= key <= hi)):
+                    raise _OutsideDomain(f"{name} = {key}")
+                d = dict(self._base)
+                d[name] = key
+            else:
                 try:
-                    par = _Par.of(self.al.models(key))
+                    d = {k: float(v) for k, v in self.al.models(key).as_dict().items()}
                 except DomainError as exc:
                     raise _OutsideDomain(str(exc)) from exc
-            got = (par, tuple(float(getattr(par, f)) for f in
-                              ("eta", "lam_x", "lam_y", "w0x", "eps", "beta")))
+            eta, zeta, dl = d["eta"], d["zeta"], d["delta"]
+            consts = (eta, dl * (1 + zeta) / (1 + eta), dl * (1 - zeta) / (1 - eta),
+                      2 * TWO_PI / (1 + zeta), d["epsilon"], d["beta"])
+            got = [consts, None, d]
             if len(self._cache) > 256:
                 self._cache.clear()
             self._cache[key] = got
         return got
-
-    def _fast_par(self, p):
-        """_Par of the model with a model key set to p, without the Model's array validation
-        (the same formulas as _Par.of; None for design keys)."""
-        name = self.al.parameter
-        if name not in self._base:
-            return None
-        lo, hi, open_ = parameter_range(name)
-        if not ((lo < p < hi) if open_ else (lo <= p <= hi)):
-            raise _OutsideDomain(f"{name} = {p}")
-        d = dict(self._base)
-        d[name] = p
-        eta, zeta, dl = d["eta"], d["zeta"], d["delta"]
-        f = lambda v: np.asarray(float(v))  # noqa: E731
-        return _Par(eta=f(eta), zeta=f(zeta), delta=f(dl), beta=f(d["beta"]), eps=f(d["epsilon"]),
-                    lam_x=f(dl * (1 + zeta) / (1 + eta)), lam_y=f(dl * (1 - zeta) / (1 - eta)),
-                    w0x=f(2 * TWO_PI / (1 + zeta)))
 
     def _shoot(self, p, x, want_jac):
         return shoot(*self._entry(p)[1], self.faces, float(self.spec.m), x, want_jac)
@@ -403,26 +408,26 @@ class _Problem:
         y = y0.copy()
         scale = self._scale(y)
         jp = self.p_column(y)       # chord in the parameter column: it varies slowly
+        if fix_p is None:
+            row = self.wts * t
+        else:
+            row = np.zeros_like(y)
+            row[-1] = 1.0
+        n3 = 3 * self.n
         for it in range(NEWTON_ITERS):
-            f, a = self.jac(y, jp)
-            if fix_p is None:
-                row = self.wts * t
-                g = float(np.dot(row, y - y_ref) - s_target)
-            else:
-                row = np.zeros_like(y)
-                row[-1] = 1.0
-                g = y[-1] - fix_p
-            m = np.vstack([a, row[None, :]])
-            rhs = np.concatenate([f, [g]])
+            f, jx = self._shoot(self.value(y), y[:-1].reshape(self.n, 3), True)
+            g = float(np.dot(row, y - y_ref) - s_target) if fix_p is None else y[-1] - fix_p
             try:
-                dy = np.linalg.solve(m, rhs)
-            except np.linalg.LinAlgError:
+                dy = bordered_solve(jx, jp, row, f, g)
+            except Exception:   # a singular matrix (numba raises a plain exception)
                 return None, it
             if not np.all(np.isfinite(dy)):
                 return None, it
             y = y - dy
-            if np.max(np.abs(dy) / scale) < 1e-13:
+            # Newton in x (the p-column a chord): an update of 1e-11 leaves an error ~1e-14
+            if np.max(np.abs(dy) / scale) < 1e-11:
                 return y, it + 1
+        del n3
         f = self.f(y)
         return (y, NEWTON_ITERS) if np.all(np.abs(f) <= 1e-11 * self._fscale(y)) else (None, NEWTON_ITERS)
 
@@ -680,6 +685,27 @@ def _point_tests(prob, y, kind):
     return float(d[kind][0])
 
 
+def _extremum_test(prob, y, leg, u0, face):
+    """beta + min Phi (face "minus") or beta - max Phi (face "plus") at the interior extremum of
+    flight ``leg`` near u0: Newton on Psi(u) = 0 (the tangency condition) on the exact flight."""
+    from ..orbits.flight import phi_psi, psi_dpsi
+    x = y[:-1].reshape(prob.n, 3)
+    par = prob.par(prob.value(y))
+    tau, w, mom, dur, _ = _legs(prob.spec, x)
+    t0, w0, m0 = tau[leg], w[leg], mom[leg]
+    u = float(u0)
+    for _ in range(40):
+        psi, dpsi = psi_dpsi(par, t0, w0, m0, u)
+        du = float(psi / dpsi)
+        u -= du
+        if abs(du) < 1e-15 * max(1.0, abs(u)):
+            break
+    if not (0 < u < dur[leg]) or not np.isfinite(u):
+        return np.nan
+    phi = float(phi_psi(par, prob.faces[leg] * float(par.beta), t0, w0, m0, u)[0])
+    return float(par.beta) + phi if face == "minus" else float(par.beta) - phi
+
+
 def _finish(prob: _Problem, ys, ts, reason, start_reason) -> Branch:
     ys_a, ts_a = np.array(ys), np.array(ts)
     values = np.array([prob.value_of(v) for v in ys_a[:, -1]])
@@ -727,7 +753,20 @@ def _events(prob: _Problem, br: Branch, ys, ts) -> list:
             if kind == "fold" and (k in turn_steps or (k - 1) in turn_steps or (k + 1) in turn_steps):
                 continue   # det(J - I) changes sign at every turning point: reported as existence
             t_ref[0] = ts[k]
-            y_e = _locate_between(prob, ys[k], ys[k + 1], tests[kind], t=ts[k])
+            test = tests[kind]
+            if kind.startswith("admissibility"):
+                # the extremum that touches, followed by Newton on its own tangency condition
+                face = kind.split("_")[1]
+                arr, uarr = (d["flight_min"], d["u_min"]) if face == "minus" else (d["flight_max"], d["u_max"])
+                vals = np.where(np.isfinite(arr[k]), arr[k], np.inf if face == "minus" else -np.inf)
+                leg = int(np.argmin(vals) if face == "minus" else np.argmax(vals))
+                if np.isfinite(uarr[k, leg]):
+                    local = (lambda y, leg=leg, u0=uarr[k, leg], face=face:
+                             _extremum_test(prob, y, leg, u0, face))
+                    la, lb = local(ys[k]), local(ys[k + 1])
+                    if np.isfinite(la) and np.isfinite(lb) and la * lb < 0:
+                        test = local
+            y_e = _locate_between(prob, ys[k], ys[k + 1], test, t=ts[k])
             if y_e is None:
                 y_e = ys[k] + (ys[k + 1] - ys[k]) * (g[k] / (g[k] - g[k + 1]))
                 located = False

@@ -83,3 +83,17 @@ def approach_speeds(eta, lam_x, lam_y, w0x, eps, faces, m, x):
         thd = w - a * math.expm1(-lam_x * u) - q * math.expm1(-lam_y * u)
         out[j] = faces[j] * (thd - TWO_PI * eps * math.sin(TWO_PI * t1))
     return out
+
+
+@nb.njit(cache=True)
+def bordered_solve(jx, jp, row, f, g):
+    """Solve [[jx, jp], [row]] dy = [f, g] (the pseudo-arclength Newton step)."""
+    n = jx.shape[0]
+    a = np.empty((n + 1, n + 1))
+    a[:n, :n] = jx
+    a[:n, n] = jp
+    a[n, :] = row
+    b = np.empty(n + 1)
+    b[:n] = f
+    b[n] = g
+    return np.linalg.solve(a, b)
