@@ -34,6 +34,7 @@ def warm() -> dict[str, float]:
         "basins, threaded": lambda: simulate.basins(model, n_phi=2, n_psi=2, periods=2,
                                                     transient_periods=2, workers=2),
         "ramp (run-up / run-down)": _warm_ramp,
+        "continuation": _warm_continuation,
     }
     took = {}
     for name, fn in steps.items():
@@ -48,6 +49,12 @@ def _warm_ramp():
     from .simulate.ramp import Ramp, simulate_ramp
     simulate_ramp(Design(0.06, 0.04, 0.025, 0.025, 5e7, 0.05, 1.5e-3, 1.2e-4, 3000.0),
                   Ramp(3000.0, 3100.0, 0.05, back=False))
+
+
+def _warm_continuation():
+    from .boundaries.continuation import continue_orbit
+    continue_orbit(Model(1e-2, 1e3, 5e-2, 1e-3), "epsilon", (1e-3, 1.2e-3),
+                   {"orbit": "P(m,1,0)", "m": 1, "phase": "in"}, points=4, wall_seconds=60)
 
 
 def main() -> None:

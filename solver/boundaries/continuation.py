@@ -634,6 +634,7 @@ def _grazing_stop(prob: _Problem):
         ga, gb = _approach(prob, y_a), _approach(prob, y_b)
         if ga > 0 >= gb:
             y_g = _locate_between(prob, y_a, y_b, lambda y: _approach(prob, y))
+            y_g = None if y_g is None else np.asarray(y_g, float)
             return "grazing", y_g
         return None
     return test
@@ -643,6 +644,13 @@ def _approach(prob, y):
     x = y[:-1].reshape(prob.n, 3)
     c = prob._entry(prob.value(y))[1]
     return float(np.min(approach_speeds(*c[:5], prob.faces, float(prob.spec.m), x)))
+
+
+class _Unlocated(np.ndarray):
+    """A branch point near an event whose condition could not be solved to convergence."""
+
+    def __new__(cls, y):
+        return np.asarray(y, float).view(cls)
 
 
 def _locate_between(prob, y_a, y_b, g, t=None):
@@ -661,9 +669,16 @@ def _locate_between(prob, y_a, y_b, g, t=None):
             memo[s] = got
         return got
 
+    failed, good = [], [(0.0, None), (s_b, None)]
+
     def gs(s):
         y = at(s)
-        return np.nan if y is None else g(y)
+        v = np.nan if y is None else g(y)
+        if not np.isfinite(v):
+            failed.append(s)     # the corrector failed here (e.g. next to a branch point)
+            return 0.0
+        good.append((s, v))
+        return v
 
     ga, gb = g(y_a), g(y_b)
     if not (np.isfinite(ga) and np.isfinite(gb)) or np.sign(ga) == np.sign(gb):
@@ -672,7 +687,22 @@ def _locate_between(prob, y_a, y_b, g, t=None):
         s = optimize.brentq(gs, 0.0, s_b, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
     except (ValueError, RuntimeError):
         return None
-    return at(s)
+    y = at(s)
+    # a root only if the corrector converged throughout and the condition vanishes there
+    if not failed and y is not None and abs(g(y)) <= 1e-6 * max(abs(ga), abs(gb)):
+        return y
+    # otherwise (a singular corrector near a branch point): the narrowest bracket the converged
+    # corrections give, interpolated; the caller reports the event as not located
+    good[0], good[1] = (0.0, ga), (s_b, gb)
+    lo = max((p for p in good if np.sign(p[1]) == np.sign(ga)), key=lambda p: p[0])
+    hi = min((p for p in good if np.sign(p[1]) == np.sign(gb)), key=lambda p: p[0])
+    if hi[0] <= lo[0]:
+        return None
+    s_i = lo[0] + (hi[0] - lo[0]) * lo[1] / (lo[1] - hi[1])
+    y = at(s_i)
+    if y is None:
+        y = at(lo[0]) if lo[0] > 0 else y_a
+    return _Unlocated(y)
 
 
 def _point_tests(prob, y, kind):
@@ -767,11 +797,10 @@ def _events(prob: _Problem, br: Branch, ys, ts) -> list:
                     if np.isfinite(la) and np.isfinite(lb) and la * lb < 0:
                         test = local
             y_e = _locate_between(prob, ys[k], ys[k + 1], test, t=ts[k])
+            located = y_e is not None and not isinstance(y_e, _Unlocated)
             if y_e is None:
                 y_e = ys[k] + (ys[k + 1] - ys[k]) * (g[k] / (g[k] - g[k + 1]))
-                located = False
-            else:
-                located = True
+            y_e = np.asarray(y_e, float)
             ev = _event_record(prob, br, k, kind, y_e, located, ys, ts)
             if ev is not None:
                 events.extend(ev)
@@ -807,9 +836,15 @@ def _event_record(prob, br, k, kind, y_e, located, ys, ts):
                  "becomes": "admissible" if d["admissible"][hi_side] else "inadmissible"}]
     spectral = bool(np.all(np.abs(d["multipliers"][hi_side]) < 1))
     if kind == "torus":
-        crit = [z for z in ev if abs(z.imag) > 1e-9 * max(1.0, abs(z))]
-        if not crit:
-            return None   # a real pair lam_i lam_j = 1 (a neutral saddle): no bifurcation
+        # a complex pair through the unit circle: complex at both ends, one inside, one outside
+        # (otherwise a real pair with lam_i lam_j = 1, a neutral saddle: no bifurcation)
+        mods = []
+        for j in (before, after):
+            z = d["multipliers"][j]
+            cp = z[np.abs(z.imag) > 1e-9 * np.maximum(1.0, np.abs(z))]
+            mods.append(np.abs(cp[0]) if len(cp) else np.nan)
+        if not (np.isfinite(mods[0]) and np.isfinite(mods[1]) and (mods[0] - 1) * (mods[1] - 1) < 0):
+            return None
     return [{**base, "kind": kind, "becomes": "stable" if spectral else "unstable",
              "multipliers": [complex(z) for z in ev[np.argsort(-np.abs(ev))]]}]
 
@@ -867,7 +902,8 @@ def _switch(prob: _Problem, ev: dict, deadline: float, points: int) -> Branch | 
             return got
         # back on the undoubled orbit (a second period doubling closes the bubble)
         if np.dot(_asym(dspec, y_a), _asym(dspec, y_b)) < 0:
-            return "merged", _locate_between(dprob, y_a, y_b, lambda y: _asym(dspec, y)[0])
+            y_m = _locate_between(dprob, y_a, y_b, lambda y: _asym(dspec, y)[0])
+            return "merged", None if y_m is None else np.asarray(y_m, float)
         return None
 
     ys, ts, reason = _march(dprob, y1, t1, max(2, points), h_nom, deadline, stop)
