@@ -167,3 +167,25 @@ def test_optimise_route_speed_robust_and_its_422s():
         r = c.post("/v1/optimise/mass", json={"design": d, "objective": "max_worst_case_margin",
                                               "constraints": BOX, **extra})
         assert r.status_code == 422 and r.json()["detail"][0]["field"] == field
+
+
+@pytest.mark.parametrize("speeds, p", [((1000.0, 6000.0), 0.0), ((1000.0, 30000.0), 0.0)])
+def test_pure_redistribution_with_an_eccentricity_band_against_brute_force(speeds, p):
+    """Total change 0 (a line in the mass changes) and an eccentricity band: the worst margin is
+    min over speed of eccentricity_crit / (r epsilon_max)."""
+    cons = {**BOX, "max_addition_x": 0.006, "max_addition_y": 0.006,
+            "total_change_min": 0.0, "total_change_max": 0.0}
+    band = [1e-5, 3e-5]
+    res = optimise_mass(PUMP, cons, "max_worst_case_margin", speed_rpm_range=speeds,
+                        drag_law={"exponent": p}, epsilon_range=band)
+    assert res.status == "optimal"
+    assert abs(res.delta_inertia_x + res.delta_inertia_y) < 1e-9
+    xs = np.linspace(-0.2 * PUMP.inertia_x, 0.006, 401)          # dI_X; dI_Y = -dI_X
+    ok = (-xs >= -0.2 * PUMP.inertia_y) & (-xs <= 0.006)
+    xs = xs[ok]
+    d = Design(PUMP.inertia_x + xs, PUMP.inertia_y - xs, PUMP.damping_x + 0 * xs,
+               PUMP.damping_y + 0 * xs, PUMP.mesh_stiffness, PUMP.pitch_radius, PUMP.backlash,
+               PUMP.eccentricity, PUMP.speed_rpm)
+    worst = worst_point(d, speeds[0], speeds[1], p).eccentricity_crit / PUMP.pitch_radius / band[1]
+    assert res.worst_case_margin_after >= worst.max() * (1 - 1e-9)
+    assert res.worst_case_margin_after <= worst.max() * (1 + 1e-3)

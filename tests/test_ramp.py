@@ -216,3 +216,33 @@ def test_ramp_job_analysis_equals_the_route(tmp_path):
                                                 params={"format": "ndjson"}).content.splitlines()]
         assert rows[0] == c.post("/v1/simulate", json=item).json()
         assert rows[1]["error"]["field"] == "ramp"
+
+
+def _dip_pump():
+    """delta = 0.0133, kappa = 33.7 at 3000 rpm: the mesh resonance near 4000 rpm, where the
+    margin dips below 1 over 3995.7-4005.7 rpm only; epsilon = 1e-5 is below the P(1,1,0)
+    existence bound 0.19 delta^2 there, so the pump is silent on both sides of the dip."""
+    r, ibar, tp, c = 0.05, 0.05, 0.02, 0.0133 * 0.05 / 0.02
+    return Design(1.2 * ibar, 0.8 * ibar, c, c, 33.7 * ibar / (r * r * tp * tp), r, 2 * r * 0.015,
+                  r * 1e-5, 3000.0)
+
+
+def test_resonance_dip_entry_lags_by_the_ramp_rate():
+    """Through the resonance dip the silent state is lost where the envelope's rattle interval
+    starts, late by the time the resonant response needs to build up (~1/delta revolutions): the
+    lag halves when the ramp is twice as slow (first order in the rate, to 10 %)."""
+    from solver.envelope import rattle_intervals
+    pump = _dip_pump()
+    (lo, hi), = rattle_intervals(pump, 3800.0, 4200.0, pump.eccentricity, 0.0)
+    lags = []
+    for duration in (60.0, 120.0, 240.0):
+        res = simulate_ramp(pump, Ramp(3800.0, 4200.0, duration, back=False), 0.0)
+        first = res.jumps[0]
+        assert first.from_state == "silent" and first.to_state == "rattling"
+        lags.append(first.speed_rpm - lo)
+        # silent again after the dip (no rattle orbit exists there), rattling only near it
+        assert res.final_state == "silent"
+        rattling = ~res.revolution_silent
+        assert np.all(res.revolution_speed_rpm[rattling] > lo - 1.0)
+    assert all(x > 0 for x in lags)
+    np.testing.assert_allclose(np.array(lags[:-1]) / np.array(lags[1:]), 2.0, rtol=0.1)

@@ -42,7 +42,10 @@ ramp-rate tolerance between the simulated jump and the envelope: first order in 
 positive on a run-up (acceleration presses the teeth together: the silent state survives longer)
 and negative on a run-down. A ramp is slow (quasi-static) only when I_Y dOmega/dt << c_Y Omega
 and its duration is long against the free-decay time 1/delta revolutions; for real pumps
-(delta ~ 1e-4) that means 10^4 to 10^5 revolutions.
+(delta ~ 1e-4) that means 10^4 to 10^5 revolutions. Through the mesh-resonance dip (relative
+width O(delta)) the resonant response needs ~1/delta revolutions to build up, so there a ramp is
+quasi-static only if dN/dt << delta^2 N / T_p; a faster passage loses contact late by a lag first
+order in the rate, or not at all (tests/test_ramp.py::test_resonance_dip_entry_lags_by_the_ramp_rate).
 
 Numerics. Classical fourth-order Runge-Kutta at a fixed step of at most 1/STEPS_PER_CONTACT of
 the mesh period in contact and 1/STEPS_PER_REV of a revolution everywhere, in one regime at a time
