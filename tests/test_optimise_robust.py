@@ -189,3 +189,37 @@ def test_pure_redistribution_with_an_eccentricity_band_against_brute_force(speed
     worst = worst_point(d, speeds[0], speeds[1], p).eccentricity_crit / PUMP.pitch_radius / band[1]
     assert res.worst_case_margin_after >= worst.max() * (1 - 1e-9)
     assert res.worst_case_margin_after <= worst.max() * (1 + 1e-3)
+
+
+def test_a_threshold_no_point_meets_is_infeasible_not_unconverged():
+    """The chance constraint asks a worst eccentricity_crit above the best any mass change gives
+    (the worst-case optimum): infeasible, with that best value in the message."""
+    d = PUMP.replace(eccentricity=1e-3)
+    cons = {"total_change_min": 0, "total_change_max": 0, "max_removal_fraction_x": 0.3,
+            "max_removal_fraction_y": 0.3}
+    res = optimise_mass(d, cons, "max_probability_silent", speed_rpm_range=[1, 1e6],
+                        eccentricity_distribution={"kind": "rayleigh", "scale": 5e-7},
+                        min_probability_silent=1e-9)
+    assert res.status == "infeasible"
+    best = optimise_mass(d, cons, "max_worst_case_margin", speed_rpm_range=[1, 1e6])
+    assert best.speed_robust["worst_eccentricity_crit_after"] < 5e-7 * math.sqrt(-2 * math.log1p(-1e-9))
+
+
+def test_concurrent_robust_solves_from_threads_match_serial():
+    import threading
+    rng = (1000.0, 30000.0)
+    serial = optimise_mass(PUMP, BOX, "max_worst_case_margin", speed_rpm_range=rng)
+    out = [None] * 6
+
+    def work(i):
+        out[i] = optimise_mass(PUMP, BOX, "max_worst_case_margin", speed_rpm_range=rng)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(6)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in out:
+        assert r.status == "optimal"
+        assert r.speed_robust["worst_eccentricity_crit_after"] == \
+            serial.speed_robust["worst_eccentricity_crit_after"]

@@ -606,6 +606,26 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
                            rounds, iters_total, runs, last_status,
                            "no feasible point: IPOPT found none on the speed set (a relaxation "
                            "of the speed range), from every start", min_probability_silent)
+        if thr_log is not None:
+            # a threshold (target margin or chance constraint) that IPOPT could not meet: the
+            # largest worst eccentricity_crit any point reaches is the optimum of the
+            # worst-case problem without it; below the threshold, no point meets it
+            relaxed = optimise_mass_robust(design, cons, "max_worst_case_margin",
+                                           speed_rpm_range=[lo, hi] if lo < hi else None,
+                                           drag_law=p, scale_damping=scale_damping,
+                                           n_starts=n_starts)
+            best_e = relaxed.speed_robust["worst_eccentricity_crit_after"]
+            if relaxed.status == "optimal" and math.log(best_e / r) < thr_log - EXCHANGE_RTOL:
+                return _result(prob, objective, dist, epsilon_range, t0, "infeasible", None,
+                               speeds, rounds, iters_total, runs, last_status,
+                               f"no feasible point: the largest worst eccentricity_crit these "
+                               f"constraints allow is {best_e:.6g} m < the required "
+                               f"{math.exp(thr_log) * r:.6g} m", min_probability_silent)
+            if relaxed.status == "unbounded" and kind == _KIND_MAX:
+                return _result(prob, objective, dist, epsilon_range, t0, "unbounded", None,
+                               speeds, rounds, iters_total, runs, last_status,
+                               relaxed.solver.message, min_probability_silent,
+                               missing=relaxed.solver.missing_limits)
         return _result(prob, objective, dist, epsilon_range, t0, "not_converged", None, speeds,
                        rounds, iters_total, runs, last_status,
                        "IPOPT or the exchange method did not converge from any start",
