@@ -195,10 +195,13 @@ export interface paths {
         put?: never;
         /**
          * Basins of attraction
-         * @description Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-         *     on, from solver.simulate.basins, one colour per attractor with its count of starts. The
-         *     map has the compute budget of one request (that of POST /v1/simulate): a map that needs
-         *     longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
+         * @description Which attractor (silent PLC, P(m,n+,n-), or `unsettled`: not identified within the
+         *     start's revolutions) each initial (Phi, Psi) at tau = 0 ends on, from
+         *     solver.simulate.basins, one colour per attractor with its count of starts. Each start runs
+         *     until identified, so a silent pump shows its silent basin once the revolutions cover its
+         *     transients. A map of a `design` or `model` has the compute budget of one request (that of
+         *     POST /v1/simulate): one that needs longer is a 422 naming `n_phi`; finer or longer maps are
+         *     a basins job (POST /v1/jobs), drawn here with `job_id`.
          */
         post: operations["plotBasins"];
         delete?: never;
@@ -239,7 +242,7 @@ export interface paths {
         put?: never;
         /**
          * Time simulation: attractor and motion of one pump
-         * @description Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a `series` of `points` samples over the window. The computation of one request has a compute budget (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft angle; the response then lists the jumps between silent and rattling on the way up and down (hysteresis) beside the quasi-static prediction.
+         * @description Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `unsettled`, with impact statistics and a `series` of `points` samples over the window. The computation of one request has a compute budget (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft angle; the response then lists the jumps between silent and rattling on the way up and down (hysteresis) beside the quasi-static prediction.
          */
         post: operations["simulate"];
         delete?: never;
@@ -369,6 +372,98 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/plots/envelope": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Margin against speed with the rattle speeds
+         * @description The margin (log axis) against speed: margin = 1, the rattle intervals shaded, the exact
+         *     worst point and the given run-up / run-down jumps marked. `X-Pump-Point`: the worst point.
+         */
+        post: operations["plotEnvelope"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/plots/production": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Worst-case margin over production
+         * @description Histogram of the worst-case margin over the speed range across production (silent and
+         *     rattling pumps in two colours) with probability_silent in the title.
+         */
+        post: operations["plotProduction"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/continuation": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Follow a rattle orbit through a parameter range
+         * @description Pseudo-arclength continuation of one orbit branch (P(m,1,0) through its existence fold
+         *     into the other phase, or P(1,1,1)) in any model or design parameter, with every point's
+         *     sigma, impact velocity, exact min/max Phi, admissibility, stability and multipliers, and the
+         *     events on the branch (existence folds, admissibility changes, period doubling, fold, torus)
+         *     located on their own conditions. At each period doubling the doubled branch P(2m,2,0) is
+         *     followed too (`branches`). At most 5 s of computing: a branch cut by the budget ends with
+         *     reason `budget`.
+         */
+        post: operations["continueOrbit"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/boundaries/curves": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Every boundary over a rectangle of two parameters
+         * @description Every boundary (PLC margin = 1, P(m,1,0) existence folds, admissibility on each face,
+         *     period doubling and torus of both phases) over the rectangle, each a polyline traced by
+         *     continuing its defining condition in the two parameters; every vertex satisfies its
+         *     condition to 1e-9. `reason` is `complete` when every sign change on the seed grid is
+         *     explained by a curve.
+         */
+        post: operations["boundaryCurves"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -417,13 +512,13 @@ export interface components {
         AttractorOut: {
             /**
              * Type
-             * @description `PLC` (silent), `P(m,n+,n-)` (period m revolutions, n+- impacts per period on +-beta), or `other` [-].
+             * @description `PLC` (silent, proven: at the end of the run the teeth provably never lose contact again; impacting model: stuck at +beta for ever), `P(m,n+,n-)` (the impacts of the window recur with period m <= 8 revolutions to tolerance, n+- impacts per period on +-beta), or `unsettled` (neither within the run: a transient still running or a motion that does not repeat; run longer, e.g. a larger transient_periods). `other`, of earlier versions, is no longer produced [-].
              * @example P(1,1,0)
              */
             type: string;
             /**
              * M
-             * @description Period in revolutions; null for PLC and other [rev].
+             * @description Period in revolutions; null for PLC and unsettled [rev].
              * @example 1
              */
             m: number | null;
@@ -541,9 +636,12 @@ export interface components {
         };
         /**
          * BasinPlotRequest
-         * @description A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
-         *     The grid and run lengths are capped so that one map takes seconds (at most ~12000
-         *     start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+         * @description A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+         *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
+         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+         *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+         *     spent (`unsettled`).
          * @example {
          *       "model": {
          *         "beta": 0.0001,
@@ -555,11 +653,14 @@ export interface components {
          *       },
          *       "n_phi": 8,
          *       "n_psi": 8,
-         *       "periods": 10,
-         *       "transient_periods": 40
+         *       "periods": 20,
+         *       "transient_periods": 1980
+         *     }
+         * @example {
+         *       "job_id": "j_0123456789abcdef"
          *     }
          */
-        BasinPlotRequest: components["schemas"]["BasinPlotRequestWithDesign"] | components["schemas"]["BasinPlotRequestWithModel"];
+        BasinPlotRequest: components["schemas"]["BasinPlotRequestWithDesign"] | components["schemas"]["BasinPlotRequestWithModel"] | components["schemas"]["BasinPlotRequestWithJobId"];
         /**
          * BasinsJobSpec
          * @description Basins of attraction of one pump (impacting model, or the finite-stiffness model) over a
@@ -729,6 +830,190 @@ export interface components {
             } | null;
         };
         /**
+         * Branch
+         * @description One followed branch: its points in branch order, its events, and why it ends.
+         */
+        Branch: {
+            /**
+             * Orbit
+             * @description Orbit family followed [-].
+             * @example P(m,1,0)
+             */
+            orbit: string;
+            /**
+             * M
+             * @description Period [rev].
+             * @example 1
+             */
+            m: number;
+            /**
+             * Points
+             * @description The branch, point by point in arclength order.
+             */
+            points: components["schemas"]["BranchPoint"][];
+            /**
+             * Events
+             * @description Events on the branch, in branch order.
+             */
+            events: components["schemas"]["BranchEvent"][];
+            /**
+             * Reason
+             * @description Why the branch ends at its last point: range, points, budget, grazing, singular, merged [-].
+             * @example range
+             */
+            reason: string;
+            /**
+             * Start Reason
+             * @description Why it ends at its first point (the same reasons; a doubled branch: period_doubling, where it is born) [-].
+             * @example range
+             */
+            start_reason: string;
+        };
+        /**
+         * BranchEvent
+         * @description An event on the branch, in the event shape of POST /v1/boundaries.
+         */
+        BranchEvent: {
+            /**
+             * Orbit
+             * @description Orbit family: `P(m,1,0)`, `P(1,1,1)` or `P(2m,2,0)` [-].
+             * @example P(m,1,0)
+             */
+            orbit: string;
+            /**
+             * M
+             * @description Period [rev].
+             * @example 1
+             */
+            m: number | null;
+            /**
+             * Phase
+             * @description P(m,1,0) phase at the event; null otherwise.
+             * @example in
+             */
+            phase: ("in" | "out") | null;
+            /**
+             * Index
+             * @description P(1,1,1) index of the followed orbit; null otherwise [-].
+             * @example null
+             */
+            index: number | null;
+            /**
+             * Kind
+             * @description Event kind [-].
+             * @example period_doubling
+             * @enum {string}
+             */
+            kind: "existence" | "admissibility" | "period_doubling" | "fold" | "torus";
+            /**
+             * Value
+             * @description Parameter value, located on the event's own condition [the parameter's unit].
+             * @example 0.000033
+             */
+            value: number;
+            /**
+             * Becomes
+             * @description State on the larger-parameter side: exists/gone, admissible/inadmissible, stable/unstable (multipliers) [-].
+             * @example unstable
+             */
+            becomes: string;
+            /**
+             * Face
+             * @description Admissibility: the face touched; null otherwise.
+             * @example null
+             */
+            face: ("minus" | "plus") | null;
+            /**
+             * Position
+             * @description Where on the branch: fractional index into `points` [-].
+             * @example 102.5
+             */
+            position: number;
+            /**
+             * Located
+             * @description The condition was solved to convergence (otherwise interpolated) [-].
+             * @example true
+             */
+            located: boolean;
+        };
+        /**
+         * BranchPoint
+         * @description One orbit on the branch.
+         */
+        BranchPoint: {
+            /**
+             * Value
+             * @description Parameter value [the parameter's unit].
+             * @example 0.00002
+             */
+            value: number;
+            /**
+             * Sigma
+             * @description Impact phase in [0, 1) [rev]; P(m,1,0) only.
+             * @example 0.98
+             */
+            sigma: number | null;
+            /**
+             * Sigma A
+             * @description Phase of the first impact [rev] (+beta for P(1,1,1), the first +beta impact for P(2m,2,0)); null for P(m,1,0).
+             * @example null
+             */
+            sigma_a: number | null;
+            /**
+             * Sigma B
+             * @description Phase of the second impact [rev] (-beta for P(1,1,1), the second +beta impact for P(2m,2,0)); null for P(m,1,0).
+             * @example null
+             */
+            sigma_b: number | null;
+            /**
+             * Phase
+             * @description P(m,1,0): in phase (cos 2 pi sigma > 0) or out of phase; null otherwise.
+             * @example in
+             */
+            phase: ("in" | "out") | null;
+            /**
+             * Impact Velocity
+             * @description |Psi| at the first impact [rad/rev].
+             * @example 0.00078
+             */
+            impact_velocity: number;
+            /**
+             * Impact Velocity B
+             * @description |Psi| at the second impact [rad/rev]; null for P(m,1,0).
+             * @example null
+             */
+            impact_velocity_b: number | null;
+            /**
+             * Min Phi
+             * @description Minimum of Phi over the period (exact flight extremes) [rad].
+             * @example -0.00005
+             */
+            min_phi: number;
+            /**
+             * Max Phi
+             * @description Maximum of Phi over the period [rad].
+             * @example 0.0001
+             */
+            max_phi: number;
+            /**
+             * Admissible
+             * @description The orbit stays inside the freeplay band between impacts and arrives at each face from inside [-].
+             * @example true
+             */
+            admissible: boolean;
+            /**
+             * Stable
+             * @description Admissible and every multiplier inside the unit circle [-].
+             * @example true
+             */
+            stable: boolean;
+            /**
+             * Multipliers
+             * @description Floquet multipliers of the period's impact map, largest modulus first [-].
+             */
+            multipliers: components["schemas"]["Multiplier"][];
+        };
+        /**
          * CertificateOut
          * @description Size of the proof that `worst` is the global minimum (branch and bound on interval
          *     enclosures of the curve and its first two derivatives in log-speed).
@@ -799,6 +1084,168 @@ export interface components {
             [key: string]: unknown;
         };
         /**
+         * ContinuationRequest
+         * @description Follow one orbit branch through a parameter range (pseudo-arclength, through folds).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "orbit": {
+         *         "m": 1,
+         *         "orbit": "P(m,1,0)",
+         *         "phase": "in"
+         *       },
+         *       "parameter": "epsilon",
+         *       "points": 200,
+         *       "range": [
+         *         1e-9,
+         *         0.0001
+         *       ]
+         *     }
+         */
+        ContinuationRequest: components["schemas"]["ContinuationRequestWithDesign"] | components["schemas"]["ContinuationRequestWithModel"];
+        /**
+         * ContinuationResponse
+         * @description The branch asked for, and the doubled branches switched to at its period doublings.
+         */
+        ContinuationResponse: {
+            /**
+             * Orbit
+             * @description Orbit family followed [-].
+             * @example P(m,1,0)
+             */
+            orbit: string;
+            /**
+             * M
+             * @description Period [rev].
+             * @example 1
+             */
+            m: number;
+            /**
+             * Points
+             * @description The branch, point by point in arclength order.
+             */
+            points: components["schemas"]["BranchPoint"][];
+            /**
+             * Events
+             * @description Events on the branch, in branch order.
+             */
+            events: components["schemas"]["BranchEvent"][];
+            /**
+             * Reason
+             * @description Why the branch ends at its last point: range, points, budget, grazing, singular, merged [-].
+             * @example range
+             */
+            reason: string;
+            /**
+             * Start Reason
+             * @description Why it ends at its first point (the same reasons; a doubled branch: period_doubling, where it is born) [-].
+             * @example range
+             */
+            start_reason: string;
+            /**
+             * Parameter
+             * @description The parameter moved [-].
+             * @example epsilon
+             */
+            parameter: string;
+            /**
+             * Unit
+             * @description Its unit [-].
+             * @example rad
+             */
+            unit: string;
+            /**
+             * Range
+             * @description The range followed [the parameter's unit].
+             */
+            range: number[];
+            /**
+             * Branches
+             * @description Branches switched to at the period doublings: P(2m,2,0) (two +beta impacts every 2m rev).
+             */
+            branches: components["schemas"]["Branch"][];
+            /** @description The pump's own model. */
+            model: components["schemas"]["ModelOut"];
+            /**
+             * Reduction
+             * @description Which reduction of the equations is exact.
+             * @example 2dof
+             * @enum {string}
+             */
+            reduction: "1dof" | "2dof" | "general";
+        };
+        /**
+         * Curve
+         * @description One boundary as a polyline.
+         */
+        Curve: {
+            /**
+             * Name
+             * @description Condition name [-].
+             * @example existence P(1,1,0)
+             */
+            name: string;
+            /**
+             * Kind
+             * @description Event kind of the boundary [-].
+             * @example existence
+             * @enum {string}
+             */
+            kind: "plc" | "existence" | "admissibility" | "period_doubling" | "torus";
+            /**
+             * Orbit
+             * @description Orbit family (PLC for the silent bound) [-].
+             * @example P(m,1,0)
+             */
+            orbit: string | null;
+            /**
+             * M
+             * @description Period [rev].
+             * @example 1
+             */
+            m: number | null;
+            /**
+             * Phase
+             * @description P(m,1,0) phase [-].
+             * @example null
+             */
+            phase: ("in" | "out") | null;
+            /**
+             * Face
+             * @description Admissibility face [-].
+             * @example null
+             */
+            face: ("minus" | "plus") | null;
+            /**
+             * Values
+             * @description Vertices [[p1, p2], ...] [the parameters' units]; each satisfies the condition to 1e-9.
+             */
+            values: number[][];
+            /**
+             * Closed
+             * @description The curve closes on itself [-].
+             * @example false
+             */
+            closed: boolean;
+            /**
+             * Ends
+             * @description Why each end stops: edge (of the rectangle), undefined (the orbit stops existing), closed, singular, budget.
+             */
+            ends: string[];
+            /**
+             * Max Residual
+             * @description Largest |condition| at the vertices [-].
+             * @example 1e-15
+             */
+            max_residual: number;
+        };
+        /**
          * CurveOut
          * @description The margin along speed (for plotting): equal-length arrays sorted by speed.
          */
@@ -839,6 +1286,72 @@ export interface components {
              *     ]
              */
             silent: boolean[];
+        };
+        /**
+         * CurvesRequest
+         * @description Every boundary over a rectangle of two parameters, traced as polylines.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "parameters": [
+         *         "delta",
+         *         "epsilon"
+         *       ],
+         *       "periods": [
+         *         1,
+         *         2
+         *       ],
+         *       "ranges": [
+         *         [
+         *           0.00001,
+         *           0.003
+         *         ],
+         *         [
+         *           1e-10,
+         *           0.0005
+         *         ]
+         *       ]
+         *     }
+         */
+        CurvesRequest: components["schemas"]["CurvesRequestWithDesign"] | components["schemas"]["CurvesRequestWithModel"];
+        /**
+         * CurvesResponse
+         * @description The boundaries over the rectangle, each a polyline on its own condition.
+         */
+        CurvesResponse: {
+            /**
+             * Parameters
+             * @description The two parameters [-].
+             */
+            parameters: string[];
+            /**
+             * Ranges
+             * @description Their ranges [the parameters' units].
+             */
+            ranges: number[][];
+            /**
+             * Units
+             * @description Their units [-].
+             */
+            units: string[];
+            /**
+             * Curves
+             * @description Every boundary found in the rectangle.
+             */
+            curves: components["schemas"]["Curve"][];
+            /**
+             * Reason
+             * @description `complete`: every sign change of every condition on the seed grid is explained by a curve [-].
+             * @example complete
+             * @enum {string}
+             */
+            reason: "complete" | "budget";
         };
         /**
          * DesignColumns
@@ -1129,6 +1642,84 @@ export interface components {
              * @example 0
              */
             exponent: number;
+        };
+        /**
+         * EnvelopePlotRequest
+         * @description The margin against speed, rattle intervals shaded, the exact worst point and the given
+         *     jumps marked.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       },
+         *       "drag_law": {
+         *         "exponent": 1
+         *       },
+         *       "eccentricity_distribution": {
+         *         "kind": "rayleigh",
+         *         "scale": 8e-7
+         *       },
+         *       "jumps": [
+         *         {
+         *           "becomes": "rattle",
+         *           "direction": "up",
+         *           "speed_rpm": 14200
+         *         },
+         *         {
+         *           "becomes": "silent",
+         *           "direction": "down",
+         *           "speed_rpm": 12500
+         *         }
+         *       ],
+         *       "points": 201,
+         *       "speed_rpm": [
+         *         1000,
+         *         30000
+         *       ]
+         *     }
+         */
+        EnvelopePlotRequest: {
+            /** @description The pump in SI units at its own speed `speed_rpm`, the reference speed N0 of the drag law. */
+            design: components["schemas"]["DesignIn"];
+            /**
+             * Speed Rpm
+             * @description Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6.
+             * @example [
+             *       1000,
+             *       30000
+             *     ]
+             */
+            speed_rpm: number[];
+            /** @description Drag law c_i(N) = c_i (N/N0)^p. */
+            drag_law?: components["schemas"]["DragLaw"];
+            /** @description Eccentricity over production [m]: probability_silent in closed form. */
+            eccentricity_distribution?: components["schemas"]["DistributionIn"];
+            /** @description Several quantities over production: probability_silent by quasi-Monte Carlo (replaces eccentricity_distribution; give one or the other). */
+            production?: components["schemas"]["ProductionSpread"];
+            /**
+             * Points
+             * @description Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle ends are added. Default: 201.
+             * @example 201
+             */
+            points?: number;
+            /**
+             * Jumps
+             * @description Run-up / run-down jumps to mark (at most 100). Default: [].
+             */
+            jumps?: components["schemas"]["JumpIn"][];
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
         };
         /**
          * EnvelopeRequest
@@ -1563,6 +2154,33 @@ export interface components {
              * @example /v1/jobs/j_3f9c2a7e5b1d4c08/results
              */
             results_url: string;
+        };
+        /**
+         * JumpIn
+         * @description A jump between silent and rattling seen on a speed ramp (e.g. from a run-up / run-down
+         *     simulation), drawn on the margin curve.
+         */
+        JumpIn: {
+            /**
+             * Speed Rpm
+             * @description Speed of the jump [rpm], 1 to 1e6.
+             * @example 14200
+             */
+            speed_rpm: number;
+            /**
+             * Direction
+             * @description On the run-up or on the run-down.
+             * @example up
+             * @enum {string}
+             */
+            direction: "up" | "down";
+            /**
+             * Becomes
+             * @description The state after the jump.
+             * @example rattle
+             * @enum {string}
+             */
+            becomes: "rattle" | "silent";
         };
         /**
          * JumpOut
@@ -2215,6 +2833,39 @@ export interface components {
             };
         };
         /**
+         * OrbitSpecIn
+         * @description The orbit whose branch is followed: `{"orbit": "P(m,1,0)", "m", "phase"}` or
+         *     `{"orbit": "P(1,1,1)", "index"}`.
+         */
+        OrbitSpecIn: {
+            /**
+             * Orbit
+             * @description Orbit family: `P(m,1,0)` (one +beta impact every m revolutions) or `P(1,1,1)` (one impact on each face per revolution) [-].
+             * @example P(m,1,0)
+             * @enum {string}
+             */
+            orbit: "P(m,1,0)" | "P(1,1,1)";
+            /**
+             * M
+             * @description Period of a P(m,1,0) orbit [rev]. Default: 1.
+             * @example 1
+             */
+            m?: number;
+            /**
+             * Phase
+             * @description P(m,1,0) phase at the start: `in` (impact near sigma = 0) or `out` (near 1/2) [-]; the branch passes through its existence fold into the other phase. Default: "in".
+             * @example in
+             * @enum {string}
+             */
+            phase?: "in" | "out";
+            /**
+             * Index
+             * @description Which P(1,1,1) orbit, in the order of POST /v1/rattle at the start value [-]. Default: 0.
+             * @example 0
+             */
+            index?: number;
+        };
+        /**
          * OrbitStart
          * @description Start on a rattle orbit of the impacting model, as listed by POST /v1/rattle.
          */
@@ -2338,6 +2989,79 @@ export interface components {
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
+        };
+        /**
+         * ProductionPlotRequest
+         * @description The distribution of worst-case margins over production; needs `eccentricity_distribution`
+         *     or `production`.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       },
+         *       "drag_law": {
+         *         "exponent": 0
+         *       },
+         *       "eccentricity_distribution": {
+         *         "kind": "rayleigh",
+         *         "scale": 8e-7
+         *       },
+         *       "points": 0,
+         *       "speed_rpm": [
+         *         1000,
+         *         6000
+         *       ]
+         *     }
+         */
+        ProductionPlotRequest: {
+            /** @description The pump in SI units at its own speed `speed_rpm`, the reference speed N0 of the drag law. */
+            design: components["schemas"]["DesignIn"];
+            /**
+             * Speed Rpm
+             * @description Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6.
+             * @example [
+             *       1000,
+             *       30000
+             *     ]
+             */
+            speed_rpm: number[];
+            /** @description Drag law c_i(N) = c_i (N/N0)^p. */
+            drag_law?: components["schemas"]["DragLaw"];
+            /** @description Eccentricity over production [m]: probability_silent in closed form. */
+            eccentricity_distribution?: components["schemas"]["DistributionIn"];
+            /** @description Several quantities over production: probability_silent by quasi-Monte Carlo (replaces eccentricity_distribution; give one or the other). */
+            production?: components["schemas"]["ProductionSpread"];
+            /**
+             * Points
+             * @description Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle ends are added. Default: 201.
+             * @example 201
+             */
+            points?: number;
+            /**
+             * Bins
+             * @description Histogram bins [-]. Default: 60.
+             * @example 60
+             */
+            bins?: number;
+            /**
+             * Sample
+             * @description Eccentricities drawn (stratified, by inverse CDF) to draw the closed-form case [-]; QMC draws its own pumps. Default: 20000.
+             * @example 20000
+             */
+            sample?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
         };
         /**
          * ProductionSpread
@@ -3671,15 +4395,20 @@ export interface components {
         };
         /**
          * BasinPlotRequestWithDesign
-         * @description BasinPlotRequest given by `design`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
-         *     The grid and run lengths are capped so that one map takes seconds (at most ~12000
-         *     start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+         * @description BasinPlotRequest given by `design`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+         *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
+         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+         *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+         *     spent (`unsettled`).
          */
         BasinPlotRequestWithDesign: {
             /** @description The pump in SI units; give this or `model`. */
             design: components["schemas"]["DesignIn"];
-            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            /** @description Not allowed together with `design`: give exactly one of `design`, `job_id`, `model`. */
             model?: null & boolean;
+            /** @description Not allowed together with `design`: give exactly one of `design`, `job_id`, `model`. */
+            job_id?: null & boolean;
             /**
              * N Phi
              * @description Initial Phi values across [-beta, beta] [-]. Default: 8.
@@ -3694,14 +4423,14 @@ export interface components {
             n_psi?: number;
             /**
              * Periods
-             * @description Revolutions classified [rev]. Default: 10.
-             * @example 10
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 20.
+             * @example 20
              */
             periods?: number;
             /**
              * Transient Periods
-             * @description Revolutions discarded first [rev]. Default: 40.
-             * @example 40
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+             * @example 1980
              */
             transient_periods?: number;
             /**
@@ -3720,9 +4449,12 @@ export interface components {
         };
         /**
          * BasinPlotRequestWithModel
-         * @description BasinPlotRequest given by `model`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
-         *     The grid and run lengths are capped so that one map takes seconds (at most ~12000
-         *     start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+         * @description BasinPlotRequest given by `model`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+         *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
+         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+         *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+         *     spent (`unsettled`).
          * @example {
          *       "model": {
          *         "beta": 0.0001,
@@ -3734,15 +4466,17 @@ export interface components {
          *       },
          *       "n_phi": 8,
          *       "n_psi": 8,
-         *       "periods": 10,
-         *       "transient_periods": 40
+         *       "periods": 20,
+         *       "transient_periods": 1980
          *     }
          */
         BasinPlotRequestWithModel: {
-            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            /** @description Not allowed together with `model`: give exactly one of `design`, `job_id`, `model`. */
             design?: null & boolean;
             /** @description The non-dimensional model; give this or `design`. */
             model: components["schemas"]["ModelIn"];
+            /** @description Not allowed together with `model`: give exactly one of `design`, `job_id`, `model`. */
+            job_id?: null & boolean;
             /**
              * N Phi
              * @description Initial Phi values across [-beta, beta] [-]. Default: 8.
@@ -3757,14 +4491,75 @@ export interface components {
             n_psi?: number;
             /**
              * Periods
-             * @description Revolutions classified [rev]. Default: 10.
-             * @example 10
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 20.
+             * @example 20
              */
             periods?: number;
             /**
              * Transient Periods
-             * @description Revolutions discarded first [rev]. Default: 40.
-             * @example 40
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+             * @example 1980
+             */
+            transient_periods?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity); `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute budget only for small maps). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BasinPlotRequestWithJobId
+         * @description BasinPlotRequest given by `job_id`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+         *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
+         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+         *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+         *     spent (`unsettled`).
+         * @example {
+         *       "job_id": "j_0123456789abcdef"
+         *     }
+         */
+        BasinPlotRequestWithJobId: {
+            /** @description Not allowed together with `job_id`: give exactly one of `design`, `job_id`, `model`. */
+            design?: null & boolean;
+            /** @description Not allowed together with `job_id`: give exactly one of `design`, `job_id`, `model`. */
+            model?: null & boolean;
+            /**
+             * Job Id
+             * @description A finished basins job (POST /v1/jobs, kind basins) to draw, instead of `design` or `model`; visible only to the API key that created it. The grid options below are then the job's own and are ignored here.
+             * @example j_0123456789abcdef
+             */
+            job_id: string;
+            /**
+             * N Phi
+             * @description Initial Phi values across [-beta, beta] [-]. Default: 8.
+             * @example 8
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Initial Psi values [-] (range +-4 P(1,1,0) impact velocities). Default: 8.
+             * @example 8
+             */
+            n_psi?: number;
+            /**
+             * Periods
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 20.
+             * @example 20
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+             * @example 1980
              */
             transient_periods?: number;
             /**
@@ -3830,13 +4625,13 @@ export interface components {
             psi_range?: number[];
             /**
              * Periods
-             * @description Statistics window [rev]. Default: 100.
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 100.
              * @example 100
              */
             periods?: number;
             /**
              * Transient Periods
-             * @description Discarded transient [rev]. Default: 1900.
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there, one not identified within periods + transient_periods is `unsettled`. Default: 1900.
              * @example 1900
              */
             transient_periods?: number;
@@ -3930,13 +4725,13 @@ export interface components {
             psi_range?: number[];
             /**
              * Periods
-             * @description Statistics window [rev]. Default: 100.
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 100.
              * @example 100
              */
             periods?: number;
             /**
              * Transient Periods
-             * @description Discarded transient [rev]. Default: 1900.
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there, one not identified within periods + transient_periods is `unsettled`. Default: 1900.
              * @example 1900
              */
             transient_periods?: number;
@@ -4070,6 +4865,233 @@ export interface components {
             columns?: null & boolean;
             /** @description Columnar designs (plc only). */
             design_columns: components["schemas"]["DesignColumns"];
+        };
+        /**
+         * ContinuationRequestWithDesign
+         * @description ContinuationRequest given by `design`. Follow one orbit branch through a parameter range (pseudo-arclength, through folds).
+         */
+        ContinuationRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Parameter
+             * @description The parameter moved: a model key (delta, kappa, beta, epsilon, eta, zeta) or a design key (needs a `design` pump); every model quantity that depends on it moves with it [-].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter, lo < hi, inside its accepted range [the parameter's unit]. A range spanning more than a factor 20 is followed in log p.
+             * @example [
+             *       1e-9,
+             *       0.0001
+             *     ]
+             */
+            range: number[];
+            /** @description The orbit to follow. */
+            orbit: components["schemas"]["OrbitSpecIn"];
+            /**
+             * Points
+             * @description Most points on the branch [-], 2 to 2000; the step is set so that the range is crossed in about this many. Default: 200.
+             * @example 200
+             */
+            points?: number;
+            /**
+             * Switch
+             * @description At every period doubling, also follow the doubled branch P(2m,2,0) [-]. Default: true.
+             * @example true
+             */
+            switch?: boolean;
+        };
+        /**
+         * ContinuationRequestWithModel
+         * @description ContinuationRequest given by `model`. Follow one orbit branch through a parameter range (pseudo-arclength, through folds).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "orbit": {
+         *         "m": 1,
+         *         "orbit": "P(m,1,0)",
+         *         "phase": "in"
+         *       },
+         *       "parameter": "epsilon",
+         *       "points": 200,
+         *       "range": [
+         *         1e-9,
+         *         0.0001
+         *       ]
+         *     }
+         */
+        ContinuationRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Parameter
+             * @description The parameter moved: a model key (delta, kappa, beta, epsilon, eta, zeta) or a design key (needs a `design` pump); every model quantity that depends on it moves with it [-].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter, lo < hi, inside its accepted range [the parameter's unit]. A range spanning more than a factor 20 is followed in log p.
+             * @example [
+             *       1e-9,
+             *       0.0001
+             *     ]
+             */
+            range: number[];
+            /** @description The orbit to follow. */
+            orbit: components["schemas"]["OrbitSpecIn"];
+            /**
+             * Points
+             * @description Most points on the branch [-], 2 to 2000; the step is set so that the range is crossed in about this many. Default: 200.
+             * @example 200
+             */
+            points?: number;
+            /**
+             * Switch
+             * @description At every period doubling, also follow the doubled branch P(2m,2,0) [-]. Default: true.
+             * @example true
+             */
+            switch?: boolean;
+        };
+        /**
+         * CurvesRequestWithDesign
+         * @description CurvesRequest given by `design`. Every boundary over a rectangle of two parameters, traced as polylines.
+         */
+        CurvesRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Parameters
+             * @description The two parameters of the rectangle (model or design keys) [-].
+             * @example [
+             *       "delta",
+             *       "epsilon"
+             *     ]
+             */
+            parameters: ("delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm")[];
+            /**
+             * Ranges
+             * @description [[lo, hi], [lo, hi]] of each parameter, lo < hi [the parameters' units]; a range spanning more than a factor 20 is traced in log scale.
+             * @example [
+             *       [
+             *         0.00001,
+             *         0.003
+             *       ],
+             *       [
+             *         1e-10,
+             *         0.0005
+             *       ]
+             *     ]
+             */
+            ranges: number[][];
+            /**
+             * Periods
+             * @description Periods m of the P(m,1,0) orbits whose boundaries are traced (1..8) [rev]. Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Seed
+             * @description Seed grid points per axis for the starts [-]. Default: 24.
+             * @example 24
+             */
+            seed?: number;
+        };
+        /**
+         * CurvesRequestWithModel
+         * @description CurvesRequest given by `model`. Every boundary over a rectangle of two parameters, traced as polylines.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "parameters": [
+         *         "delta",
+         *         "epsilon"
+         *       ],
+         *       "periods": [
+         *         1,
+         *         2
+         *       ],
+         *       "ranges": [
+         *         [
+         *           0.00001,
+         *           0.003
+         *         ],
+         *         [
+         *           1e-10,
+         *           0.0005
+         *         ]
+         *       ]
+         *     }
+         */
+        CurvesRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Parameters
+             * @description The two parameters of the rectangle (model or design keys) [-].
+             * @example [
+             *       "delta",
+             *       "epsilon"
+             *     ]
+             */
+            parameters: ("delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm")[];
+            /**
+             * Ranges
+             * @description [[lo, hi], [lo, hi]] of each parameter, lo < hi [the parameters' units]; a range spanning more than a factor 20 is traced in log scale.
+             * @example [
+             *       [
+             *         0.00001,
+             *         0.003
+             *       ],
+             *       [
+             *         1e-10,
+             *         0.0005
+             *       ]
+             *     ]
+             */
+            ranges: number[][];
+            /**
+             * Periods
+             * @description Periods m of the P(m,1,0) orbits whose boundaries are traced (1..8) [rev]. Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Seed
+             * @description Seed grid points per axis for the starts [-]. Default: 24.
+             * @example 24
+             */
+            seed?: number;
         };
         /**
          * ExistencePlotRequestWithDesign
@@ -4974,6 +5996,8 @@ export interface operations {
             header?: {
                 /** @description image/png or image/svg+xml (used when `format` is not given). */
                 accept?: string | null;
+                /** @description API key (when GEAR_RATTLE_API_KEYS is set), needed with `job_id`: a job is visible only to the key that created it. */
+                "x-api-key"?: string | null;
             };
             path?: never;
             cookie?: never;
@@ -4995,6 +6019,15 @@ export interface operations {
                     "image/png": string;
                     "image/svg+xml": string;
                     "application/octet-stream": string;
+                };
+            };
+            /** @description No such job (for this API key). */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -5529,6 +6562,194 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["EnvelopeResponse"];
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    plotEnvelope: {
+        parameters: {
+            query?: {
+                /** @description Image format; overrides the Accept header. Default png. */
+                format?: ("png" | "svg") | null;
+            };
+            header?: {
+                /** @description image/png or image/svg+xml (used when `format` is not given). */
+                accept?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EnvelopePlotRequest"];
+            };
+        };
+        responses: {
+            /** @description The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`). */
+            200: {
+                headers: {
+                    /** @description Where the pump's point is drawn: `x,y` fractions [-] of the image width and height from the top-left corner, one pair per panel separated by `;`; empty when the figure marks no point. */
+                    "X-Pump-Point"?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": string;
+                    "image/svg+xml": string;
+                    "application/octet-stream": string;
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    plotProduction: {
+        parameters: {
+            query?: {
+                /** @description Image format; overrides the Accept header. Default png. */
+                format?: ("png" | "svg") | null;
+            };
+            header?: {
+                /** @description image/png or image/svg+xml (used when `format` is not given). */
+                accept?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ProductionPlotRequest"];
+            };
+        };
+        responses: {
+            /** @description The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`). */
+            200: {
+                headers: {
+                    /** @description Where the pump's point is drawn: `x,y` fractions [-] of the image width and height from the top-left corner, one pair per panel separated by `;`; empty when the figure marks no point. */
+                    "X-Pump-Point"?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": string;
+                    "image/svg+xml": string;
+                    "application/octet-stream": string;
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    continueOrbit: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ContinuationRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ContinuationResponse"];
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    boundaryCurves: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CurvesRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CurvesResponse"];
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */

@@ -11,6 +11,8 @@ from .axis_with_values import AxisWithValues
 from .axis_with_values_scale import AxisWithValuesScale
 from .basin_plot_request_with_design import BasinPlotRequestWithDesign
 from .basin_plot_request_with_design_stiffness import BasinPlotRequestWithDesignStiffness
+from .basin_plot_request_with_job_id import BasinPlotRequestWithJobId
+from .basin_plot_request_with_job_id_stiffness import BasinPlotRequestWithJobIdStiffness
 from .basin_plot_request_with_model import BasinPlotRequestWithModel
 from .basin_plot_request_with_model_stiffness import BasinPlotRequestWithModelStiffness
 from .basins_job_spec_with_design import BasinsJobSpecWithDesign
@@ -28,15 +30,39 @@ from .batch_request_with_items_analysis import BatchRequestWithItemsAnalysis
 from .batch_response import BatchResponse
 from .batch_response_analysis import BatchResponseAnalysis
 from .batch_response_columns_type_0 import BatchResponseColumnsType0
+from .branch import Branch
+from .branch_event import BranchEvent
+from .branch_event_face_type_0 import BranchEventFaceType0
+from .branch_event_kind import BranchEventKind
+from .branch_event_phase_type_0 import BranchEventPhaseType0
+from .branch_point import BranchPoint
+from .branch_point_phase_type_0 import BranchPointPhaseType0
 from .certificate_out import CertificateOut
 from .closed_forms import ClosedForms
+from .continuation_request_with_design import ContinuationRequestWithDesign
+from .continuation_request_with_design_parameter import ContinuationRequestWithDesignParameter
+from .continuation_request_with_model import ContinuationRequestWithModel
+from .continuation_request_with_model_parameter import ContinuationRequestWithModelParameter
+from .continuation_response import ContinuationResponse
+from .continuation_response_reduction import ContinuationResponseReduction
+from .curve import Curve
+from .curve_face_type_0 import CurveFaceType0
+from .curve_kind import CurveKind
 from .curve_out import CurveOut
+from .curve_phase_type_0 import CurvePhaseType0
+from .curves_request_with_design import CurvesRequestWithDesign
+from .curves_request_with_design_parameters_item import CurvesRequestWithDesignParametersItem
+from .curves_request_with_model import CurvesRequestWithModel
+from .curves_request_with_model_parameters_item import CurvesRequestWithModelParametersItem
+from .curves_response import CurvesResponse
+from .curves_response_reason import CurvesResponseReason
 from .design_columns import DesignColumns
 from .design_in import DesignIn
 from .design_out import DesignOut
 from .distribution_in import DistributionIn
 from .distribution_in_kind import DistributionInKind
 from .drag_law import DragLaw
+from .envelope_plot_request import EnvelopePlotRequest
 from .envelope_request import EnvelopeRequest
 from .envelope_response import EnvelopeResponse
 from .envelope_response_probability_method_type_0 import EnvelopeResponseProbabilityMethodType0
@@ -55,6 +81,9 @@ from .job_list import JobList
 from .job_out import JobOut
 from .job_out_kind import JobOutKind
 from .job_out_status import JobOutStatus
+from .jump_in import JumpIn
+from .jump_in_becomes import JumpInBecomes
+from .jump_in_direction import JumpInDirection
 from .jump_out import JumpOut
 from .jump_out_direction import JumpOutDirection
 from .jump_out_from_state import JumpOutFromState
@@ -80,6 +109,9 @@ from .orbit_out import OrbitOut
 from .orbit_out_asymptotic import OrbitOutAsymptotic
 from .orbit_out_phase_type_0 import OrbitOutPhaseType0
 from .orbit_out_type import OrbitOutType
+from .orbit_spec_in import OrbitSpecIn
+from .orbit_spec_in_orbit import OrbitSpecInOrbit
+from .orbit_spec_in_phase import OrbitSpecInPhase
 from .orbit_start import OrbitStart
 from .orbit_start_orbit import OrbitStartOrbit
 from .orbit_start_phase import OrbitStartPhase
@@ -88,9 +120,12 @@ from .plc_request_with_model import PlcRequestWithModel
 from .plc_response import PlcResponse
 from .plc_response_reduction import PlcResponseReduction
 from .plot_basins_format_type_0 import PlotBasinsFormatType0
+from .plot_envelope_format_type_0 import PlotEnvelopeFormatType0
 from .plot_existence_format_type_0 import PlotExistenceFormatType0
+from .plot_production_format_type_0 import PlotProductionFormatType0
 from .plot_sweep_format_type_0 import PlotSweepFormatType0
 from .plot_time_series_format_type_0 import PlotTimeSeriesFormatType0
+from .production_plot_request import ProductionPlotRequest
 from .production_spread import ProductionSpread
 from .progress import Progress
 from .quantity_distribution import QuantityDistribution
@@ -163,6 +198,8 @@ __all__ = (
     "AxisWithValuesScale",
     "BasinPlotRequestWithDesign",
     "BasinPlotRequestWithDesignStiffness",
+    "BasinPlotRequestWithJobId",
+    "BasinPlotRequestWithJobIdStiffness",
     "BasinPlotRequestWithModel",
     "BasinPlotRequestWithModelStiffness",
     "BasinsJobSpecWithDesign",
@@ -180,15 +217,39 @@ __all__ = (
     "BatchResponse",
     "BatchResponseAnalysis",
     "BatchResponseColumnsType0",
+    "Branch",
+    "BranchEvent",
+    "BranchEventFaceType0",
+    "BranchEventKind",
+    "BranchEventPhaseType0",
+    "BranchPoint",
+    "BranchPointPhaseType0",
     "CertificateOut",
     "ClosedForms",
+    "ContinuationRequestWithDesign",
+    "ContinuationRequestWithDesignParameter",
+    "ContinuationRequestWithModel",
+    "ContinuationRequestWithModelParameter",
+    "ContinuationResponse",
+    "ContinuationResponseReduction",
+    "Curve",
+    "CurveFaceType0",
+    "CurveKind",
     "CurveOut",
+    "CurvePhaseType0",
+    "CurvesRequestWithDesign",
+    "CurvesRequestWithDesignParametersItem",
+    "CurvesRequestWithModel",
+    "CurvesRequestWithModelParametersItem",
+    "CurvesResponse",
+    "CurvesResponseReason",
     "DesignColumns",
     "DesignIn",
     "DesignOut",
     "DistributionIn",
     "DistributionInKind",
     "DragLaw",
+    "EnvelopePlotRequest",
     "EnvelopeRequest",
     "EnvelopeResponse",
     "EnvelopeResponseProbabilityMethodType0",
@@ -207,6 +268,9 @@ __all__ = (
     "JobOut",
     "JobOutKind",
     "JobOutStatus",
+    "JumpIn",
+    "JumpInBecomes",
+    "JumpInDirection",
     "JumpOut",
     "JumpOutDirection",
     "JumpOutFromState",
@@ -232,6 +296,9 @@ __all__ = (
     "OrbitOutAsymptotic",
     "OrbitOutPhaseType0",
     "OrbitOutType",
+    "OrbitSpecIn",
+    "OrbitSpecInOrbit",
+    "OrbitSpecInPhase",
     "OrbitStart",
     "OrbitStartOrbit",
     "OrbitStartPhase",
@@ -240,9 +307,12 @@ __all__ = (
     "PlcResponse",
     "PlcResponseReduction",
     "PlotBasinsFormatType0",
+    "PlotEnvelopeFormatType0",
     "PlotExistenceFormatType0",
+    "PlotProductionFormatType0",
     "PlotSweepFormatType0",
     "PlotTimeSeriesFormatType0",
+    "ProductionPlotRequest",
     "ProductionSpread",
     "Progress",
     "QuantityDistribution",

@@ -14,9 +14,12 @@ class AttractorOut:
     """Classification and statistics of the motion in the statistics window.
 
     Attributes:
-        type_ (str): `PLC` (silent), `P(m,n+,n-)` (period m revolutions, n+- impacts per period on +-beta), or `other`
-            [-].
-        m (int | None): Period in revolutions; null for PLC and other [rev].
+        type_ (str): `PLC` (silent, proven: at the end of the run the teeth provably never lose contact again; impacting
+            model: stuck at +beta for ever), `P(m,n+,n-)` (the impacts of the window recur with period m <= 8 revolutions to
+            tolerance, n+- impacts per period on +-beta), or `unsettled` (neither within the run: a transient still running
+            or a motion that does not repeat; run longer, e.g. a larger transient_periods). `other`, of earlier versions, is
+            no longer produced [-].
+        m (int | None): Period in revolutions; null for PLC and unsettled [rev].
         impacts_per_period_plus (int): Impacts per period on the +beta face [-].
         impacts_per_period_minus (int): Impacts per period on the -beta face (torque reversal) [-].
         impacts_per_revolution (float): Impacts in the window per revolution [1/rev].

@@ -18,17 +18,24 @@ T = TypeVar("T", bound="BasinPlotRequestWithModel")
 @_attrs_define
 class BasinPlotRequestWithModel:
     """BasinPlotRequest given by `model`. A basin-of-attraction map (impacting or finite-stiffness model) over initial
-    (Phi, Psi).
-    The grid and run lengths are capped so that one map takes seconds (at most ~12000
-    start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+    (Phi, Psi):
+    exactly one of `design`, `model` (the map is computed within the request's compute budget:
+    at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+    POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+    attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+    spent (`unsettled`).
 
         Attributes:
             model (ModelIn): The non-dimensional pump model (physics.md): time in revolutions, angles in radians.
-            design (None | Unset): Not allowed together with `model`: give exactly one of `design`, `model`.
+            design (None | Unset): Not allowed together with `model`: give exactly one of `design`, `job_id`, `model`.
+            job_id (None | Unset): Not allowed together with `model`: give exactly one of `design`, `job_id`, `model`.
             n_phi (int | Unset): Initial Phi values across [-beta, beta] [-]. Default: 8.
             n_psi (int | Unset): Initial Psi values [-] (range +-4 P(1,1,0) impact velocities). Default: 8.
-            periods (int | Unset): Revolutions classified [rev]. Default: 10.
-            transient_periods (int | Unset): Revolutions discarded first [rev]. Default: 40.
+            periods (int | Unset): The last revolutions of each start's budget, where a start not yet identified gets the
+                periodicity test [rev]. Default: 20.
+            transient_periods (int | Unset): Revolutions each start may run before those `periods` [rev]; a start identified
+                earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most
+                288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
             stiffness (BasinPlotRequestWithModelStiffness | Unset): `impact`: the impacting model (kappa -> infinity);
                 `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute
                 budget only for small maps). Default: "impact".
@@ -37,6 +44,7 @@ class BasinPlotRequestWithModel:
 
     model: ModelIn
     design: None | Unset = UNSET
+    job_id: None | Unset = UNSET
     n_phi: int | Unset = UNSET
     n_psi: int | Unset = UNSET
     periods: int | Unset = UNSET
@@ -48,6 +56,8 @@ class BasinPlotRequestWithModel:
         model = self.model.to_dict()
 
         design = self.design
+
+        job_id = self.job_id
 
         n_phi = self.n_phi
 
@@ -72,6 +82,8 @@ class BasinPlotRequestWithModel:
         )
         if design is not UNSET:
             field_dict["design"] = design
+        if job_id is not UNSET:
+            field_dict["job_id"] = job_id
         if n_phi is not UNSET:
             field_dict["n_phi"] = n_phi
         if n_psi is not UNSET:
@@ -96,6 +108,8 @@ class BasinPlotRequestWithModel:
 
         design = d.pop("design", UNSET)
 
+        job_id = d.pop("job_id", UNSET)
+
         n_phi = d.pop("n_phi", UNSET)
 
         n_psi = d.pop("n_psi", UNSET)
@@ -116,6 +130,7 @@ class BasinPlotRequestWithModel:
         basin_plot_request_with_model = cls(
             model=model,
             design=design,
+            job_id=job_id,
             n_phi=n_phi,
             n_psi=n_psi,
             periods=periods,

@@ -31,8 +31,11 @@ class BasinsJobSpecWithModel:
                 [-1, 1] (in either order); default [-1, 1], the whole freeplay band.
             psi_range (list[float] | Unset): Range of initial Psi [rad/rev] (in either order); default +-4 x the P(1,1,0)
                 impact velocity.
-            periods (int | Unset): Statistics window [rev]. Default: 100.
-            transient_periods (int | Unset): Discarded transient [rev]. Default: 1900.
+            periods (int | Unset): The last revolutions of each start's budget, where a start not yet identified gets the
+                periodicity test [rev]. Default: 100.
+            transient_periods (int | Unset): Revolutions each start may run before those `periods` [rev]; a start identified
+                earlier (proven PLC, or converged impacts) stops there, one not identified within periods + transient_periods is
+                `unsettled`. Default: 1900.
             restitution (float | Unset): Impact restitution r in (0, 1] [-] (impacting model only). Default: 1.0.
             z (float | Unset): Initial Z = theta_X' + theta_Y' of every start [rad/rev]. Default: 12.566370614359172.
             stiffness (BasinsJobSpecWithModelStiffness | Unset): `impact`: the impacting model (kappa -> infinity,

@@ -7,6 +7,7 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.basin_plot_request_with_design import BasinPlotRequestWithDesign
+from ...models.basin_plot_request_with_job_id import BasinPlotRequestWithJobId
 from ...models.basin_plot_request_with_model import BasinPlotRequestWithModel
 from ...models.error_response import ErrorResponse
 from ...models.plot_basins_format_type_0 import PlotBasinsFormatType0
@@ -15,13 +16,17 @@ from ...types import UNSET, File, Response, Unset
 
 def _get_kwargs(
     *,
-    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel,
     format_: None | PlotBasinsFormatType0 | Unset = UNSET,
     accept: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(accept, Unset):
         headers["accept"] = accept
+
+    if not isinstance(x_api_key, Unset):
+        headers["x-api-key"] = x_api_key
 
     params: dict[str, Any] = {}
 
@@ -44,6 +49,8 @@ def _get_kwargs(
 
     if isinstance(body, BasinPlotRequestWithDesign):
         _kwargs["json"] = body.to_dict()
+    elif isinstance(body, BasinPlotRequestWithModel):
+        _kwargs["json"] = body.to_dict()
     else:
         _kwargs["json"] = body.to_dict()
 
@@ -58,6 +65,11 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         response_200 = File(payload=BytesIO(response.content))
 
         return response_200
+
+    if response.status_code == 404:
+        response_404 = ErrorResponse.from_dict(response.json())
+
+        return response_404
 
     if response.status_code == 413:
         response_413 = ErrorResponse.from_dict(response.json())
@@ -89,25 +101,34 @@ def _build_response(
 def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel,
     format_: None | PlotBasinsFormatType0 | Unset = UNSET,
     accept: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
 ) -> Response[ErrorResponse | File]:
     """Basins of attraction
 
-     Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
-    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
-    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
+     Which attractor (silent PLC, P(m,n+,n-), or `unsettled`: not identified within the
+    start's revolutions) each initial (Phi, Psi) at tau = 0 ends on, from
+    solver.simulate.basins, one colour per attractor with its count of starts. Each start runs
+    until identified, so a silent pump shows its silent basin once the revolutions cover its
+    transients. A map of a `design` or `model` has the compute budget of one request (that of
+    POST /v1/simulate): one that needs longer is a 422 naming `n_phi`; finer or longer maps are
+    a basins job (POST /v1/jobs), drawn here with `job_id`.
 
     Args:
         format_ (None | PlotBasinsFormatType0 | Unset): Image format; overrides the Accept header.
             Default png.
         accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
-        body (BasinPlotRequestWithDesign | BasinPlotRequestWithModel): A basin-of-attraction map
-            (impacting or finite-stiffness model) over initial (Phi, Psi).
-            The grid and run lengths are capped so that one map takes seconds (at most ~12000
-            start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set), needed with
+            `job_id`: a job is visible only to the key that created it.
+        body (BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel):
+            A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+            exactly one of `design`, `model` (the map is computed within the request's compute budget:
+            at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+            POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+            attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+            spent (`unsettled`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -121,6 +142,7 @@ def sync_detailed(
         body=body,
         format_=format_,
         accept=accept,
+        x_api_key=x_api_key,
     )
 
     response = client.get_httpx_client().request(
@@ -133,25 +155,34 @@ def sync_detailed(
 def sync(
     *,
     client: AuthenticatedClient | Client,
-    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel,
     format_: None | PlotBasinsFormatType0 | Unset = UNSET,
     accept: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
 ) -> ErrorResponse | File | None:
     """Basins of attraction
 
-     Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
-    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
-    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
+     Which attractor (silent PLC, P(m,n+,n-), or `unsettled`: not identified within the
+    start's revolutions) each initial (Phi, Psi) at tau = 0 ends on, from
+    solver.simulate.basins, one colour per attractor with its count of starts. Each start runs
+    until identified, so a silent pump shows its silent basin once the revolutions cover its
+    transients. A map of a `design` or `model` has the compute budget of one request (that of
+    POST /v1/simulate): one that needs longer is a 422 naming `n_phi`; finer or longer maps are
+    a basins job (POST /v1/jobs), drawn here with `job_id`.
 
     Args:
         format_ (None | PlotBasinsFormatType0 | Unset): Image format; overrides the Accept header.
             Default png.
         accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
-        body (BasinPlotRequestWithDesign | BasinPlotRequestWithModel): A basin-of-attraction map
-            (impacting or finite-stiffness model) over initial (Phi, Psi).
-            The grid and run lengths are capped so that one map takes seconds (at most ~12000
-            start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set), needed with
+            `job_id`: a job is visible only to the key that created it.
+        body (BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel):
+            A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+            exactly one of `design`, `model` (the map is computed within the request's compute budget:
+            at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+            POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+            attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+            spent (`unsettled`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -166,31 +197,41 @@ def sync(
         body=body,
         format_=format_,
         accept=accept,
+        x_api_key=x_api_key,
     ).parsed
 
 
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel,
     format_: None | PlotBasinsFormatType0 | Unset = UNSET,
     accept: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
 ) -> Response[ErrorResponse | File]:
     """Basins of attraction
 
-     Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
-    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
-    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
+     Which attractor (silent PLC, P(m,n+,n-), or `unsettled`: not identified within the
+    start's revolutions) each initial (Phi, Psi) at tau = 0 ends on, from
+    solver.simulate.basins, one colour per attractor with its count of starts. Each start runs
+    until identified, so a silent pump shows its silent basin once the revolutions cover its
+    transients. A map of a `design` or `model` has the compute budget of one request (that of
+    POST /v1/simulate): one that needs longer is a 422 naming `n_phi`; finer or longer maps are
+    a basins job (POST /v1/jobs), drawn here with `job_id`.
 
     Args:
         format_ (None | PlotBasinsFormatType0 | Unset): Image format; overrides the Accept header.
             Default png.
         accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
-        body (BasinPlotRequestWithDesign | BasinPlotRequestWithModel): A basin-of-attraction map
-            (impacting or finite-stiffness model) over initial (Phi, Psi).
-            The grid and run lengths are capped so that one map takes seconds (at most ~12000
-            start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set), needed with
+            `job_id`: a job is visible only to the key that created it.
+        body (BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel):
+            A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+            exactly one of `design`, `model` (the map is computed within the request's compute budget:
+            at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+            POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+            attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+            spent (`unsettled`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -204,6 +245,7 @@ async def asyncio_detailed(
         body=body,
         format_=format_,
         accept=accept,
+        x_api_key=x_api_key,
     )
 
     response = await client.get_async_httpx_client().request(**kwargs)
@@ -214,25 +256,34 @@ async def asyncio_detailed(
 async def asyncio(
     *,
     client: AuthenticatedClient | Client,
-    body: BasinPlotRequestWithDesign | BasinPlotRequestWithModel,
+    body: BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel,
     format_: None | PlotBasinsFormatType0 | Unset = UNSET,
     accept: None | str | Unset = UNSET,
+    x_api_key: None | str | Unset = UNSET,
 ) -> ErrorResponse | File | None:
     """Basins of attraction
 
-     Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
-    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
-    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
+     Which attractor (silent PLC, P(m,n+,n-), or `unsettled`: not identified within the
+    start's revolutions) each initial (Phi, Psi) at tau = 0 ends on, from
+    solver.simulate.basins, one colour per attractor with its count of starts. Each start runs
+    until identified, so a silent pump shows its silent basin once the revolutions cover its
+    transients. A map of a `design` or `model` has the compute budget of one request (that of
+    POST /v1/simulate): one that needs longer is a 422 naming `n_phi`; finer or longer maps are
+    a basins job (POST /v1/jobs), drawn here with `job_id`.
 
     Args:
         format_ (None | PlotBasinsFormatType0 | Unset): Image format; overrides the Accept header.
             Default png.
         accept (None | str | Unset): image/png or image/svg+xml (used when `format` is not given).
-        body (BasinPlotRequestWithDesign | BasinPlotRequestWithModel): A basin-of-attraction map
-            (impacting or finite-stiffness model) over initial (Phi, Psi).
-            The grid and run lengths are capped so that one map takes seconds (at most ~12000
-            start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+        x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set), needed with
+            `job_id`: a job is visible only to the key that created it.
+        body (BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel):
+            A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+            exactly one of `design`, `model` (the map is computed within the request's compute budget:
+            at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+            POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+            attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+            spent (`unsettled`).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -248,5 +299,6 @@ async def asyncio(
             body=body,
             format_=format_,
             accept=accept,
+            x_api_key=x_api_key,
         )
     ).parsed

@@ -94,8 +94,8 @@ def sync_detailed(
     """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
-    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
-    `series` of `points` samples over the window. The computation of one request has a compute budget
+    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `unsettled`, with impact statistics and
+    a `series` of `points` samples over the window. The computation of one request has a compute budget
     (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
     simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed
     ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft
@@ -133,8 +133,8 @@ def sync(
     """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
-    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
-    `series` of `points` samples over the window. The computation of one request has a compute budget
+    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `unsettled`, with impact statistics and
+    a `series` of `points` samples over the window. The computation of one request has a compute budget
     (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
     simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed
     ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft
@@ -167,8 +167,8 @@ async def asyncio_detailed(
     """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
-    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
-    `series` of `points` samples over the window. The computation of one request has a compute budget
+    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `unsettled`, with impact statistics and
+    a `series` of `points` samples over the window. The computation of one request has a compute budget
     (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
     simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed
     ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft
@@ -204,8 +204,8 @@ async def asyncio(
     """Time simulation: attractor and motion of one pump
 
      Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the
-    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a
-    `series` of `points` samples over the window. The computation of one request has a compute budget
+    attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `unsettled`, with impact statistics and
+    a `series` of `points` samples over the window. The computation of one request has a compute budget
     (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a
     simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed
     ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft

@@ -1,0 +1,9 @@
+from enum import Enum
+
+
+class BasinPlotRequestWithJobIdStiffness(str, Enum):
+    FINITE = "finite"
+    IMPACT = "impact"
+
+    def __str__(self) -> str:
+        return str(self.value)

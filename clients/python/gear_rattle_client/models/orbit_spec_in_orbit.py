@@ -1,0 +1,9 @@
+from enum import Enum
+
+
+class OrbitSpecInOrbit(str, Enum):
+    P111 = "P(1,1,1)"
+    PM10 = "P(m,1,0)"
+
+    def __str__(self) -> str:
+        return str(self.value)
