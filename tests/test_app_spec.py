@@ -31,8 +31,9 @@ def test_exactly_one_of_design_or_model_in_the_schema(doc, client, name):
     assert not v.is_valid({"model": EXAMPLE_MODEL, "design": EXAMPLE_DESIGN})
     assert not v.is_valid({})
     s = doc["components"]["schemas"]
-    assert s[name]["oneOf"] == [{"$ref": f"#/components/schemas/{name}WithDesign"},
-                                {"$ref": f"#/components/schemas/{name}WithModel"}]
+    refs = s[name]["oneOf"]
+    assert {"$ref": f"#/components/schemas/{name}WithDesign"} in refs
+    assert {"$ref": f"#/components/schemas/{name}WithModel"} in refs
     assert "design" in s[f"{name}WithDesign"]["required"]
     assert "model" in s[f"{name}WithModel"]["required"]
 

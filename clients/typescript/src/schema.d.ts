@@ -729,7 +729,7 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp";
             /**
              * Items
              * @description Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest, OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
@@ -4113,7 +4113,7 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp";
             /**
              * Options
              * @description Further request keys of the analysis, the same for every sample (e.g. m_max, objective, constraints) [units as in that request].
@@ -4138,7 +4138,7 @@ export interface components {
              * @example 100000
              */
             chunk_size?: number;
-        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown);
+        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
         /**
          * SweepPlotRequest
          * @description A heat map of sweep results given as (x, y, z) points, e.g. from POST /v1/batch or a

@@ -7,6 +7,7 @@ class SweepJobSpecAnalysis(str, Enum):
     RATTLE = "rattle"
     REPORT = "report"
     SIMULATE = "simulate"
+    SIMULATE_RAMP = "simulate_ramp"
 
     def __str__(self) -> str:
         return str(self.value)
