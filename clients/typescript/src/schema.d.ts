@@ -151,7 +151,8 @@ export interface paths {
          * @description Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
          *     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
          *     |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
-         *     admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+         *     admissible (exact, on a grid), every boundary (PLC, existence, each face, period doubling)
+         *     as a curve traced by continuation, and the (22)-(23) boundaries, one panel per period m; the
          *     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
          */
         post: operations["plotExistence"];
@@ -464,6 +465,49 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/plots/bifurcation": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Bifurcation diagram of an orbit branch
+         * @description The parameter against the chosen quantity along the continued branch and the doubled
+         *     branches switched to at its period doublings: stable solid, unstable dashed, inadmissible
+         *     (not a real motion) dotted grey; every event marked; the pump's own value a vertical line.
+         */
+        post: operations["plotBifurcation"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/plots/boundaries": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Two-parameter boundary plot
+         * @description Every boundary traced over the rectangle (PLC, existence folds, admissibility on each face,
+         *     period doubling, torus), one colour per kind and phase; the pump is the star.
+         */
+        post: operations["plotBoundaries"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -729,7 +773,7 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope";
             /**
              * Items
              * @description Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest, OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
@@ -829,6 +873,62 @@ export interface components {
                 [key: string]: unknown;
             } | null;
         };
+        /**
+         * BifurcationPlotRequest
+         * @description The bifurcation diagram of one orbit branch (the body of POST /v1/continuation).
+         * @example {
+         *       "model": {
+         *         "beta": 0.05,
+         *         "delta": 0.01,
+         *         "epsilon": 0.001,
+         *         "kappa": 1000
+         *       },
+         *       "orbit": {
+         *         "m": 1,
+         *         "orbit": "P(m,1,0)",
+         *         "phase": "in"
+         *       },
+         *       "parameter": "epsilon",
+         *       "quantity": "min_phi",
+         *       "range": [
+         *         0.001,
+         *         0.006
+         *       ]
+         *     }
+         */
+        BifurcationPlotRequest: components["schemas"]["BifurcationPlotRequestWithDesign"] | components["schemas"]["BifurcationPlotRequestWithModel"];
+        /**
+         * BoundaryPlotRequest
+         * @description The two-parameter boundary plot (the body of POST /v1/boundaries/curves).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "parameters": [
+         *         "delta",
+         *         "epsilon"
+         *       ],
+         *       "periods": [
+         *         1
+         *       ],
+         *       "ranges": [
+         *         [
+         *           0.00001,
+         *           0.003
+         *         ],
+         *         [
+         *           1e-10,
+         *           0.0005
+         *         ]
+         *       ]
+         *     }
+         */
+        BoundaryPlotRequest: components["schemas"]["BoundaryPlotRequestWithDesign"] | components["schemas"]["BoundaryPlotRequestWithModel"];
         /**
          * Branch
          * @description One followed branch: its points in branch order, its events, and why it ends.
@@ -4113,7 +4213,7 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope";
             /**
              * Options
              * @description Further request keys of the analysis, the same for every sample (e.g. m_max, objective, constraints) [units as in that request].
@@ -4138,7 +4238,7 @@ export interface components {
              * @example 100000
              */
             chunk_size?: number;
-        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
+        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
         /**
          * SweepPlotRequest
          * @description A heat map of sweep results given as (x, y, z) points, e.g. from POST /v1/batch or a
@@ -4865,6 +4965,268 @@ export interface components {
             columns?: null & boolean;
             /** @description Columnar designs (plc only). */
             design_columns: components["schemas"]["DesignColumns"];
+        };
+        /**
+         * BifurcationPlotRequestWithDesign
+         * @description BifurcationPlotRequest given by `design`. The bifurcation diagram of one orbit branch (the body of POST /v1/continuation).
+         */
+        BifurcationPlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Parameter
+             * @description The parameter moved: a model key (delta, kappa, beta, epsilon, eta, zeta) or a design key (needs a `design` pump); every model quantity that depends on it moves with it [-].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter, lo < hi, inside its accepted range [the parameter's unit]. A range spanning more than a factor 20 is followed in log p.
+             * @example [
+             *       1e-9,
+             *       0.0001
+             *     ]
+             */
+            range: number[];
+            /** @description The orbit to follow. */
+            orbit: components["schemas"]["OrbitSpecIn"];
+            /**
+             * Points
+             * @description Most points on the branch [-], 2 to 2000; the step is set so that the range is crossed in about this many. Default: 200.
+             * @example 200
+             */
+            points?: number;
+            /**
+             * Switch
+             * @description At every period doubling, also follow the doubled branch P(2m,2,0) [-]. Default: true.
+             * @example true
+             */
+            switch?: boolean;
+            /**
+             * Quantity
+             * @description Vertical axis: impact velocity [rad/rev], min or max Phi [rad] or the impact phase sigma [rev]. Default: "min_phi".
+             * @example min_phi
+             * @enum {string}
+             */
+            quantity?: "impact_velocity" | "min_phi" | "max_phi" | "sigma";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BifurcationPlotRequestWithModel
+         * @description BifurcationPlotRequest given by `model`. The bifurcation diagram of one orbit branch (the body of POST /v1/continuation).
+         * @example {
+         *       "model": {
+         *         "beta": 0.05,
+         *         "delta": 0.01,
+         *         "epsilon": 0.001,
+         *         "kappa": 1000
+         *       },
+         *       "orbit": {
+         *         "m": 1,
+         *         "orbit": "P(m,1,0)",
+         *         "phase": "in"
+         *       },
+         *       "parameter": "epsilon",
+         *       "quantity": "min_phi",
+         *       "range": [
+         *         0.001,
+         *         0.006
+         *       ]
+         *     }
+         */
+        BifurcationPlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Parameter
+             * @description The parameter moved: a model key (delta, kappa, beta, epsilon, eta, zeta) or a design key (needs a `design` pump); every model quantity that depends on it moves with it [-].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter, lo < hi, inside its accepted range [the parameter's unit]. A range spanning more than a factor 20 is followed in log p.
+             * @example [
+             *       1e-9,
+             *       0.0001
+             *     ]
+             */
+            range: number[];
+            /** @description The orbit to follow. */
+            orbit: components["schemas"]["OrbitSpecIn"];
+            /**
+             * Points
+             * @description Most points on the branch [-], 2 to 2000; the step is set so that the range is crossed in about this many. Default: 200.
+             * @example 200
+             */
+            points?: number;
+            /**
+             * Switch
+             * @description At every period doubling, also follow the doubled branch P(2m,2,0) [-]. Default: true.
+             * @example true
+             */
+            switch?: boolean;
+            /**
+             * Quantity
+             * @description Vertical axis: impact velocity [rad/rev], min or max Phi [rad] or the impact phase sigma [rev]. Default: "min_phi".
+             * @example min_phi
+             * @enum {string}
+             */
+            quantity?: "impact_velocity" | "min_phi" | "max_phi" | "sigma";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BoundaryPlotRequestWithDesign
+         * @description BoundaryPlotRequest given by `design`. The two-parameter boundary plot (the body of POST /v1/boundaries/curves).
+         */
+        BoundaryPlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Parameters
+             * @description The two parameters of the rectangle (model or design keys) [-].
+             * @example [
+             *       "delta",
+             *       "epsilon"
+             *     ]
+             */
+            parameters: ("delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm")[];
+            /**
+             * Ranges
+             * @description [[lo, hi], [lo, hi]] of each parameter, lo < hi [the parameters' units]; a range spanning more than a factor 20 is traced in log scale.
+             * @example [
+             *       [
+             *         0.00001,
+             *         0.003
+             *       ],
+             *       [
+             *         1e-10,
+             *         0.0005
+             *       ]
+             *     ]
+             */
+            ranges: number[][];
+            /**
+             * Periods
+             * @description Periods m of the P(m,1,0) orbits whose boundaries are traced (1..8) [rev]. Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Seed
+             * @description Seed grid points per axis for the starts [-]. Default: 24.
+             * @example 24
+             */
+            seed?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BoundaryPlotRequestWithModel
+         * @description BoundaryPlotRequest given by `model`. The two-parameter boundary plot (the body of POST /v1/boundaries/curves).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "parameters": [
+         *         "delta",
+         *         "epsilon"
+         *       ],
+         *       "periods": [
+         *         1
+         *       ],
+         *       "ranges": [
+         *         [
+         *           0.00001,
+         *           0.003
+         *         ],
+         *         [
+         *           1e-10,
+         *           0.0005
+         *         ]
+         *       ]
+         *     }
+         */
+        BoundaryPlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Parameters
+             * @description The two parameters of the rectangle (model or design keys) [-].
+             * @example [
+             *       "delta",
+             *       "epsilon"
+             *     ]
+             */
+            parameters: ("delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm")[];
+            /**
+             * Ranges
+             * @description [[lo, hi], [lo, hi]] of each parameter, lo < hi [the parameters' units]; a range spanning more than a factor 20 is traced in log scale.
+             * @example [
+             *       [
+             *         0.00001,
+             *         0.003
+             *       ],
+             *       [
+             *         1e-10,
+             *         0.0005
+             *       ]
+             *     ]
+             */
+            ranges: number[][];
+            /**
+             * Periods
+             * @description Periods m of the P(m,1,0) orbits whose boundaries are traced (1..8) [rev]. Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Seed
+             * @description Seed grid points per axis for the starts [-]. Default: 24.
+             * @example 24
+             */
+            seed?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
         };
         /**
          * ContinuationRequestWithDesign
@@ -6750,6 +7112,110 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["CurvesResponse"];
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    plotBifurcation: {
+        parameters: {
+            query?: {
+                /** @description Image format; overrides the Accept header. Default png. */
+                format?: ("png" | "svg") | null;
+            };
+            header?: {
+                /** @description image/png or image/svg+xml (used when `format` is not given). */
+                accept?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["BifurcationPlotRequest"];
+            };
+        };
+        responses: {
+            /** @description The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`). */
+            200: {
+                headers: {
+                    /** @description Where the pump's point is drawn: `x,y` fractions [-] of the image width and height from the top-left corner, one pair per panel separated by `;`; empty when the figure marks no point. */
+                    "X-Pump-Point"?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": string;
+                    "image/svg+xml": string;
+                    "application/octet-stream": string;
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    plotBoundaries: {
+        parameters: {
+            query?: {
+                /** @description Image format; overrides the Accept header. Default png. */
+                format?: ("png" | "svg") | null;
+            };
+            header?: {
+                /** @description image/png or image/svg+xml (used when `format` is not given). */
+                accept?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["BoundaryPlotRequest"];
+            };
+        };
+        responses: {
+            /** @description The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`). */
+            200: {
+                headers: {
+                    /** @description Where the pump's point is drawn: `x,y` fractions [-] of the image width and height from the top-left corner, one pair per panel separated by `;`; empty when the figure marks no point. */
+                    "X-Pump-Point"?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": string;
+                    "image/svg+xml": string;
+                    "application/octet-stream": string;
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */

@@ -30,6 +30,16 @@ from .batch_request_with_items_analysis import BatchRequestWithItemsAnalysis
 from .batch_response import BatchResponse
 from .batch_response_analysis import BatchResponseAnalysis
 from .batch_response_columns_type_0 import BatchResponseColumnsType0
+from .bifurcation_plot_request_with_design import BifurcationPlotRequestWithDesign
+from .bifurcation_plot_request_with_design_parameter import BifurcationPlotRequestWithDesignParameter
+from .bifurcation_plot_request_with_design_quantity import BifurcationPlotRequestWithDesignQuantity
+from .bifurcation_plot_request_with_model import BifurcationPlotRequestWithModel
+from .bifurcation_plot_request_with_model_parameter import BifurcationPlotRequestWithModelParameter
+from .bifurcation_plot_request_with_model_quantity import BifurcationPlotRequestWithModelQuantity
+from .boundary_plot_request_with_design import BoundaryPlotRequestWithDesign
+from .boundary_plot_request_with_design_parameters_item import BoundaryPlotRequestWithDesignParametersItem
+from .boundary_plot_request_with_model import BoundaryPlotRequestWithModel
+from .boundary_plot_request_with_model_parameters_item import BoundaryPlotRequestWithModelParametersItem
 from .branch import Branch
 from .branch_event import BranchEvent
 from .branch_event_face_type_0 import BranchEventFaceType0
@@ -120,6 +130,8 @@ from .plc_request_with_model import PlcRequestWithModel
 from .plc_response import PlcResponse
 from .plc_response_reduction import PlcResponseReduction
 from .plot_basins_format_type_0 import PlotBasinsFormatType0
+from .plot_bifurcation_format_type_0 import PlotBifurcationFormatType0
+from .plot_boundaries_format_type_0 import PlotBoundariesFormatType0
 from .plot_envelope_format_type_0 import PlotEnvelopeFormatType0
 from .plot_existence_format_type_0 import PlotExistenceFormatType0
 from .plot_production_format_type_0 import PlotProductionFormatType0
@@ -217,6 +229,16 @@ __all__ = (
     "BatchResponse",
     "BatchResponseAnalysis",
     "BatchResponseColumnsType0",
+    "BifurcationPlotRequestWithDesign",
+    "BifurcationPlotRequestWithDesignParameter",
+    "BifurcationPlotRequestWithDesignQuantity",
+    "BifurcationPlotRequestWithModel",
+    "BifurcationPlotRequestWithModelParameter",
+    "BifurcationPlotRequestWithModelQuantity",
+    "BoundaryPlotRequestWithDesign",
+    "BoundaryPlotRequestWithDesignParametersItem",
+    "BoundaryPlotRequestWithModel",
+    "BoundaryPlotRequestWithModelParametersItem",
     "Branch",
     "BranchEvent",
     "BranchEventFaceType0",
@@ -307,6 +329,8 @@ __all__ = (
     "PlcResponse",
     "PlcResponseReduction",
     "PlotBasinsFormatType0",
+    "PlotBifurcationFormatType0",
+    "PlotBoundariesFormatType0",
     "PlotEnvelopeFormatType0",
     "PlotExistenceFormatType0",
     "PlotProductionFormatType0",

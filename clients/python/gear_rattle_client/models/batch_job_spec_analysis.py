@@ -2,6 +2,7 @@ from enum import Enum
 
 
 class BatchJobSpecAnalysis(str, Enum):
+    ENVELOPE = "envelope"
     OPTIMISE = "optimise"
     PLC = "plc"
     RATTLE = "rattle"

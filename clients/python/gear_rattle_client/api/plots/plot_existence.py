@@ -98,7 +98,8 @@ def sync_detailed(
      Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
     |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
-    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    admissible (exact, on a grid), every boundary (PLC, existence, each face, period doubling)
+    as a curve traced by continuation, and the (22)-(23) boundaries, one panel per period m; the
     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
 
     Args:
@@ -142,7 +143,8 @@ def sync(
      Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
     |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
-    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    admissible (exact, on a grid), every boundary (PLC, existence, each face, period doubling)
+    as a curve traced by continuation, and the (22)-(23) boundaries, one panel per period m; the
     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
 
     Args:
@@ -181,7 +183,8 @@ async def asyncio_detailed(
      Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
     |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
-    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    admissible (exact, on a grid), every boundary (PLC, existence, each face, period doubling)
+    as a curve traced by continuation, and the (22)-(23) boundaries, one panel per period m; the
     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
 
     Args:
@@ -223,7 +226,8 @@ async def asyncio(
      Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
     |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
-    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    admissible (exact, on a grid), every boundary (PLC, existence, each face, period doubling)
+    as a curve traced by continuation, and the (22)-(23) boundaries, one panel per period m; the
     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
 
     Args:

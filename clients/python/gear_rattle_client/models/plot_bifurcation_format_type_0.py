@@ -1,0 +1,9 @@
+from enum import Enum
+
+
+class PlotBifurcationFormatType0(str, Enum):
+    PNG = "png"
+    SVG = "svg"
+
+    def __str__(self) -> str:
+        return str(self.value)
