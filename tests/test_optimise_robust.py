@@ -105,8 +105,8 @@ def test_max_probability_silent_is_the_cdf_at_the_worst_eccentricity_crit():
 
 
 @pytest.mark.parametrize("dist", [{"kind": "rayleigh", "scale": 5e-7},
-                                  {"kind": "normal", "mean": 8e-7, "std": 3e-7},
-                                  {"kind": "uniform", "low": 2e-7, "high": 1.6e-6}])
+                                  {"kind": "normal", "mean": 8e-7, "sd": 3e-7},
+                                  {"kind": "uniform", "lo": 2e-7, "hi": 1.6e-6}])
 def test_chance_constraint_holds_at_the_optimum_and_binds_min_modification(dist):
     speeds, q = (1000.0, 6000.0), 0.5
     res = optimise_mass(PUMP, BOX, "min_modification", target_margin=1e-3, speed_rpm_range=speeds,

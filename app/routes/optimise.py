@@ -20,6 +20,7 @@ from solver.optimise import MassConstraints, MassOptimisation, optimise_mass
 
 from ..errors import RequestDomainError
 from ..jsonio import JSONRoute
+from ..schemas_envelope import DistributionIn, DragLaw
 from ..schemas import (ERROR_RESPONSES, EXAMPLE_DESIGN, RESPONSE, STRICT, DesignIn, ModelOut, Reduction,
                        finite_or_none, json_safe, model_out)
 
@@ -83,30 +84,6 @@ class MassConstraintsIn(BaseModel):
         default="leading_order")
 
 
-class OptimiseDragLaw(BaseModel):
-    """Drag law over speed: c_i(N) = c_i (N / speed_rpm)^exponent for each shaft."""
-
-    model_config = STRICT
-
-    exponent: float = _f("p in [-3, 3] [-]: 0 viscous drag, -1 constant drag torque, 1 drag "
-                         "torque growing with the square of speed.", 0.0, default=0.0)
-
-
-class OptimiseEccentricityDistribution(BaseModel):
-    """Production spread of the eccentricity e [m] (one distributed quantity)."""
-
-    model_config = STRICT
-
-    kind: Literal["rayleigh", "normal", "uniform"] = _f(
-        "rayleigh (scale), normal truncated at 0 (mean, std) or uniform (low, high) [-].",
-        "rayleigh")
-    scale: float = _f("Rayleigh scale [m], > 0.", 5e-7, default=None)
-    mean: float = _f("Normal mean [m] (before truncation at 0).", 8e-7, default=None)
-    std: float = _f("Normal standard deviation [m], > 0.", 3e-7, default=None)
-    low: float = _f("Uniform lower end [m], >= 0.", 2e-7, default=None)
-    high: float = _f("Uniform upper end [m], > low.", 1.6e-6, default=None)
-
-
 class OptimiseMassRequest(BaseModel):
     """Which inertia to take off or put on each shaft: design, objective and constraints."""
 
@@ -149,9 +126,9 @@ class OptimiseMassRequest(BaseModel):
         "verified by the exact envelope); max_epsilon_crit then maximises the worst "
         "epsilon_crit, min_modification reaches target_margin at every speed.", [1000.0, 6000.0],
         default=None, min_length=2, max_length=2)
-    drag_law: OptimiseDragLaw = Field(None, description="Drag law over the speed range "
+    drag_law: DragLaw = Field(None, description="Drag law over the speed range "
                                       "(default exponent 0: viscous drag).")
-    eccentricity_distribution: OptimiseEccentricityDistribution = Field(
+    eccentricity_distribution: DistributionIn = Field(
         None, description="Production spread of the eccentricity, for max_probability_silent "
                           "and min_probability_silent.")
     min_probability_silent: float = _f(

@@ -43,7 +43,6 @@ from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
-from scipy import stats
 
 from ..errors import DomainError
 from ..model import Design
@@ -61,7 +60,6 @@ MAX_MOVING = 1
 DIP_RANGE = 20.0
 #: exchange rounds before giving up (status not_converged)
 MAX_ROUNDS = 20
-DISTRIBUTIONS = ("rayleigh", "normal", "uniform")
 
 _KIND_MAX, _KIND_MIN = "max", "min"
 #: IPOPT settings beyond mass.py's
@@ -69,76 +67,29 @@ _IPOPT_EXTRA = {"ipopt.tol": 1e-9, "ipopt.max_iter": 300}
 
 
 # ---------------------------------------------------------------------------------------------
-# Eccentricity distributions (one distributed quantity: closed-form CDF and its inverse)
+# Eccentricity distributions (one distributed quantity: the envelope's closed-form CDF)
 
 
-@dataclass(frozen=True)
-class EccentricityDistribution:
-    """Production spread of the eccentricity e [m].
-
-    Attributes
-    ----------
-    kind : "rayleigh" (scale [m]: the natural law of a radial mounting offset), "normal"
-        (mean, std [m], truncated at 0) or "uniform" (low, high [m], 0 <= low < high)
-    scale, mean, std, low, high : the parameters of that kind [m]
-    """
-
-    kind: str
-    scale: float | None = None
-    mean: float | None = None
-    std: float | None = None
-    low: float | None = None
-    high: float | None = None
-
-    def __post_init__(self):
-        f = "eccentricity_distribution"
-        if self.kind not in DISTRIBUTIONS:
-            raise DomainError(f"{f}.kind", self.kind, f"must be one of {', '.join(DISTRIBUTIONS)}")
-        need = {"rayleigh": ("scale",), "normal": ("mean", "std"), "uniform": ("low", "high")}
-        for name in need[self.kind]:
-            v = getattr(self, name)
-            if v is None or not math.isfinite(float(v)):
-                raise DomainError(f"{f}.{name}", v, f"is required (finite [m]) for {self.kind}")
-        if self.kind == "rayleigh" and not self.scale > 0:
-            raise DomainError(f"{f}.scale", self.scale, "must be > 0 [m]")
-        if self.kind == "normal" and not self.std > 0:
-            raise DomainError(f"{f}.std", self.std, "must be > 0 [m]")
-        if self.kind == "uniform":
-            if not self.low >= 0:
-                raise DomainError(f"{f}.low", self.low, "must be >= 0 [m]")
-            if not self.high > self.low:
-                raise DomainError(f"{f}.high", self.high, "must be > low [m]")
-
-    def _frozen(self):
-        if self.kind == "rayleigh":
-            return stats.rayleigh(scale=self.scale)
-        if self.kind == "normal":   # truncated to e >= 0
-            a = (0.0 - self.mean) / self.std
-            return stats.truncnorm(a, np.inf, loc=self.mean, scale=self.std)
-        return stats.uniform(loc=self.low, scale=self.high - self.low)
-
-    def cdf(self, e):
-        """P(eccentricity <= e) [-] (rayleigh: 1 - exp(-e^2 / (2 s^2)))."""
-        if self.kind == "rayleigh":   # closed form, no cancellation for small e
-            e = np.asarray(e, float)
-            return -np.expm1(-0.5 * (e / self.scale) ** 2)
-        return self._frozen().cdf(e)
-
-    def quantile(self, p: float) -> float:
-        """F^-1(p) [m]."""
-        if self.kind == "rayleigh":
-            return float(self.scale * math.sqrt(-2.0 * math.log1p(-p)))
-        return float(self._frozen().ppf(p))
-
-
-def as_distribution(d) -> EccentricityDistribution | None:
-    if d is None or isinstance(d, EccentricityDistribution):
+def as_distribution(d):
+    """The envelope's :class:`solver.envelope.production.Distribution` of the eccentricity [m]
+    (rayleigh ``scale``, normal truncated at 0 ``mean``/``sd``, uniform ``lo``/``hi``), from a dict;
+    errors name ``eccentricity_distribution.<parameter>``."""
+    from ..envelope.production import Distribution
+    if d is None or isinstance(d, Distribution):
         return d
-    unknown = set(d) - set(EccentricityDistribution.__dataclass_fields__)
+    unknown = set(d) - set(Distribution.__dataclass_fields__)
     if unknown:
         k = sorted(unknown)[0]
         raise DomainError(f"eccentricity_distribution.{k}", d[k], "is not a known parameter")
-    return EccentricityDistribution(**d)
+    try:
+        return Distribution(**d)
+    except DomainError as exc:
+        raise DomainError(f"eccentricity_distribution.{exc.quantity}", exc.value, exc.rule) from exc
+
+
+def _quantile(dist, q: float) -> float:
+    """F^-1(q) [m] of the eccentricity distribution."""
+    return float(dist.ppf(q))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -485,7 +436,8 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
     drag_law : {"exponent": p} or p, p in [-3, 3] (default 0)
     target_margin : min_modification's margin [-] at every speed
     epsilon_range : [epsilon_min, epsilon_max] [rad]: worst-case margins over the band too
-    eccentricity_distribution : dict or EccentricityDistribution (max_probability_silent and the
+    eccentricity_distribution : dict or solver.envelope.production.Distribution
+        (max_probability_silent and the
         chance constraint)
     min_probability_silent : p in (0, 1): the chance constraint P(silent at every speed) >= p
 
@@ -546,7 +498,7 @@ def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_
     if objective == "min_modification" and eps > 0:
         thr.append(math.log(target_margin * eps))
     if min_probability_silent is not None:
-        thr.append(math.log(dist.quantile(float(min_probability_silent)) / r))
+        thr.append(math.log(_quantile(dist, float(min_probability_silent)) / r))
     thr_log = max(thr) if thr else None
     prob = _Problem(design, cons, kind, lo, hi, p, eps_top, thr_log, scale_damping)
     if kind == _KIND_MIN and thr_log is None:     # epsilon = 0: every design meets the target
