@@ -10,11 +10,20 @@
    revolutions (1900 transient + 100 classified) with 2 workers, once on 2 threads (numba
    prange, the default) and once on 2 processes.
 3. Finite-stiffness model (kappa = 1e3): the same basin map on 2 threads.
+4. Basins that settle (issue 13): a 100 x 100 basins job (POST /v1/jobs, local executor with 2
+   worker processes, polled until done, results read) for the report-``silent`` pump of the
+   issue (delta = beta = 1e-2, epsilon = 1e-5) and a ``coexisting`` one (epsilon = 1e-3), budget
+   2000 revolutions per start, beside the same map by a direct basins() call on 2 threads, and
+   beside the previous path in the same run: the solver as it was before this change (commit
+   b0897cd, extracted with ``git archive`` into a temporary directory and run in a subprocess,
+   2 threads), which classified after the fixed transient (its ``other`` is what the new map
+   calls ``unsettled`` or identifies).
 
 The machine is shared: every figure is printed with its CPU time beside the wall time, and the
 load average at the start of each part.
 
-Run: ``.venv/bin/python benchmarks/bench_simulate.py [--quick]`` (--quick: 20 x 20 basin grids).
+Run: ``.venv/bin/python benchmarks/bench_simulate.py [--quick] [--basins-job]`` (--quick: 20 x 20
+basin grids; --basins-job: part 4 only).
 """
 
 from __future__ import annotations
@@ -117,7 +126,106 @@ def bench_basins(n: int = 100) -> None:
               f"chatter {int(b.chatter.sum())}")
 
 
+#: the solver before basins settled (issue 13): the previous path of part 4
+PREVIOUS = "b0897cd"
+_PREVIOUS_SCRIPT = """
+import json, os, sys, time
+sys.path.insert(0, sys.argv[1])
+from solver.model import Model
+from solver.simulate import basins
+m = Model(**json.loads(sys.argv[2]))
+n = int(sys.argv[3])
+kw = dict(periods=100, transient_periods=1900, workers=2, wall_seconds=3600)
+basins(m, n_phi=2, n_psi=2, **kw)                      # compile / load the kernels first
+c0, w0 = os.times(), time.perf_counter()
+b = basins(m, n_phi=n, n_psi=n, **kw)
+w1, c1 = time.perf_counter(), os.times()
+print(json.dumps({"wall": w1 - w0, "cpu": c1.user - c0.user + c1.system - c0.system,
+                  "counts": b.counts}))
+"""
+
+
+def _previous_basins(tmp: str, model: dict, n: int) -> dict:
+    """The previous path: basins() of the solver at PREVIOUS, in a subprocess."""
+    import json
+    import subprocess
+
+    repo = os.path.join(os.path.dirname(__file__), "..")
+    src = os.path.join(tmp, "previous")
+    if not os.path.isdir(src):
+        os.makedirs(src)
+        archive = subprocess.run(["git", "-C", repo, "archive", PREVIOUS, "solver"], check=True,
+                                 capture_output=True).stdout
+        subprocess.run(["tar", "-x", "-C", src], input=archive, check=True)
+    out = subprocess.run([sys.executable, "-c", _PREVIOUS_SCRIPT, src, json.dumps(model), str(n)],
+                         check=True, capture_output=True, text=True,
+                         env={**os.environ, "NUMBA_CACHE_DIR": os.path.join(tmp, "numba")})
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def _job_basins(client, model: dict, n: int):
+    """A basins job end to end: submit, poll until done, read every row."""
+    spec = {"kind": "basins", "model": model, "n_phi": n, "n_psi": n, "periods": 100,
+            "transient_periods": 1900}
+
+    def run():
+        job = client.post("/v1/jobs", json=spec).json()
+        while True:
+            st = client.get(f"/v1/jobs/{job['id']}").json()
+            if st["status"] in ("done", "failed", "cancelled"):
+                break
+            time.sleep(0.2)
+        rows = client.get(f"/v1/jobs/{job['id']}/results", params={"limit": n}).json()["results"]
+        return st, rows
+
+    return _timed(run)
+
+
+def bench_basins_job(n: int = 100) -> None:
+    import tempfile
+    from collections import Counter
+
+    from fastapi.testclient import TestClient
+
+    from app.main import create_app
+    from app.settings import Settings
+
+    pumps = {"silent": {"delta": 1e-2, "kappa": 1e3, "beta": 1e-2, "epsilon": 1e-5},
+             "coexisting": {"delta": 1e-2, "kappa": 1e3, "beta": 1e-2, "epsilon": 1e-3}}
+    with tempfile.TemporaryDirectory() as tmp:
+        settings = Settings(db_path=os.path.join(tmp, "jobs.sqlite3"), jobs_workers=2)
+        with TestClient(create_app(settings)) as client:
+            _job_basins(client, pumps["silent"], 2)          # worker processes up, kernels loaded
+            basins(Model(**pumps["silent"]), n_phi=2, n_psi=2, workers=2)
+            for verdict, model in pumps.items():
+                print(f"[basins job] report verdict {verdict}: {model}, {n} x {n} starts, "
+                      f"budget 2000 revolutions per start (1900 + 100); {_load()}")
+                prev = _previous_basins(tmp, model, n)
+                print(f"  previous path (solver {PREVIOUS}, fixed transient, direct call, 2 "
+                      f"threads): {prev['wall']:.1f} s wall, CPU {prev['cpu']:.1f} s; "
+                      f"{prev['counts']}")
+                b, w_dir, c_dir = _timed(lambda: basins(Model(**model), n_phi=n, n_psi=n,
+                                                        periods=100, transient_periods=1900,
+                                                        workers=2, wall_seconds=3600))
+                print(f"  basins() now (direct call, 2 threads): {w_dir:.1f} s wall, CPU "
+                      f"{c_dir:.1f} s; {b.counts}; identified by tau = "
+                      f"{np.nanmax(b.identified_at):.0f} at the latest "
+                      f"(median {np.nanmedian(b.identified_at):.0f})")
+                (st, rows), w_job, _ = _job_basins(client, model, n)
+                counts = Counter(t for r in rows for t in r.get("types", []))
+                same = [r["types"] for r in rows] == b.types.astype(str).tolist()
+                print(f"  basins job now (POST /v1/jobs, 2 worker processes, end to end): "
+                      f"{w_job:.1f} s wall, status {st['status']}, {dict(sorted(counts.items()))}; "
+                      f"rows equal the direct map: {same}")
+                print(f"  ratios: job / previous path {w_job / prev['wall']:.2f}, "
+                      f"direct now / previous path {w_dir / prev['wall']:.2f}")
+
+
 if __name__ == "__main__":
     quick = "--quick" in sys.argv
+    if "--basins-job" in sys.argv:
+        bench_basins_job(20 if quick else 100)
+        sys.exit(0)
     bench_finite()
     bench_basins(20 if quick else 100)
+    bench_basins_job(20 if quick else 100)
