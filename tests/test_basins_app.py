@@ -126,9 +126,9 @@ def test_finished_basins_job_is_drawn_by_job_id_for_its_owner_only(make):
 
 
 def test_simulate_reports_unsettled_not_other(make):
-    """The example pump (report verdict silent) keeps rattling without repeating from a start
-    in the band (4e4 revolutions, tested in test_basins): POST /v1/simulate calls its window
-    `unsettled`; the silent state itself is PLC."""
+    """The example pump (report verdict silent) keeps rattling without repeating from starts in
+    the band (seen for 4e4 revolutions, README science notes): POST /v1/simulate calls its
+    window `unsettled`, not `other`; the silent state itself is PLC."""
     c = make()
     model = {"delta": 1e-4, "kappa": 1e3, "beta": 1e-4, "epsilon": 2e-5, "eta": 0.2}
     r = c.post("/v1/simulate", json={"model": model, "stiffness": "impact",
