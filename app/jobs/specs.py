@@ -321,7 +321,10 @@ class ResultsPage(BaseModel):
     results: list[dict[str, Any]] = _f(
         "batch: each item's single-analysis response (or its `error`); sweep: {index, inputs "
         "(swept values, [unit of each field]), result (the response restricted to `outputs`)}; "
-        "basins: one row of initial Psi per result.", [{"epsilon_crit": 3.3e-5}])
+        "basins: one row of initial Psi per result ({row, psi [rad/rev], phi [rad] per start, "
+        "types per start: PLC, P(m,n+,n-) or unsettled (not identified within its revolutions), "
+        "max_impact_velocity [rad/rev], chatter, counts, identified_at [rev] per start, null "
+        "when unsettled}).", [{"epsilon_crit": 3.3e-5}])
 
 
 class Fractions(BaseModel):
