@@ -83,7 +83,7 @@ def test_basin_figure_work_cap_and_choice_of_source(make):
                                           "transient_periods": 5000})
     assert r.status_code == 422
     (d,) = r.json()["detail"]
-    assert d["field"] == "transient_periods" and d["value"] == 5000 and "288000" in d["rule"]
+    assert d["field"] == "transient_periods" and d["value"] == 5000 and "640000" in d["rule"]
     r = c.post("/v1/plots/basins", json={"model": SILENT, "job_id": "j_1"})
     assert r.status_code == 422 and "exactly one of 'design', 'model' or 'job_id'" in r.text
     assert c.post("/v1/plots/basins", json={}).status_code == 422

@@ -245,8 +245,10 @@ def plot_time_series(req: SeriesPlotRequest, format: FormatQuery = None,
 
 
 #: start-revolutions of one basin figure computed within a request (n_phi x n_psi x (periods +
-#: transient_periods)): 12 x 12 starts of 2000 revolutions, a few seconds when no start settles
-BASIN_PLOT_WORK = 288_000
+#: transient_periods)): 8 x 8 starts of 10^4 revolutions, or 12 x 12 of 4400. Starts retire
+#: when identified, so the time is that of the unsettled ones: ~1.5 s for 8 x 8 x 2000 when
+#: none settles; a map past the request's wall-clock budget is a 422 naming n_phi
+BASIN_PLOT_WORK = 640_000
 
 _ONLY = lambda k, others: {"required": [k], "not": {"anyOf": [{"required": [o]}  # noqa: E731
                                                              for o in others]}}
@@ -255,7 +257,7 @@ _ONLY = lambda k, others: {"required": [k], "not": {"anyOf": [{"required": [o]} 
 class BasinPlotRequest(PumpRequest):
     """A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
     exactly one of `design`, `model` (the map is computed within the request's compute budget:
-    at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+    at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
     spent (`unsettled`)."""
@@ -282,10 +284,12 @@ class BasinPlotRequest(PumpRequest):
                                          "start not yet identified gets the periodicity test "
                                          "[rev].")
     transient_periods: JSONInt = Field(
-        1980, ge=0, le=5000, examples=[1980],
+        1980, ge=0, le=10_000, examples=[1980],
         description="Revolutions each start may run before those `periods` [rev]; a start "
-                    "identified earlier (proven PLC, or converged impacts) stops there. "
-                    "n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming "
+                    "identified earlier (proven PLC, or converged impacts) stops there; one "
+                    "still unidentified after periods + transient_periods is `unsettled` (rattle "
+                    "orbits with multipliers near 1 can need ~10^4 revolutions at delta = 1e-2). "
+                    "n_phi x n_psi x (periods + transient_periods) at most 640000 (422 naming "
                     "transient_periods beyond; larger maps: a basins job).")
     stiffness: Literal["impact", "finite"] = Field(
         "impact", examples=["impact"],
