@@ -414,13 +414,33 @@ BASIN_COLOURS = ["#56B4E9", "#E69F00", "#009E73", "#CC79A7", "#F0E442", "#0072B2
                  "#999999", "#000000"]
 
 
+def _basin_colours(kinds: list) -> list:
+    """PLC sky blue, unidentified classes grey or white, and each periodic attractor its own
+    colour: the other Okabe-Ito colours without grey, then tab20 without its greys and its
+    PLC-like blues (22 in all before any repeats; a repeat never takes PLC's colour)."""
+    import matplotlib as mpl
+
+    tab = [mpl.colors.to_hex(c) for c in mpl.colormaps["tab20"].colors]
+    rattle = ([c for c in BASIN_COLOURS[1:] if c != "#999999"]
+              + [c for c in tab if c not in ("#7f7f7f", "#c7c7c7", "#aec7e8", "#9edae5", "#1f77b4")])
+    out, k = [], 0
+    for kind in kinds:
+        if kind == "PLC":
+            out.append(BASIN_COLOURS[0])
+        elif kind in _UNIDENTIFIED:
+            out.append(_UNIDENTIFIED[kind])
+        else:
+            out.append(rattle[k % len(rattle)])
+            k += 1
+    return out
+
+
 def basin_figure(data: BasinData, width_px: int = 800) -> Rendered:
     """Basin-of-attraction map over initial (Phi, Psi), one colour per attractor."""
     fig = _figure(width_px, 0.62)
     ax = fig.subplots()
     kinds = sorted(set(data.types.ravel().tolist()), key=_type_order)
-    colours = [_UNIDENTIFIED.get(k) or BASIN_COLOURS[i % len(BASIN_COLOURS)]
-               for i, k in enumerate(kinds)]
+    colours = _basin_colours(kinds)
     codes = np.vectorize({k: i for i, k in enumerate(kinds)}.get)(data.types)
     ax.pcolormesh(data.phi, data.psi, codes, cmap=ListedColormap(colours), vmin=-0.5,
                   vmax=len(kinds) - 0.5, shading="nearest")

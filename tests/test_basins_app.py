@@ -139,3 +139,12 @@ def test_simulate_reports_unsettled_not_other(make):
     assert att["type"] == "unsettled" and att["m"] is None and att["impacts_per_revolution"] > 0.5
     r = c.post("/v1/simulate", json={"model": model, "periods": 5, "points": 2})
     assert r.json()["attractor"]["type"] == "PLC"
+
+
+def test_basin_colours_keep_plc_apart():
+    """PLC's colour is never given to a rattle attractor, unsettled is grey, and 22 periodic
+    attractors get 22 different colours (a 40 x 40 map of the coexisting pump has 12)."""
+    kinds = ["PLC"] + [f"P({m},{n},0)" for m in range(1, 10) for n in range(1, 4)] + ["unsettled"]
+    cols = plots._basin_colours(kinds)
+    assert cols[0] == "#56B4E9" and cols[-1] == "#DDDDDD"
+    assert len(set(cols[1:23])) == 22 and "#56B4E9" not in cols[1:]
