@@ -1,8 +1,10 @@
 """Property-based conformance of the ASGI app to its own OpenAPI spec (schemathesis, v4 API).
 
-Every operation is covered, and every default check runs on it: no 5xx, status codes, content
-types and bodies conform to the documented schema, schema-invalid requests are rejected,
-schema-valid ones accepted. Each operation gets schemathesis' explicit phase (its documented
+Every operation is covered, the job routes included, and every check schemathesis has runs on
+it (the equivalent of ``--checks all``, :data:`ALL_CHECKS`): no 5xx, status codes, content
+types, headers and bodies conform to the documented schema, schema-invalid requests are
+rejected, schema-valid ones accepted, a missing required header and an unsupported method are
+refused, Allow headers are right. Each operation gets schemathesis' explicit phase (its documented
 examples plus the coverage cases: every boundary value of every field, and values just outside
 it or of the wrong type) and generated cases. "Schema-valid ones accepted" is waived only where
 the contract (api.md) itself says a schema-valid request is refused and JSON Schema cannot state
@@ -54,6 +56,7 @@ from pathlib import Path
 import pytest
 import schemathesis
 from hypothesis import HealthCheck, Phase, settings
+from schemathesis.checks import CHECKS, load_all_checks
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 from app.jobs import service
@@ -61,6 +64,10 @@ from app.main import create_app
 from app.routes import simulate as simulate_route
 from app.settings import Settings
 
+load_all_checks()
+#: Every registered check (``--checks all``); the stateful ones (use_after_free,
+#: ensure_resource_availability) act on the job routes' links when they have a recorder.
+ALL_CHECKS = list(CHECKS.get_all())
 BUDGET_SECONDS = 1.0
 # created by the module fixture, not at import: a run that collects this file but deselects its
 # tests leaves nothing behind
@@ -184,7 +191,8 @@ def _check(case):
     _scale_work(case)
     response = case.call()
     waive = _unequal_columns(case) or _refused_by_contract(response)
-    case.validate_response(response, excluded_checks=[positive_data_acceptance] if waive else None)
+    case.validate_response(response, checks=ALL_CHECKS,
+                           excluded_checks=[positive_data_acceptance] if waive else None)
     return response
 
 
@@ -199,7 +207,7 @@ def _follow_job(response) -> None:
         case = ops[name].Case(path_parameters={"job_id": job_id})
         r = case.call()
         assert r.status_code == 200, (name, r.status_code, r.text[:500])
-        case.validate_response(r)
+        case.validate_response(r, checks=ALL_CHECKS)
         if name != "results":
             assert r.json()["id"] == job_id
 

@@ -319,10 +319,15 @@ def test_chunk_past_its_budget_is_stopped_and_its_items_carry_the_error(tight):
             "transient_periods": 50_000, "points": 2}  # ~30 s; the chunk budget is 1 + 2 s
     r = httpx.post(url + "/v1/jobs", headers=K1, json={
         "kind": "batch", "analysis": "simulate", "items": [item], "chunk_size": 1})
-    t = time.monotonic()
+    marker = Path(str(tight[2]) + "-running") / f"{r.json()['id']}.0"
+    deadline = time.monotonic() + 60  # the worker pool starts first
+    while not marker.exists():
+        assert time.monotonic() < deadline
+        time.sleep(0.1)
+    t = time.monotonic()  # the chunk started
     job = _wait(url, r.json()["id"], K1, timeout=60)
     assert job["status"] == "done" and job["failed_items"] == 1
-    assert time.monotonic() - t < 20
+    assert time.monotonic() - t < 12
     res = httpx.get(f"{url}/v1/jobs/{job['id']}/results", headers=K1).json()["results"]
     assert res[0]["error"]["rule"].startswith("budget_exceeded")
 
@@ -377,7 +382,10 @@ def test_quota_refuses_jobs_before_work_and_purges_give_space_back(tight):
     full = _store_bytes(db)
     for job_id in ids:
         httpx.delete(f"{url}/v1/jobs/{job_id}?purge=true", headers=K2)
-    assert _store_bytes(db) < full - 0.5 * len(ids) * 3_000_000, (full, _store_bytes(db))
+    deadline = time.monotonic() + 10
+    while _store_bytes(db) >= full - 0.5 * len(ids) * 3_000_000:  # ~3.6 MB per job
+        assert time.monotonic() < deadline, (full, _store_bytes(db))
+        time.sleep(0.2)
 
 
 # --------------------------------------------------------------------------------------------

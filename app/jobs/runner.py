@@ -24,6 +24,7 @@ each of its items, so that its job goes on with its next chunk.
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
 import logging
 import os
@@ -323,6 +324,9 @@ class Runner:
 
     def _finish(self, fut: Future) -> None:
         job_id, idx, stored = self._futures.pop(fut, (None, None, False))
+        if stored and not fut.cancelled() and fut.exception() is not None:  # killed: its marker stays
+            with contextlib.suppress(OSError):
+                os.unlink(work.running_marker(self._db_path, job_id, idx))
         spared = fut in self._spared
         self._spared.discard(fut)
         budget = self._over_budget.pop(fut, None)

@@ -177,7 +177,8 @@ class JobStore:
     def _tx(self) -> "JobStore._Tx":
         return JobStore._Tx(self._db())
 
-    def checkpoint_if_large(self, min_bytes: int = IDLE_CHECKPOINT_BYTES) -> bool:
+    def checkpoint_if_large(self, min_bytes: int = IDLE_CHECKPOINT_BYTES,
+                            timeout: float = 0.05) -> bool:
         """Checkpoint the WAL into the database and truncate it, if it holds >= ``min_bytes``.
 
         For an idle runner: a separate connection that gives up at once when a reader or writer
@@ -189,7 +190,7 @@ class JobStore:
                 return False
         except OSError:
             return False
-        db = sqlite3.connect(self.path, timeout=0.05, isolation_level=None)
+        db = sqlite3.connect(self.path, timeout=timeout, isolation_level=None)
         try:
             busy = db.execute("PRAGMA wal_checkpoint(TRUNCATE)").fetchone()[0]
         except sqlite3.OperationalError:
@@ -259,7 +260,13 @@ class JobStore:
         WAL if no reader is busy."""
         # executescript steps the pragma to its end (execute() frees one page per call)
         self._db().executescript("PRAGMA incremental_vacuum;")
-        self.checkpoint_if_large(0)
+        # the freed pages leave the file at the checkpoint; a busy reader (a worker's commit,
+        # the runner's own idle checkpoint) makes it wait, then the runner's idle checkpoint
+        # (WAL >= IDLE_CHECKPOINT_BYTES) does it
+        for _ in range(3):
+            if self.checkpoint_if_large(0, timeout=1.0):
+                break
+            time.sleep(0.1)
 
     def get(self, job_id: str, owner: str | None = None) -> dict | None:
         q = f"SELECT {', '.join(_COLUMNS)} FROM jobs WHERE id = ?"
