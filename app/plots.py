@@ -160,6 +160,14 @@ class SeriesRun:
     attractor: str
     colour: str
     width: float = 1.6
+    style: str = "-"
+
+
+#: The paper's phase names ((19)): sigma near 0 is "in phase", near 1/2 "out of phase".
+PHASE_TEXT = {"in": "in phase", "out": "out of phase"}
+#: Unstable orbits, one colour and dash each so that two of them are never drawn alike
+#: (stable ones stay grey and thick, as in the paper's Figure 5).
+UNSTABLE_STYLE = {"out": ("#000000", "-"), "in": ("#D55E00", "--")}
 
 
 @dataclass(frozen=True)
@@ -221,7 +229,7 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
     runs = []
     if initial == "plc":
         res = simulate(model, initial="plc", **kw)
-        runs.append(SeriesRun(res.series.tau, res.series.phi, "from the silent (PLC) state",
+        runs.append(SeriesRun(res.series.tau, res.series.phi, _plc_start_label(model),
                               res.attractor.type, "#0072B2"))
     elif initial == "state":
         st = dict(state)
@@ -238,19 +246,22 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
                 continue
             s = pm10_initial_state(model, m, ph)
             stable = bool(orb.stable[m - 1, k])
+            admissible = bool(orb.admissible[m - 1, k])
             res = simulate(model, initial={"phi": s["phi"], "psi": s["psi"], "z": s["z"]},
                            tau0=s["tau"], **kw)
+            what = ("stable" if stable and admissible else "inadmissible" if not admissible
+                    else "unstable")
+            colour, style = ("#999999", "-") if what == "stable" else UNSTABLE_STYLE[ph]
             runs.append(SeriesRun(
-                res.series.tau, res.series.phi,
-                f"P({m},1,0) {ph} of phase ({'stable' if stable else 'unstable'})",
-                res.attractor.type, "#999999" if stable else "#000000",
-                2.6 if stable else 1.2))
+                res.series.tau, res.series.phi, f"P({m},1,0) {PHASE_TEXT[ph]} ({what})",
+                res.attractor.type, colour, 2.6 if what == "stable" else 1.2, style))
         if not runs:
-            # a figure is still useful: say so, and show where the silent start goes instead
-            which = f"P({m},1,0) {phase} of phase" if phase else f"P({m},1,0)"
+            # a figure is still useful: say so, and show where the permanent-contact start goes
+            which = f"P({m},1,0) {PHASE_TEXT[phase]}" if phase else f"P({m},1,0)"
             res = simulate(model, initial="plc", **kw)
             runs.append(SeriesRun(res.series.tau, res.series.phi,
-                                  f"no {which} orbit exists ((18)); from the PLC state",
+                                  f"no {which} orbit exists ((18)); "
+                                  + _plc_start_label(model)[0].lower() + _plc_start_label(model)[1:],
                                   res.attractor.type, "#0072B2"))
     title = "; ".join(dict.fromkeys(notes))
     return SeriesData(runs, float(model.beta), stiffness, title)
@@ -382,12 +393,22 @@ def existence_figure(data: ExistenceData, width_px: int = 800) -> Rendered:
     return rendered
 
 
+def _plc_start_label(model) -> str:
+    """Truthful name of the permanent-contact start: the silent state only where it exists."""
+    from solver.plc import analyse_plc
+
+    with np.errstate(all="ignore"):
+        silent = bool(np.all(analyse_plc(model).silent))
+    return ("From the silent (PLC) state" if silent else
+            "From the permanent-contact steady state (no silent state: it separates)")
+
+
 def series_figure(data: SeriesData, width_px: int = 800) -> Rendered:
     """The paper's Figure 5: Phi against tau with the +-beta freeplay boundaries."""
     fig = _figure(width_px, 0.5)
     ax = fig.subplots()
     for run in data.runs:
-        ax.plot(run.tau, run.phi, color=run.colour, lw=run.width,
+        ax.plot(run.tau, run.phi, color=run.colour, lw=run.width, ls=run.style,
                 label=f"{run.label} -> {run.attractor}")
     for s in (1, -1):
         ax.axhline(s * data.beta, color=C_BETA, lw=1.2, ls="--")

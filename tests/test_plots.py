@@ -374,3 +374,24 @@ def test_sweep_labels_are_drawn_literally(client_module):
     fig = plots.sweep_figure(data).figure
     assert fig.axes[0].get_xlabel() == "a $x$" and fig.axes[0].get_title() == "$t$"
     assert fig.axes[0].xaxis.label.get_parse_math() is False
+
+
+def test_series_labels_are_truthful_and_orbits_distinguishable():
+    """Issue 14: 'from the silent (PLC) state' for a pump that has none, 'in of phase', and two
+    unstable orbits both drawn in black."""
+    from solver.model import Model
+    from solver.plc import analyse_plc
+
+    from app.plots import series_data
+
+    rattling = Model(1e-4, 1e3, 1e-4, 8e-5, 0.2)  # epsilon above epsilon_crit: no silent state
+    assert not bool(analyse_plc(rattling).silent)
+    label = series_data(rattling, initial="plc", periods=1, points=100).runs[0].label
+    assert "silent" not in label.replace("no silent state", "") and "no silent state" in label
+    silent = Model(1e-4, 1e3, 1e-4, 2e-5, 0.2)
+    assert series_data(silent, initial="plc", periods=1, points=100).runs[0].label == \
+        "From the silent (PLC) state"
+    runs = series_data(silent, initial="orbit", m=1, periods=1, points=100).runs
+    labels = [r.label for r in runs]
+    assert labels == ["P(1,1,0) out of phase (unstable)", "P(1,1,0) in phase (inadmissible)"]
+    assert len({(r.colour, r.style) for r in runs}) == len(runs)

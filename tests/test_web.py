@@ -11,6 +11,7 @@ import tempfile
 from urllib.parse import quote
 
 import httpx
+import numpy as np
 import pytest
 
 MODEL = {"delta": 1.0e-4, "kappa": 1.0e3, "beta": 1.0e-4, "epsilon": 2.0e-5, "eta": 0.2,
@@ -80,9 +81,12 @@ def test_page_submits_a_design_and_shows_the_report(live_server, epsilon):
     assert len(rows) == len(report["orbits"])
     assert rows.count("admissible") == sum(o["admissible"] for o in report["orbits"])
     # both plots arrived as images, the existence diagram with the pump's point
-    imgs = re.findall(r'<img id="plot-[a-z]+"[^>]*>', dom)
+    imgs = re.findall(r'<img id="plot-(?:existence|series)"[^>]*>', dom)
     assert len(imgs) == 2 and all('data-state="done"' in i and 'src="blob:' in i for i in imgs)
     assert re.search(r'data-point="0\.\d+,0\.\d+;0\.\d+,0\.\d+"', imgs[0])
+    # the time-series caption says where the run starts, truthfully
+    caption = _text(dom, "series-caption")
+    assert ("from the silent state" in caption) is report["silent"]
     # the silent design is silent, the one with epsilon above epsilon_crit rattles
     assert (report["verdict"] == "rattle") == (epsilon > report["epsilon_crit"])
 
@@ -149,3 +153,73 @@ def test_redoc_renders_offline_with_the_operation(live_server):
     assert "Silent-operation margin (permanent linear contact)" in dom
     assert "PlcRequestWithDesign" in dom and "PlcRequestWithModel" in dom  # the oneOf tabs
     assert "REQUEST BODY SCHEMA" in dom.upper() and "epsilon_crit" in dom
+
+
+# ---------------------------------------------------------------------------------------------
+# The explorer as a tool: what is visible, truthful plots, both attractors of a coexisting pump
+
+
+def screenshot(url: str, path, size=(1100, 900)) -> "np.ndarray":
+    import numpy as np
+    from PIL import Image
+
+    chromium(url, f"--screenshot={path}", f"--window-size={size[0]},{size[1]}",
+             "--hide-scrollbars", budget_ms=5000)
+    return np.asarray(Image.open(path).convert("L"), dtype=float)
+
+
+@needs_chromium
+@pytest.mark.parametrize("kind, other", [("design", "model"), ("model", "design")])
+def test_only_the_chosen_input_group_is_laid_out(live_server, kind, other):
+    dom = dump_dom(f"{live_server}/?kind={kind}")
+    # computed by the page from getClientRects(): what the browser laid out, not the attribute
+    assert re.search(rf'<body[^>]*data-visible-groups="{kind}"', dom), \
+        re.search(r"<body[^>]*>", dom).group(0)
+    assert 'id="m_max" name="m_max" type="number" min="1" max="20"' in dom
+
+
+@needs_chromium
+def test_screenshots_of_the_two_groups_differ_only_in_the_fields(live_server, tmp_path):
+    design = screenshot(f"{live_server}/?kind=design", tmp_path / "design.png")
+    model = screenshot(f"{live_server}/?kind=model", tmp_path / "model.png")
+    again = screenshot(f"{live_server}/?kind=design", tmp_path / "design2.png")
+    assert design.shape == model.shape
+    assert np.array_equal(design, again)  # the rendering is deterministic
+    header = slice(0, 120)  # title and intro: the same in both
+    assert np.array_equal(design[header], model[header])
+    fields = slice(180, 330)  # the input rows: different labels, and a row less for the model
+    assert np.mean(design[fields] != model[fields]) > 0.02
+
+    def last_ink_row(img):  # the bottom of the page's content (the URL-parameters line)
+        return int(np.nonzero((img < 128).any(axis=1))[0].max())
+
+    # one group at a time: the design group (9 inputs, 3 rows) is taller than the model group
+    # (6 inputs, 2 rows) by one row of labelled inputs (~48 px); with both groups shown the
+    # page would be two to three rows (~100-150 px) taller instead
+    assert 30 <= last_ink_row(design) - last_ink_row(model) <= 70
+
+
+@needs_chromium
+def test_a_coexisting_pump_shows_both_attractors(live_server):
+    model = {"delta": 1e-4, "kappa": 1e3, "beta": 1e-3, "epsilon": 5e-6, "eta": 0.0,
+             "zeta": 0.0}
+    report = httpx.post(f"{live_server}/v1/report", json={"model": model, "m_max": 3},
+                        timeout=120).json()
+    assert report["verdict"] == "coexisting"
+    stable = next(o for o in report["orbits"]
+                  if o["type"] == "P(m,1,0)" and o["admissible"] and o["stable"])
+    query = "&".join(f"{k}={v!r}" for k, v in model.items())
+    dom = chromium(f"{live_server}/?auto=1&kind=model&m_max=3&{query}", "--dump-dom",
+                   budget_ms=90000).stdout
+    assert re.search(r'<body[^>]*data-state="done"', dom), _text(dom, "status")
+    assert re.search(r'<figure id="rattle-figure"(?![^>]*hidden)', dom)
+    assert re.search(r'<img id="plot-rattle"[^>]*data-state="done"', dom)
+    phase = {"in": "in phase", "out": "out of phase"}[stable["phase"]]
+    assert f'P({stable["m"]},1,0) {phase}' in _text(dom, "rattle-caption")
+    assert "the non-dimensional model" in _text(dom, "analysed")
+
+
+def test_url_parameters_are_documented_on_the_page(client):
+    html = client.get("/").text
+    for key in ("kind", "request", "m_max", "auto=1", "inertia_x", "delta"):
+        assert f"<code>{key}" in html

@@ -1,7 +1,8 @@
 // Design explorer: builds a request from the form (or pasted JSON, or the URL's query string),
 // POSTs it to /v1/report and the plot routes, and shows margin, verdict, orbits and figures.
-// Query parameters: design or model keys (e.g. ?inertia_x=0.06&...), or request=<JSON body>,
-// plus m_max, kind=design|model, and auto=1 to analyse on load.
+// Query parameters (also listed on the page under "URL parameters"): design or model keys
+// (e.g. ?inertia_x=0.06&...), or request=<JSON body>, plus m_max (1..20), kind=design|model,
+// and auto=1 to analyse on load. Only the chosen input group is shown and sent.
 "use strict";
 
 const DESIGN = [
@@ -49,7 +50,17 @@ function setKind(k) {
   document.querySelector(`input[name=kind][value=${k}]`).checked = true;
   $("design-fields").hidden = k !== "design";
   $("model-fields").hidden = k !== "model";
+  // what the browser actually lays out (not the attribute): read by tests/test_web.py
+  document.body.dataset.visibleGroups = ["design", "model"]
+    .filter((g) => $(`${g}-fields`).getClientRects().length > 0).join(",");
 }
+
+// Extension point: window.gearRattle.addPanel(fn) registers fn(request, report, container),
+// called after every successful analysis (e.g. a boundaries panel over /v1/boundaries).
+const panels = [];
+window.gearRattle = { addPanel: (fn) => panels.push(fn) };
+
+const PHASE_TEXT = { in: "in phase", out: "out of phase" };
 
 function requestFromForm() {
   const k = kind();
@@ -108,7 +119,10 @@ async function plotInto(img, path, body) {
   img.dataset.state = "done";
 }
 
-function showReport(r) {
+function showReport(r, req) {
+  $("analysed").textContent = req.design
+    ? `Analysed: the design (SI inputs), reduced to the model below (${r.reduction}).`
+    : "Analysed: the non-dimensional model below.";
   $("verdict").textContent = r.verdict;
   $("verdict").dataset.verdict = r.verdict;
   $("verdict-reason").textContent = r.verdict_reason;
@@ -144,14 +158,37 @@ async function analyse(req) {
   document.body.dataset.state = "busy";
   try {
     const report = await postJSON("/v1/report", req);
-    showReport(report);
+    showReport(report, req);
     status.textContent = "Done. Drawing the plots…";
     const pump = req.design ? { design: req.design } : { model: req.model };
     $("plots").hidden = false;
-    await Promise.all([
+    $("series-caption").textContent = report.silent
+      ? "Time series of Φ with ±β (Figure 5), from the silent state."
+      : "Time series of Φ with ±β (Figure 5), from the permanent-contact steady state: "
+        + "this pump has no silent state, so the motion leaves it.";
+    const plotsDone = [
       plotInto($("plot-existence"), "/v1/plots/existence", { ...pump, periods: [1, 2] }),
       plotInto($("plot-series"), "/v1/plots/time-series", { ...pump, initial: "plc", periods: 3 }),
-    ]);
+    ];
+    // a coexisting pump has two attractors: also draw the stable rattle orbit it can fall into
+    const rattle = report.verdict === "coexisting" ? report.orbits.find(
+      (o) => o.type === "P(m,1,0)" && o.admissible && o.stable && o.m <= 8) : undefined;
+    $("rattle-figure").hidden = !rattle;
+    $("plot-rattle").removeAttribute("src");
+    if (rattle) {
+      $("rattle-caption").textContent = `The coexisting attractor: on the stable rattle orbit `
+        + `P(${rattle.m},1,0) ${PHASE_TEXT[rattle.phase]} (which one the pump runs in depends `
+        + "on its start-up history).";
+      plotsDone.push(plotInto($("plot-rattle"), "/v1/plots/time-series", {
+        ...pump, initial: "orbit", m: rattle.m, phase: rattle.phase, periods: 3 * rattle.m,
+      }));
+    } else if (report.verdict === "coexisting") {
+      $("rattle-figure").hidden = false;
+      $("rattle-caption").textContent = "The coexisting stable rattle orbit is a P(1,1,1) "
+        + "(torque reversal) or has m > 8: see the orbit table.";
+    }
+    await Promise.all(plotsDone);
+    for (const fn of panels) await fn(req, report, $("extensions"));
     status.textContent = "Done.";
     document.body.dataset.state = "done";
   } catch (err) {
@@ -176,6 +213,7 @@ function requestFromQuery(params) {
 function init() {
   buildFields($("design-fields"), DESIGN, "design");
   buildFields($("model-fields"), MODEL, "model");
+  setKind(kind());
   for (const r of document.querySelectorAll("input[name=kind]")) {
     r.addEventListener("change", () => setKind(kind()));
   }
@@ -210,6 +248,9 @@ function init() {
     $("status").textContent = `query: ${err.message}`;
   }
   if (req) fillForm(req);
+  else if (params.get("kind") === "model" || params.get("kind") === "design") {
+    setKind(params.get("kind"));
+  }
   if (params.get("auto") === "1") {
     analyse(req ? { m_max: Number($("m_max").value), ...req } : requestFromForm());
   }
