@@ -105,8 +105,8 @@ def test_max_probability_silent_is_the_cdf_at_the_worst_eccentricity_crit():
 
 
 @pytest.mark.parametrize("dist", [{"kind": "rayleigh", "scale": 5e-7},
-                                  {"kind": "normal", "mean": 8e-7, "std": 3e-7},
-                                  {"kind": "uniform", "low": 2e-7, "high": 1.6e-6}])
+                                  {"kind": "normal", "mean": 8e-7, "sd": 3e-7},
+                                  {"kind": "uniform", "lo": 2e-7, "hi": 1.6e-6}])
 def test_chance_constraint_holds_at_the_optimum_and_binds_min_modification(dist):
     speeds, q = (1000.0, 6000.0), 0.5
     res = optimise_mass(PUMP, BOX, "min_modification", target_margin=1e-3, speed_rpm_range=speeds,
@@ -167,3 +167,59 @@ def test_optimise_route_speed_robust_and_its_422s():
         r = c.post("/v1/optimise/mass", json={"design": d, "objective": "max_worst_case_margin",
                                               "constraints": BOX, **extra})
         assert r.status_code == 422 and r.json()["detail"][0]["field"] == field
+
+
+@pytest.mark.parametrize("speeds, p", [((1000.0, 6000.0), 0.0), ((1000.0, 30000.0), 0.0)])
+def test_pure_redistribution_with_an_eccentricity_band_against_brute_force(speeds, p):
+    """Total change 0 (a line in the mass changes) and an eccentricity band: the worst margin is
+    min over speed of eccentricity_crit / (r epsilon_max)."""
+    cons = {**BOX, "max_addition_x": 0.006, "max_addition_y": 0.006,
+            "total_change_min": 0.0, "total_change_max": 0.0}
+    band = [1e-5, 3e-5]
+    res = optimise_mass(PUMP, cons, "max_worst_case_margin", speed_rpm_range=speeds,
+                        drag_law={"exponent": p}, epsilon_range=band)
+    assert res.status == "optimal"
+    assert abs(res.delta_inertia_x + res.delta_inertia_y) < 1e-9
+    xs = np.linspace(-0.2 * PUMP.inertia_x, 0.006, 401)          # dI_X; dI_Y = -dI_X
+    ok = (-xs >= -0.2 * PUMP.inertia_y) & (-xs <= 0.006)
+    xs = xs[ok]
+    d = Design(PUMP.inertia_x + xs, PUMP.inertia_y - xs, PUMP.damping_x + 0 * xs,
+               PUMP.damping_y + 0 * xs, PUMP.mesh_stiffness, PUMP.pitch_radius, PUMP.backlash,
+               PUMP.eccentricity, PUMP.speed_rpm)
+    worst = worst_point(d, speeds[0], speeds[1], p).eccentricity_crit / PUMP.pitch_radius / band[1]
+    assert res.worst_case_margin_after >= worst.max() * (1 - 1e-9)
+    assert res.worst_case_margin_after <= worst.max() * (1 + 1e-3)
+
+
+def test_a_threshold_no_point_meets_is_infeasible_not_unconverged():
+    """The chance constraint asks a worst eccentricity_crit above the best any mass change gives
+    (the worst-case optimum): infeasible, with that best value in the message."""
+    d = PUMP.replace(eccentricity=1e-3)
+    cons = {"total_change_min": 0, "total_change_max": 0, "max_removal_fraction_x": 0.3,
+            "max_removal_fraction_y": 0.3}
+    res = optimise_mass(d, cons, "max_probability_silent", speed_rpm_range=[1, 1e6],
+                        eccentricity_distribution={"kind": "rayleigh", "scale": 5e-7},
+                        min_probability_silent=1e-9)
+    assert res.status == "infeasible"
+    best = optimise_mass(d, cons, "max_worst_case_margin", speed_rpm_range=[1, 1e6])
+    assert best.speed_robust["worst_eccentricity_crit_after"] < 5e-7 * math.sqrt(-2 * math.log1p(-1e-9))
+
+
+def test_concurrent_robust_solves_from_threads_match_serial():
+    import threading
+    rng = (1000.0, 30000.0)
+    serial = optimise_mass(PUMP, BOX, "max_worst_case_margin", speed_rpm_range=rng)
+    out = [None] * 6
+
+    def work(i):
+        out[i] = optimise_mass(PUMP, BOX, "max_worst_case_margin", speed_rpm_range=rng)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(6)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in out:
+        assert r.status == "optimal"
+        assert r.speed_robust["worst_eccentricity_crit_after"] == \
+            serial.speed_robust["worst_eccentricity_crit_after"]
