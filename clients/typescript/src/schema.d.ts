@@ -2578,61 +2578,6 @@ export interface components {
             abs: number | null;
         };
         /**
-         * OptimiseDragLaw
-         * @description Drag law over speed: c_i(N) = c_i (N / speed_rpm)^exponent for each shaft.
-         */
-        OptimiseDragLaw: {
-            /**
-             * Exponent
-             * @description p in [-3, 3] [-]: 0 viscous drag, -1 constant drag torque, 1 drag torque growing with the square of speed. Default: 0.0.
-             * @example 0
-             */
-            exponent?: number;
-        };
-        /**
-         * OptimiseEccentricityDistribution
-         * @description Production spread of the eccentricity e [m] (one distributed quantity).
-         */
-        OptimiseEccentricityDistribution: {
-            /**
-             * Kind
-             * @description rayleigh (scale), normal truncated at 0 (mean, std) or uniform (low, high) [-].
-             * @example rayleigh
-             * @enum {string}
-             */
-            kind: "rayleigh" | "normal" | "uniform";
-            /**
-             * Scale
-             * @description Rayleigh scale [m], > 0.
-             * @example 5e-7
-             */
-            scale?: number;
-            /**
-             * Mean
-             * @description Normal mean [m] (before truncation at 0).
-             * @example 8e-7
-             */
-            mean?: number;
-            /**
-             * Std
-             * @description Normal standard deviation [m], > 0.
-             * @example 3e-7
-             */
-            std?: number;
-            /**
-             * Low
-             * @description Uniform lower end [m], >= 0.
-             * @example 2e-7
-             */
-            low?: number;
-            /**
-             * High
-             * @description Uniform upper end [m], > low.
-             * @example 0.0000016
-             */
-            high?: number;
-        };
-        /**
          * OptimiseMassRequest
          * @description Which inertia to take off or put on each shaft: design, objective and constraints.
          * @example {
@@ -2699,9 +2644,9 @@ export interface components {
              */
             speed_rpm_range?: number[];
             /** @description Drag law over the speed range (default exponent 0: viscous drag). */
-            drag_law?: components["schemas"]["OptimiseDragLaw"];
+            drag_law?: components["schemas"]["DragLaw"];
             /** @description Production spread of the eccentricity, for max_probability_silent and min_probability_silent. */
-            eccentricity_distribution?: components["schemas"]["OptimiseEccentricityDistribution"];
+            eccentricity_distribution?: components["schemas"]["DistributionIn"];
             /**
              * Min Probability Silent
              * @description Chance constraint: the probability that a pump drawn from eccentricity_distribution is silent at every speed of the range must be at least this [-], in (0, 1).
@@ -3735,7 +3680,7 @@ export interface components {
             next_offset: number | null;
             /**
              * Results
-             * @description batch: each item's single-analysis response (or its `error`); sweep: {index, inputs (swept values, [unit of each field]), result (the response restricted to `outputs`)}; basins: one row of initial Psi per result.
+             * @description batch: each item's single-analysis response (or its `error`); sweep: {index, inputs (swept values, [unit of each field]), result (the response restricted to `outputs`)}; basins: one row of initial Psi per result ({row, psi [rad/rev], phi [rad] per start, types per start: PLC, P(m,n+,n-) or unsettled (not identified within its revolutions), max_impact_velocity [rad/rev], chatter, counts, identified_at [rev] per start, null when unsettled}).
              * @example [
              *       {
              *         "epsilon_crit": 0.000033

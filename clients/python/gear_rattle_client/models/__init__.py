@@ -105,9 +105,6 @@ from .model_columns import ModelColumns
 from .model_in import ModelIn
 from .model_out import ModelOut
 from .multiplier import Multiplier
-from .optimise_drag_law import OptimiseDragLaw
-from .optimise_eccentricity_distribution import OptimiseEccentricityDistribution
-from .optimise_eccentricity_distribution_kind import OptimiseEccentricityDistributionKind
 from .optimise_mass_request import OptimiseMassRequest
 from .optimise_mass_request_objective import OptimiseMassRequestObjective
 from .optimise_mass_response import OptimiseMassResponse
@@ -304,9 +301,6 @@ __all__ = (
     "ModelIn",
     "ModelOut",
     "Multiplier",
-    "OptimiseDragLaw",
-    "OptimiseEccentricityDistribution",
-    "OptimiseEccentricityDistributionKind",
     "OptimiseMassRequest",
     "OptimiseMassRequestObjective",
     "OptimiseMassResponse",

@@ -10,9 +10,9 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.design_in import DesignIn
+    from ..models.distribution_in import DistributionIn
+    from ..models.drag_law import DragLaw
     from ..models.mass_constraints_in import MassConstraintsIn
-    from ..models.optimise_drag_law import OptimiseDragLaw
-    from ..models.optimise_eccentricity_distribution import OptimiseEccentricityDistribution
 
 
 T = TypeVar("T", bound="OptimiseMassRequest")
@@ -42,9 +42,12 @@ class OptimiseMassRequest:
             worst over every speed of the range (a semi-infinite program, solved by the exchange method and verified by the
             exact envelope); max_epsilon_crit then maximises the worst epsilon_crit, min_modification reaches target_margin
             at every speed.
-        drag_law (OptimiseDragLaw | Unset): Drag law over speed: c_i(N) = c_i (N / speed_rpm)^exponent for each shaft.
-        eccentricity_distribution (OptimiseEccentricityDistribution | Unset): Production spread of the eccentricity e
-            [m] (one distributed quantity).
+        drag_law (DragLaw | Unset): How each shaft's viscous drag coefficient scales with speed: c_i(N) = c_i (N /
+            N0)^p,
+            N0 the design's `speed_rpm`.
+        eccentricity_distribution (DistributionIn | Unset): A distribution of one non-negative quantity: `rayleigh`
+            (`scale`), `normal` truncated at 0
+            (`mean`, `sd`) or `uniform` (`lo`, `hi`); parameters in the quantity's unit.
         min_probability_silent (float | Unset): Chance constraint: the probability that a pump drawn from
             eccentricity_distribution is silent at every speed of the range must be at least this [-], in (0, 1).
     """
@@ -56,8 +59,8 @@ class OptimiseMassRequest:
     constraints: MassConstraintsIn | Unset = UNSET
     scale_damping: bool | Unset = UNSET
     speed_rpm_range: list[float] | Unset = UNSET
-    drag_law: OptimiseDragLaw | Unset = UNSET
-    eccentricity_distribution: OptimiseEccentricityDistribution | Unset = UNSET
+    drag_law: DragLaw | Unset = UNSET
+    eccentricity_distribution: DistributionIn | Unset = UNSET
     min_probability_silent: float | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
@@ -124,9 +127,9 @@ class OptimiseMassRequest:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.design_in import DesignIn
+        from ..models.distribution_in import DistributionIn
+        from ..models.drag_law import DragLaw
         from ..models.mass_constraints_in import MassConstraintsIn
-        from ..models.optimise_drag_law import OptimiseDragLaw
-        from ..models.optimise_eccentricity_distribution import OptimiseEccentricityDistribution
 
         d = dict(src_dict)
         design = DesignIn.from_dict(d.pop("design"))
@@ -154,18 +157,18 @@ class OptimiseMassRequest:
         speed_rpm_range = cast(list[float], d.pop("speed_rpm_range", UNSET))
 
         _drag_law = d.pop("drag_law", UNSET)
-        drag_law: OptimiseDragLaw | Unset
+        drag_law: DragLaw | Unset
         if isinstance(_drag_law, Unset):
             drag_law = UNSET
         else:
-            drag_law = OptimiseDragLaw.from_dict(_drag_law)
+            drag_law = DragLaw.from_dict(_drag_law)
 
         _eccentricity_distribution = d.pop("eccentricity_distribution", UNSET)
-        eccentricity_distribution: OptimiseEccentricityDistribution | Unset
+        eccentricity_distribution: DistributionIn | Unset
         if isinstance(_eccentricity_distribution, Unset):
             eccentricity_distribution = UNSET
         else:
-            eccentricity_distribution = OptimiseEccentricityDistribution.from_dict(_eccentricity_distribution)
+            eccentricity_distribution = DistributionIn.from_dict(_eccentricity_distribution)
 
         min_probability_silent = d.pop("min_probability_silent", UNSET)
 

@@ -30,7 +30,9 @@ class ResultsPage:
         next_offset (int | None): Offset of the next page [-]; null when none is available yet.
         results (list[ResultsPageResultsItem]): batch: each item's single-analysis response (or its `error`); sweep:
             {index, inputs (swept values, [unit of each field]), result (the response restricted to `outputs`)}; basins: one
-            row of initial Psi per result.
+            row of initial Psi per result ({row, psi [rad/rev], phi [rad] per start, types per start: PLC, P(m,n+,n-) or
+            unsettled (not identified within its revolutions), max_impact_velocity [rad/rev], chatter, counts, identified_at
+            [rev] per start, null when unsettled}).
     """
 
     id: str
