@@ -23,12 +23,15 @@ ROUTERS = [
     __import__("app.routes.web", fromlist=["router"]).router,
     __import__("app.routes.simulate", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
+    __import__("app.routes.boundaries", fromlist=["router"]).router,
 ]
 
 TAGS = [
     {"name": "service", "description": "Liveness."},
     {"name": "analyses", "description": "One pump per request: silent margin, rattle orbits, report."},
     {"name": "batch", "description": "Many pumps per request, vectorised."},
+    {"name": "boundaries", "description": "Design-space boundaries: every event along one "
+                                          "parameter, found from its defining condition."},
     {"name": "plots", "description": "Figures (PNG or SVG): existence diagram, time series, "
                                      "basins, sweep heat map."},
 ]

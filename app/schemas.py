@@ -25,6 +25,7 @@ from solver.errors import DomainError
 from solver.model import Design, Model
 
 from .errors import RequestDomainError
+from .schemas_events import MarginOut
 
 STRICT = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False)
 
@@ -411,6 +412,13 @@ class RattleResponse(RattleResult):
 class ReportRequest(RattleRequest):
     """Silent-operation and rattle analysis of one pump, with a verdict."""
 
+    margins: bool = Field(
+        True,
+        examples=[True],
+        description="Also give `margins`: the distance to the nearest boundary along each "
+        "parameter, up and down (about 0.1-0.5 s per pump).",
+    )
+
 
 class ReportResponse(RattleResult, PlcResponse):
     """Everything /v1/plc and /v1/rattle return, plus the verdict."""
@@ -421,6 +429,13 @@ class ReportResponse(RattleResult, PlcResponse):
         "coexisting",
     )
     verdict_reason: str = _f("One sentence explaining the verdict.", "silent state exists ...")
+    margins: list[MarginOut] | None = Field(
+        None,
+        description="For the pump as given, the nearest boundary along each parameter (the "
+        "design keys for a `design`, the model keys for a `model`), up and down: the silent "
+        "state lost or gained, or an admissible stable P(m,1,0) (m <= m_max) gained or lost; "
+        "null when the request set `margins` false.",
+    )
 
 
 # --------------------------------------------------------------------------------------------

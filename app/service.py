@@ -199,11 +199,17 @@ def report(req: ReportRequest, settings: Settings) -> dict:
         raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
     orbits = _rattle_orbits(m, req.m_max)
     v = verdict(res.silent, has_stable_rattle(orbits))
+    margins = None
+    if getattr(req, "margins", False):
+        from .service_boundaries import report_margins
+
+        margins = report_margins(req, req.m_max)
     return {
         **row,
         **_rattle_part(orbits, req.m_max),
         "verdict": v,
         "verdict_reason": verdict_reason(v),
+        "margins": margins,
     }
 
 

@@ -46,6 +46,12 @@ def _simulate(req, settings) -> dict:
     return simulate_route(req)
 
 
+def _boundaries(req, settings) -> dict:
+    from .. import service_boundaries
+
+    return service_boundaries.boundaries(req, settings, service_boundaries.JOB_WALL_SECONDS)
+
+
 def get(name: str) -> Analysis | None:
     """The analysis called ``name``, or None when it is not available in this build."""
     if name == "plc":
@@ -68,7 +74,12 @@ def get(name: str) -> Analysis | None:
             return None
         return Analysis("simulate", route.SimulateRequest, route.SimulateResponse,
                         _simulate, orbit=True)
+    if name == "boundaries":
+        from ..schemas_boundaries import BoundariesRequest, BoundariesResponse
+
+        return Analysis("boundaries", BoundariesRequest, BoundariesResponse, _boundaries,
+                        orbit=True)
     return None
 
 
-NAMES = ("plc", "rattle", "report", "optimise", "simulate")
+NAMES = ("plc", "rattle", "report", "optimise", "simulate", "boundaries")

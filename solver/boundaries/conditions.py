@@ -94,11 +94,17 @@ from ..plc import epsilon_crit
 NO_MAXIMUM = 2.0
 
 
+def _fields(models: Model) -> dict:
+    """The model's fields broadcast to one shape (arrays), without re-validating them."""
+    arrs = np.broadcast_arrays(*(np.asarray(getattr(models, f), dtype=float) for f in MODEL_FIELDS))
+    return dict(zip(MODEL_FIELDS, arrs))
+
+
 def _flat(models: Model):
-    """(shape, flat Model with owned 1-d float arrays)."""
-    b = models.broadcast()
-    shape = np.shape(b.delta)
-    flat = {f: np.array(np.ravel(getattr(b, f)), dtype=float) for f in MODEL_FIELDS}
+    """(shape, dict of owned 1-d float arrays)."""
+    b = _fields(models)
+    shape = np.shape(b["delta"])
+    flat = {f: np.array(np.ravel(b[f]), dtype=float) for f in MODEL_FIELDS}
     return shape, flat
 
 
@@ -119,15 +125,15 @@ def pm10_fold_epsilon(models: Model, m_max: int):
     """Existence fold of P(m,1,0) on the epsilon axis, explicit: epsilon = |rhs_m| (generalised
     (18)), shape S + (m_max,). Both phases exist for epsilon above it."""
     ms = np.arange(1, m_max + 1, dtype=float)
-    b = models.broadcast()
-    sub = Model(*(np.asarray(getattr(b, f), float)[..., None] for f in MODEL_FIELDS))
+    b = _fields(models)
+    sub = _unchecked({f: b[f][..., None] for f in MODEL_FIELDS})
     return np.abs(pm10_rhs(sub, ms))
 
 
 def pm10_existence(models: Model, m_max: int):
     """(epsilon - |rhs_m|) / (epsilon + |rhs_m|), shape S + (m_max,): zero at the fold of (18)."""
     r = pm10_fold_epsilon(models, m_max)
-    eps = np.asarray(models.broadcast().epsilon, float)[..., None]
+    eps = _fields(models)["epsilon"][..., None]
     return (eps - r) / (eps + r)
 
 
@@ -195,13 +201,26 @@ def pm10_conditions(models: Model, m_max: int, multipliers: bool = True) -> PM10
     """Every P(m,1,0) condition for an array of models, in one compiled pass plus one batched
     Jacobian (see the module docstring). ``multipliers=False`` skips the stability part (NaN)."""
     shape, f = _flat(models)
+    return pm10_conditions_flat(f, m_max, multipliers, shape)
+
+
+def pm10_conditions_flat(f: dict, m_max: int, multipliers: bool = True, shape=None) -> PM10Conditions:
+    """:func:`pm10_conditions` on a dict of equal-length 1-d float arrays (the model keys), with
+    no validation: the inner loop of the event search, where every model is already checked."""
     n = f["delta"].size
+    shape = (n,) if shape is None else shape
     arg, sigma, v, w_post, mom_post, min_phi, max_phi = flight_scan.pm10_table(
         f["delta"], f["beta"], f["epsilon"], f["eta"], f["zeta"], int(m_max), int(GRID_PER_REV))
     ms = np.arange(1, m_max + 1, dtype=float)
-    sub = Model(*(f[k][:, None] for k in MODEL_FIELDS))
-    fold_eps = np.abs(pm10_rhs(sub, ms[None, :]))
     eps = f["epsilon"][:, None]
+    # arg = rhs / epsilon (pm10_table), so |rhs| = -arg epsilon to one rounding; epsilon = 0 rows
+    # (arg = -inf) take rhs from pm10_rhs
+    with np.errstate(invalid="ignore"):
+        fold_eps = -arg * eps
+    if np.any(f["epsilon"] == 0):
+        z = np.nonzero(f["epsilon"] == 0)[0]
+        sub = _unchecked({k: f[k][z][:, None] for k in MODEL_FIELDS})
+        fold_eps[z] = np.abs(pm10_rhs(sub, ms[None, :]))
     existence = (eps - fold_eps) / (eps + fold_eps)
     exists = np.abs(arg) <= 1.0
     ex2 = np.broadcast_to(exists[..., None], (n, m_max, 2))
@@ -214,17 +233,21 @@ def pm10_conditions(models: Model, m_max: int, multipliers: bool = True) -> PM10
     mult = np.full((n, m_max, 2, 3), np.nan + 0j)
     if multipliers and exists.any():
         ii, jj = np.nonzero(exists)
-        par = _Par.of(Model(*(f[k] for k in MODEL_FIELDS))).map(lambda x: np.broadcast_to(x, (n,))[ii])
-        mj = ms[jj]
-        for k in range(2):
-            jac = map_jacobian(par, sigma[ii, jj, k], w_post[ii, jj], mom_post[ii, jj], mj)
-            ev = np.linalg.eigvals(jac)
-            mult[ii, jj, k] = np.take_along_axis(ev, np.argsort(-np.abs(ev), axis=-1), axis=-1)
+        ii2, jj2 = np.concatenate([ii, ii]), np.concatenate([jj, jj])
+        kk = np.repeat([0, 1], ii.size)
+        lx = f["delta"] * (1 + f["zeta"]) / (1 + f["eta"])
+        ly = f["delta"] * (1 - f["zeta"]) / (1 - f["eta"])
+        par = _Par(eta=f["eta"][ii2], zeta=f["zeta"][ii2], delta=f["delta"][ii2],
+                   beta=f["beta"][ii2], eps=f["epsilon"][ii2], lam_x=lx[ii2], lam_y=ly[ii2],
+                   w0x=(2 * TWO_PI / (1 + f["zeta"]))[ii2])
+        jac = map_jacobian(par, sigma[ii2, jj2, kk], w_post[ii2, jj2], mom_post[ii2, jj2], ms[jj2])
+        ev = np.linalg.eigvals(jac)
+        mult[ii2, jj2, kk] = np.take_along_axis(ev, np.argsort(-np.abs(ev), axis=-1), axis=-1)
     conds = multiplier_conditions(mult)
     a, b, c = char_coefficients(mult)
     with np.errstate(invalid="ignore"):
         stable = np.all(np.abs(mult) < 1.0, axis=-1)
-    rs = lambda x: x.reshape(shape + x.shape[1:])  # noqa: E731
+    rs = lambda x: x.reshape(tuple(shape) + x.shape[1:])  # noqa: E731
     return PM10Conditions(
         existence=rs(existence), fold_epsilon=rs(fold_eps), exists=rs(ex2), sigma=rs(sigma),
         min_phi=rs(min_phi), max_phi=rs(max_phi), minus_face=rs(minus), plus_face=rs(plus),
@@ -233,18 +256,27 @@ def pm10_conditions(models: Model, m_max: int, multipliers: bool = True) -> PM10
         torus=rs(conds["torus"]), a=rs(a), b=rs(b), c=rs(c), stable=rs(stable))
 
 
+def _unchecked(fields: dict) -> Model:
+    """A Model built from already validated arrays without re-validating them (inner loops)."""
+    mod = object.__new__(Model)
+    for k in MODEL_FIELDS:
+        object.__setattr__(mod, k, fields[k])
+    return mod
+
+
 # ------------------------------------------------------------------------------------------
 # P(1,1,1)
 
 def _par_of(models: Model, shape) -> _Par:
-    b = Model(*(np.broadcast_to(np.asarray(getattr(models, k), float), shape) for k in MODEL_FIELDS))
+    b = _unchecked({k: np.broadcast_to(np.asarray(getattr(models, k), float), shape)
+                    for k in MODEL_FIELDS})
     return _Par.of(b)
 
 
 def p111_residuals(models: Model, sa, ua):
     """Arrival residuals (25), (26) [rad] at impact times (sigma_A, sigma_A + u_A): shape S + (2,)."""
     sa, ua = np.asarray(sa, float), np.asarray(ua, float)
-    shape = np.broadcast_shapes(np.shape(models.broadcast().delta), sa.shape, ua.shape)
+    shape = np.broadcast_shapes(np.shape(_fields(models)["delta"]), sa.shape, ua.shape)
     par = _par_of(models, shape)
     return _p111_cycle(par, np.broadcast_to(sa, shape), np.broadcast_to(ua, shape))[1]
 
@@ -281,7 +313,7 @@ def p111_conditions(models: Model, sa, ua) -> dict:
     or S + (3,) (multipliers).
     """
     sa, ua = np.asarray(sa, float), np.asarray(ua, float)
-    shape = np.broadcast_shapes(np.shape(models.broadcast().delta), sa.shape, ua.shape)
+    shape = np.broadcast_shapes(np.shape(_fields(models)["delta"]), sa.shape, ua.shape)
     n = int(np.prod(shape))
     par = _par_of(models, shape).map(lambda x: np.ravel(x))
     sa, ua = np.ravel(np.broadcast_to(sa, shape)), np.ravel(np.broadcast_to(ua, shape))
