@@ -7,18 +7,18 @@ Every function here calls the solver once and shapes its answer; non-finite numb
 
 from __future__ import annotations
 
+import logging
 import math
+import time
 from dataclasses import fields as dc_fields
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from pydantic import TypeAdapter, ValidationError
 
 from solver.errors import DomainError, SolverError
 from solver.model import DESIGN_FIELDS, MODEL_FIELDS, Design, Model
-from solver.orbits import Orbit, rattle_orbits
 from solver.plc import PLCResult, analyse_plc
-from solver.report import has_stable_rattle, verdict, verdict_reason
 
 from .errors import RequestDomainError, domain_detail, pydantic_details, solver_detail
 from .schemas import (
@@ -34,6 +34,11 @@ from .schemas import (
     to_solver_model,
 )
 from .settings import Settings
+
+if TYPE_CHECKING:  # the orbit solver (numba, scipy) is imported where it is used, so that
+    from solver.orbits import Orbit  # the CLI's plc path starts without compiling anything
+
+log = logging.getLogger("gear_rattle.service")
 
 PLC_SCALARS = (
     "epsilon_crit",
@@ -154,6 +159,8 @@ def plc(req: PumpRequest) -> dict:
 
 
 def _rattle_orbits(m: Model, m_max: int) -> list[Orbit]:
+    from solver.orbits import rattle_orbits
+
     # flights of extreme (valid) models overflow harmlessly in exp(); the output is sanitised
     with np.errstate(all="ignore"):
         return rattle_orbits(m, m_max=m_max)
@@ -197,6 +204,8 @@ def report(req: ReportRequest, settings: Settings) -> dict:
     row = plc_row(res, m, r)
     if row["epsilon_crit"] is None:
         raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
+    from solver.report import has_stable_rattle, verdict, verdict_reason
+
     orbits = _rattle_orbits(m, req.m_max)
     v = verdict(res.silent, has_stable_rattle(orbits))
     margins = None
@@ -319,17 +328,60 @@ def _batch_plc_items(items: list) -> list[dict]:
     return results
 
 
-def _batch_each(items: list, cls, fn, settings: Settings) -> list[dict]:
+def internal_detail(exc: BaseException) -> dict:
+    """The error of an item whose computation raised something other than a SolverError (a
+    defect, logged): that item carries it, the others of its batch or job are computed."""
+    log.exception("batch item failed", exc_info=exc)
+    return {"type": "internal_error", "loc": ["body"], "field": "body", "value": None,
+            "rule": f"this item could not be computed ({type(exc).__name__}: "
+                    f"{str(exc)[:200]}); the other items are unaffected"}
+
+
+def _budget_error(budget: float) -> dict:
+    return _item_error([{"field": "body", "value": None,
+                         "rule": f"budget_exceeded: not started within the {budget:g} s "
+                                 "wall-clock budget of one batch (GEAR_RATTLE_BATCH_BUDGET_SECONDS)"
+                                 "; send it again, or submit long batches as a job "
+                                 "(POST /v1/jobs)"}])
+
+
+def _batch_each(items: list, cls, fn, settings: Settings, budget: float | None = None
+                ) -> list[dict]:
+    """Each item validated and computed on its own (a failing one carries its `error`); with a
+    ``budget`` [s], items not started within it carry a budget_exceeded error."""
     out = []
+    deadline = None if budget is None else time.monotonic() + budget
     for item in items:
+        if deadline is not None and time.monotonic() > deadline:
+            out.append(_budget_error(budget))
+            continue
         req, err = _validate_item(cls, item)
         if err is None:
             try:
                 err = fn(req, settings)
             except SolverError as exc:
                 err = _item_error([solver_detail(exc)])
+            except Exception as exc:  # noqa: BLE001 - isolate the item (issue 15, item 4)
+                err = _item_error([internal_detail(exc)])
         out.append(err)
     return out
+
+
+def batch_plc_isolated(items: list) -> list[dict]:
+    """:func:`_batch_plc_items`, and when the vectorised call raises, every item on its own so
+    that only the failing ones carry an error."""
+    try:
+        return _batch_plc_items(items)
+    except Exception as exc:  # noqa: BLE001 - retried item by item below
+        if len(items) == 1:
+            return [_item_error([internal_detail(exc)])]
+        out = []
+        for item in items:
+            try:
+                out += _batch_plc_items([item])
+            except Exception as exc:  # noqa: BLE001
+                out.append(_item_error([internal_detail(exc)]))
+        return out
 
 
 def _columns_model(req: BatchRequest, settings: Settings) -> tuple[Model, np.ndarray | None]:
@@ -373,12 +425,13 @@ def batch(req: BatchRequest, settings: Settings) -> dict:
         raise RequestDomainError(
             ("items",), n, f"at most {limit} items for analysis '{req.analysis}'"
         )
+    budget = settings.batch_budget_seconds
     if req.analysis == "plc":
-        results = _batch_plc_items(req.items)
+        results = batch_plc_isolated(req.items)
     elif req.analysis == "rattle":
-        results = _batch_each(req.items, RattleRequest, rattle, settings)
+        results = _batch_each(req.items, RattleRequest, rattle, settings, budget)
     else:
-        results = _batch_each(req.items, ReportRequest, report, settings)
+        results = _batch_each(req.items, ReportRequest, report, settings, budget)
     failed = sum(1 for r in results if "error" in r)
     return {
         "analysis": req.analysis,
