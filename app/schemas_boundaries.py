@@ -28,7 +28,7 @@ class BoundariesRequest(PumpRequest):
         examples=["epsilon"])
     range: list[float] = Field(
         min_length=2, max_length=2, examples=[[0.0, 1.0e-3]],
-        description="[lo, hi] of the parameter, in its own unit, lo < hi, inside the parameter's "
+        description="[lo, hi] of the parameter [the parameter's unit], lo < hi, inside the parameter's "
         "accepted range (that of the `design`/`model` field of the same name; eta, zeta in "
         "(-1, 1)).")
     m_max: JSONInt = Field(4, ge=1, le=20, examples=[4],

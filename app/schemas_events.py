@@ -25,14 +25,14 @@ class EventOut(BaseModel):
         examples=["in"])
     index: int | None = Field(
         description="P(1,1,1) orbit index (by sigma_A among the orbits existing beside the "
-        "value); else null.", examples=[None])
+        "value) [-]; else null.", examples=[None])
     kind: Literal["plc", "existence", "admissibility", "period_doubling", "fold", "torus"] = Field(
         description="plc: margin = 1; existence: the orbit is born or dies (for P(m,1,0) the "
         "fold of (18) where both phases meet, listed once per phase); admissibility: the orbit "
         "starts or stops touching `face`; period_doubling: a multiplier through -1; fold: a real "
         "multiplier through +1; torus: a complex pair through the unit circle.",
         examples=["period_doubling"])
-    value: float = Field(description="Parameter value of the event, in the parameter's own unit.",
+    value: float = Field(description="Parameter value of the event [the parameter's unit].",
                          examples=[3.3e-5])
     becomes: Literal["silent", "rattle", "exists", "gone", "admissible", "inadmissible", "stable",
                      "unstable"] = Field(
