@@ -144,10 +144,8 @@ def _envelope_vectorised(reqs: list[EnvelopeRequest], where: list[int], out: lis
     hi = np.array([r.speed_rpm[1] for r in reqs])
     p = np.array([r.drag_law.exponent for r in reqs])
     try:
-        with np.errstate(all="ignore"):
-            design = Design(**cols)
-            design.to_model()
-        w = worst_point(design, lo, hi, p)
+        rows = columns_results(cols, lo, hi, p, [r.points for r in reqs],
+                               [r.eccentricity_distribution for r in reqs])
     except DomainError:  # some item is outside the domain: each on its own, with its own error
         for r, i in zip(reqs, where):
             try:
@@ -155,42 +153,152 @@ def _envelope_vectorised(reqs: list[EnvelopeRequest], where: list[int], out: lis
             except SolverError as exc:
                 out[i] = _item_error([solver_detail(exc)])
         return
+    for i, row in zip(where, rows):
+        out[i] = row
+
+
+def _rattle_lists(n, lo, hi, rattling_lo, ci, cs, cd) -> list[list]:
+    """Per design the [lo, hi] rattle intervals from the sorted crossings (their directions
+    alternate: the margin is continuous) and the state at the low end."""
+    counts = np.bincount(ci, minlength=n)
+    rattling_hi = rattling_lo ^ (counts % 2 == 1)
+    out: list[list] = [[] for _ in range(n)]
+    touched = np.flatnonzero(rattling_lo | (counts > 0))
+    starts = np.concatenate([[0], np.cumsum(counts)])
+    speeds = cs.tolist()
+    for j in touched.tolist():
+        b = ([float(lo[j])] if rattling_lo[j] else []) + speeds[starts[j]:starts[j + 1]]
+        if rattling_hi[j]:
+            b.append(float(hi[j]))
+        out[j] = [[b[k], b[k + 1]] for k in range(0, len(b) - 1, 2)]
+    return out
+
+
+def columns_results(cols: dict, lo, hi, p, points, distributions, outputs=None) -> list[dict]:
+    """POST /v1/envelope's response for each of n designs given as columns (arrays of n per
+    design key), with per-design speed ranges, drag exponents, curve points and eccentricity
+    distributions (``DistributionIn`` or None, one per design, or one for all). One vectorised
+    worst-point call, one crossings call (skipping the designs silent everywhere), the
+    closed-form probabilities by distinct distribution; ``outputs`` limits the keys built.
+    Raises DomainError when some design is outside the model's domain."""
+    with np.errstate(all="ignore"):
+        design = Design(**cols)
+        design.to_model()
+    n = cols["inertia_x"].size
+    lo, hi, p = (np.broadcast_to(np.asarray(x, float), (n,)) for x in (lo, hi, p))
+    w = worst_point(design, lo, hi, p)
     e = cols["eccentricity"]
-    ci, cs, cd = level_crossings(design, lo, hi, e, p, worst_eccentricity_crit=w.eccentricity_crit)
-    starts = np.searchsorted(ci, np.arange(len(reqs) + 1))
-    rattling_lo = eccentricity_crit_at(design, lo, p) < e
+    want = set(outputs) if outputs is not None else None
+    need = (lambda k: want is None or k in want)  # noqa: E731
+    if need("rattle_speeds"):
+        ci, cs, cd = level_crossings(design, lo, hi, e, p, worst_eccentricity_crit=w.eccentricity_crit)
+        rattling_lo = (eccentricity_crit_at(design, lo, p) < e) & (e > 0)
+        rattle = _rattle_lists(n, lo, hi, rattling_lo, ci, cs, cd)
     r_ = cols["pitch_radius"]
     with np.errstate(divide="ignore", invalid="ignore"):
-        wm = np.where(e > 0, w.eccentricity_crit / e, np.inf)
-    for j, (req, i) in enumerate(zip(reqs, where)):
-        s = slice(starts[j], starts[j + 1])
-        rattle = intervals_from_crossings(float(lo[j]), float(hi[j]), bool(rattling_lo[j]) and e[j] > 0,
-                                          cs[s], cd[s]) if e[j] > 0 else []
-        prob = se = method = None
-        if req.eccentricity_distribution is not None:
-            prob = float(_dist(req.eccentricity_distribution).cdf(w.eccentricity_crit[j]))
-            se, method = 0.0, "closed_form"
-        curve = {"speed_rpm": [], "eccentricity_crit": [], "margin": [], "silent": []}
-        if req.points:
-            grid = np.linspace(lo[j], hi[j], req.points) if req.points >= 2 else np.array([lo[j]])
-            sp = np.unique(np.concatenate([grid, [w.speed_rpm[j]], cs[s]]))
-            dj = Design(**{k: cols[k][j] for k in DESIGN_FIELDS})
-            ec = eccentricity_crit_at(dj, sp, p[j])
-            with np.errstate(divide="ignore"):
-                m = np.where(e[j] > 0, ec / (e[j] if e[j] > 0 else 1.0), np.inf)
-            curve = {"speed_rpm": _list(sp), "eccentricity_crit": _list(ec), "margin": _list(m),
-                     "silent": [bool(x) for x in ec > e[j]]}
-        out[i] = {
-            "speed_rpm": [float(lo[j]), float(hi[j])],
-            "drag_law": {"exponent": float(p[j])},
-            "worst": {"speed_rpm": float(w.speed_rpm[j]), "eccentricity_crit": float(w.eccentricity_crit[j]),
-                      "margin": finite_or_none(wm[j]), "epsilon_crit": float(w.eccentricity_crit[j] / r_[j])},
-            "silent_everywhere": bool(wm[j] > 1),
-            "curve": curve,
-            "rattle_speeds": rattle,
-            "probability_silent": prob,
-            "probability_standard_error": se,
-            "probability_method": method,
-            "probability_samples": 0,
-            "certificate": {"cells": int(w.cells[j]), "stationary_points": int(w.stationary[j])},
-        }
+        wm = np.where(e > 0, w.eccentricity_crit / np.where(e > 0, e, 1.0), np.inf)
+    prob = [None] * n
+    if need("probability_silent") or need("probability_method") or need("probability_standard_error"):
+        if isinstance(distributions, list):
+            groups: dict = {}
+            for j, d in enumerate(distributions):
+                if d is not None:
+                    groups.setdefault(tuple(d.model_dump().items()), (d, []))[1].append(j)
+            for d, js in groups.values():
+                js = np.array(js)
+                vals = _dist(d).cdf(w.eccentricity_crit[js])
+                for j, v in zip(js.tolist(), vals.tolist()):
+                    prob[j] = v
+        elif distributions is not None:
+            prob = _dist(distributions).cdf(w.eccentricity_crit).tolist()
+    pts = points if isinstance(points, list) else [points] * n
+    ws, wec, wmargin = w.speed_rpm.tolist(), w.eccentricity_crit.tolist(), wm.tolist()
+    cells, stat = w.cells.tolist(), w.stationary.tolist()
+    lo_l, hi_l, p_l, r_l = lo.tolist(), hi.tolist(), p.tolist(), r_.tolist()
+    keys = ("speed_rpm", "drag_law", "worst", "silent_everywhere", "curve", "rattle_speeds",
+            "probability_silent", "probability_standard_error", "probability_method",
+            "probability_samples", "certificate")
+    k_speed, k_drag, k_worst, k_silent, k_curve, k_rattle, k_prob, k_se, k_method, k_samples, \
+        k_cert = (need(k) for k in keys)
+    rows = []
+    for j in range(n):
+        row: dict = {}
+        if k_speed:
+            row["speed_rpm"] = [lo_l[j], hi_l[j]]
+        if k_drag:
+            row["drag_law"] = {"exponent": p_l[j]}
+        if k_worst:
+            row["worst"] = {"speed_rpm": ws[j], "eccentricity_crit": wec[j],
+                            "margin": finite_or_none(wmargin[j]), "epsilon_crit": wec[j] / r_l[j]}
+        if k_silent:
+            row["silent_everywhere"] = wmargin[j] > 1
+        if k_curve:
+            row["curve"] = _curve(design, j, lo_l[j], hi_l[j], p_l[j], pts[j], ws[j],
+                                  rattle[j] if k_rattle else [])
+        if k_rattle:
+            row["rattle_speeds"] = rattle[j]
+        if k_prob:
+            row["probability_silent"] = prob[j]
+        if k_se:
+            row["probability_standard_error"] = None if prob[j] is None else 0.0
+        if k_method:
+            row["probability_method"] = None if prob[j] is None else "closed_form"
+        if k_samples:
+            row["probability_samples"] = 0
+        if k_cert:
+            row["certificate"] = {"cells": cells[j], "stationary_points": stat[j]}
+        rows.append(row)
+    return rows
+
+
+def _curve(design: Design, j: int, lo: float, hi: float, p: float, points: int, worst: float,
+           rattle: list) -> dict:
+    if not points:
+        return {"speed_rpm": [], "eccentricity_crit": [], "margin": [], "silent": []}
+    dj = Design(**{k: float(np.asarray(getattr(design, k)).ravel()[j] if np.ndim(getattr(design, k))
+                            else getattr(design, k)) for k in DESIGN_FIELDS})
+    grid = np.linspace(lo, hi, points) if points >= 2 else np.array([lo])
+    ends = [x for iv in rattle for x in iv if x not in (lo, hi)]
+    sp = np.unique(np.concatenate([grid, [worst], ends]))
+    ec = eccentricity_crit_at(dj, sp, p)
+    e = float(dj.eccentricity)
+    with np.errstate(divide="ignore"):
+        m = np.where(e > 0, ec / (e if e > 0 else 1.0), np.inf)
+    return {"speed_rpm": _list(sp), "eccentricity_crit": _list(ec), "margin": _list(m),
+            "silent": [bool(x) for x in ec > e]}
+
+
+def sweep_rows(base: dict, options: dict, outputs, inputs: dict, start: int) -> list[dict] | None:
+    """The rows of an envelope sweep chunk (``{"index", "inputs", "result"}``, as
+    app/jobs/work.py's per-item path gives them) with no per-sample request validation: the
+    options are validated once (with the first sample), the swept values were checked against
+    the design ranges when the job was submitted and are checked again here, vectorised.
+    None when the per-item path must run (a QMC spread, an invalid sample, a design outside the
+    model's domain), which gives each sample its own error."""
+    from .schemas import DESIGN_RANGE
+
+    fields = list(inputs)
+    n = len(inputs[fields[0]])
+    arrays = {k: np.asarray(v, dtype=float) for k, v in inputs.items()}
+    try:
+        req = EnvelopeRequest.model_validate(
+            {"design": {**base, **{k: float(arrays[k][0]) for k in fields}}, **options})
+    except ValidationError:
+        return None
+    if req.production is not None:
+        return None
+    cols = {}
+    for k in DESIGN_FIELDS:
+        v = arrays[k] if k in arrays else np.full(n, float(getattr(req.design, k)))
+        lo, hi = DESIGN_RANGE[k]
+        if not np.all((v >= lo) & (v <= hi)):
+            return None
+        cols[k] = v
+    try:
+        results = columns_results(cols, req.speed_rpm[0], req.speed_rpm[1], req.drag_law.exponent,
+                                  req.points, req.eccentricity_distribution, outputs)
+    except DomainError:
+        return None
+    ins = [dict(zip(fields, vals)) for vals in zip(*(arrays[k].tolist() for k in fields))]
+    return [{"index": start + j, "inputs": i, "result": r}
+            for j, (i, r) in enumerate(zip(ins, results))]

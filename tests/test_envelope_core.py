@@ -256,3 +256,34 @@ def test_compiled_kernels_equal_the_numpy_reference():
         for r, g in zip(ref, got):
             for a, b in zip(r, g):
                 np.testing.assert_allclose(b, a, rtol=1e-13, atol=1e-13)
+
+
+def test_slope_bounds_contain_the_curve_and_compiled_tightening_equals_numpy():
+    """The tightened enclosures (natural interval extension intersected with the slope bounds
+    from the end values) contain ln g and G sampled at 2001 points of random cells, including
+    cells narrower than the dip and cells where G' keeps one sign (both slopes of a bound
+    positive); the compiled form equals the numpy form (rel. 1e-13)."""
+    for _ in range(30):
+        d = random_design(RNG)
+        p = RNG.uniform(-3, 3)
+        law = _Law.of(d, p)
+        tres = np.log(resonance_rpm(d) / d.speed_rpm)
+        half = float(core._dip_estimate(law)[1][0])
+        for centre, width in ((tres, half * 10 ** RNG.uniform(-1, 1)),
+                              (tres + half * RNG.uniform(-5, 5), half * 10 ** RNG.uniform(-2, 0)),
+                              (RNG.uniform(-2, 2), 10 ** RNG.uniform(-6, -1))):
+            ta, tb = np.array([centre - width / 2]), np.array([centre + width / 2])
+            idx = np.zeros(1, int)
+            lga, ga = core._pt(law, idx, ta)
+            lgb, gb = core._pt(law, idx, tb)
+            got = core._tighten(law, idx, ta, tb, lga, ga, lgb, gb)
+            ref = core._tighten_reference(law, idx, ta, tb, lga, ga, lgb, gb)
+            for r, g in zip(ref, got):
+                for a, b in zip(r, g):
+                    np.testing.assert_allclose(b, a, rtol=1e-13, atol=1e-13)
+            t = np.linspace(ta[0], tb[0], 2001)
+            lg, g1 = core._pt(law, np.zeros(t.size, int), t)
+            scale_l = 1e-12 * (1 + np.abs(lg).max())
+            assert lg.min() >= got[0][0][0] - scale_l and lg.max() <= got[0][1][0] + scale_l
+            scale_g = 1e-9 * (1 + np.abs(g1).max())
+            assert g1.min() >= got[1][0][0] - scale_g and g1.max() <= got[1][1][0] + scale_g

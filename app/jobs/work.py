@@ -169,6 +169,12 @@ def sweep_chunk(analysis: str, group: str, base: dict, options: dict, outputs: l
             del cols
         else:
             return encode_columns(start, n, _joined(parts)), n, 0
+    if analysis == "envelope":  # vectorised over the chunk's samples, validated once
+        from .. import service_envelope
+
+        rows = service_envelope.sweep_rows(base, options, outputs, inputs, start)
+        if rows is not None:
+            return _encode({"rows": rows}), n, 0
     rows = _sweep_rows(analysis, group, base, options, outputs, inputs, start, settings)
     return _encode({"rows": rows}), n, sum(1 for r in rows if "error" in r["result"])
 

@@ -78,7 +78,10 @@ SPEED_RANGE = (1.0, 1e6)
 EXPONENT_RANGE = (-3.0, 3.0)
 #: Cells per design at the start of the branch and bound, and the split factor.
 INITIAL_CELLS = 4
+#: Split factors of a cell that cannot be decided: the minimum search (a few cells per design
+#: reach the dip) and the crossing search (wide cells around each crossing; measured best).
 SPLIT = 16
+SPLIT_CROSSING = 4
 #: Narrowest cell in t = ln(N/N0) before it counts as a degenerate point.
 T_MIN_WIDTH = 1e-13
 #: Relative widening of every interval enclosure (floating-point rounding).
@@ -193,6 +196,58 @@ def _enc(law: _Law, idx, ta, tb, lga, lgb, second: bool = True):
     return (out[:, 0], out[:, 1]), (out[:, 2], out[:, 3]), (out[:, 4], out[:, 5])
 
 
+def _slope_bounds(fa, fb, w, slope):
+    """Bounds of f over a cell of width w from its end values and an enclosure [L, U] of f'.
+
+    For x in [0, w]: f(a + x) >= m(x) = max(fa + L x, fb - U (w - x)) and
+    f(a + x) <= M(x) = min(fa + U x, fb - L (w - x)). m is convex and piecewise linear with one
+    kink (where its lines cross), so its minimum over [0, w] is at 0, at w or at the kink;
+    likewise the maximum of the concave M. Exact for a linear f; second order in w where the
+    natural interval extension is first order.
+    """
+    lo_s, hi_s = slope
+    ok = np.isfinite(lo_s) & np.isfinite(hi_s)
+    L = np.where(ok, lo_s, 0.0)
+    U = np.where(ok, hi_s, 0.0)
+
+    def m(x):
+        return np.maximum(fa + L * x, fb - U * (w - x))
+
+    def M(x):
+        return np.minimum(fa + U * x, fb - L * (w - x))
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        d = np.where(U > L, U - L, 1.0)
+        x = np.clip((fa - fb + U * w) / d, 0.0, w)    # fa + L x = fb - U (w - x)
+        y = np.clip((fb - fa - L * w) / d, 0.0, w)    # fa + U y = fb - L (w - y)
+        zero = np.zeros_like(w)
+        lo = np.minimum(np.minimum(m(zero), m(w)), m(x))
+        hi = np.maximum(np.maximum(M(zero), M(w)), M(y))
+    # widen by the rounding of the end values (relative 1e-12, as the natural enclosures)
+    tol = 1e-12 * (np.abs(fa) + np.abs(fb) + np.abs(L * w) + np.abs(U * w))
+    return np.where(ok, lo - tol, -np.inf), np.where(ok, hi + tol, np.inf)
+
+
+def _tighten(law: _Law, idx, ta, tb, lga, ga, lgb, gb):
+    """Enclosures of ln g, G, G' over the cells: the natural interval extensions intersected
+    with the slope bounds from the exact end values (compiled: kernel.tighten; the numpy form
+    is :func:`_tighten_reference`)."""
+    out = np.empty((idx.size, 6))
+    kernel.tighten(idx, ta, tb, lga, ga, lgb, gb, *_arrays(law), out)
+    return (out[:, 0], out[:, 1]), (out[:, 2], out[:, 3]), (out[:, 4], out[:, 5])
+
+
+def _tighten_reference(law: _Law, idx, ta, tb, lga, ga, lgb, gb):
+    """numpy form of :func:`_tighten` (the reference the compiled one is tested against)."""
+    lgi, g1, g2 = _enc(law, idx, ta, tb, lga, lgb)
+    w = tb - ta
+    s_lo, s_hi = _slope_bounds(ga, gb, w, g2)
+    g1 = (np.maximum(g1[0], s_lo), np.minimum(g1[1], s_hi))
+    l_lo, l_hi = _slope_bounds(lga, lgb, w, g1)
+    lgi = (np.maximum(lgi[0], np.minimum(l_lo, np.minimum(lga, lgb))),
+           np.minimum(lgi[1], np.maximum(l_hi, np.maximum(lga, lgb))))
+    return lgi, g1, g2
+
+
 def _point(law: _Law, t, derivative: int = 1):
     """ln g, G = d ln g/dt and (derivative=2) G' at t (arrays aligned with law)."""
     pm1 = law.p - 1.0
@@ -304,34 +359,38 @@ def _enclose(law: _Law, ta, tb, lga, lgb):
     return (lg_lo, lg_hi), g1, g2
 
 
-def _newton_bisect(f, law: _Law, a, b, fa, fb=None, iters: int = 100, xtol: float = 1e-15):
-    """Root of f(law, t) -> (value, derivative) in brackets [a, b] with sign(f(a)) = sign(fa) != sign(f(b)).
+def _newton_bisect(f, a, b, fa, fb=None, iters: int = 100, xtol: float = 1e-15):
+    """Roots of f in brackets [a, b] (arrays) with sign(f(a)) = sign(fa) != sign(f(b)).
 
-    Newton steps that stay inside the bracket, bisection otherwise; started at the secant point
-    when f(b) is given.
+    ``f(sel, x)`` gives (value, derivative) of the roots ``sel`` (indices) at ``x``. Newton steps
+    that stay inside the bracket, bisection otherwise; started at the secant point when f(b) is
+    given; each iteration evaluates only the roots not converged yet.
     """
-    a, b = a.copy(), b.copy()
+    a, b = a.astype(float), b.astype(float)
     x = 0.5 * (a + b)
     if fb is not None:
         with np.errstate(divide="ignore", invalid="ignore"):
             xs = a - fa * (b - a) / (fb - fa)
         x = np.where(np.isfinite(xs) & (xs > a) & (xs < b), xs, x)
     sa = np.sign(fa)
+    sel = np.arange(x.size)
     for _ in range(iters):
-        fx, dfx = f(law, x)
+        xi, ai, bi = x[sel], a[sel], b[sel]
+        fx, dfx = f(sel, xi)
         hit = fx == 0
-        left = np.sign(fx) == sa
-        a = np.where(left | hit, x, a)
-        b = np.where(left & ~hit, b, x)
+        left = np.sign(fx) == sa[sel]
+        ai = np.where(left | hit, xi, ai)
+        bi = np.where(left & ~hit, bi, xi)
         with np.errstate(divide="ignore", invalid="ignore"):
-            xn = x - fx / dfx
-        ok = np.isfinite(xn) & (xn > a) & (xn < b)
-        xn = np.where(hit, x, np.where(ok, xn, 0.5 * (a + b)))
+            xn = xi - fx / dfx
+        ok = np.isfinite(xn) & (xn > ai) & (xn < bi)
+        xn = np.where(hit, xi, np.where(ok, xn, 0.5 * (ai + bi)))
         # converged: the bracket or a Newton step (quadratic: the next would be far smaller)
-        small = xtol * (1.0 + np.abs(x))
-        done = hit | ((b - a) <= small) | (ok & (np.abs(xn - x) <= 1e3 * small))
-        x = xn
-        if np.all(done):
+        small = xtol * (1.0 + np.abs(xi))
+        done = hit | ((bi - ai) <= small) | (ok & (np.abs(xn - xi) <= 1e3 * small))
+        x[sel], a[sel], b[sel] = xn, ai, bi
+        sel = sel[~done]
+        if sel.size == 0:
             break
     return x
 
@@ -456,7 +515,7 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
         # every evaluated end bounds the minimum from above (the prune); the minimum itself is
         # at a range end or a stationary point, located below
         np.minimum.at(best, idx, np.minimum(lga, lgb))
-        lgi, g1, g2 = _enc(law, idx, ta, tb, lga, lgb)
+        lgi, g1, g2 = _tighten(law, idx, ta, tb, lga, ga, lgb, gb)
         keep = (lgi[0] <= best[idx]) & (g1[0] <= 0) & (g1[1] >= 0)
         unique = keep & ((g2[0] > 0) | (g2[1] < 0))
         minimum = unique & (ga < 0) & (gb > 0)
@@ -485,7 +544,7 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
         ci = np.concatenate(cand_idx) if cand_idx else np.zeros(0, int)
         if cand_idx:
             a, b, fa = np.concatenate(cand_a), np.concatenate(cand_b), np.concatenate(cand_fa)
-            x = _newton_bisect(lambda L, t: _pt(law, ci, t, True)[1:], law, a, b, fa,
+            x = _newton_bisect(lambda sel, t: _pt(law, ci[sel], t, True)[1:], a, b, fa,
                                np.concatenate(cand_fb))
             v = _pt(law, ci, x)[0]
             np.add.at(stationary, ci, 1)
@@ -534,13 +593,13 @@ def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0
     alive = np.isfinite(level)
     if worst_eccentricity_crit is not None:
         alive &= ~(e < np.ravel(worst_eccentricity_crit))
-    idx, ta, tb, lga, _, lgb, _ = _initial_cells(law, t_lo, t_hi, initial_cells, np.flatnonzero(alive))
+    idx, ta, tb, lga, ga, lgb, gb = _initial_cells(law, t_lo, t_hi, initial_cells, np.flatnonzero(alive))
     out_i, out_a, out_b, out_fa, out_fb = [], [], [], [], []
     for _level in range(MAX_LEVELS):
         if idx.size == 0:
             break
         lv = level[idx]
-        lgi, g1, _ = _enc(law, idx, ta, tb, lga, lgb, second=False)
+        lgi, g1, _ = _tighten(law, idx, ta, tb, lga, ga, lgb, gb)
         keep = (lgi[0] <= lv) & (lgi[1] >= lv)
         mono = keep & ((g1[0] > 0) | (g1[1] < 0))
         cross = mono & (np.sign(lga - lv) != np.sign(lgb - lv)) & (lga != lv)
@@ -551,19 +610,20 @@ def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0
         split = keep & ~mono & ((tb - ta) > T_MIN_WIDTH * (1.0 + np.abs(ta)))
         if not np.any(split):
             break
-        idx, ta, tb = _split_cells(idx[split], ta[split], tb[split], SPLIT)
-        lga, _ = _pt(law, idx, ta)
+        idx, ta, tb = _split_cells(idx[split], ta[split], tb[split], SPLIT_CROSSING)
+        lga, ga = _pt(law, idx, ta)
         lgb = np.empty_like(lga)
-        lgb[:-1] = lga[1:]
-        last = np.arange(SPLIT - 1, idx.size, SPLIT)
-        lgb[last] = _pt(law, idx[last], tb[last])[0]
+        gb = np.empty_like(ga)
+        lgb[:-1], gb[:-1] = lga[1:], ga[1:]
+        last = np.arange(SPLIT_CROSSING - 1, idx.size, SPLIT_CROSSING)
+        lgb[last], gb[last] = _pt(law, idx[last], tb[last])
     if not out_i:
         return np.zeros(0, int), np.zeros(0), np.zeros(0, int)
     ci = np.concatenate(out_i)
     a, b, fa = np.concatenate(out_a), np.concatenate(out_b), np.concatenate(out_fa)
     lvc = level[ci]
-    x = _newton_bisect(lambda L, t: (lambda r: (r[0] - lvc, r[1]))(_pt(law, ci, t)), law, a, b, fa,
-                       np.concatenate(out_fb))
+    x = _newton_bisect(lambda sel, t: (lambda r: (r[0] - lvc[sel], r[1]))(_pt(law, ci[sel], t)),
+                       a, b, fa, np.concatenate(out_fb))
     direction = np.where(fa < 0, 1, -1)
     order = np.lexsort((x, ci))
     return ci[order], (law.n0[ci] * np.exp(x))[order], direction[order]

@@ -57,6 +57,35 @@ def _uu(ulo, uhi):
     return min(f0, f1), hi
 
 
+@numba.njit(cache=True, inline="always")
+def _slope(fa, fb, w, L, U):
+    """core._slope_bounds for one cell (lo, hi); (-inf, inf) when [L, U] is not finite."""
+    if not (math.isfinite(L) and math.isfinite(U)):
+        return -np.inf, np.inf
+    d = U - L if U > L else 1.0
+    x = min(max((fa - fb + U * w) / d, 0.0), w)
+    y = min(max((fb - fa - L * w) / d, 0.0), w)
+    lo = min(min(max(fa, fb - U * w), max(fa + L * w, fb)), max(fa + L * x, fb - U * (w - x)))
+    hi = max(max(min(fa, fb - L * w), min(fa + U * w, fb)), min(fa + U * y, fb - L * (w - y)))
+    tol = 1e-12 * (abs(fa) + abs(fb) + abs(L * w) + abs(U * w))
+    return lo - tol, hi + tol
+
+
+@numba.njit(cache=True)
+def tighten(idx, ta, tb, lga, ga, lgb, gb, p, lk0, ld0, a1c, b1, c1, px, qx, py, qy, lz, out):
+    """core._tighten: the natural enclosures of :func:`enclose` intersected with the slope
+    bounds from the end values, into out[i, 0:6]."""
+    enclose(idx, ta, tb, lga, lgb, p, lk0, ld0, a1c, b1, c1, px, qx, py, qy, lz, True, out)
+    for i in range(idx.size):
+        w = tb[i] - ta[i]
+        s0, s1 = _slope(ga[i], gb[i], w, out[i, 4], out[i, 5])
+        g0, g1 = max(out[i, 2], s0), min(out[i, 3], s1)
+        out[i, 2], out[i, 3] = g0, g1
+        l0, l1 = _slope(lga[i], lgb[i], w, g0, g1)
+        out[i, 0] = max(out[i, 0], min(l0, min(lga[i], lgb[i])))
+        out[i, 1] = min(out[i, 1], max(l1, max(lga[i], lgb[i])))
+
+
 @numba.njit(cache=True)
 def points(idx, t, p, lk0, ld0, a1c, b1, c1, px, qx, py, qy, lz, second, out):
     """ln g, G (and G' when ``second``) at t[i] of design idx[i] into out[i, 0:3]."""
