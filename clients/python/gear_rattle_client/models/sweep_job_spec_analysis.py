@@ -2,11 +2,13 @@ from enum import Enum
 
 
 class SweepJobSpecAnalysis(str, Enum):
+    ENVELOPE = "envelope"
     OPTIMISE = "optimise"
     PLC = "plc"
     RATTLE = "rattle"
     REPORT = "report"
     SIMULATE = "simulate"
+    SIMULATE_RAMP = "simulate_ramp"
 
     def __str__(self) -> str:
         return str(self.value)
