@@ -246,3 +246,15 @@ def test_resonance_dip_entry_lags_by_the_ramp_rate():
         assert np.all(res.revolution_speed_rpm[rattling] > lo - 1.0)
     assert all(x > 0 for x in lags)
     np.testing.assert_allclose(np.array(lags[:-1]) / np.array(lags[1:]), 2.0, rtol=0.1)
+
+
+def test_a_ramp_past_its_compute_budget_is_a_422_naming_duration():
+    from app.errors import RequestDomainError
+    from app.routes.simulate import SimulateRequest, ramp_route
+    d = {k: float(v) for k, v in PUMP.as_dict().items()}
+    req = SimulateRequest.model_validate({"design": d, "ramp": {
+        "speed_rpm_start": 3000, "speed_rpm_end": 5000, "duration_s": 60}})
+    with pytest.raises(RequestDomainError) as e:
+        ramp_route(req, wall_seconds=1e-3)
+    assert e.value.loc == ("ramp", "duration_s") and e.value.value == 60.0
+    assert "compute budget" in e.value.rule
