@@ -143,6 +143,9 @@ class JumpOut(BaseModel):
     direction: Literal["up", "down", "hold"] = _f("Speed rising, falling or held [-].", "up")
     from_state: Literal["silent", "rattling"] = _f("Motion before [-].", "silent")
     to_state: Literal["silent", "rattling"] = _f("Motion after [-].", "rattling")
+    becomes: Literal["rattle", "silent"] = _f(
+        "The state after, as POST /v1/plots/envelope takes its `jumps` (speed_rpm, direction, "
+        "becomes) [-].", "rattle")
 
 
 class RampLegOut(BaseModel):
@@ -278,7 +281,9 @@ def ramp_route(req: SimulateRequest, wall_seconds: float) -> dict:
     out = {
         "model": model_out(m), "reduction": m.reduction,
         "jumps": [{"time_s": j.time_s, "speed_rpm": j.speed_rpm, "direction": j.direction,
-                   "from_state": j.from_state, "to_state": j.to_state} for j in res.jumps],
+                   "from_state": j.from_state, "to_state": j.to_state,
+                   "becomes": "rattle" if j.to_state == "rattling" else "silent"}
+                  for j in res.jumps],
         "quasi_static": res.quasi_static, "initial_state": res.initial_state,
         "final_state": res.final_state, "revolutions": int(n),
         "contact_changes": int(res.change_time_s.size),
