@@ -21,14 +21,25 @@ ROUTERS = [
     __import__("app.routes.optimise", fromlist=["router"]).router,
     __import__("app.routes.plots", fromlist=["router"]).router,
     __import__("app.routes.web", fromlist=["router"]).router,
+    __import__("app.routes.docs", fromlist=["router"]).router,
     __import__("app.routes.simulate", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
+    __import__("app.routes.envelope", fromlist=["router"]).router,
+    __import__("app.routes.plots_envelope", fromlist=["router"]).router,
+    __import__("app.routes.continuation", fromlist=["router"]).router,
+    __import__("app.routes.plots_boundaries", fromlist=["router"]).router,
+    __import__("app.routes.boundaries", fromlist=["router"]).router,
 ]
 
 TAGS = [
     {"name": "service", "description": "Liveness."},
     {"name": "analyses", "description": "One pump per request: silent margin, rattle orbits, report."},
     {"name": "batch", "description": "Many pumps per request, vectorised."},
+    {"name": "envelope", "description": "The silent margin over a speed range and over production."},
+    {"name": "boundaries", "description": "Design-space boundaries: every event along one parameter "
+                                          "(found from its own defining condition), orbit branches "
+                                          "followed through a parameter range, and boundaries "
+                                          "traced over two parameters."},
     {"name": "plots", "description": "Figures (PNG or SVG): existence diagram, time series, "
                                      "basins, sweep heat map."},
 ]
@@ -47,8 +58,9 @@ Infinity: a quantity that is not defined (or is unbounded) is `null`.
 def create_app(settings: Settings | None = None) -> FastAPI:
     """Build the app; ``settings`` defaults to the environment (GEAR_RATTLE_*)."""
     settings = settings or get_settings()
+    # /docs and /redoc are served from local assets by app/routes/docs.py (no CDN)
     app = FastAPI(title="gear-rattle", version=__version__, description=DESCRIPTION,
-                  openapi_tags=TAGS)
+                  openapi_tags=TAGS, docs_url=None, redoc_url=None)
     app.dependency_overrides[get_settings] = lambda: settings
     errors.install(app)
     spec.install(app)

@@ -50,7 +50,7 @@ def _bad(loc: tuple, value: Any, rule: str, status: int = 422) -> SpecError:
 
 
 def _limit(analysis: str, settings: Settings) -> tuple[int, str]:
-    if analysis == "plc":
+    if analysis in ("plc", "envelope"):  # both vectorised over a chunk's items
         return settings.jobs_max_items, "GEAR_RATTLE_JOBS_MAX_ITEMS"
     return settings.jobs_max_orbit_items, "GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS"
 
@@ -338,18 +338,24 @@ def checked_items(analysis: analyses.Analysis, items: list) -> tuple[list, int]:
 
 #: Estimated JSON bytes of one result row (measured on typical pumps: plc 590-660, rattle
 #: 6.3 kB at m_max 4 and 27 kB at 20, simulate 42 kB at 500 points), with headroom.
-_ROW_BYTES = {"plc": 800, "optimise": 2_000}
+_ROW_BYTES = {"plc": 800, "optimise": 2_000, "simulate_ramp": 60_000}
 #: Wall-clock allowance of one item of a chunk [s] (on top of the base budget): the slowest
 #: items seen (rattle/report at m_max 20 on extreme models ~1.5 s; simulate items stop at their
 #: own 30 s budget; an optimisation ~10 s; a basin row at the solver's work cap).
 ITEM_SECONDS = {"plc": 1e-3, "rattle": 10.0, "report": 10.0, "optimise": 60.0,
-                "simulate": 40.0, "basins": 300.0}
+                "simulate": 40.0, "basins": 300.0,
+                # an envelope item takes ~0.1 ms vectorised; one with a QMC spread at its cap
+                # of 65536 pumps a few seconds
+                "envelope": 5.0}
 
 
 def _row_bytes(analysis: str, options: dict) -> int:
     if analysis in ("rattle", "report"):
         m_max = options.get("m_max", 4) if isinstance(options.get("m_max", 4), int) else 20
         return 2_000 + 1_400 * (2 * m_max + 4) + (800 if analysis == "report" else 0)
+    if analysis == "envelope":  # ~100 bytes per curve point (4 arrays) plus the fixed part
+        pts = options.get("points", 201) if isinstance(options.get("points", 201), int) else 10**4
+        return 1_500 + 100 * (pts + 3)
     if analysis == "simulate":
         pts = options.get("points", 500) if isinstance(options.get("points", 500), int) else 10**5
         return 4_000 + 90 * pts + 60 * 10_000  # the series, and up to 10^4 listed impacts
@@ -378,7 +384,7 @@ def estimate_bytes(spec: dict) -> int:
     counts it until the job ends, then the bytes really stored)."""
     total = spec["total"]
     if spec["kind"] == "basins":
-        return total * (1_000 + 60 * spec["n_phi"])
+        return total * (1_000 + 100 * spec["n_phi"])  # phi, type, speed, identified_at per start
     if spec["kind"] == "sweep":
         if spec["analysis"] == "plc" and not spec["options"]:
             return total * _plc_sweep_row_bytes(spec) + 1_000

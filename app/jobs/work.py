@@ -74,6 +74,10 @@ def _run_items(analysis: str, items: list, settings: Settings) -> list[dict]:
         return out
     if analysis == "plc":
         return service.batch_plc_isolated(items)
+    if analysis == "envelope":  # one vectorised solver call per stage for the whole chunk
+        from .. import service_envelope
+
+        return service_envelope.envelope_items(items)
     a = analyses.get(analysis)
 
     def run(req, s):
@@ -165,6 +169,12 @@ def sweep_chunk(analysis: str, group: str, base: dict, options: dict, outputs: l
             del cols
         else:
             return encode_columns(start, n, _joined(parts)), n, 0
+    if analysis == "envelope":  # vectorised over the chunk's samples, validated once
+        from .. import service_envelope
+
+        rows = service_envelope.sweep_rows(base, options, outputs, inputs, start)
+        if rows is not None:
+            return _encode({"rows": rows}), n, 0
     rows = _sweep_rows(analysis, group, base, options, outputs, inputs, start, settings)
     return _encode({"rows": rows}), n, sum(1 for r in rows if "error" in r["result"])
 
@@ -205,7 +215,10 @@ def basins_chunk(model: dict, spec: dict, psis: list[float], start: int) -> tupl
         rows.append({"row": start + j, "psi": float(p), "phi": res.phi,
                      "types": [str(t) for t in res.types[0]],
                      "max_impact_velocity": res.max_impact_velocity[0],
-                     "chatter": res.chatter[0], "counts": res.counts})
+                     "chatter": res.chatter[0], "counts": res.counts,
+                     # when each start was identified [rev] (null: unsettled)
+                     "identified_at": [None if np.isnan(x) else float(x)
+                                       for x in res.identified_at[0]]})
     return _encode({"rows": rows}), len(rows), _failed(rows)
 
 

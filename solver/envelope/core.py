@@ -69,6 +69,7 @@ import numpy as np
 from ..errors import DomainError
 from ..model import Design, Model, as_model
 from ..plc import epsilon_crit
+from . import kernel
 
 W = 2.0 * np.pi
 W2 = W * W
@@ -76,8 +77,11 @@ W2 = W * W
 SPEED_RANGE = (1.0, 1e6)
 EXPONENT_RANGE = (-3.0, 3.0)
 #: Cells per design at the start of the branch and bound, and the split factor.
-INITIAL_CELLS = 16
-SPLIT = 8
+INITIAL_CELLS = 4
+#: Split factors of a cell that cannot be decided: the minimum search (a few cells per design
+#: reach the dip) and the crossing search (wide cells around each crossing; measured best).
+SPLIT = 16
+SPLIT_CROSSING = 4
 #: Narrowest cell in t = ln(N/N0) before it counts as a degenerate point.
 T_MIN_WIDTH = 1e-13
 #: Relative widening of every interval enclosure (floating-point rounding).
@@ -172,6 +176,76 @@ class _Law:
 
     def take(self, idx) -> "_Law":
         return _Law(**{k: getattr(self, k)[idx] for k in self.__dataclass_fields__})
+
+
+def _arrays(law: _Law) -> tuple:
+    return (law.p, law.lk0, law.ld0, law.a1, law.b1, law.c1, law.px, law.qx, law.py, law.qy, law.lz)
+
+
+def _pt(law: _Law, idx, t, second: bool = False):
+    """(ln g, G[, G']) at t[i] of design idx[i]: the compiled form of :func:`_point`."""
+    out = np.empty((idx.size, 3))
+    kernel.points(idx, np.ascontiguousarray(t, dtype=float), *_arrays(law), second, out)
+    return (out[:, 0], out[:, 1], out[:, 2]) if second else (out[:, 0], out[:, 1])
+
+
+def _enc(law: _Law, idx, ta, tb, lga, lgb, second: bool = True):
+    """Enclosures of ln g, G (and G') over the cells: the compiled form of :func:`_enclose`."""
+    out = np.empty((idx.size, 6))
+    kernel.enclose(idx, ta, tb, lga, lgb, *_arrays(law), second, out)
+    return (out[:, 0], out[:, 1]), (out[:, 2], out[:, 3]), (out[:, 4], out[:, 5])
+
+
+def _slope_bounds(fa, fb, w, slope):
+    """Bounds of f over a cell of width w from its end values and an enclosure [L, U] of f'.
+
+    For x in [0, w]: f(a + x) >= m(x) = max(fa + L x, fb - U (w - x)) and
+    f(a + x) <= M(x) = min(fa + U x, fb - L (w - x)). m is convex and piecewise linear with one
+    kink (where its lines cross), so its minimum over [0, w] is at 0, at w or at the kink;
+    likewise the maximum of the concave M. Exact for a linear f; second order in w where the
+    natural interval extension is first order.
+    """
+    lo_s, hi_s = slope
+    ok = np.isfinite(lo_s) & np.isfinite(hi_s)
+    L = np.where(ok, lo_s, 0.0)
+    U = np.where(ok, hi_s, 0.0)
+
+    def m(x):
+        return np.maximum(fa + L * x, fb - U * (w - x))
+
+    def M(x):
+        return np.minimum(fa + U * x, fb - L * (w - x))
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        d = np.where(U > L, U - L, 1.0)
+        x = np.clip((fa - fb + U * w) / d, 0.0, w)    # fa + L x = fb - U (w - x)
+        y = np.clip((fb - fa - L * w) / d, 0.0, w)    # fa + U y = fb - L (w - y)
+        zero = np.zeros_like(w)
+        lo = np.minimum(np.minimum(m(zero), m(w)), m(x))
+        hi = np.maximum(np.maximum(M(zero), M(w)), M(y))
+    # widen by the rounding of the end values (relative 1e-12, as the natural enclosures)
+    tol = 1e-12 * (np.abs(fa) + np.abs(fb) + np.abs(L * w) + np.abs(U * w))
+    return np.where(ok, lo - tol, -np.inf), np.where(ok, hi + tol, np.inf)
+
+
+def _tighten(law: _Law, idx, ta, tb, lga, ga, lgb, gb):
+    """Enclosures of ln g, G, G' over the cells: the natural interval extensions intersected
+    with the slope bounds from the exact end values (compiled: kernel.tighten; the numpy form
+    is :func:`_tighten_reference`)."""
+    out = np.empty((idx.size, 6))
+    kernel.tighten(idx, ta, tb, lga, ga, lgb, gb, *_arrays(law), out)
+    return (out[:, 0], out[:, 1]), (out[:, 2], out[:, 3]), (out[:, 4], out[:, 5])
+
+
+def _tighten_reference(law: _Law, idx, ta, tb, lga, ga, lgb, gb):
+    """numpy form of :func:`_tighten` (the reference the compiled one is tested against)."""
+    lgi, g1, g2 = _enc(law, idx, ta, tb, lga, lgb)
+    w = tb - ta
+    s_lo, s_hi = _slope_bounds(ga, gb, w, g2)
+    g1 = (np.maximum(g1[0], s_lo), np.minimum(g1[1], s_hi))
+    l_lo, l_hi = _slope_bounds(lga, lgb, w, g1)
+    lgi = (np.maximum(lgi[0], np.minimum(l_lo, np.minimum(lga, lgb))),
+           np.minimum(lgi[1], np.maximum(l_hi, np.maximum(lga, lgb))))
+    return lgi, g1, g2
 
 
 def _point(law: _Law, t, derivative: int = 1):
@@ -285,22 +359,38 @@ def _enclose(law: _Law, ta, tb, lga, lgb):
     return (lg_lo, lg_hi), g1, g2
 
 
-def _newton_bisect(f, law: _Law, a, b, fa, iters: int = 100, xtol: float = 1e-15):
-    """Root of f(law, t) -> (value, derivative) in brackets [a, b] with sign(f(a)) = sign(fa) != sign(f(b))."""
-    a, b = a.copy(), b.copy()
+def _newton_bisect(f, a, b, fa, fb=None, iters: int = 100, xtol: float = 1e-15):
+    """Roots of f in brackets [a, b] (arrays) with sign(f(a)) = sign(fa) != sign(f(b)).
+
+    ``f(sel, x)`` gives (value, derivative) of the roots ``sel`` (indices) at ``x``. Newton steps
+    that stay inside the bracket, bisection otherwise; started at the secant point when f(b) is
+    given; each iteration evaluates only the roots not converged yet.
+    """
+    a, b = a.astype(float), b.astype(float)
     x = 0.5 * (a + b)
-    sa = np.sign(fa)
-    for _ in range(iters):
-        fx, dfx = f(law, x)
-        hit = fx == 0
-        left = np.sign(fx) == sa
-        a = np.where(left | hit, x, a)
-        b = np.where(left & ~hit, b, x)
+    if fb is not None:
         with np.errstate(divide="ignore", invalid="ignore"):
-            xn = x - fx / dfx
-        ok = np.isfinite(xn) & (xn > a) & (xn < b)
-        x = np.where(hit, x, np.where(ok, xn, 0.5 * (a + b)))
-        if np.all((b - a) <= xtol * (1.0 + np.abs(x))):
+            xs = a - fa * (b - a) / (fb - fa)
+        x = np.where(np.isfinite(xs) & (xs > a) & (xs < b), xs, x)
+    sa = np.sign(fa)
+    sel = np.arange(x.size)
+    for _ in range(iters):
+        xi, ai, bi = x[sel], a[sel], b[sel]
+        fx, dfx = f(sel, xi)
+        hit = fx == 0
+        left = np.sign(fx) == sa[sel]
+        ai = np.where(left | hit, xi, ai)
+        bi = np.where(left & ~hit, bi, xi)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xn = xi - fx / dfx
+        ok = np.isfinite(xn) & (xn > ai) & (xn < bi)
+        xn = np.where(hit, xi, np.where(ok, xn, 0.5 * (ai + bi)))
+        # converged: the bracket or a Newton step (quadratic: the next would be far smaller)
+        small = xtol * (1.0 + np.abs(xi))
+        done = hit | ((bi - ai) <= small) | (ok & (np.abs(xn - xi) <= 1e3 * small))
+        x[sel], a[sel], b[sel] = xn, ai, bi
+        sel = sel[~done]
+        if sel.size == 0:
             break
     return x
 
@@ -313,8 +403,56 @@ def _split_cells(idx, ta, tb, k):
     return np.repeat(idx, k), edges[:, :-1].ravel(), edges[:, 1:].ravel()
 
 
-def _initial_cells(n, t_lo, t_hi, k):
-    return _split_cells(np.arange(n), t_lo, t_hi, k)
+#: Cell edges seeded around the predicted dip: t* +- width * SEED_RATIO^j, j < SEED_STEPS.
+SEED_RATIO = 8.0
+SEED_STEPS = 7
+
+
+def _dip_estimate(law: _Law):
+    """Predicted centre t* and half-width of the resonance dip (speeds the search only).
+
+    A(t*) = 0 from 2 kappa0 e^(-2t) + (1 - zeta^2) D0 e^(2(p-1)t) = w^2 (1 - eta^2), started at the
+    stiff-drag estimate kappa = w^2 (1 - eta^2)/2 with two Newton steps; half-width where
+    w |A| = 2 delta |C|, |A| ~ |A1| |t - t*|.
+    """
+    pm1 = law.p - 1.0
+    t = 0.5 * (law.lk0 - np.log(0.5 * law.a1))
+    for _ in range(2):
+        k, d = np.exp(law.lk0 - 2.0 * t), np.exp(law.ld0 + 2.0 * pm1 * t)
+        a = (2.0 * k - law.a1) + law.b1 * d
+        a1 = -4.0 * k + 2.0 * pm1 * law.b1 * d
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(a1 != 0, a / a1, 0.0)
+        t = t - np.clip(np.nan_to_num(step), -1.0, 1.0)
+    k, d = np.exp(law.lk0 - 2.0 * t), np.exp(law.ld0 + 2.0 * pm1 * t)
+    a1 = -4.0 * k + 2.0 * pm1 * law.b1 * d
+    with np.errstate(divide="ignore", invalid="ignore"):
+        half = 2.0 * np.sqrt(d) * np.abs(k - law.c1) / (W * np.abs(a1))
+    return t, np.where(np.isfinite(half) & (half > 0), half, 1e-3)
+
+
+def _initial_cells(law: _Law, t_lo, t_hi, k, which=None):
+    """k equal cells per design plus edges clustered geometrically around the predicted dip,
+    with ln g and G at their ends: (idx, ta, tb, lga, ga, lgb, gb), cells grouped by design.
+
+    ``which`` (design indices) restricts the cells to those designs. The seeding only makes the
+    branch and bound shorter; completeness never depends on it.
+    """
+    which = np.arange(t_lo.size) if which is None else which
+    lo, hi = t_lo[which], t_hi[which]
+    frac = np.arange(k + 1) / k
+    uniform = lo[:, None] + (hi - lo)[:, None] * frac[None, :]
+    tc, half = _dip_estimate(law.take(which))
+    steps = half[:, None] * SEED_RATIO ** np.arange(SEED_STEPS)[None, :]
+    seeded = np.concatenate([tc[:, None] - steps, tc[:, None], tc[:, None] + steps], axis=1)
+    edges = np.sort(np.concatenate([uniform, np.clip(seeded, lo[:, None], hi[:, None])], axis=1), axis=1)
+    edges[:, 0], edges[:, -1] = lo, hi
+    owner = np.broadcast_to(which[:, None], edges.shape)
+    lg, g = _pt(law, owner.ravel(), edges.ravel())      # each edge once
+    lg, g = lg.reshape(edges.shape), g.reshape(edges.shape)
+    live = edges[:, 1:] > edges[:, :-1]
+    return (owner[:, 1:][live], edges[:, :-1][live], edges[:, 1:][live],
+            lg[:, :-1][live], g[:, :-1][live], lg[:, 1:][live], g[:, 1:][live])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -360,18 +498,16 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
     """
     law, t_lo, t_hi, n_lo, n_hi = _law_and_range(design, speed_lo, speed_hi, exponent)
     n = law.n0.size
-    lg_lo_end = _point(law, t_lo)[0]
-    lg_hi_end = _point(law, t_hi)[0]
+    every = np.arange(n)
+    lg_lo_end = _pt(law, every, t_lo)[0]
+    lg_hi_end = _pt(law, every, t_hi)[0]
     best = np.minimum(lg_lo_end, lg_hi_end)
     best_t = np.where(lg_lo_end <= lg_hi_end, t_lo, t_hi)
     tiny_idx, tiny_t, tiny_lg = [], [], []
-    idx, ta, tb = _initial_cells(n, t_lo, t_hi, initial_cells)
-    sub = law.take(idx)
-    lga, ga = _point(sub, ta)
-    lgb, gb = _point(sub, tb)
+    idx, ta, tb, lga, ga, lgb, gb = _initial_cells(law, t_lo, t_hi, initial_cells)
     cells = np.zeros(n, int)
     stationary = np.zeros(n, int)
-    cand_idx, cand_a, cand_b, cand_fa = [], [], [], []
+    cand_idx, cand_a, cand_b, cand_fa, cand_fb = [], [], [], [], []
     for _level in range(MAX_LEVELS):
         if idx.size == 0:
             break
@@ -379,13 +515,13 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
         # every evaluated end bounds the minimum from above (the prune); the minimum itself is
         # at a range end or a stationary point, located below
         np.minimum.at(best, idx, np.minimum(lga, lgb))
-        lgi, g1, g2 = _enclose(sub, ta, tb, lga, lgb)
+        lgi, g1, g2 = _tighten(law, idx, ta, tb, lga, ga, lgb, gb)
         keep = (lgi[0] <= best[idx]) & (g1[0] <= 0) & (g1[1] >= 0)
         unique = keep & ((g2[0] > 0) | (g2[1] < 0))
         minimum = unique & (ga < 0) & (gb > 0)
         if np.any(minimum):
             cand_idx.append(idx[minimum]); cand_a.append(ta[minimum]); cand_b.append(tb[minimum])
-            cand_fa.append(ga[minimum])
+            cand_fa.append(ga[minimum]); cand_fb.append(gb[minimum])
         wide = (tb - ta) > T_MIN_WIDTH * (1.0 + np.abs(ta))
         split = keep & ~unique & wide
         tiny = keep & ~unique & ~wide   # degenerate stationary point: its ends stand for it
@@ -395,23 +531,22 @@ def worst_point(design: Design, speed_lo, speed_hi, exponent=0.0, initial_cells:
         if not np.any(split):
             break
         idx, ta, tb = _split_cells(idx[split], ta[split], tb[split], SPLIT)
-        sub = law.take(idx)
         # ends of the new cells: cell j's right end is cell j+1's left end within one parent
-        lga, ga = _point(sub, ta)
+        lga, ga = _pt(law, idx, ta)
         lgb = np.empty_like(lga)
         gb = np.empty_like(ga)
         lgb[:-1], gb[:-1] = lga[1:], ga[1:]
         last = np.arange(SPLIT - 1, idx.size, SPLIT)
-        lgb[last], gb[last] = _point(law.take(idx[last]), tb[last])
+        lgb[last], gb[last] = _pt(law, idx[last], tb[last])
     # candidates: the range ends (above), the located stationary minima, degenerate cells' ends
     best = np.minimum(lg_lo_end, lg_hi_end)
     if cand_idx or tiny_idx:
         ci = np.concatenate(cand_idx) if cand_idx else np.zeros(0, int)
         if cand_idx:
             a, b, fa = np.concatenate(cand_a), np.concatenate(cand_b), np.concatenate(cand_fa)
-            claw = law.take(ci)
-            x = _newton_bisect(lambda L, t: _point(L, t, 2)[1:], claw, a, b, fa)
-            v = _point(claw, x)[0]
+            x = _newton_bisect(lambda sel, t: _pt(law, ci[sel], t, True)[1:], a, b, fa,
+                               np.concatenate(cand_fb))
+            v = _pt(law, ci, x)[0]
             np.add.at(stationary, ci, 1)
         else:
             x = v = np.zeros(0)
@@ -440,11 +575,13 @@ def _ecc_crit_at_speed(design: Design, speed, p):
 
 
 def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0.0,
-                    initial_cells: int = INITIAL_CELLS):
+                    initial_cells: int = INITIAL_CELLS, worst_eccentricity_crit=None):
     """Every speed where eccentricity_crit(N) = eccentricity (margin = 1) in the range [rpm].
 
     Complete by the branch and bound of the module docstring; each crossing located by
     Newton-bisection on ln g - 2 ln(e / r) to full precision (far inside 1e-10 relative).
+    ``worst_eccentricity_crit`` (the designs' exact minima, e.g. from :func:`worst_point`) skips
+    the designs with e below it: there eccentricity_crit > e at every speed, no crossing.
     Returns (design index, speed [rpm], direction) arrays sorted by design then speed;
     direction +1 where the margin rises through 1 as speed increases, -1 where it falls.
     """
@@ -453,42 +590,40 @@ def level_crossings(design: Design, speed_lo, speed_hi, eccentricity, exponent=0
     e = np.ravel(np.broadcast_to(np.asarray(eccentricity, float), (n,)))
     with np.errstate(divide="ignore"):
         level = 2.0 * np.log(e / law.radius)
-    idx, ta, tb = _initial_cells(n, t_lo, t_hi, initial_cells)
-    live = np.isfinite(level[idx])
-    idx, ta, tb = idx[live], ta[live], tb[live]
-    sub = law.take(idx)
-    lga, ga = _point(sub, ta)
-    lgb, gb = _point(sub, tb)
-    out_i, out_a, out_b, out_fa = [], [], [], []
+    alive = np.isfinite(level)
+    if worst_eccentricity_crit is not None:
+        alive &= ~(e < np.ravel(worst_eccentricity_crit))
+    idx, ta, tb, lga, ga, lgb, gb = _initial_cells(law, t_lo, t_hi, initial_cells, np.flatnonzero(alive))
+    out_i, out_a, out_b, out_fa, out_fb = [], [], [], [], []
     for _level in range(MAX_LEVELS):
         if idx.size == 0:
             break
         lv = level[idx]
-        lgi, g1, _ = _enclose(sub, ta, tb, lga, lgb)
+        lgi, g1, _ = _tighten(law, idx, ta, tb, lga, ga, lgb, gb)
         keep = (lgi[0] <= lv) & (lgi[1] >= lv)
         mono = keep & ((g1[0] > 0) | (g1[1] < 0))
         cross = mono & (np.sign(lga - lv) != np.sign(lgb - lv)) & (lga != lv)
         if np.any(cross):
             out_i.append(idx[cross]); out_a.append(ta[cross]); out_b.append(tb[cross])
-            out_fa.append(lga[cross] - lv[cross])
+            out_fa.append(lga[cross] - lv[cross]); out_fb.append(lgb[cross] - lv[cross])
         # an end exactly on the level is a crossing of the cell that starts there
         split = keep & ~mono & ((tb - ta) > T_MIN_WIDTH * (1.0 + np.abs(ta)))
         if not np.any(split):
             break
-        idx, ta, tb = _split_cells(idx[split], ta[split], tb[split], SPLIT)
-        sub = law.take(idx)
-        lga, ga = _point(sub, ta)
+        idx, ta, tb = _split_cells(idx[split], ta[split], tb[split], SPLIT_CROSSING)
+        lga, ga = _pt(law, idx, ta)
         lgb = np.empty_like(lga)
-        lgb[:-1] = lga[1:]
-        last = np.arange(SPLIT - 1, idx.size, SPLIT)
-        lgb[last] = _point(law.take(idx[last]), tb[last])[0]
+        gb = np.empty_like(ga)
+        lgb[:-1], gb[:-1] = lga[1:], ga[1:]
+        last = np.arange(SPLIT_CROSSING - 1, idx.size, SPLIT_CROSSING)
+        lgb[last], gb[last] = _pt(law, idx[last], tb[last])
     if not out_i:
         return np.zeros(0, int), np.zeros(0), np.zeros(0, int)
     ci = np.concatenate(out_i)
     a, b, fa = np.concatenate(out_a), np.concatenate(out_b), np.concatenate(out_fa)
-    claw = law.take(ci)
     lvc = level[ci]
-    x = _newton_bisect(lambda L, t: (lambda r: (r[0] - lvc, r[1]))(_point(L, t)), claw, a, b, fa)
+    x = _newton_bisect(lambda sel, t: (lambda r: (r[0] - lvc[sel], r[1]))(_pt(law, ci[sel], t)),
+                       a, b, fa, np.concatenate(out_fb))
     direction = np.where(fa < 0, 1, -1)
     order = np.lexsort((x, ci))
     return ci[order], (law.n0[ci] * np.exp(x))[order], direction[order]
@@ -501,11 +636,14 @@ def rattle_intervals(design: Design, speed_lo, speed_hi, eccentricity, exponent=
     Returns a list of [lo, hi] pairs, sorted.
     """
     _, speeds, direction = level_crossings(design, speed_lo, speed_hi, eccentricity, exponent)
-    lo = float(speed_lo)
-    hi = float(speed_hi)
-    e_lo = float(eccentricity_crit_at(design, lo, exponent))
-    rattling = e_lo < eccentricity
-    out, start = [], (lo if rattling else None)
+    lo, hi = float(speed_lo), float(speed_hi)
+    rattling = float(eccentricity_crit_at(design, lo, exponent)) < eccentricity
+    return intervals_from_crossings(lo, hi, rattling, speeds, direction)
+
+
+def intervals_from_crossings(lo, hi, rattling_at_lo: bool, speeds, direction) -> list:
+    """[lo, hi] pairs where margin < 1 from the sorted crossings and the state at the low end."""
+    out, start = [], (lo if rattling_at_lo else None)
     for s, dr in zip(speeds, direction):
         if dr < 0 and start is None:        # margin falls through 1: rattle starts
             start = float(s)
