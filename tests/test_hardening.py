@@ -438,7 +438,9 @@ def test_a_raising_item_of_a_batch_carries_its_error_and_the_others_are_computed
     from app.main import create_app
     from app.settings import Settings
 
-    real_orbits, real_plc = service.rattle_orbits, service.analyse_plc
+    import solver.orbits
+
+    real_orbits, real_plc = solver.orbits.rattle_orbits, service.analyse_plc
 
     def orbits(m, m_max):
         if abs(float(m.eta) - 0.3) < 1e-12:
@@ -452,7 +454,9 @@ def test_a_raising_item_of_a_batch_carries_its_error_and_the_others_are_computed
             raise ZeroDivisionError("float division by zero")
         return real_plc(m)
 
-    monkeypatch.setattr(service, "rattle_orbits", orbits)
+    # service imports rattle_orbits lazily (or at module level in older builds): patch both
+    monkeypatch.setattr(solver.orbits, "rattle_orbits", orbits)
+    monkeypatch.setattr(service, "rattle_orbits", orbits, raising=False)
     monkeypatch.setattr(service, "analyse_plc", plc)
     items = [{"model": {**M, "eta": eta}} for eta in (0.2, 0.3, 0.1)]
     with TestClient(create_app(Settings()), raise_server_exceptions=False) as c:
@@ -470,14 +474,17 @@ def test_a_raising_item_of_a_job_chunk_carries_its_error(monkeypatch):
     from app.jobs import work
     from app.settings import Settings
 
-    real = service.rattle_orbits
+    import solver.orbits
+
+    real = solver.orbits.rattle_orbits
 
     def orbits(m, m_max):
         if abs(float(m.eta) - 0.3) < 1e-12:
             raise RuntimeError("solver defect")
         return real(m, m_max=m_max)
 
-    monkeypatch.setattr(service, "rattle_orbits", orbits)
+    monkeypatch.setattr(solver.orbits, "rattle_orbits", orbits)
+    monkeypatch.setattr(service, "rattle_orbits", orbits, raising=False)
     items = [{"model": {**M, "eta": eta}} for eta in (0.2, 0.3)]
     data, count, failed = work.batch_chunk("rattle", items, Settings())
     rows = orjson.loads(data)["rows"]
