@@ -4,7 +4,7 @@ process. Plain script: ``python3 -m uv run --frozen python benchmarks/bench_boun
 
 Sections (each a function in SECTIONS; other sections add theirs there):
 
-- continuation: a 200-point continuation of P(1,1,0) along epsilon through its existence fold
+- continuation: a continuation of about 200 points of P(1,1,0) along epsilon through its existence fold
   (with its events located on their conditions), beside the baseline "grid + bisection on
   flags": pm10_orbits on a 200-point grid of the same range, then every flag change (exists,
   admissible in/out, stable in) bisected to 1e-10 relative.
@@ -53,13 +53,14 @@ def continuation():
 
     rng = (1e-9, 1e-4)
     orbit = {"orbit": "P(m,1,0)", "m": 1, "phase": "in"}
-    continue_orbit(PAPER, "epsilon", rng, orbit, points=200, switch=False)   # compile, warm
+    # `points` is a cap; 270 gives a branch of about 200 points here
+    continue_orbit(PAPER, "epsilon", rng, orbit, points=270, switch=False)   # compile, warm
 
     def run():
-        return continue_orbit(PAPER, "epsilon", rng, orbit, points=200, switch=False)
+        return continue_orbit(PAPER, "epsilon", rng, orbit, points=270, switch=False)
 
     def run_switch():
-        return continue_orbit(PAPER, "epsilon", rng, orbit, points=200, switch=True)
+        return continue_orbit(PAPER, "epsilon", rng, orbit, points=270, switch=True)
 
     def models_at(e):
         return Model(PAPER.delta, PAPER.kappa, PAPER.beta, e, PAPER.eta, PAPER.zeta)

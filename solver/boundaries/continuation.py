@@ -281,6 +281,8 @@ class _Problem:
         self.n = spec.n
         self.faces = np.asarray(spec.faces, float)
         self._cache = {}
+        self._last = None
+        self._scale_cache = None
         self._prange = parameter_range(al.parameter)
         self._base = ({f: float(getattr(al.model, f)) for f in ("delta", "kappa", "beta",
                       "epsilon", "eta", "zeta")} if al.design is None or al.parameter in
@@ -380,7 +382,18 @@ class _Problem:
             return plo + 1e-12 * span, phi_ - 1e-12 * span
         return plo, phi_
 
-    def tangent(self, y, prev=None):
+    def tangent(self, y, prev=None, last=False):
+        """Unit tangent at y (oriented along prev); ``last`` reuses the Jacobian of the last
+        corrector iteration (1e-11 away from y: the tangent moves by as little)."""
+        if last and prev is not None and self._last is not None:
+            jx, jp = self._last
+            try:
+                t = bordered_solve(jx, jp, self.wts * prev, np.zeros(jx.shape[0]), 1.0)
+            except Exception:
+                t = None
+            if t is not None and np.all(np.isfinite(t)):
+                t = t / np.sqrt(np.sum(self.wts * t * t))
+                return -t if np.sum(self.wts * t * prev) < 0 else t
         a = self.jac(y)[1]
         if prev is None:
             t = np.linalg.svd(a)[2][-1]
@@ -414,8 +427,10 @@ class _Problem:
             row = np.zeros_like(y)
             row[-1] = 1.0
         n3 = 3 * self.n
+        self._last = None
         for it in range(NEWTON_ITERS):
             f, jx = self._shoot(self.value(y), y[:-1].reshape(self.n, 3), True)
+            self._last = (jx, jp)
             g = float(np.dot(row, y - y_ref) - s_target) if fix_p is None else y[-1] - fix_p
             try:
                 dy = bordered_solve(jx, jp, row, f, g)
@@ -432,6 +447,11 @@ class _Problem:
         return (y, NEWTON_ITERS) if np.all(np.abs(f) <= 1e-11 * self._fscale(y)) else (None, NEWTON_ITERS)
 
     def _scale(self, y):
+        if self._scale_cache is None:   # the speeds' scales of the first orbit: they hardly move
+            self._scale_cache = self._scale_of(y)
+        return self._scale_cache
+
+    def _scale_of(self, y):
         s = np.ones_like(y)
         x = y[:-1].reshape(self.n, 3)
         s[1:-1:3] = np.maximum(np.max(np.abs(x[:, 1])), 1e-30)
@@ -472,7 +492,7 @@ def _march(prob: _Problem, y0, t0, max_points: int, h_nom: float, deadline: floa
         yn, its = prob.correct(yp, t, s_target=h, y_ref=y)
         ok = yn is not None
         if ok:
-            tn = prob.tangent(yn, t)
+            tn = prob.tangent(yn, t, last=True)
             cos = float(np.sum(prob.wts * tn * t))
             ok = cos > 0.95 or h <= 4 * h_min
         if not ok:
@@ -604,7 +624,7 @@ def continue_orbit(pump, parameter: str, value_range, orbit: dict, points: int =
     if t0[-1] < 0 or (t0[-1] == 0 and t0[0] < 0):
         t0 = -t0
     graze = _grazing_stop(prob)
-    h_nom = 4.0 / points
+    h_nom = 3.0 / points
     for _ in range(2):   # a branch longer than the nominal one is retried with longer steps
         if y0[-1] <= 0.0:
             back, bt, breason = [y0], [-t0], "range"
