@@ -685,7 +685,11 @@ def _locate_between(prob, y_a, y_b, g, t=None):
         got = memo.get(s)
         if got is None:
             frac = s / s_b if s_b else 0.0
-            got, _ = prob.correct(y_a + frac * (y_b - y_a), t, s_target=s, y_ref=y_a)
+            guess = y_a + frac * (y_b - y_a)
+            got, _ = prob.correct(guess, t, s_target=s, y_ref=y_a)
+            # a corrector that jumped away from this piece of the branch is a failure
+            if got is not None and np.sqrt(np.sum(prob.wts * (got - guess) ** 2)) > abs(s_b):
+                got = None
             memo[s] = got
         return got
 
