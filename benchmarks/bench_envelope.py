@@ -1,29 +1,33 @@
-"""Envelope benchmark: one envelope with its exact worst point, and an envelope job over 10^5
-designs, each beside a dense-grid baseline measured in the same run.
+"""Benchmarks of the operating envelope (issue 12), one section per part.
 
-    .venv/bin/python benchmarks/bench_envelope.py [--designs 100000] [--repeat 7]
+Run: ``.venv/bin/python benchmarks/bench_envelope.py [section ...] [--designs 100000] [--repeat 7]``
+(default: every section). Each section prints its figures beside a baseline measured in the same
+run; the load average is printed first (the machine is shared: envelope figures are the best of
+``--repeat`` runs, the run least disturbed by other programs).
 
-- one envelope: the example pump of the README (resonance dip inside 1000..30000 rpm, drag
-  exponent 1). ``worst_point`` (branch and bound + Newton: the proven global minimum) and the
-  whole ``envelope`` call (worst point, rattle crossings, 201-point curve, closed-form
-  probability) against the dense-grid baseline: eccentricity_crit on 10^5 equally spaced speeds
-  and its smallest value (one vectorised call). The grid's relative error against the exact
-  minimum is printed: a grid does not find the dip's bottom.
-- job: a Sobol sweep of ``--designs`` designs (inertia_x, damping_y, mesh_stiffness) with
+- ``envelope``: one envelope of the example pump of the README (resonance dip inside
+  1000..30000 rpm, drag exponent 1). ``worst_point`` (branch and bound + Newton: the proven
+  global minimum) and the whole ``envelope`` call (worst point, rattle crossings, 201-point
+  curve, closed-form probability) beside the dense-grid baseline: eccentricity_crit on 10^5
+  equally spaced speeds and its smallest value (one vectorised call), whose relative error
+  against the exact minimum is printed (a grid does not find the dip's bottom). Target < 5 ms.
+- ``job``: a Sobol sweep of ``--designs`` designs (inertia_x, damping_y, mesh_stiffness) with
   analysis ``envelope`` (points 0, outputs worst / rattle_speeds / probability_silent) through
-  POST /v1/jobs on a TestClient app with the local executor, from submission to done; beside
-  the vectorised solver call alone (``worst_point`` + ``level_crossings`` over all designs) and
-  the dense-grid baseline of 2000 speeds per design (on a tenth of the designs, scaled).
-
-Every figure is the best of ``--repeat`` runs (the machine is shared: the best run is the one
-least disturbed by other programs); the load average is printed beside them.
-Targets: one envelope with its exact worst point < 5 ms; the 10^5-design job < 10 s.
+  POST /v1/jobs on a TestClient app with the local executor, from submission to done; beside the
+  vectorised solver call alone (``worst_point`` + ``level_crossings`` over all designs) and the
+  dense-grid baseline of 2000 speeds per design (on a tenth of the designs, scaled). Target
+  < 10 s for 10^5 designs.
+- ``robust`` (solver.optimise.robust): a speed-robust mass redistribution (max_worst_case_margin
+  over a speed range, exchange method + exact-envelope verification), target under 50 ms,
+  beside the single-speed optimisation of solver.optimise.mass on the same design and
+  constraints; below the mesh resonance and with the resonance inside the range.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import tempfile
 import time
 
@@ -32,6 +36,7 @@ import numpy as np
 from solver.envelope import (Distribution, eccentricity_crit_at, envelope, level_crossings,
                              worst_point)
 from solver.model import Design
+from solver.optimise import optimise_mass
 
 PUMP = Design(0.06, 0.04, 2.5e-4, 2.5e-4, 5e7, 0.05, 2e-5, 1e-6, 3000.0)
 RANGE = (1000.0, 30000.0)
@@ -144,14 +149,58 @@ def job(n: int, repeat: int) -> None:
           f"exact worst margin by more than 1 % for {100 * miss:.1f} % of the designs)")
 
 
+def _median_ms(fn, repeat: int = 15) -> float:
+    fn()                                   # warm: NLPs built, kernels loaded
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return 1e3 * statistics.median(times)
+
+
+def section_robust() -> None:
+    print("== speed-robust mass redistribution (solver.optimise.robust)")
+    pump = Design(0.06, 0.04, 2.5e-4, 2.5e-4, 5e7, 0.05, 2e-5, 1e-6, 3000.0)
+    box = {"max_removal_fraction_x": 0.2, "max_removal_fraction_y": 0.2,
+           "max_addition_x": 0.02, "max_addition_y": 0.02}
+    single = _median_ms(lambda: optimise_mass(pump, box, "max_epsilon_crit"))
+    print(f"single-speed max_epsilon_crit (baseline):          {single:7.1f} ms")
+    for label, rng, p in (("1000-6000 rpm, viscous drag", (1000.0, 6000.0), 0.0),
+                          ("1000-30000 rpm, resonance inside", (1000.0, 30000.0), 0.0),
+                          ("2000-25000 rpm, p = -1, resonance inside", (2000.0, 25000.0), -1.0)):
+        res = optimise_mass(pump, box, "max_worst_case_margin", speed_rpm_range=rng,
+                            drag_law={"exponent": p})
+        ms = _median_ms(lambda: optimise_mass(pump, box, "max_worst_case_margin",
+                                              speed_rpm_range=rng, drag_law={"exponent": p}))
+        sr = res.speed_robust
+        print(f"speed-robust {label:<40s} {ms:7.1f} ms  ({ms / single:4.1f}x single; target < 50 ms)"
+              f"  status {res.status}, worst margin {sr['worst_margin_before']:.4g} -> "
+              f"{sr['worst_margin_after']:.4g} at {sr['worst_speed_rpm_after']:.1f} rpm, "
+              f"{res.solver.starts} IPOPT runs")
+
+
+SECTIONS = ("envelope", "job", "robust")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
+    ap.add_argument("sections", nargs="*", help=f"any of {', '.join(SECTIONS)} (default: all)")
     ap.add_argument("--designs", type=int, default=100_000)
     ap.add_argument("--repeat", type=int, default=7)
     args = ap.parse_args()
+    names = args.sections or list(SECTIONS)
+    unknown = sorted(set(names) - set(SECTIONS))
+    if unknown:
+        ap.error(f"unknown section(s) {', '.join(unknown)}; choose from {', '.join(SECTIONS)}")
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    one_envelope(args.repeat)
-    job(args.designs, args.repeat)
+    for name in names:
+        if name == "envelope":
+            one_envelope(args.repeat)
+        elif name == "job":
+            job(args.designs, args.repeat)
+        else:
+            section_robust()
 
 
 if __name__ == "__main__":
