@@ -46,6 +46,12 @@ def _simulate(req, settings) -> dict:
     return simulate_route(req)
 
 
+def _boundaries(req, settings) -> dict:
+    from .. import service_boundaries
+
+    return service_boundaries.boundaries(req, settings, service_boundaries.JOB_WALL_SECONDS)
+
+
 def _simulate_ramp(req, settings) -> dict:
     from ..errors import RequestDomainError
     from ..routes.simulate import JOB_WALL_SECONDS, ramp_route
@@ -92,7 +98,13 @@ def get(name: str) -> Analysis | None:
             return None
         return Analysis("simulate_ramp", route.SimulateRequest, route.RampSimulateResponse,
                         _simulate_ramp, orbit=True, groups=("design",))
+    if name == "boundaries":
+        from ..schemas_boundaries import BoundariesRequest, BoundariesResponse
+
+        return Analysis("boundaries", BoundariesRequest, BoundariesResponse, _boundaries,
+                        orbit=True)
     return None
 
 
-NAMES = ("plc", "rattle", "report", "optimise", "simulate", "simulate_ramp", "envelope")
+NAMES = ("plc", "rattle", "report", "optimise", "simulate", "simulate_ramp", "envelope",
+         "boundaries")
