@@ -319,10 +319,15 @@ def test_chunk_past_its_budget_is_stopped_and_its_items_carry_the_error(tight):
             "transient_periods": 50_000, "points": 2}  # ~30 s; the chunk budget is 1 + 2 s
     r = httpx.post(url + "/v1/jobs", headers=K1, json={
         "kind": "batch", "analysis": "simulate", "items": [item], "chunk_size": 1})
-    t = time.monotonic()
+    marker = Path(str(tight[2]) + "-running") / f"{r.json()['id']}.0"
+    deadline = time.monotonic() + 60  # the worker pool starts first
+    while not marker.exists():
+        assert time.monotonic() < deadline
+        time.sleep(0.1)
+    t = time.monotonic()  # the chunk started
     job = _wait(url, r.json()["id"], K1, timeout=60)
     assert job["status"] == "done" and job["failed_items"] == 1
-    assert time.monotonic() - t < 20
+    assert time.monotonic() - t < 12
     res = httpx.get(f"{url}/v1/jobs/{job['id']}/results", headers=K1).json()["results"]
     assert res[0]["error"]["rule"].startswith("budget_exceeded")
 
@@ -377,7 +382,10 @@ def test_quota_refuses_jobs_before_work_and_purges_give_space_back(tight):
     full = _store_bytes(db)
     for job_id in ids:
         httpx.delete(f"{url}/v1/jobs/{job_id}?purge=true", headers=K2)
-    assert _store_bytes(db) < full - 0.5 * len(ids) * 3_000_000, (full, _store_bytes(db))
+    deadline = time.monotonic() + 10
+    while _store_bytes(db) >= full - 0.5 * len(ids) * 3_000_000:  # ~3.6 MB per job
+        assert time.monotonic() < deadline, (full, _store_bytes(db))
+        time.sleep(0.2)
 
 
 # --------------------------------------------------------------------------------------------
@@ -430,7 +438,9 @@ def test_a_raising_item_of_a_batch_carries_its_error_and_the_others_are_computed
     from app.main import create_app
     from app.settings import Settings
 
-    real_orbits, real_plc = service.rattle_orbits, service.analyse_plc
+    import solver.orbits
+
+    real_orbits, real_plc = solver.orbits.rattle_orbits, service.analyse_plc
 
     def orbits(m, m_max):
         if abs(float(m.eta) - 0.3) < 1e-12:
@@ -444,7 +454,9 @@ def test_a_raising_item_of_a_batch_carries_its_error_and_the_others_are_computed
             raise ZeroDivisionError("float division by zero")
         return real_plc(m)
 
-    monkeypatch.setattr(service, "rattle_orbits", orbits)
+    # service imports rattle_orbits lazily (or at module level in older builds): patch both
+    monkeypatch.setattr(solver.orbits, "rattle_orbits", orbits)
+    monkeypatch.setattr(service, "rattle_orbits", orbits, raising=False)
     monkeypatch.setattr(service, "analyse_plc", plc)
     items = [{"model": {**M, "eta": eta}} for eta in (0.2, 0.3, 0.1)]
     with TestClient(create_app(Settings()), raise_server_exceptions=False) as c:
@@ -462,14 +474,17 @@ def test_a_raising_item_of_a_job_chunk_carries_its_error(monkeypatch):
     from app.jobs import work
     from app.settings import Settings
 
-    real = service.rattle_orbits
+    import solver.orbits
+
+    real = solver.orbits.rattle_orbits
 
     def orbits(m, m_max):
         if abs(float(m.eta) - 0.3) < 1e-12:
             raise RuntimeError("solver defect")
         return real(m, m_max=m_max)
 
-    monkeypatch.setattr(service, "rattle_orbits", orbits)
+    monkeypatch.setattr(solver.orbits, "rattle_orbits", orbits)
+    monkeypatch.setattr(service, "rattle_orbits", orbits, raising=False)
     items = [{"model": {**M, "eta": eta}} for eta in (0.2, 0.3)]
     data, count, failed = work.batch_chunk("rattle", items, Settings())
     rows = orjson.loads(data)["rows"]
