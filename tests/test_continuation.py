@@ -253,3 +253,16 @@ def test_in_phase_period_doubling_sits_on_the_stiff_limit_plc_bound(m, eta, zeta
         errs.append(pd[0]["value"] / ref - 1)
     slope = np.polyfit(np.log(ds), np.log(np.abs(errs)), 1)[0]
     assert abs(slope - 2) < 0.05 and abs(errs[-1]) < 1e-4
+
+
+def test_p111_branch_that_grazes_ends_cleanly_at_the_located_graze():
+    """The second P(1,1,1) orbit of this pump loses its +beta impact speed as epsilon grows: the
+    branch ends with reason "grazing" at the point where that speed is zero (1e-12 of the impact
+    speed scale), reported as the admissibility event there."""
+    mod = Model(1e-3, 1e3, 1e-2, 1e-3)
+    br = cont.continue_orbit(mod, "epsilon", (1e-4, 1e-2), {"orbit": "P(1,1,1)", "index": 1},
+                             points=300, wall_seconds=60, switch=False)
+    assert br.reason == "grazing"
+    assert abs(np.min(np.abs(br.diagnostics["approach"][-1]))) < 1e-12
+    last = [e for e in br.events if e["kind"] == "admissibility"][-1]
+    assert last["value"] == br.values[-1] and last["face"] == "plus" and last["located"]

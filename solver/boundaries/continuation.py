@@ -768,7 +768,24 @@ def _finish(prob: _Problem, ys, ts, reason, start_reason) -> Branch:
     diag = _diagnostics(pars, prob.spec, states)
     diag["_pars"] = pars
     br = Branch(prob.spec, values, states, ts_a, diag, reason=reason, start_reason=start_reason)
-    br.events = sorted(_events(prob, br, ys_a, ts_a), key=lambda e: e["position"])
+    events = _events(prob, br, ys_a, ts_a)
+    # a branch that ends grazing: the orbit touches the face it arrives at with zero speed
+    # (located by Brent on the approach speed); the admissibility event is at that end
+    for end, why in ((len(ys) - 1, reason), (0, start_reason)):
+        if why != "grazing":
+            continue
+        x = states[end]
+        faces = np.asarray(prob.spec.faces, float)
+        j = int(np.argmin(np.abs(diag["approach"][end])))
+        near = [e for e in events if e["kind"] == "admissibility" and abs(e["position"] - end) <= 1]
+        for e in near:
+            events.remove(e)
+        events.append({"orbit": prob.spec.name, "m": prob.spec.m, "phase": _phase_of(prob.spec, x),
+                       "index": prob.spec.index, "value": float(values[end]), "located": True,
+                       "position": float(end), "_y": ys_a[end], "kind": "admissibility",
+                       "face": "plus" if faces[j] > 0 else "minus", "becomes": "inadmissible"
+                       if ys_a[end][-1] >= ys_a[end - 1 if end else 1][-1] else "admissible"})
+    br.events = sorted(events, key=lambda e: e["position"])
     return br
 
 
