@@ -25,8 +25,12 @@ from solver.errors import DomainError
 from solver.model import Design, Model
 
 from .errors import RequestDomainError
+from .schemas_events import MarginOut
 
 STRICT = ConfigDict(strict=True, extra="forbid", allow_inf_nan=False)
+#: Response models: a field with a default is still always in the body, so the served schema
+#: lists it as required (generated clients then type it as present, not optional).
+RESPONSE = ConfigDict(json_schema_serialization_defaults_required=True)
 
 Reduction = Literal["1dof", "2dof", "general"]
 
@@ -350,6 +354,8 @@ class OrbitOut(BaseModel):
     """One periodic impacting orbit: P(m,1,0) (one impact at +beta per m revolutions) or
     P(1,1,1) (one impact at each side per revolution: torque reversal)."""
 
+    model_config = RESPONSE
+
     type: Literal["P(m,1,0)", "P(1,1,1)"] = _f("Orbit family.", "P(m,1,0)")
     m: int = _f("Period [revolutions].", 1)
     phase: Literal["in", "out"] | None = _f(
@@ -418,6 +424,13 @@ class RattleResponse(RattleResult):
 class ReportRequest(RattleRequest):
     """Silent-operation and rattle analysis of one pump, with a verdict."""
 
+    margins: bool = Field(
+        True,
+        examples=[True],
+        description="Also give `margins`: the distance to the nearest boundary along each "
+        "parameter, up and down (about 0.1-0.5 s per pump).",
+    )
+
 
 class ReportResponse(RattleResult, PlcResponse):
     """Everything /v1/plc and /v1/rattle return, plus the verdict."""
@@ -428,6 +441,13 @@ class ReportResponse(RattleResult, PlcResponse):
         "coexisting",
     )
     verdict_reason: str = _f("One sentence explaining the verdict.", "silent state exists ...")
+    margins: list[MarginOut] | None = Field(
+        None,
+        description="For the pump as given, the nearest boundary along each parameter (the "
+        "design keys for a `design`, the model keys for a `model`), up and down: the silent "
+        "state lost or gained, or an admissible stable P(m,1,0) (m <= m_max) gained or lost; "
+        "null when the request set `margins` false.",
+    )
 
 
 # --------------------------------------------------------------------------------------------
@@ -435,7 +455,8 @@ class ReportResponse(RattleResult, PlcResponse):
 
 
 def _col(description: str, **constraints) -> Any:
-    return Field(description=description, **constraints)
+    # fail_fast: a column of 10^6 bad values is one error, not 10^6 (issue 15, item 1)
+    return Field(description=description, fail_fast=True, **constraints)
 
 
 def _range_col(name: str) -> Any:
@@ -580,6 +601,8 @@ class ItemError(BaseModel):
 class BatchResponse(BaseModel):
     """Item results in request order (each shaped like the single-analysis response, or an
     ItemError), or, for a columnar request, one array per output field."""
+
+    model_config = RESPONSE
 
     analysis: Literal["plc", "rattle", "report"] = _f("The analysis run.", "plc")
     count: int = _f("Number of items or rows [-].", 2)

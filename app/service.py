@@ -7,18 +7,18 @@ Every function here calls the solver once and shapes its answer; non-finite numb
 
 from __future__ import annotations
 
+import logging
 import math
+import time
 from dataclasses import fields as dc_fields
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from pydantic import TypeAdapter, ValidationError
 
 from solver.errors import DomainError, SolverError
 from solver.model import DESIGN_FIELDS, MODEL_FIELDS, Design, Model
-from solver.orbits import Orbit, rattle_orbits, rattle_orbits_batch
 from solver.plc import PLCResult, analyse_plc
-from solver.report import has_stable_rattle, verdict, verdict_reason
 
 from .errors import RequestDomainError, domain_detail, pydantic_details, solver_detail
 from .schemas import (
@@ -34,6 +34,11 @@ from .schemas import (
     to_solver_model,
 )
 from .settings import Settings
+
+if TYPE_CHECKING:  # the orbit solver (numba, scipy) is imported where it is used, so that
+    from solver.orbits import Orbit  # the CLI's plc path starts without compiling anything
+
+log = logging.getLogger("gear_rattle.service")
 
 PLC_SCALARS = (
     "epsilon_crit",
@@ -154,6 +159,8 @@ def plc(req: PumpRequest) -> dict:
 
 
 def _rattle_orbits(m: Model, m_max: int) -> list[Orbit]:
+    from solver.orbits import rattle_orbits
+
     # flights of extreme (valid) models overflow harmlessly in exp(); the output is sanitised
     with np.errstate(all="ignore"):
         return rattle_orbits(m, m_max=m_max)
@@ -197,13 +204,21 @@ def report(req: ReportRequest, settings: Settings) -> dict:
     row = plc_row(res, m, r)
     if row["epsilon_crit"] is None:
         raise RequestDomainError((_group(req),), None, OVERFLOW_RULE)
+    from solver.report import has_stable_rattle, verdict, verdict_reason
+
     orbits = _rattle_orbits(m, req.m_max)
     v = verdict(res.silent, has_stable_rattle(orbits))
+    margins = None
+    if getattr(req, "margins", False):
+        from .service_boundaries import report_margins
+
+        margins = report_margins(req, req.m_max)
     return {
         **row,
         **_rattle_part(orbits, req.m_max),
         "verdict": v,
         "verdict_reason": verdict_reason(v),
+        "margins": margins,
     }
 
 
@@ -313,94 +328,177 @@ def _batch_plc_items(items: list) -> list[dict]:
     return results
 
 
-_RATTLE_ITEMS = TypeAdapter(list[RattleRequest])
+def internal_detail(exc: BaseException) -> dict:
+    """The error of an item whose computation raised something other than a SolverError (a
+    defect, logged): that item carries it, the others of its batch or job are computed."""
+    log.exception("batch item failed", exc_info=exc)
+    return {"type": "internal_error", "loc": ["body"], "field": "body", "value": None,
+            "rule": f"this item could not be computed ({type(exc).__name__}: "
+                    f"{str(exc)[:200]}); the other items are unaffected"}
 
 
-def _rattle_orbits_many(models: list[Model], m_max: int) -> list[list[Orbit] | SolverError]:
-    """rattle_orbits of many models in one vectorised solver call; if that call fails, each
-    model alone, so that a failing model carries its own error and the others are computed."""
+def _budget_error(budget: float) -> dict:
+    return _item_error([{"field": "body", "value": None,
+                         "rule": f"budget_exceeded: not started within the {budget:g} s "
+                                 "wall-clock budget of one batch (GEAR_RATTLE_BATCH_BUDGET_SECONDS)"
+                                 "; send it again, or submit long batches as a job "
+                                 "(POST /v1/jobs)"}])
+
+
+_RATTLE_ITEMS = {"rattle": TypeAdapter(list[RattleRequest]), "report": TypeAdapter(list[ReportRequest])}
+
+
+#: Items computed per vectorised solver call in a rattle/report batch: the budget is checked
+#: between chunks, and a chunk costs about 0.1-0.3 s on one core.
+RATTLE_CHUNK = 128
+
+
+def _rattle_orbits_many(models: list[Model], m_max: int):
+    """rattle_orbits of many models in one vectorised solver call (None if that call raises:
+    the caller then computes each item on its own, isolating the failing one)."""
+    import solver.orbits
+
     arr = Model(*(np.array([float(getattr(m, k)) for m in models]) for k in MODEL_FIELDS))
     try:
         with np.errstate(all="ignore"):
-            return rattle_orbits_batch(arr, m_max=m_max)
-    except SolverError:
-        pass
-    out: list[list[Orbit] | SolverError] = []
-    for m in models:
-        try:
-            out.append(_rattle_orbits(m, m_max))
-        except SolverError as exc:
-            out.append(exc)
-    return out
+            return solver.orbits.rattle_orbits_batch(arr, m_max=m_max)
+    except Exception:  # noqa: BLE001 - retried item by item (isolation)
+        return None
 
 
-def rattle_items(items: list, analysis: str, settings: Settings) -> list[dict]:
+def _one_item(req, analysis: str, settings: Settings) -> dict:
+    fn = rattle if analysis == "rattle" else report
+    try:
+        return fn(req, settings)
+    except SolverError as exc:
+        return _item_error([solver_detail(exc)])
+    except Exception as exc:  # noqa: BLE001 - isolate the item (issue 15, item 4)
+        return _item_error([internal_detail(exc)])
+
+
+def rattle_items(items: list, analysis: str, settings: Settings,
+                 budget: float | None = None) -> list[dict]:
     """Rattle or report analyses of many items, results in item order (the /v1/batch rattle and
-    report path): every item validated in one pydantic call, then one vectorised solver call per
-    distinct m_max over every valid item (P(m,1,0) and the certified P(1,1,1) search compiled
-    over all of them; for reports also one vectorised PLC call). Each result equals the
-    single-item response (:func:`rattle`, :func:`report`); an invalid item, or one the solver
-    refuses, carries its own ``error``."""
+    report path): every item validated in one pydantic call, then per chunk of RATTLE_CHUNK
+    items one vectorised solver call per distinct m_max (P(m,1,0) and the certified P(1,1,1)
+    search compiled over all of them; for reports one vectorised PLC call). Each result equals
+    the single-item response (:func:`rattle`, :func:`report`). An invalid item, or one the solver
+    refuses, carries its own ``error``; if a vectorised call raises, its items are computed one by
+    one so that only the failing one does; with a ``budget`` [s], the items of chunks not
+    started within it carry a budget_exceeded error."""
+    from solver.report import has_stable_rattle, verdict, verdict_reason
+
+    deadline = None if budget is None else time.monotonic() + budget
     results: list[dict | None] = [None] * len(items)
     bad: dict[int, list[dict]] = {}
     try:
-        _RATTLE_ITEMS.validate_python(items)
+        _RATTLE_ITEMS[analysis].validate_python(items)
     except ValidationError as exc:
         for e in exc.errors(include_url=False):
             bad.setdefault(e["loc"][0], []).append({**e, "loc": e["loc"][1:]})
     for i, errs in bad.items():
         results[i] = _item_error(pydantic_details(errs))
     cls = RattleRequest if analysis == "rattle" else ReportRequest
-    groups: dict[int, list[tuple[int, Model, Any]]] = {}
-    for i, item in enumerate(items):
-        if i in bad:
+    good = [i for i in range(len(items)) if i not in bad]
+    for start in range(0, len(good), RATTLE_CHUNK):
+        chunk = good[start:start + RATTLE_CHUNK]
+        if deadline is not None and time.monotonic() > deadline:
+            for i in chunk:
+                results[i] = _budget_error(budget)
             continue
-        try:
-            req = cls.model_validate(item)
-            check_m_max(req.m_max, settings)
-            m = to_solver_model(req)
-        except SolverError as exc:
-            results[i] = _item_error([solver_detail(exc)])
-            continue
-        groups.setdefault(req.m_max, []).append((i, m, req))
-    for m_max, entries in groups.items():
-        models = [m for _, m, _ in entries]
-        plc_res = None
-        if analysis == "report":
-            arr = Model(*(np.array([float(getattr(m, k)) for m in models]) for k in MODEL_FIELDS))
-            plc_res = _analyse_plc(arr)
-            radii = np.array([r.design.pitch_radius if r.design is not None else np.nan
-                              for _, _, r in entries], float)
-            rows = plc_rows(plc_columns(plc_res, arr, radii))
-        for j, ((i, m, req), orbs) in enumerate(zip(entries, _rattle_orbits_many(models, m_max))):
-            if isinstance(orbs, SolverError):
-                results[i] = _item_error([solver_detail(orbs)])
-                continue
-            part = _rattle_part(orbs, m_max)
-            if analysis == "rattle":
-                results[i] = {"model": model_out(m), "reduction": m.reduction, **part}
-                continue
-            row = rows[j]
-            if row["epsilon_crit"] is None:
-                exc = RequestDomainError((_group(req),), None, OVERFLOW_RULE)
+        groups: dict[int, list[tuple[int, Model, Any]]] = {}
+        for i in chunk:
+            try:
+                req = cls.model_validate(items[i])
+                check_m_max(req.m_max, settings)
+                m = to_solver_model(req)
+            except SolverError as exc:
                 results[i] = _item_error([solver_detail(exc)])
                 continue
-            v = verdict(bool(row["silent"]), has_stable_rattle(orbs))
-            results[i] = {**row, **part, "verdict": v, "verdict_reason": verdict_reason(v)}
+            groups.setdefault(req.m_max, []).append((i, m, req))
+        for m_max, entries in groups.items():
+            models = [m for _, m, _ in entries]
+            many = _rattle_orbits_many(models, m_max)
+            if many is None:
+                for i, _, req in entries:
+                    results[i] = _one_item(req, analysis, settings)
+                continue
+            if analysis == "report":
+                arr = Model(*(np.array([float(getattr(m, k)) for m in models]) for k in MODEL_FIELDS))
+                try:
+                    radii = np.array([r.design.pitch_radius if r.design is not None else np.nan
+                                      for _, _, r in entries], float)
+                    rows = plc_rows(plc_columns(_analyse_plc(arr), arr, radii))
+                except Exception:  # noqa: BLE001 - item by item (isolation)
+                    for i, _, req in entries:
+                        results[i] = _one_item(req, analysis, settings)
+                    continue
+            for j, ((i, m, req), orbs) in enumerate(zip(entries, many)):
+                part = _rattle_part(orbs, m_max)
+                if analysis == "rattle":
+                    results[i] = {"model": model_out(m), "reduction": m.reduction, **part}
+                    continue
+                row = rows[j]
+                if row["epsilon_crit"] is None:
+                    exc = RequestDomainError((_group(req),), None, OVERFLOW_RULE)
+                    results[i] = _item_error([solver_detail(exc)])
+                    continue
+                margins = None
+                if getattr(req, "margins", False):
+                    # the margins search runs per pump (app.service_boundaries), as in report()
+                    from .service_boundaries import report_margins
+
+                    try:
+                        margins = report_margins(req, req.m_max)
+                    except SolverError as exc:
+                        results[i] = _item_error([solver_detail(exc)])
+                        continue
+                    except Exception as exc:  # noqa: BLE001 - isolate the item
+                        results[i] = _item_error([internal_detail(exc)])
+                        continue
+                v = verdict(bool(row["silent"]), has_stable_rattle(orbs))
+                results[i] = {**row, **part, "verdict": v, "verdict_reason": verdict_reason(v),
+                              "margins": margins}
     return results
 
 
-def _batch_each(items: list, cls, fn, settings: Settings) -> list[dict]:
+def _batch_each(items: list, cls, fn, settings: Settings, budget: float | None = None
+                ) -> list[dict]:
+    """Each item validated and computed on its own (a failing one carries its `error`); with a
+    ``budget`` [s], items not started within it carry a budget_exceeded error."""
     out = []
+    deadline = None if budget is None else time.monotonic() + budget
     for item in items:
+        if deadline is not None and time.monotonic() > deadline:
+            out.append(_budget_error(budget))
+            continue
         req, err = _validate_item(cls, item)
         if err is None:
             try:
                 err = fn(req, settings)
             except SolverError as exc:
                 err = _item_error([solver_detail(exc)])
+            except Exception as exc:  # noqa: BLE001 - isolate the item (issue 15, item 4)
+                err = _item_error([internal_detail(exc)])
         out.append(err)
     return out
+
+
+def batch_plc_isolated(items: list) -> list[dict]:
+    """:func:`_batch_plc_items`, and when the vectorised call raises, every item on its own so
+    that only the failing ones carry an error."""
+    try:
+        return _batch_plc_items(items)
+    except Exception as exc:  # noqa: BLE001 - retried item by item below
+        if len(items) == 1:
+            return [_item_error([internal_detail(exc)])]
+        out = []
+        for item in items:
+            try:
+                out += _batch_plc_items([item])
+            except Exception as exc:  # noqa: BLE001
+                out.append(_item_error([internal_detail(exc)]))
+        return out
 
 
 def _columns_model(req: BatchRequest, settings: Settings) -> tuple[Model, np.ndarray | None]:
@@ -444,10 +542,11 @@ def batch(req: BatchRequest, settings: Settings) -> dict:
         raise RequestDomainError(
             ("items",), n, f"at most {limit} items for analysis '{req.analysis}'"
         )
+    budget = settings.batch_budget_seconds
     if req.analysis == "plc":
-        results = _batch_plc_items(req.items)
+        results = batch_plc_isolated(req.items)
     else:
-        results = rattle_items(req.items, req.analysis, settings)
+        results = rattle_items(req.items, req.analysis, settings, budget)
     failed = sum(1 for r in results if "error" in r)
     return {
         "analysis": req.analysis,

@@ -240,12 +240,24 @@ def test_plot_requests_are_strict(client_module):
     assert r.status_code == 422 and r.json()["detail"][0]["field"] == "n_phi"
 
 
+def test_a_client_asking_only_for_bytes_gets_the_image_as_octet_stream(client_module):
+    body = {"model": {"delta": 1e-4, "kappa": 1e3, "beta": 1e-4, "epsilon": 2e-5}, "grid": 20}
+    r = client_module.post("/v1/plots/existence", json=body,
+                           headers={"accept": "application/octet-stream"})
+    assert r.status_code == 200 and r.headers["content-type"] == "application/octet-stream"
+    assert r.content[:8] == b"\x89PNG\r\n\x1a\n"
+    r = client_module.post("/v1/plots/existence", json=body,
+                           headers={"accept": "image/png, application/octet-stream"})
+    assert r.headers["content-type"] == "image/png"
+
+
 def test_plot_routes_are_documented_as_images(client_module):
     spec = client_module.get("/openapi.json").json()
     for path in ("existence", "time-series", "basins", "sweep"):
         op = spec["paths"][f"/v1/plots/{path}"]["post"]
         content = op["responses"]["200"]["content"]
-        assert set(content) == {"image/png", "image/svg+xml"}
+        # image types first; octet-stream last, for generators that know no image type
+        assert list(content) == ["image/png", "image/svg+xml", "application/octet-stream"]
         assert "X-Pump-Point" in op["responses"]["200"]["headers"]
         assert {"422", "413"} <= set(op["responses"])
         assert any(p["name"] == "format" for p in op["parameters"])
@@ -362,3 +374,24 @@ def test_sweep_labels_are_drawn_literally(client_module):
     fig = plots.sweep_figure(data).figure
     assert fig.axes[0].get_xlabel() == "a $x$" and fig.axes[0].get_title() == "$t$"
     assert fig.axes[0].xaxis.label.get_parse_math() is False
+
+
+def test_series_labels_are_truthful_and_orbits_distinguishable():
+    """Issue 14: 'from the silent (PLC) state' for a pump that has none, 'in of phase', and two
+    unstable orbits both drawn in black."""
+    from solver.model import Model
+    from solver.plc import analyse_plc
+
+    from app.plots import series_data
+
+    rattling = Model(1e-4, 1e3, 1e-4, 8e-5, 0.2)  # epsilon above epsilon_crit: no silent state
+    assert not bool(analyse_plc(rattling).silent)
+    label = series_data(rattling, initial="plc", periods=1, points=100).runs[0].label
+    assert "silent" not in label.replace("no silent state", "") and "no silent state" in label
+    silent = Model(1e-4, 1e3, 1e-4, 2e-5, 0.2)
+    assert series_data(silent, initial="plc", periods=1, points=100).runs[0].label == \
+        "From the silent (PLC) state"
+    runs = series_data(silent, initial="orbit", m=1, periods=1, points=100).runs
+    labels = [r.label for r in runs]
+    assert labels == ["P(1,1,0) out of phase (unstable)", "P(1,1,0) in phase (inadmissible)"]
+    assert len({(r.colour, r.style) for r in runs}) == len(runs)

@@ -46,6 +46,21 @@ def _simulate(req, settings) -> dict:
     return simulate_route(req)
 
 
+def _boundaries(req, settings) -> dict:
+    from .. import service_boundaries
+
+    return service_boundaries.boundaries(req, settings, service_boundaries.JOB_WALL_SECONDS)
+
+
+def _simulate_ramp(req, settings) -> dict:
+    from ..errors import RequestDomainError
+    from ..routes.simulate import JOB_WALL_SECONDS, ramp_route
+
+    if req.ramp is None:
+        raise RequestDomainError(("ramp",), None, "is required for the simulate_ramp analysis")
+    return ramp_route(req, JOB_WALL_SECONDS)
+
+
 def get(name: str) -> Analysis | None:
     """The analysis called ``name``, or None when it is not available in this build."""
     if name == "plc":
@@ -61,6 +76,14 @@ def get(name: str) -> Analysis | None:
 
         return Analysis("optimise", OptimiseMassRequest, OptimiseMassResponse, _optimise,
                         orbit=True, groups=("design",))
+    if name == "envelope":
+        from .. import service_envelope
+        from ..schemas_envelope import EnvelopeRequest, EnvelopeResponse
+
+        # vectorised over a chunk's items in app/jobs/work.py (service_envelope.envelope_items)
+        return Analysis("envelope", EnvelopeRequest, EnvelopeResponse,
+                        lambda req, settings: service_envelope.envelope(req), orbit=False,
+                        groups=("design",))
     if name == "simulate":
         try:
             from ..routes import simulate as route
@@ -68,7 +91,20 @@ def get(name: str) -> Analysis | None:
             return None
         return Analysis("simulate", route.SimulateRequest, route.SimulateResponse,
                         _simulate, orbit=True)
+    if name == "simulate_ramp":     # run-up / run-down (solver.simulate.ramp), design items
+        try:
+            from ..routes import simulate as route
+        except ImportError:
+            return None
+        return Analysis("simulate_ramp", route.SimulateRequest, route.RampSimulateResponse,
+                        _simulate_ramp, orbit=True, groups=("design",))
+    if name == "boundaries":
+        from ..schemas_boundaries import BoundariesRequest, BoundariesResponse
+
+        return Analysis("boundaries", BoundariesRequest, BoundariesResponse, _boundaries,
+                        orbit=True)
     return None
 
 
-NAMES = ("plc", "rattle", "report", "optimise", "simulate")
+NAMES = ("plc", "rattle", "report", "optimise", "simulate", "simulate_ramp", "envelope",
+         "boundaries")

@@ -18,15 +18,18 @@ import threading
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from fastapi import APIRouter, Header, Query, Response
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field
+from fastapi import APIRouter, Depends, Header, HTTPException, Query, Request, Response
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
 from solver.simulate import WallClockExceeded
 
-from .. import plots
+from .. import plots, plots_boundaries
+from ..errors import RequestDomainError
 from ..jsonio import JSONRoute
-from ..schemas import (ERROR_RESPONSES, EXAMPLE_MODEL, STRICT, JSONInt, PumpRequest,
-                       _integral_float, to_solver_model)
+from ..schemas import (ERROR_RESPONSES, EXAMPLE_MODEL, STRICT, ErrorResponse, JSONInt,
+                       PumpRequest, _integral_float, to_solver_model)
+from ..settings import Settings, get_settings
+from .jobs import owner as job_owner
 from . import simulate as _simulate_route
 from .simulate import STATE_LIMITS, budget_error
 
@@ -42,8 +45,15 @@ POINT_HEADER = "X-Pump-Point"
 IMAGE_RESPONSE: dict[int | str, dict[str, Any]] = {
     200: {
         "description": "The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`).",
+        # application/octet-stream last: generated clients that know no image type (such as
+        # openapi-python-client) take the first content type they support and return the bytes
         "content": {"image/png": {"schema": {"type": "string", "format": "binary"}},
-                    "image/svg+xml": {"schema": {"type": "string", "format": "binary"}}},
+                    "image/svg+xml": {"schema": {"type": "string", "format": "binary"}},
+                    "application/octet-stream": {
+                        "schema": {"type": "string", "format": "binary",
+                                   "description": "The same image bytes (PNG, or SVG with "
+                                                  "`format=svg`), labelled as raw bytes when "
+                                                  "the Accept header asks only for them."}}},
         "headers": {POINT_HEADER: {
             "description": "Where the pump's point is drawn: `x,y` fractions [-] of the image "
                            "width and height from the top-left corner, one pair per panel "
@@ -79,12 +89,19 @@ def choose_format(fmt: str | None, accept: str | None) -> str:
     return "svg" if svg >= 0 and (png < 0 or svg < png) else "png"
 
 
-def _draw(fn, data, width: int, fmt: str) -> Response:
+def wants_raw(accept: str | None) -> bool:
+    """The Accept header asks for application/octet-stream and for no image type."""
+    accept = (accept or "").lower()
+    return "application/octet-stream" in accept and "image/" not in accept
+
+
+def _draw(fn, data, width: int, fmt: str, accept: str | None = None) -> Response:
     """Build the figure with ``fn(data, width)`` and answer it as an image."""
     with _DRAW_LOCK:
         body, points = plots.render(fn(data, width), fmt)
     header = ";".join(f"{x:.5f},{y:.5f}" for x, y in points)
-    return Response(body, media_type=plots.MEDIA_TYPES[fmt], headers={POINT_HEADER: header})
+    media = "application/octet-stream" if wants_raw(accept) else plots.MEDIA_TYPES[fmt]
+    return Response(body, media_type=media, headers={POINT_HEADER: header})
 
 
 # constraints before the validator: after it, pydantic writes them into the schema as "ge"/"le"
@@ -137,12 +154,16 @@ def plot_existence(req: ExistencePlotRequest, format: FormatQuery = None,
     """Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
     |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
-    admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+    admissible (exact, on a grid), every boundary (PLC, existence, each face, period doubling)
+    as a curve traced by continuation, and the (22)-(23) boundaries, one panel per period m; the
     pump is the star (at the bottom edge, a triangle, when epsilon = 0)."""
     m = to_solver_model(req)
-    data = plots.existence_data(m, tuple(sorted(set(req.periods))), _axis_range(req.delta_range),
-                                _axis_range(req.epsilon_range), req.grid)
-    return _draw(plots.existence_figure, data, req.width, choose_format(format, accept))
+    # every boundary traced by continuation (app/plots_boundaries.py); the grid shades regions
+    data = plots_boundaries.existence_curves_data(
+        m, tuple(sorted(set(req.periods))), _axis_range(req.delta_range),
+        _axis_range(req.epsilon_range), req.grid)
+    return _draw(plots_boundaries.existence_curves_figure, data, req.width,
+                 choose_format(format, accept), accept)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -216,30 +237,60 @@ def plot_time_series(req: SeriesPlotRequest, format: FormatQuery = None,
                            f"this figure of {req.periods + req.transient_periods} revolutions "
                            "per run", "fewer periods + transient_periods",
                            "a simulate job") from exc
-    return _draw(plots.series_figure, data, req.width, choose_format(format, accept))
+    return _draw(plots.series_figure, data, req.width, choose_format(format, accept), accept)
 
 
 # ---------------------------------------------------------------------------------------------
 # Basins
 
 
+#: start-revolutions of one basin figure computed within a request (n_phi x n_psi x (periods +
+#: transient_periods)): 8 x 8 starts of 10^4 revolutions, or 12 x 12 of 4400. Starts retire
+#: when identified, so the time is that of the unsettled ones: ~1.5 s for 8 x 8 x 2000 when
+#: none settles; a map past the request's wall-clock budget is a 422 naming n_phi
+BASIN_PLOT_WORK = 640_000
+
+_ONLY = lambda k, others: {"required": [k], "not": {"anyOf": [{"required": [o]}  # noqa: E731
+                                                             for o in others]}}
+
+
 class BasinPlotRequest(PumpRequest):
-    """A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
-    The grid and run lengths are capped so that one map takes seconds (at most ~12000
-    start-revolutions); finer maps belong in a basins job (POST /v1/jobs)."""
+    """A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+    exactly one of `design`, `model` (the map is computed within the request's compute budget:
+    at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
+    POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+    attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+    spent (`unsettled`)."""
 
-    model_config = _pump_config({"model": EXAMPLE_MODEL, "n_phi": 8, "n_psi": 8,
-                                 "periods": 10, "transient_periods": 40})
+    model_config = ConfigDict(**STRICT, json_schema_extra={
+        "oneOf": [_ONLY("design", ("model", "job_id")), _ONLY("model", ("design", "job_id")),
+                  _ONLY("job_id", ("design", "model"))],
+        "examples": [{"model": EXAMPLE_MODEL, "n_phi": 8, "n_psi": 8, "periods": 20,
+                      "transient_periods": 1980}, {"job_id": "j_0123456789abcdef"}]})
 
+    job_id: str = Field(None, min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_-]+$",
+                        examples=["j_0123456789abcdef"],
+                        description="A finished basins job (POST /v1/jobs, kind basins) to draw, "
+                                    "instead of `design` or `model`; visible only to the API key "
+                                    "that created it. The grid options below are then the "
+                                    "job's own and are ignored here.")
     n_phi: JSONInt = Field(8, ge=2, le=12, examples=[8],
                            description="Initial Phi values across [-beta, beta] [-].")
     n_psi: JSONInt = Field(8, ge=2, le=12, examples=[8],
                            description="Initial Psi values [-] (range +-4 P(1,1,0) impact "
                                        "velocities).")
-    periods: JSONInt = Field(10, ge=1, le=20, examples=[10],
-                             description="Revolutions classified [rev].")
-    transient_periods: JSONInt = Field(40, ge=0, le=60, examples=[40],
-                                       description="Revolutions discarded first [rev].")
+    periods: JSONInt = Field(20, ge=1, le=100, examples=[20],
+                             description="The last revolutions of each start's budget, where a "
+                                         "start not yet identified gets the periodicity test "
+                                         "[rev].")
+    transient_periods: JSONInt = Field(
+        1980, ge=0, le=10_000, examples=[1980],
+        description="Revolutions each start may run before those `periods` [rev]; a start "
+                    "identified earlier (proven PLC, or converged impacts) stops there; one "
+                    "still unidentified after periods + transient_periods is `unsettled` (rattle "
+                    "orbits with multipliers near 1 can need ~10^4 revolutions at delta = 1e-2). "
+                    "n_phi x n_psi x (periods + transient_periods) at most 640000 (422 naming "
+                    "transient_periods beyond; larger maps: a basins job).")
     stiffness: Literal["impact", "finite"] = Field(
         "impact", examples=["impact"],
         description="`impact`: the impacting model (kappa -> infinity); `finite`: the "
@@ -247,15 +298,59 @@ class BasinPlotRequest(PumpRequest):
                     "the request's compute budget only for small maps).")
     width: JSONInt = _width()
 
+    @model_validator(mode="after")
+    def _exactly_one(self):  # replaces PumpRequest's: job_id is the third choice
+        given = [k for k in ("design", "model", "job_id") if getattr(self, k) is not None]
+        if len(given) != 1:
+            got = " and ".join(given) if given else "none"
+            raise ValueError(f"exactly one of 'design', 'model' or 'job_id' is required, got {got}")
+        return self
+
+
+def _job_basins(request: Request, job_id: str, who: str) -> plots.BasinData:
+    """The stored map of the caller's finished basins job (404 unknown, 422 not a finished
+    basins job)."""
+    from ..jobs import service as job_service
+
+    jobs = job_service.jobs_of(request.app)
+    row = jobs.store.get(job_id, who)
+    if row is None:
+        raise HTTPException(404, f"no job {job_id!r}")
+    if row["kind"] != "basins" or row["status"] != "done":
+        what = f"a {row['kind']} job" if row["kind"] != "basins" else f"{row['status']}"
+        raise RequestDomainError(("job_id",), job_id,
+                                 f"must be a finished (done) basins job; it is {what}")
+    rows = job_service.results_page(jobs, row, 0, int(row["total"]))["results"]
+    return plots.basin_data_from_job(jobs.store.spec(job_id), rows)
+
 
 @router.post("/basins", operation_id="plotBasins", response_class=Response,
-             responses=IMAGE_RESPONSE, summary="Basins of attraction")
-def plot_basins(req: BasinPlotRequest, format: FormatQuery = None,
-                accept: AcceptHeader = None) -> Response:
-    """Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-    on, from solver.simulate.basins, one colour per attractor with its count of starts. The
-    map has the compute budget of one request (that of POST /v1/simulate): a map that needs
-    longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs)."""
+             responses={**IMAGE_RESPONSE, 404: {"model": ErrorResponse,
+                                                "description": "No such job (for this API key)."}},
+             summary="Basins of attraction")
+def plot_basins(req: BasinPlotRequest, request: Request,
+                settings: Annotated[Settings, Depends(get_settings)],
+                format: FormatQuery = None, accept: AcceptHeader = None,
+                x_api_key: Annotated[str | None, Header(
+                    description="API key (when GEAR_RATTLE_API_KEYS is set), needed with "
+                                "`job_id`: a job is visible only to the key that created it.")]
+                = None) -> Response:
+    """Which attractor (silent PLC, P(m,n+,n-), or `unsettled`: not identified within the
+    start's revolutions) each initial (Phi, Psi) at tau = 0 ends on, from
+    solver.simulate.basins, one colour per attractor with its count of starts. Each start runs
+    until identified, so a silent pump shows its silent basin once the revolutions cover its
+    transients. A map of a `design` or `model` has the compute budget of one request (that of
+    POST /v1/simulate): one that needs longer is a 422 naming `n_phi`; finer or longer maps are
+    a basins job (POST /v1/jobs), drawn here with `job_id`."""
+    if req.job_id is not None:
+        data = _job_basins(request, req.job_id, job_owner(settings, x_api_key))
+        return _draw(plots.basin_figure, data, req.width, choose_format(format, accept))
+    work = req.n_phi * req.n_psi * (req.periods + req.transient_periods)
+    if work > BASIN_PLOT_WORK:
+        raise RequestDomainError(("transient_periods",), req.transient_periods,
+                                 f"n_phi x n_psi x (periods + transient_periods) = {work} must be "
+                                 f"<= {BASIN_PLOT_WORK} in one request (larger maps: a basins "
+                                 "job, POST /v1/jobs, drawn here with job_id)")
     m = to_solver_model(req)
     try:
         data = plots.basin_data(m, req.n_phi, req.n_psi, req.periods, req.transient_periods,
@@ -266,7 +361,7 @@ def plot_basins(req: BasinPlotRequest, format: FormatQuery = None,
                            f"this map of {req.n_phi} x {req.n_psi} starts and "
                            f"{req.periods + req.transient_periods} revolutions",
                            "fewer starts (n_phi x n_psi) or revolutions", "a basins job") from exc
-    return _draw(plots.basin_figure, data, req.width, choose_format(format, accept))
+    return _draw(plots.basin_figure, data, req.width, choose_format(format, accept), accept)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -346,4 +441,4 @@ def plot_sweep(req: SweepPlotRequest, format: FormatQuery = None,
                             req.x_axis.log, req.y_axis.log, req.z_axis.log,
                             tuple(req.contours or ()), tuple(req.point) if req.point else None,
                             req.title)
-    return _draw(plots.sweep_figure, data, req.width, choose_format(format, accept))
+    return _draw(plots.sweep_figure, data, req.width, choose_format(format, accept), accept)

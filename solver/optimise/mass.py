@@ -87,7 +87,8 @@ MIN_INERTIA_FRACTION = 1e-3
 MAX_INERTIA_FACTOR = 100.0
 #: Relative additions above this are covered by a few log-spaced grid points only.
 GRID_ADDITION_CAP = 3.0
-OBJECTIVES = ("max_epsilon_crit", "min_modification", "max_worst_case_margin")
+OBJECTIVES = ("max_epsilon_crit", "min_modification", "max_worst_case_margin",
+              "max_probability_silent")
 RATTLE_FORMS = ("leading_order", "eq22_23")
 #: IPOPT return statuses that are an answer ("infeasible") rather than a failure.
 _INFEASIBLE_STATUSES = {"Infeasible_Problem_Detected"}
@@ -233,7 +234,9 @@ class SolverInfo:
 
     Attributes
     ----------
-    status : ``"optimal"``, ``"infeasible"``, ``"not_converged"`` or ``"failed"``. Only an IPOPT
+    status : ``"optimal"``, ``"infeasible"`` (no feasible point), ``"unbounded"`` (feasible points
+        but no optimum: the objective keeps improving towards a shaft stripped of inertia or made
+        ever heavier, so a limit is missing), ``"not_converged"`` or ``"failed"``. Only an IPOPT
         ``Solve_Succeeded`` that also passes our own feasibility check is ``"optimal"``.
     iterations : IPOPT iterations of the start that gave the answer (summed over starts in
         ``iterations_total``)
@@ -244,6 +247,8 @@ class SolverInfo:
     batch_size : number of designs solved together in one block-diagonal NLP
         (:func:`optimise_mass_batch`); the iterations are then the joint solve's, and ``time``
         is this design's own work plus its share of the joint solve
+    missing_limits : for ``"unbounded"``, the constraint keys (``max_removal_fraction_x``,
+        ``max_addition_y``, ...) of which at least one must be given for an optimum to exist
     """
 
     status: str
@@ -254,6 +259,7 @@ class SolverInfo:
     return_status: str
     message: str = ""
     batch_size: int = 1
+    missing_limits: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -262,7 +268,8 @@ class MassOptimisation:
 
     Attributes
     ----------
-    status : ``"optimal"``, ``"infeasible"``, ``"not_converged"`` or ``"failed"`` (= solver.status)
+    status : ``"optimal"``, ``"infeasible"``, ``"unbounded"``, ``"not_converged"`` or ``"failed"``
+        (= solver.status)
     objective : which objective was solved
     design : the design as given
     design_optimised : the design with the optimal inertias (and scaled damping if asked); None
@@ -299,6 +306,9 @@ class MassOptimisation:
     active_constraints: tuple = ()
     rattle_check: dict | None = None
     solver: SolverInfo = field(default=None)  # type: ignore[assignment]
+    #: speed-robust and chance-constrained problems (:mod:`.robust`): worst speeds and exact
+    #: worst eccentricity_crit before and after, the exchange set, probabilities; else None
+    speed_robust: dict | None = None
 
 
 # ---------------------------------------------------------------------------------------------
@@ -645,7 +655,9 @@ class _Instance:
         """log(target epsilon / epsilon_crit0), the margin row's lower bound (-inf: epsilon = 0)."""
         if self.eps == 0:
             return -np.inf
-        return math.log(self.target_margin * self.eps) - self.log_ec0
+        # a sum of logs: the product of a subnormal target and a small epsilon underflows to 0
+        # (target_margin = 5e-324 was a math domain error, issue 15 item 7)
+        return math.log(self.target_margin) + math.log(self.eps) - self.log_ec0
 
     def merit(self, xx, xy):
         """Objective to minimise, in the NLP's scaling, evaluated in numpy."""
@@ -780,8 +792,15 @@ def _grid_minima(score: np.ndarray):
 def optimise_mass(design: Design, constraints: MassConstraints | dict | None = None,
                   objective: str = "max_epsilon_crit", *, target_margin: float | None = None,
                   epsilon_range: Sequence[float] | None = None, scale_damping: bool = False,
-                  n_starts: int = 3, verify_rattle: bool = True) -> MassOptimisation:
+                  n_starts: int = 3, verify_rattle: bool = True, speed_rpm_range=None,
+                  drag_law=None, eccentricity_distribution=None,
+                  min_probability_silent=None) -> MassOptimisation:
     """Optimal inertia changes dI_X, dI_Y [kg m^2] for one design.
+
+    With ``speed_rpm_range`` [lo, hi] [rpm] and ``drag_law`` ({"exponent": p}), an
+    ``eccentricity_distribution`` with ``min_probability_silent`` (the chance constraint), or the
+    objective ``max_probability_silent``, the speed-robust problem of :mod:`.robust` is solved
+    instead (a semi-infinite program by the exchange method, verified by the exact envelope).
 
     Parameters
     ----------
@@ -823,6 +842,14 @@ def optimise_mass(design: Design, constraints: MassConstraints | dict | None = N
         Bad constraints (removal fraction outside [0, 1), lower > upper, ...), a bad objective,
         target or band.
     """
+    if (speed_rpm_range is not None or drag_law is not None or eccentricity_distribution is not None
+            or min_probability_silent is not None or objective == "max_probability_silent"):
+        from .robust import optimise_mass_robust
+        return optimise_mass_robust(
+            design, constraints, objective, speed_rpm_range=speed_rpm_range, drag_law=drag_law,
+            target_margin=target_margin, epsilon_range=epsilon_range,
+            eccentricity_distribution=eccentricity_distribution,
+            min_probability_silent=min_probability_silent, scale_damping=scale_damping)
     t0 = time.perf_counter()
     if not isinstance(design, Design):
         design = Design(**design)
@@ -1008,7 +1035,7 @@ def _solve_avoid_band(design, cons, objective, target_margin, epsilon_range, sca
     info = SolverInfo(info.status, info.iterations,
                       sum(b.solver.iterations_total for b in branches),
                       time.perf_counter() - t0, sum(b.solver.starts for b in branches),
-                      info.return_status, info.message, info.batch_size)
+                      info.return_status, info.message, info.batch_size, info.missing_limits)
     return _replace(best, active_constraints=renamed, solver=info)
 
 
@@ -1026,10 +1053,10 @@ def _before(inst: _Instance):
 
 
 def _answer(inst, status, t0, iters=0, iters_total=0, starts=0, ret="", msg="", batch_size=1,
-            **after):
+            missing_limits=(), **after):
     ec0, m0, wc0 = _before(inst)
     info = SolverInfo(status, iters, iters_total, time.perf_counter() - t0, starts, ret, msg,
-                      batch_size)
+                      batch_size, tuple(missing_limits))
     base = dict(status=status, objective=inst.objective, design=inst.design,
                 design_optimised=None, delta_inertia_x=None, delta_inertia_y=None,
                 epsilon_crit_before=ec0, epsilon_crit_after=None,
@@ -1128,8 +1155,10 @@ def _finish(prep: _Prepared, runs, verify_rattle: bool, t0: float,
                            "no feasible point: IPOPT converged to a point of least "
                            "infeasibility from every start, and no grid point is feasible")
         if any(s in _UNBOUNDED_STATUSES for s in statuses):
-            return _answer(inst, "infeasible", t0, iters, iters_total, len(runs), statuses[0],
-                           "unbounded: the iterates diverged (no optimum)")
+            missing = _unset_limits(inst)
+            return _answer(inst, "unbounded", t0, iters, iters_total, len(runs), statuses[0],
+                           "unbounded: the iterates diverged (no optimum); give "
+                           + (" or ".join(missing) or "tighter limits"), missing_limits=missing)
         proof = "" if grid_feasible else _prove_infeasible(inst)
         if proof:
             return _answer(inst, "infeasible", t0, iters, iters_total, len(runs),
@@ -1143,17 +1172,25 @@ def _finish(prep: _Prepared, runs, verify_rattle: bool, t0: float,
     for i, ax in enumerate("xy"):
         xi = (xx, xy)[i]
         if inst.guard_lo[i] and xi <= inst.x_lo[i] + 1e-6:
-            return _answer(inst, "infeasible", t0, st["iter_count"], iters_total, len(runs),
+            return _answer(inst, "unbounded", t0, st["iter_count"], iters_total, len(runs),
                            st["return_status"],
                            f"unbounded: the optimum strips shaft {ax.upper()} to the domain "
-                           f"guard I >= {MIN_INERTIA_FRACTION} I0; give max_removal_fraction_{ax}")
+                           f"guard I >= {MIN_INERTIA_FRACTION} I0; give max_removal_fraction_{ax}",
+                           missing_limits=(f"max_removal_fraction_{ax}",))
         if inst.guard_hi[i] and xi >= inst.x_hi[i] * (1 - 1e-6):
-            return _answer(inst, "infeasible", t0, st["iter_count"], iters_total, len(runs),
+            return _answer(inst, "unbounded", t0, st["iter_count"], iters_total, len(runs),
                            st["return_status"],
                            f"unbounded: the optimum makes shaft {ax.upper()} heavier without "
-                           f"limit (guard I <= {MAX_INERTIA_FACTOR:g} I0); give max_addition_{ax}")
+                           f"limit (guard I <= {MAX_INERTIA_FACTOR:g} I0); give max_addition_{ax}",
+                           missing_limits=(f"max_addition_{ax}",))
     return _optimal(inst, built, out, st, xx, xy, iters_total, len(runs), verify_rattle, t0,
                     batch_size)
+
+
+def _unset_limits(inst: _Instance) -> tuple[str, ...]:
+    """The removal and addition limits the request left out (each replaced by a domain guard)."""
+    return tuple([f"max_removal_fraction_{ax}" for ax, g in zip("xy", inst.guard_lo) if g]
+                 + [f"max_addition_{ax}" for ax, g in zip("xy", inst.guard_hi) if g])
 
 
 def _prove_infeasible(inst: _Instance) -> str:

@@ -125,9 +125,10 @@ export interface paths {
          * @description Inertia changes dI_X, dI_Y [kg m^2] that maximise the exact epsilon_crit, reach a target
          *     margin with the least modification, or maximise the worst-case margin over an eccentricity
          *     band, under named constraints (removal and addition limits, total change, a kappa band away
-         *     from the mesh resonance, one-sided rattle orbits). A problem without a feasible point (or
-         *     without an optimum) answers 200 with `status` `infeasible`; an unconverged solve is never
-         *     reported as optimal.
+         *     from the mesh resonance, one-sided rattle orbits). A problem without a feasible point
+         *     answers 200 with `status` `infeasible`; one with feasible points but no optimum (a shaft
+         *     would be stripped or made ever heavier) with `unbounded` and, in `solver.missing_limits`,
+         *     the limit to give; an unconverged solve is never reported as optimal.
          */
         post: operations["optimiseMass"];
         delete?: never;
@@ -150,7 +151,8 @@ export interface paths {
          * @description Log-log diagram of eccentricity epsilon [rad] against damping delta [-]: the exact PLC
          *     bound epsilon_crit(delta) (silent state below it), the exact P(m,1,0) existence bound
          *     |rhs of (18)| (orbits above it), the regions where the in- and out-of-phase orbits are
-         *     admissible (exact, on a grid) and the (22)-(23) boundaries, one panel per period m; the
+         *     admissible (exact, on a grid), every boundary (PLC, existence, each face, period doubling)
+         *     as a curve traced by continuation, and the (22)-(23) boundaries, one panel per period m; the
          *     pump is the star (at the bottom edge, a triangle, when epsilon = 0).
          */
         post: operations["plotExistence"];
@@ -194,10 +196,13 @@ export interface paths {
         put?: never;
         /**
          * Basins of attraction
-         * @description Which attractor (silent PLC, P(m,n+,n-), other) each initial (Phi, Psi) at tau = 0 ends
-         *     on, from solver.simulate.basins, one colour per attractor with its count of starts. The
-         *     map has the compute budget of one request (that of POST /v1/simulate): a map that needs
-         *     longer is a 422 naming `n_phi` (finer or longer maps: a basins job, POST /v1/jobs).
+         * @description Which attractor (silent PLC, P(m,n+,n-), or `unsettled`: not identified within the
+         *     start's revolutions) each initial (Phi, Psi) at tau = 0 ends on, from
+         *     solver.simulate.basins, one colour per attractor with its count of starts. Each start runs
+         *     until identified, so a silent pump shows its silent basin once the revolutions cover its
+         *     transients. A map of a `design` or `model` has the compute budget of one request (that of
+         *     POST /v1/simulate): one that needs longer is a 422 naming `n_phi`; finer or longer maps are
+         *     a basins job (POST /v1/jobs), drawn here with `job_id`.
          */
         post: operations["plotBasins"];
         delete?: never;
@@ -238,7 +243,7 @@ export interface paths {
         put?: never;
         /**
          * Time simulation: attractor and motion of one pump
-         * @description Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `other`, with impact statistics and a `series` of `points` samples over the window. The computation of one request has a compute budget (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a simulate job, POST /v1/jobs).
+         * @description Exact event-driven simulation (finite-stiffness or impacting model) from `initial`, then the attractor after `transient_periods`: `PLC`, `P(m,n+,n-)` or `unsettled`, with impact statistics and a `series` of `points` samples over the window. The computation of one request has a compute budget (wall clock) of 5 s: a run that needs longer is a 422 naming `periods` (longer runs belong in a simulate job, POST /v1/jobs). With `ramp` (a design request): run-up / run-down through a slow speed ramp in dimensional time, the motor torque following the ramp and the eccentricity tied to the shaft angle; the response then lists the jumps between silent and rattling on the way up and down (hysteresis) beside the quasi-static prediction.
          */
         post: operations["simulate"];
         delete?: never;
@@ -265,7 +270,8 @@ export interface paths {
          * @description Store the job and run it in the background; 202 with the job (`id`, `status` queued).
          *     Results of a batch are in item order, each shaped like the single-analysis response (an
          *     invalid item carries its own `error`); a sweep yields one result per sample. 413 beyond
-         *     the items limit, 422 for a bad spec (naming field, value and rule).
+         *     the items limit, 422 for a bad spec (naming field, value and rule), 409 for an
+         *     Idempotency-Key reused with another spec, 413/429 beyond the per-key storage quota.
          */
         post: operations["submitJob"];
         delete?: never;
@@ -342,6 +348,166 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/envelope": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Silent margin over a speed range and over production
+         * @description The margin along speed with a drag law c_i(N) = c_i (N/N0)^p: its exact global minimum
+         *     `worst` (not a grid point: the mesh resonance can hide a sharp dip between grid speeds),
+         *     the `curve`, every speed interval where the pump must rattle (`rattle_speeds`, margin < 1),
+         *     and with a distribution the probability that a pump from production is silent at every
+         *     speed (closed form for the eccentricity alone, quasi-Monte Carlo with a standard error for
+         *     several quantities).
+         */
+        post: operations["analyseEnvelope"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/plots/envelope": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Margin against speed with the rattle speeds
+         * @description The margin (log axis) against speed: margin = 1, the rattle intervals shaded, the exact
+         *     worst point and the given run-up / run-down jumps marked. `X-Pump-Point`: the worst point.
+         */
+        post: operations["plotEnvelope"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/plots/production": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Worst-case margin over production
+         * @description Histogram of the worst-case margin over the speed range across production (silent and
+         *     rattling pumps in two colours) with probability_silent in the title.
+         */
+        post: operations["plotProduction"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/continuation": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Follow a rattle orbit through a parameter range
+         * @description Pseudo-arclength continuation of one orbit branch (P(m,1,0) through its existence fold
+         *     into the other phase, or P(1,1,1)) in any model or design parameter, with every point's
+         *     sigma, impact velocity, exact min/max Phi, admissibility, stability and multipliers, and the
+         *     events on the branch (existence folds, admissibility changes, period doubling, fold, torus)
+         *     located on their own conditions. At each period doubling the doubled branch P(2m,2,0) is
+         *     followed too (`branches`). At most 5 s of computing: a branch cut by the budget ends with
+         *     reason `budget`.
+         */
+        post: operations["continueOrbit"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/boundaries/curves": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Every boundary over a rectangle of two parameters
+         * @description Every boundary (PLC margin = 1, P(m,1,0) existence folds, admissibility on each face,
+         *     period doubling and torus of both phases) over the rectangle, each a polyline traced by
+         *     continuing its defining condition in the two parameters; every vertex satisfies its
+         *     condition to 1e-9. `reason` is `complete` when every sign change on the seed grid is
+         *     explained by a curve.
+         */
+        post: operations["boundaryCurves"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/plots/bifurcation": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Bifurcation diagram of an orbit branch
+         * @description The parameter against the chosen quantity along the continued branch and the doubled
+         *     branches switched to at its period doublings: stable solid, unstable dashed, inadmissible
+         *     (not a real motion) dotted grey; every event marked; the pump's own value a vertical line.
+         */
+        post: operations["plotBifurcation"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/plots/boundaries": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Two-parameter boundary plot
+         * @description Every boundary traced over the rectangle (PLC, existence folds, admissibility on each face,
+         *     period doubling, torus), one colour per kind and phase; the pump is the star.
+         */
+        post: operations["plotBoundaries"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -354,27 +520,32 @@ export interface components {
             /**
              * Name
              * @description The constraint's request key (rattle rows: rattle_m<M>, and with eq22_23 also rattle_in_phase_m<M>).
+             * @example max_removal_fraction_y
              */
             name: string;
             /**
              * Side
              * @description Which bound of it the optimum sits on.
+             * @example lower
              * @enum {string}
              */
             side: "lower" | "upper";
             /**
              * Bound
              * @description The bound's value [in `unit`].
+             * @example 0.2
              */
             bound: number;
             /**
              * Unit
              * @description Unit of `bound`: -, kg m^2 or rad.
+             * @example -
              */
             unit: string;
             /**
              * Multiplier
              * @description d(objective_value)/d(bound) at the optimum [objective unit per bound unit]: for max_epsilon_crit the gain in epsilon_crit [rad] per unit of the bound; for min_modification the change of the least modification [kg m^2]; for max_worst_case_margin the change of the worst-case margin [-]. Rattle rows: per rad of half backlash beta.
+             * @example 0.00013
              */
             multiplier: number | null;
         };
@@ -385,52 +556,62 @@ export interface components {
         AttractorOut: {
             /**
              * Type
-             * @description `PLC` (silent), `P(m,n+,n-)` (period m revolutions, n+- impacts per period on +-beta), or `other` [-].
+             * @description `PLC` (silent, proven: at the end of the run the teeth provably never lose contact again; impacting model: stuck at +beta for ever), `P(m,n+,n-)` (the impacts of the window recur with period m <= 8 revolutions to tolerance, n+- impacts per period on +-beta), or `unsettled` (neither within the run: a transient still running or a motion that does not repeat; run longer, e.g. a larger transient_periods). `other`, of earlier versions, is no longer produced [-].
+             * @example P(1,1,0)
              */
             type: string;
             /**
              * M
-             * @description Period in revolutions; null for PLC and other [rev].
+             * @description Period in revolutions; null for PLC and unsettled [rev].
+             * @example 1
              */
             m: number | null;
             /**
              * Impacts Per Period Plus
              * @description Impacts per period on the +beta face [-].
+             * @example 1
              */
             impacts_per_period_plus: number;
             /**
              * Impacts Per Period Minus
              * @description Impacts per period on the -beta face (torque reversal) [-].
+             * @example 0
              */
             impacts_per_period_minus: number;
             /**
              * Impacts Per Revolution
              * @description Impacts in the window per revolution [1/rev].
+             * @example 1
              */
             impacts_per_revolution: number;
             /**
              * Max Impact Velocity
              * @description Largest impact speed |Psi| [rad/rev].
+             * @example 0.00063
              */
             max_impact_velocity: number;
             /**
              * Rms Impact Velocity
              * @description RMS impact speed [rad/rev].
+             * @example 0.00063
              */
             rms_impact_velocity: number;
             /**
              * Fraction Out Of Contact
              * @description Share of the window spent in freeplay [-].
+             * @example 0.9
              */
             fraction_out_of_contact: number;
             /**
              * Energy Dissipated Per Revolution
              * @description Kinetic energy lost in impacts per revolution [Ibar rad^2/T_p^2]; null for the finite model.
+             * @example 0
              */
             energy_dissipated_per_revolution: number | null;
             /**
              * Chatter
              * @description Impacts accumulated past the chatter cap with the teeth pulling apart (run stopped) [-].
+             * @example false
              */
             chatter: boolean;
         };
@@ -439,35 +620,7 @@ export interface components {
          * @description One swept field: explicit `values`, or `start`, `stop` (and `num` for a grid), in the
          *     field's own unit.
          */
-        Axis: {
-            /**
-             * Values
-             * @description Explicit values [unit of the field].
-             */
-            values?: number[];
-            /**
-             * Start
-             * @description First value of the range [unit of the field].
-             */
-            start?: number;
-            /**
-             * Stop
-             * @description Last value of the range (included in a grid) [unit of the field].
-             */
-            stop?: number;
-            /**
-             * Num
-             * @description Grid points on the range [-] (grid sampling).
-             */
-            num?: number;
-            /**
-             * Scale
-             * @description Spacing of grid points or of samples: linear, or log (uniform in log10; start, stop > 0).
-             * @default linear
-             * @enum {string}
-             */
-            scale?: "linear" | "log";
-        } & (unknown | unknown);
+        Axis: components["schemas"]["AxisWithValues"] | components["schemas"]["AxisWithStartStop"];
         /**
          * AxisBin
          * @description Designs sharing one value of one axis (grid), or falling into one bin of it (random).
@@ -476,26 +629,31 @@ export interface components {
             /**
              * Value
              * @description Axis value, or the bin centre [unit of the field].
+             * @example 0.000001
              */
             value: number;
             /**
              * Low
              * @description Lower edge of the bin (= value on a grid) [unit of the field].
+             * @example 0.000001
              */
             low: number;
             /**
              * High
              * @description Upper edge of the bin (= value on a grid) [unit of the field].
+             * @example 0.000001
              */
             high: number;
             /**
              * Count
              * @description Designs at this value (or in this bin) [-].
+             * @example 100
              */
             count: number;
             /**
              * Failed
              * @description Of which failed with an error [-].
+             * @example 0
              */
             failed: number;
             /** @description Share silent / coexisting / rattle. */
@@ -511,6 +669,7 @@ export interface components {
             /**
              * Field
              * @description Swept field.
+             * @example eccentricity
              */
             field: string;
             /**
@@ -521,152 +680,124 @@ export interface components {
         };
         /**
          * BasinPlotRequest
-         * @description A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi).
-         *     The grid and run lengths are capped so that one map takes seconds (at most ~12000
-         *     start-revolutions); finer maps belong in a basins job (POST /v1/jobs).
+         * @description A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+         *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
+         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+         *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+         *     spent (`unsettled`).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "n_phi": 8,
+         *       "n_psi": 8,
+         *       "periods": 20,
+         *       "transient_periods": 1980
+         *     }
+         * @example {
+         *       "job_id": "j_0123456789abcdef"
+         *     }
          */
-        BasinPlotRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * N Phi
-             * @description Initial Phi values across [-beta, beta] [-].
-             * @default 8
-             */
-            n_phi?: number;
-            /**
-             * N Psi
-             * @description Initial Psi values [-] (range +-4 P(1,1,0) impact velocities).
-             * @default 8
-             */
-            n_psi?: number;
-            /**
-             * Periods
-             * @description Revolutions classified [rev].
-             * @default 10
-             */
-            periods?: number;
-            /**
-             * Transient Periods
-             * @description Revolutions discarded first [rev].
-             * @default 40
-             */
-            transient_periods?: number;
-            /**
-             * Stiffness
-             * @description `impact`: the impacting model (kappa -> infinity); `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute budget only for small maps).
-             * @default impact
-             * @enum {string}
-             */
-            stiffness?: "impact" | "finite";
-            /**
-             * Width
-             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).
-             * @default 800
-             */
-            width?: number;
-        } & (unknown | unknown);
+        BasinPlotRequest: components["schemas"]["BasinPlotRequestWithDesign"] | components["schemas"]["BasinPlotRequestWithModel"] | components["schemas"]["BasinPlotRequestWithJobId"];
         /**
          * BasinsJobSpec
          * @description Basins of attraction of one pump (impacting model, or the finite-stiffness model) over a
          *     grid of initial (Phi, Psi); one result per row of initial Psi.
+         * @example {
+         *       "kind": "basins",
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "n_phi": 20,
+         *       "n_psi": 20,
+         *       "periods": 50,
+         *       "transient_periods": 200
+         *     }
          */
-        BasinsJobSpec: {
-            /**
-             * @description Job kind. (enum property replaced by openapi-typescript)
-             * @enum {string}
-             */
-            kind: "basins";
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * N Phi
-             * @description Grid points in initial Phi [-].
-             * @default 50
-             */
-            n_phi?: number;
-            /**
-             * N Psi
-             * @description Grid points in initial Psi [-] (one result row each).
-             * @default 50
-             */
-            n_psi?: number;
-            /**
-             * Phi Range
-             * @description Range of initial Phi as fractions of the half backlash beta [-], both ends in [-1, 1] (in either order); default [-1, 1], the whole freeplay band.
-             */
-            phi_range?: number[];
-            /**
-             * Psi Range
-             * @description Range of initial Psi [rad/rev] (in either order); default +-4 x the P(1,1,0) impact velocity.
-             */
-            psi_range?: number[];
-            /**
-             * Periods
-             * @description Statistics window [rev].
-             * @default 100
-             */
-            periods?: number;
-            /**
-             * Transient Periods
-             * @description Discarded transient [rev].
-             * @default 1900
-             */
-            transient_periods?: number;
-            /**
-             * Restitution
-             * @description Impact restitution r in (0, 1] [-] (impacting model only).
-             * @default 1
-             */
-            restitution?: number;
-            /**
-             * Z
-             * @description Initial Z = theta_X' + theta_Y' of every start [rad/rev].
-             * @default 12.566370614359172
-             */
-            z?: number;
-            /**
-             * Stiffness
-             * @description `impact`: the impacting model (kappa -> infinity, restitution r); `finite`: the finite-stiffness model at the pump's kappa (exact event-driven integration; about 100x the work per start at kappa = 1e3; starts x revolutions x mesh cycles per revolution must be <= 5e8).
-             * @default impact
-             * @enum {string}
-             */
-            stiffness?: "impact" | "finite";
-            /**
-             * Chunk Size
-             * @description Rows of initial Psi per chunk [-]; default 1.
-             */
-            chunk_size?: number;
-        } & (unknown | unknown);
+        BasinsJobSpec: components["schemas"]["BasinsJobSpecWithDesign"] | components["schemas"]["BasinsJobSpecWithModel"];
         /**
          * BatchJobSpec
          * @description Many items of one analysis, each shaped like that analysis' request body.
+         * @example {
+         *       "analysis": "plc",
+         *       "items": [
+         *         {
+         *           "design": {
+         *             "backlash": 0.00002,
+         *             "damping_x": 0.00025,
+         *             "damping_y": 0.00025,
+         *             "eccentricity": 0.000001,
+         *             "inertia_x": 0.06,
+         *             "inertia_y": 0.04,
+         *             "mesh_stiffness": 50000000,
+         *             "pitch_radius": 0.05,
+         *             "speed_rpm": 3000
+         *           }
+         *         },
+         *         {
+         *           "model": {
+         *             "beta": 0.0001,
+         *             "delta": 0.0001,
+         *             "epsilon": 0.00002,
+         *             "eta": 0.2,
+         *             "kappa": 1000,
+         *             "zeta": 0
+         *           }
+         *         }
+         *       ],
+         *       "kind": "batch"
+         *     }
          */
         BatchJobSpec: {
             /**
-             * @description Job kind. (enum property replaced by openapi-typescript)
-             * @enum {string}
+             * Kind
+             * @description Job kind.
+             * @example batch
+             * @constant
              */
             kind: "batch";
             /**
              * Analysis
-             * @description Analysis run on every item.
-             * @default plc
+             * @description Analysis run on every item. Default: "plc".
+             * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope";
             /**
              * Items
              * @description Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest, OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
+             * @example [
+             *       {
+             *         "design": {
+             *           "backlash": 0.00002,
+             *           "damping_x": 0.00025,
+             *           "damping_y": 0.00025,
+             *           "eccentricity": 0.000001,
+             *           "inertia_x": 0.06,
+             *           "inertia_y": 0.04,
+             *           "mesh_stiffness": 50000000,
+             *           "pitch_radius": 0.05,
+             *           "speed_rpm": 3000
+             *         }
+             *       }
+             *     ]
              */
             items: unknown[];
             /**
              * Chunk Size
              * @description Items per chunk [-] (the unit of progress, persistence and cancellation); default 100000 for plc, 4 for the slower analyses.
+             * @example 1000
              */
             chunk_size?: number;
         };
@@ -674,31 +805,36 @@ export interface components {
          * BatchRequest
          * @description Many analyses in one request: exactly one of `items` (each shaped like one analysis request),
          *     `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
+         * @example {
+         *       "analysis": "plc",
+         *       "items": [
+         *         {
+         *           "design": {
+         *             "backlash": 0.00002,
+         *             "damping_x": 0.00025,
+         *             "damping_y": 0.00025,
+         *             "eccentricity": 0.000001,
+         *             "inertia_x": 0.06,
+         *             "inertia_y": 0.04,
+         *             "mesh_stiffness": 50000000,
+         *             "pitch_radius": 0.05,
+         *             "speed_rpm": 3000
+         *           }
+         *         },
+         *         {
+         *           "model": {
+         *             "beta": 0.0001,
+         *             "delta": 0.0001,
+         *             "epsilon": 0.00002,
+         *             "eta": 0.2,
+         *             "kappa": 1000,
+         *             "zeta": 0
+         *           }
+         *         }
+         *       ]
+         *     }
          */
-        BatchRequest: {
-            /**
-             * Analysis
-             * @description Which analysis to run on every item.
-             * @default plc
-             * @enum {string}
-             */
-            analysis?: "plc" | "rattle" | "report";
-            /**
-             * Items
-             * @description Requests shaped like the single-analysis body (PlcRequest, RattleRequest or ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle and report.
-             */
-            items?: unknown[];
-            /** @description Columnar models (plc only). */
-            columns?: components["schemas"]["ModelColumns"];
-            /** @description Columnar designs (plc only). */
-            design_columns?: components["schemas"]["DesignColumns"];
-        } & (unknown | {
-            /** @constant */
-            analysis?: "plc";
-        } | {
-            /** @constant */
-            analysis?: "plc";
-        });
+        BatchRequest: components["schemas"]["BatchRequestWithItems"] | components["schemas"]["BatchRequestWithColumns"] | components["schemas"]["BatchRequestWithDesignColumns"];
         /**
          * BatchResponse
          * @description Item results in request order (each shaped like the single-analysis response, or an
@@ -708,31 +844,293 @@ export interface components {
             /**
              * Analysis
              * @description The analysis run.
+             * @example plc
              * @enum {string}
              */
             analysis: "plc" | "rattle" | "report";
             /**
              * Count
              * @description Number of items or rows [-].
+             * @example 2
              */
             count: number;
             /**
              * Failed
              * @description Number of items that carry an `error` [-].
+             * @example 0
              */
             failed: number;
             /**
              * Results
              * @description Per-item results in request order (the `items` form).
              */
-            results?: (components["schemas"]["PlcResponse"] | components["schemas"]["ReportResponse"] | components["schemas"]["RattleResponse"] | components["schemas"]["ItemError"])[] | null;
+            results: (components["schemas"]["PlcResponse"] | components["schemas"]["ReportResponse"] | components["schemas"]["RattleResponse"] | components["schemas"]["ItemError"])[] | null;
             /**
              * Columns
              * @description Columnar results (the columnar forms): one array per PlcResponse field (`closed_forms` and `model` as objects of arrays), non-finite as null.
              */
-            columns?: {
+            columns: {
                 [key: string]: unknown;
             } | null;
+        };
+        /**
+         * BifurcationPlotRequest
+         * @description The bifurcation diagram of one orbit branch (the body of POST /v1/continuation).
+         * @example {
+         *       "model": {
+         *         "beta": 0.05,
+         *         "delta": 0.01,
+         *         "epsilon": 0.001,
+         *         "kappa": 1000
+         *       },
+         *       "orbit": {
+         *         "m": 1,
+         *         "orbit": "P(m,1,0)",
+         *         "phase": "in"
+         *       },
+         *       "parameter": "epsilon",
+         *       "quantity": "min_phi",
+         *       "range": [
+         *         0.001,
+         *         0.006
+         *       ]
+         *     }
+         */
+        BifurcationPlotRequest: components["schemas"]["BifurcationPlotRequestWithDesign"] | components["schemas"]["BifurcationPlotRequestWithModel"];
+        /**
+         * BoundaryPlotRequest
+         * @description The two-parameter boundary plot (the body of POST /v1/boundaries/curves).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "parameters": [
+         *         "delta",
+         *         "epsilon"
+         *       ],
+         *       "periods": [
+         *         1
+         *       ],
+         *       "ranges": [
+         *         [
+         *           0.00001,
+         *           0.003
+         *         ],
+         *         [
+         *           1e-10,
+         *           0.0005
+         *         ]
+         *       ]
+         *     }
+         */
+        BoundaryPlotRequest: components["schemas"]["BoundaryPlotRequestWithDesign"] | components["schemas"]["BoundaryPlotRequestWithModel"];
+        /**
+         * Branch
+         * @description One followed branch: its points in branch order, its events, and why it ends.
+         */
+        Branch: {
+            /**
+             * Orbit
+             * @description Orbit family followed [-].
+             * @example P(m,1,0)
+             */
+            orbit: string;
+            /**
+             * M
+             * @description Period [rev].
+             * @example 1
+             */
+            m: number;
+            /**
+             * Points
+             * @description The branch, point by point in arclength order.
+             */
+            points: components["schemas"]["BranchPoint"][];
+            /**
+             * Events
+             * @description Events on the branch, in branch order.
+             */
+            events: components["schemas"]["BranchEvent"][];
+            /**
+             * Reason
+             * @description Why the branch ends at its last point: range, points, budget, grazing, singular, merged [-].
+             * @example range
+             */
+            reason: string;
+            /**
+             * Start Reason
+             * @description Why it ends at its first point (the same reasons; a doubled branch: period_doubling, where it is born) [-].
+             * @example range
+             */
+            start_reason: string;
+        };
+        /**
+         * BranchEvent
+         * @description An event on the branch, in the event shape of POST /v1/boundaries.
+         */
+        BranchEvent: {
+            /**
+             * Orbit
+             * @description Orbit family: `P(m,1,0)`, `P(1,1,1)` or `P(2m,2,0)` [-].
+             * @example P(m,1,0)
+             */
+            orbit: string;
+            /**
+             * M
+             * @description Period [rev].
+             * @example 1
+             */
+            m: number | null;
+            /**
+             * Phase
+             * @description P(m,1,0) phase at the event; null otherwise.
+             * @example in
+             */
+            phase: ("in" | "out") | null;
+            /**
+             * Index
+             * @description P(1,1,1) index of the followed orbit; null otherwise [-].
+             * @example null
+             */
+            index: number | null;
+            /**
+             * Kind
+             * @description Event kind [-].
+             * @example period_doubling
+             * @enum {string}
+             */
+            kind: "existence" | "admissibility" | "period_doubling" | "fold" | "torus";
+            /**
+             * Value
+             * @description Parameter value, located on the event's own condition [the parameter's unit].
+             * @example 0.000033
+             */
+            value: number;
+            /**
+             * Becomes
+             * @description State on the larger-parameter side: exists/gone, admissible/inadmissible, stable/unstable (multipliers) [-].
+             * @example unstable
+             */
+            becomes: string;
+            /**
+             * Face
+             * @description Admissibility: the face touched; null otherwise.
+             * @example null
+             */
+            face: ("minus" | "plus") | null;
+            /**
+             * Position
+             * @description Where on the branch: fractional index into `points` [-].
+             * @example 102.5
+             */
+            position: number;
+            /**
+             * Located
+             * @description The condition was solved to convergence (otherwise interpolated) [-].
+             * @example true
+             */
+            located: boolean;
+        };
+        /**
+         * BranchPoint
+         * @description One orbit on the branch.
+         */
+        BranchPoint: {
+            /**
+             * Value
+             * @description Parameter value [the parameter's unit].
+             * @example 0.00002
+             */
+            value: number;
+            /**
+             * Sigma
+             * @description Impact phase in [0, 1) [rev]; P(m,1,0) only.
+             * @example 0.98
+             */
+            sigma: number | null;
+            /**
+             * Sigma A
+             * @description Phase of the first impact [rev] (+beta for P(1,1,1), the first +beta impact for P(2m,2,0)); null for P(m,1,0).
+             * @example null
+             */
+            sigma_a: number | null;
+            /**
+             * Sigma B
+             * @description Phase of the second impact [rev] (-beta for P(1,1,1), the second +beta impact for P(2m,2,0)); null for P(m,1,0).
+             * @example null
+             */
+            sigma_b: number | null;
+            /**
+             * Phase
+             * @description P(m,1,0): in phase (cos 2 pi sigma > 0) or out of phase; null otherwise.
+             * @example in
+             */
+            phase: ("in" | "out") | null;
+            /**
+             * Impact Velocity
+             * @description |Psi| at the first impact [rad/rev].
+             * @example 0.00078
+             */
+            impact_velocity: number;
+            /**
+             * Impact Velocity B
+             * @description |Psi| at the second impact [rad/rev]; null for P(m,1,0).
+             * @example null
+             */
+            impact_velocity_b: number | null;
+            /**
+             * Min Phi
+             * @description Minimum of Phi over the period (exact flight extremes) [rad].
+             * @example -0.00005
+             */
+            min_phi: number;
+            /**
+             * Max Phi
+             * @description Maximum of Phi over the period [rad].
+             * @example 0.0001
+             */
+            max_phi: number;
+            /**
+             * Admissible
+             * @description The orbit stays inside the freeplay band between impacts and arrives at each face from inside [-].
+             * @example true
+             */
+            admissible: boolean;
+            /**
+             * Stable
+             * @description Admissible and every multiplier inside the unit circle [-].
+             * @example true
+             */
+            stable: boolean;
+            /**
+             * Multipliers
+             * @description Floquet multipliers of the period's impact map, largest modulus first [-].
+             */
+            multipliers: components["schemas"]["Multiplier"][];
+        };
+        /**
+         * CertificateOut
+         * @description Size of the proof that `worst` is the global minimum (branch and bound on interval
+         *     enclosures of the curve and its first two derivatives in log-speed).
+         */
+        CertificateOut: {
+            /**
+             * Cells
+             * @description Speed cells examined [-].
+             * @example 41
+             */
+            cells: number;
+            /**
+             * Stationary Points
+             * @description Interior local minima located by Newton on d(ln margin)/d(ln N) [-].
+             * @example 1
+             */
+            stationary_points: number;
         };
         /**
          * ClosedForms
@@ -743,40 +1141,317 @@ export interface components {
             /**
              * Eq7
              * @description (7): 1-dof closed form [rad].
+             * @example 0.0000318
              */
             eq7: number | null;
             /**
              * Eq8
              * @description (8): stiff limit delta / pi [rad].
+             * @example 0.0000318
              */
             eq8: number | null;
             /**
              * Eq10 Printed
              * @description (10) exactly as printed (misprinted; do not use) [rad].
+             * @example 0.000032
              */
             eq10_printed: number | null;
             /**
              * Eq10 Corrected
              * @description (10) with its misprints corrected: exact for (6) [rad].
+             * @example 0.000033
              */
             eq10_corrected: number | null;
             /**
              * Eq11
              * @description (11): small-eta expansion eps1 (1 + eta^2) [rad].
+             * @example 0.000033
              */
             eq11: number | null;
             /**
              * Eq12
              * @description (12): mass on one shaft, eps1 (1 - mu + 2 mu^2) [rad].
+             * @example 0.000033
              */
             eq12: number | null;
             /**
              * Stiff Limit
              * @description kappa -> infinity limit of the exact form [rad].
+             * @example 0.000033
              */
             stiff_limit: number | null;
         } & {
             [key: string]: unknown;
+        };
+        /**
+         * ContinuationRequest
+         * @description Follow one orbit branch through a parameter range (pseudo-arclength, through folds).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "orbit": {
+         *         "m": 1,
+         *         "orbit": "P(m,1,0)",
+         *         "phase": "in"
+         *       },
+         *       "parameter": "epsilon",
+         *       "points": 200,
+         *       "range": [
+         *         1e-9,
+         *         0.0001
+         *       ]
+         *     }
+         */
+        ContinuationRequest: components["schemas"]["ContinuationRequestWithDesign"] | components["schemas"]["ContinuationRequestWithModel"];
+        /**
+         * ContinuationResponse
+         * @description The branch asked for, and the doubled branches switched to at its period doublings.
+         */
+        ContinuationResponse: {
+            /**
+             * Orbit
+             * @description Orbit family followed [-].
+             * @example P(m,1,0)
+             */
+            orbit: string;
+            /**
+             * M
+             * @description Period [rev].
+             * @example 1
+             */
+            m: number;
+            /**
+             * Points
+             * @description The branch, point by point in arclength order.
+             */
+            points: components["schemas"]["BranchPoint"][];
+            /**
+             * Events
+             * @description Events on the branch, in branch order.
+             */
+            events: components["schemas"]["BranchEvent"][];
+            /**
+             * Reason
+             * @description Why the branch ends at its last point: range, points, budget, grazing, singular, merged [-].
+             * @example range
+             */
+            reason: string;
+            /**
+             * Start Reason
+             * @description Why it ends at its first point (the same reasons; a doubled branch: period_doubling, where it is born) [-].
+             * @example range
+             */
+            start_reason: string;
+            /**
+             * Parameter
+             * @description The parameter moved [-].
+             * @example epsilon
+             */
+            parameter: string;
+            /**
+             * Unit
+             * @description Its unit [-].
+             * @example rad
+             */
+            unit: string;
+            /**
+             * Range
+             * @description The range followed [the parameter's unit].
+             */
+            range: number[];
+            /**
+             * Branches
+             * @description Branches switched to at the period doublings: P(2m,2,0) (two +beta impacts every 2m rev).
+             */
+            branches: components["schemas"]["Branch"][];
+            /** @description The pump's own model. */
+            model: components["schemas"]["ModelOut"];
+            /**
+             * Reduction
+             * @description Which reduction of the equations is exact.
+             * @example 2dof
+             * @enum {string}
+             */
+            reduction: "1dof" | "2dof" | "general";
+        };
+        /**
+         * Curve
+         * @description One boundary as a polyline.
+         */
+        Curve: {
+            /**
+             * Name
+             * @description Condition name [-].
+             * @example existence P(1,1,0)
+             */
+            name: string;
+            /**
+             * Kind
+             * @description Event kind of the boundary [-].
+             * @example existence
+             * @enum {string}
+             */
+            kind: "plc" | "existence" | "admissibility" | "period_doubling" | "torus";
+            /**
+             * Orbit
+             * @description Orbit family (PLC for the silent bound) [-].
+             * @example P(m,1,0)
+             */
+            orbit: string | null;
+            /**
+             * M
+             * @description Period [rev].
+             * @example 1
+             */
+            m: number | null;
+            /**
+             * Phase
+             * @description P(m,1,0) phase [-].
+             * @example null
+             */
+            phase: ("in" | "out") | null;
+            /**
+             * Face
+             * @description Admissibility face [-].
+             * @example null
+             */
+            face: ("minus" | "plus") | null;
+            /**
+             * Values
+             * @description Vertices [[p1, p2], ...] [the parameters' units]; each satisfies the condition to 1e-9.
+             */
+            values: number[][];
+            /**
+             * Closed
+             * @description The curve closes on itself [-].
+             * @example false
+             */
+            closed: boolean;
+            /**
+             * Ends
+             * @description Why each end stops: edge (of the rectangle), undefined (the orbit stops existing), closed, singular, budget.
+             */
+            ends: string[];
+            /**
+             * Max Residual
+             * @description Largest |condition| at the vertices [-].
+             * @example 1e-15
+             */
+            max_residual: number;
+        };
+        /**
+         * CurveOut
+         * @description The margin along speed (for plotting): equal-length arrays sorted by speed.
+         */
+        CurveOut: {
+            /**
+             * Speed Rpm
+             * @description Speeds [rpm].
+             * @example [
+             *       1000,
+             *       1145
+             *     ]
+             */
+            speed_rpm: number[];
+            /**
+             * Eccentricity Crit
+             * @description Critical eccentricity at each speed [m].
+             * @example [
+             *       0.000004,
+             *       0.0000039
+             *     ]
+             */
+            eccentricity_crit: number[];
+            /**
+             * Margin
+             * @description eccentricity_crit / eccentricity [-] (null: unbounded).
+             * @example [
+             *       4,
+             *       3.9
+             *     ]
+             */
+            margin: (number | null)[];
+            /**
+             * Silent
+             * @description A silent state exists at that speed (margin > 1).
+             * @example [
+             *       true,
+             *       true
+             *     ]
+             */
+            silent: boolean[];
+        };
+        /**
+         * CurvesRequest
+         * @description Every boundary over a rectangle of two parameters, traced as polylines.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "parameters": [
+         *         "delta",
+         *         "epsilon"
+         *       ],
+         *       "periods": [
+         *         1,
+         *         2
+         *       ],
+         *       "ranges": [
+         *         [
+         *           0.00001,
+         *           0.003
+         *         ],
+         *         [
+         *           1e-10,
+         *           0.0005
+         *         ]
+         *       ]
+         *     }
+         */
+        CurvesRequest: components["schemas"]["CurvesRequestWithDesign"] | components["schemas"]["CurvesRequestWithModel"];
+        /**
+         * CurvesResponse
+         * @description The boundaries over the rectangle, each a polyline on its own condition.
+         */
+        CurvesResponse: {
+            /**
+             * Parameters
+             * @description The two parameters [-].
+             */
+            parameters: string[];
+            /**
+             * Ranges
+             * @description Their ranges [the parameters' units].
+             */
+            ranges: number[][];
+            /**
+             * Units
+             * @description Their units [-].
+             */
+            units: string[];
+            /**
+             * Curves
+             * @description Every boundary found in the rectangle.
+             */
+            curves: components["schemas"]["Curve"][];
+            /**
+             * Reason
+             * @description `complete`: every sign change of every condition on the seed grid is explained by a curve [-].
+             * @example complete
+             * @enum {string}
+             */
+            reason: "complete" | "budget";
         };
         /**
          * DesignColumns
@@ -786,97 +1461,153 @@ export interface components {
             /**
              * Inertia X
              * @description Shaft X inertias [kg m^2], 1e-06 to 10000.
+             * @example [
+             *       0.06,
+             *       0.05
+             *     ]
              */
             inertia_x: number[];
             /**
              * Inertia Y
              * @description Shaft Y inertias [kg m^2], 1e-06 to 10000.
+             * @example [
+             *       0.04,
+             *       0.05
+             *     ]
              */
             inertia_y: number[];
             /**
              * Damping X
              * @description Shaft X drags [N m s/rad], 1e-09 to 1000.
+             * @example [
+             *       0.00025,
+             *       0.00025
+             *     ]
              */
             damping_x: number[];
             /**
              * Damping Y
              * @description Shaft Y drags [N m s/rad], 1e-09 to 1000.
+             * @example [
+             *       0.00025,
+             *       0.00025
+             *     ]
              */
             damping_y: number[];
             /**
              * Mesh Stiffness
              * @description Mesh stiffnesses [N/m], 1 to 1e+12.
+             * @example [
+             *       50000000,
+             *       50000000
+             *     ]
              */
             mesh_stiffness: number[];
             /**
              * Pitch Radius
              * @description Pitch radii [m], 0.001 to 10.
+             * @example [
+             *       0.05,
+             *       0.05
+             *     ]
              */
             pitch_radius: number[];
             /**
              * Backlash
              * @description Full backlash widths [m], 1e-09 to 0.01.
+             * @example [
+             *       0.00002,
+             *       0.00002
+             *     ]
              */
             backlash: number[];
             /**
              * Eccentricity
              * @description Eccentricities [m], 0 to 0.01.
+             * @example [
+             *       0.000001,
+             *       0
+             *     ]
              */
             eccentricity: number[];
             /**
              * Speed Rpm
              * @description Shaft speeds [1/min], 1 to 1e+06.
+             * @example [
+             *       3000,
+             *       3600
+             *     ]
              */
             speed_rpm: number[];
         };
         /**
          * DesignIn
          * @description A pump design in SI units: two shafts coupled by a 1:1 spur-gear pair with backlash.
+         * @example {
+         *       "backlash": 0.00002,
+         *       "damping_x": 0.00025,
+         *       "damping_y": 0.00025,
+         *       "eccentricity": 0.000001,
+         *       "inertia_x": 0.06,
+         *       "inertia_y": 0.04,
+         *       "mesh_stiffness": 50000000,
+         *       "pitch_radius": 0.05,
+         *       "speed_rpm": 3000
+         *     }
          */
         DesignIn: {
             /**
              * Inertia X
              * @description Inertia of the motor-driven shaft X assembly [kg m^2], 1e-06 to 10000.
+             * @example 0.06
              */
             inertia_x: number;
             /**
              * Inertia Y
              * @description Inertia of the gear-driven shaft Y assembly [kg m^2], 1e-06 to 10000.
+             * @example 0.04
              */
             inertia_y: number;
             /**
              * Damping X
              * @description Viscous drag coefficient on shaft X [N m s/rad], 1e-09 to 1000.
+             * @example 0.00025
              */
             damping_x: number;
             /**
              * Damping Y
              * @description Viscous drag coefficient on shaft Y [N m s/rad], 1e-09 to 1000.
+             * @example 0.00025
              */
             damping_y: number;
             /**
              * Mesh Stiffness
              * @description Gear mesh stiffness at the pitch line [N/m], 1 to 1e+12.
+             * @example 50000000
              */
             mesh_stiffness: number;
             /**
              * Pitch Radius
              * @description Pitch radius of the 1:1 gears [m], 0.001 to 10.
+             * @example 0.05
              */
             pitch_radius: number;
             /**
              * Backlash
              * @description Full backlash width at the pitch line [m], 1e-09 to 0.01.
+             * @example 0.00002
              */
             backlash: number;
             /**
              * Eccentricity
              * @description Transmission-error amplitude from eccentric gear mounting [m], 0 to 0.01.
+             * @example 0.000001
              */
             eccentricity: number;
             /**
              * Speed Rpm
              * @description Shaft speed [1/min], 1 to 1e+06.
+             * @example 3000
              */
             speed_rpm: number;
         };
@@ -888,48 +1619,325 @@ export interface components {
             /**
              * Inertia X
              * @description Inertia of shaft X [kg m^2].
+             * @example 0.06
              */
             inertia_x: number;
             /**
              * Inertia Y
              * @description Inertia of shaft Y [kg m^2].
+             * @example 0.04
              */
             inertia_y: number;
             /**
              * Damping X
              * @description Viscous drag on shaft X [N m s/rad].
+             * @example 0.00025
              */
             damping_x: number;
             /**
              * Damping Y
              * @description Viscous drag on shaft Y [N m s/rad].
+             * @example 0.00025
              */
             damping_y: number;
             /**
              * Mesh Stiffness
              * @description Gear mesh stiffness at the pitch line [N/m].
+             * @example 50000000
              */
             mesh_stiffness: number;
             /**
              * Pitch Radius
              * @description Pitch radius [m].
+             * @example 0.05
              */
             pitch_radius: number;
             /**
              * Backlash
              * @description Full backlash width at the pitch line [m].
+             * @example 0.00002
              */
             backlash: number;
             /**
              * Eccentricity
              * @description Transmission-error amplitude [m].
+             * @example 0.000001
              */
             eccentricity: number;
             /**
              * Speed Rpm
              * @description Shaft speed [1/min].
+             * @example 3000
              */
             speed_rpm: number;
+        };
+        /**
+         * DistributionIn
+         * @description A distribution of one non-negative quantity: `rayleigh` (`scale`), `normal` truncated at 0
+         *     (`mean`, `sd`) or `uniform` (`lo`, `hi`); parameters in the quantity's unit.
+         * @example {
+         *       "kind": "rayleigh",
+         *       "scale": 8e-7
+         *     }
+         * @example {
+         *       "kind": "normal",
+         *       "mean": 0.000001,
+         *       "sd": 3e-7
+         *     }
+         * @example {
+         *       "hi": 0.000002,
+         *       "kind": "uniform",
+         *       "lo": 0
+         *     }
+         */
+        DistributionIn: {
+            /**
+             * Kind
+             * @description Distribution family: rayleigh (the length of a radial offset with independent normal components), normal truncated at 0, or uniform.
+             * @example rayleigh
+             * @enum {string}
+             */
+            kind: "rayleigh" | "normal" | "uniform";
+            /**
+             * Scale
+             * @description Rayleigh scale s [unit of the quantity, m for eccentricity], > 0.
+             * @example 8e-7
+             */
+            scale?: number;
+            /**
+             * Mean
+             * @description Mean of the untruncated normal [unit of the quantity].
+             * @example 0.000001
+             */
+            mean?: number;
+            /**
+             * Sd
+             * @description Standard deviation of the untruncated normal [unit of the quantity], > 0.
+             * @example 3e-7
+             */
+            sd?: number;
+            /**
+             * Lo
+             * @description Lower end of the uniform [unit of the quantity], >= 0.
+             * @example 0
+             */
+            lo?: number;
+            /**
+             * Hi
+             * @description Upper end of the uniform [unit of the quantity], > lo.
+             * @example 0.000002
+             */
+            hi?: number;
+        };
+        /**
+         * DragLaw
+         * @description How each shaft's viscous drag coefficient scales with speed: c_i(N) = c_i (N / N0)^p,
+         *     N0 the design's `speed_rpm`.
+         */
+        DragLaw: {
+            /**
+             * Exponent
+             * @description Drag exponent p [-], -3 to 3: 0 constant viscous drag, -1 constant drag torque, 1 drag torque growing with the square of speed.
+             * @default 0
+             * @example 0
+             */
+            exponent: number;
+        };
+        /**
+         * EnvelopePlotRequest
+         * @description The margin against speed, rattle intervals shaded, the exact worst point and the given
+         *     jumps marked.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       },
+         *       "drag_law": {
+         *         "exponent": 1
+         *       },
+         *       "eccentricity_distribution": {
+         *         "kind": "rayleigh",
+         *         "scale": 8e-7
+         *       },
+         *       "jumps": [
+         *         {
+         *           "becomes": "rattle",
+         *           "direction": "up",
+         *           "speed_rpm": 14200
+         *         },
+         *         {
+         *           "becomes": "silent",
+         *           "direction": "down",
+         *           "speed_rpm": 12500
+         *         }
+         *       ],
+         *       "points": 201,
+         *       "speed_rpm": [
+         *         1000,
+         *         30000
+         *       ]
+         *     }
+         */
+        EnvelopePlotRequest: {
+            /** @description The pump in SI units at its own speed `speed_rpm`, the reference speed N0 of the drag law. */
+            design: components["schemas"]["DesignIn"];
+            /**
+             * Speed Rpm
+             * @description Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6.
+             * @example [
+             *       1000,
+             *       30000
+             *     ]
+             */
+            speed_rpm: number[];
+            /** @description Drag law c_i(N) = c_i (N/N0)^p. */
+            drag_law?: components["schemas"]["DragLaw"];
+            /** @description Eccentricity over production [m]: probability_silent in closed form. */
+            eccentricity_distribution?: components["schemas"]["DistributionIn"];
+            /** @description Several quantities over production: probability_silent by quasi-Monte Carlo (replaces eccentricity_distribution; give one or the other). */
+            production?: components["schemas"]["ProductionSpread"];
+            /**
+             * Points
+             * @description Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle ends are added. Default: 201.
+             * @example 201
+             */
+            points?: number;
+            /**
+             * Jumps
+             * @description Run-up / run-down jumps to mark (at most 100). Default: [].
+             */
+            jumps?: components["schemas"]["JumpIn"][];
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * EnvelopeRequest
+         * @description The silent state of one design over a speed range with a drag law, and over production.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       },
+         *       "drag_law": {
+         *         "exponent": 1
+         *       },
+         *       "eccentricity_distribution": {
+         *         "kind": "rayleigh",
+         *         "scale": 8e-7
+         *       },
+         *       "points": 201,
+         *       "speed_rpm": [
+         *         1000,
+         *         30000
+         *       ]
+         *     }
+         */
+        EnvelopeRequest: {
+            /** @description The pump in SI units at its own speed `speed_rpm`, the reference speed N0 of the drag law. */
+            design: components["schemas"]["DesignIn"];
+            /**
+             * Speed Rpm
+             * @description Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6.
+             * @example [
+             *       1000,
+             *       30000
+             *     ]
+             */
+            speed_rpm: number[];
+            /** @description Drag law c_i(N) = c_i (N/N0)^p. */
+            drag_law?: components["schemas"]["DragLaw"];
+            /** @description Eccentricity over production [m]: probability_silent in closed form. */
+            eccentricity_distribution?: components["schemas"]["DistributionIn"];
+            /** @description Several quantities over production: probability_silent by quasi-Monte Carlo (replaces eccentricity_distribution; give one or the other). */
+            production?: components["schemas"]["ProductionSpread"];
+            /**
+             * Points
+             * @description Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle ends are added. Default: 201.
+             * @example 201
+             */
+            points?: number;
+        };
+        /**
+         * EnvelopeResponse
+         * @description The operating envelope of one design.
+         */
+        EnvelopeResponse: {
+            /**
+             * Speed Rpm
+             * @description The speed range [lo, hi] [rpm].
+             * @example [
+             *       1000,
+             *       30000
+             *     ]
+             */
+            speed_rpm: number[];
+            /** @description The drag law used. */
+            drag_law: components["schemas"]["DragLaw"];
+            /** @description The global minimum of the margin over the range. */
+            worst: components["schemas"]["WorstPointOut"];
+            /**
+             * Silent Everywhere
+             * @description margin > 1 at every speed of the range.
+             * @example false
+             */
+            silent_everywhere: boolean;
+            /** @description The margin along speed. */
+            curve: components["schemas"]["CurveOut"];
+            /**
+             * Rattle Speeds
+             * @description Every interval [lo, hi] [rpm] where margin < 1, sorted; interior ends located to full double precision (far inside 1e-10 relative), range ends where the margin is < 1 there.
+             * @example [
+             *       [
+             *         13728.22,
+             *         27593.88
+             *       ]
+             *     ]
+             */
+            rattle_speeds: number[][];
+            /**
+             * Probability Silent
+             * @description Probability that a pump drawn from the distribution is silent at every speed of the range [-]; null without a distribution.
+             * @example 0
+             */
+            probability_silent: number | null;
+            /**
+             * Probability Standard Error
+             * @description Standard error of probability_silent [-]: 0 for the closed form; the spread of the scramblings for quasi-Monte Carlo.
+             * @example 0
+             */
+            probability_standard_error: number | null;
+            /**
+             * Probability Method
+             * @description closed_form (one distributed quantity, the eccentricity) or qmc.
+             * @example closed_form
+             */
+            probability_method: ("closed_form" | "qmc") | null;
+            /**
+             * Probability Samples
+             * @description Pumps sampled by quasi-Monte Carlo [-] (0 for the closed form).
+             * @example 0
+             */
+            probability_samples: number;
+            /** @description Size of the global-minimum proof. */
+            certificate: components["schemas"]["CertificateOut"];
         };
         /**
          * EpsilonStats
@@ -939,26 +1947,31 @@ export interface components {
             /**
              * Count
              * @description Designs with a finite epsilon_crit [-].
+             * @example 100
              */
             count: number;
             /**
              * Min
              * @description Smallest epsilon_crit [rad].
+             * @example 0.00001
              */
             min: number | null;
             /**
              * Max
              * @description Largest epsilon_crit [rad].
+             * @example 0.00005
              */
             max: number | null;
             /**
              * Mean
              * @description Mean epsilon_crit [rad].
+             * @example 0.00003
              */
             mean: number | null;
             /**
              * Median
              * @description Median epsilon_crit [rad].
+             * @example 0.00003
              */
             median: number | null;
         };
@@ -970,31 +1983,41 @@ export interface components {
             /**
              * Type
              * @description Machine-readable error type (pydantic's, or domain_error, body_too_large, ...).
+             * @example greater_than
              */
             type: string;
             /**
              * Loc
              * @description Location of the field, from `body`.
+             * @example [
+             *       "body",
+             *       "design",
+             *       "inertia_x"
+             *     ]
              */
             loc: (string | number)[];
             /**
              * Field
              * @description Dotted path of the offending field.
+             * @example design.inertia_x
              */
             field: string;
             /**
              * Value
              * @description The value received (non-finite numbers as strings, large inputs elided).
+             * @example -1
              */
             value: unknown;
             /**
              * Rule
              * @description The rule it broke.
+             * @example Input should be greater than 0
              */
             rule: string;
             /**
              * Msg
              * @description Human-readable message: field = value: rule.
+             * @example design.inertia_x = -1.0: ...
              */
             msg: string;
         };
@@ -1013,44 +2036,22 @@ export interface components {
          * ExistencePlotRequest
          * @description The existence diagram (the paper's Figure 4) of one pump: epsilon against delta at the
          *     pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "periods": [
+         *         1,
+         *         2
+         *       ]
+         *     }
          */
-        ExistencePlotRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * Periods
-             * @description Periods m [revolutions] of the P(m,1,0) orbits, one panel each (1 to 4 panels, m in 1..8).
-             * @default [
-             *       1,
-             *       2
-             *     ]
-             */
-            periods?: number[];
-            /**
-             * Delta Range
-             * @description [lo, hi] of the damping axis delta [-], each in 1e-12 to 1e6 (either order; lo = hi widens to a decade either side); default 1.5 decades either side of the pump.
-             */
-            delta_range?: number[];
-            /**
-             * Epsilon Range
-             * @description [lo, hi] of the eccentricity axis epsilon [rad], each in 1e-18 to 1 (either order); default from below the lowest existence bound to above beta.
-             */
-            epsilon_range?: number[];
-            /**
-             * Grid
-             * @description Grid points per axis [-] of the exact admissibility map.
-             * @default 60
-             */
-            grid?: number;
-            /**
-             * Width
-             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).
-             * @default 800
-             */
-            width?: number;
-        } & (unknown | unknown);
+        ExistencePlotRequest: components["schemas"]["ExistencePlotRequestWithDesign"] | components["schemas"]["ExistencePlotRequestWithModel"];
         /**
          * Fractions
          * @description Share of designs per verdict; null where the analysis gives no such verdict.
@@ -1059,16 +2060,19 @@ export interface components {
             /**
              * Silent
              * @description Fraction with only the silent state (plc: with a silent state) [-].
+             * @example 0.6
              */
             silent: number | null;
             /**
              * Coexisting
              * @description Fraction where a silent state and a stable rattle orbit coexist (report only) [-].
+             * @example 0.1
              */
             coexisting: number | null;
             /**
              * Rattle
              * @description Fraction without a silent state [-].
+             * @example 0.3
              */
             rattle: number | null;
         };
@@ -1080,12 +2084,14 @@ export interface components {
             /**
              * Status
              * @description Always ok when the service answers.
+             * @example ok
              * @constant
              */
             status: "ok";
             /**
              * Version
              * @description Service version.
+             * @example 0.1.0
              */
             version: string;
         };
@@ -1097,17 +2103,19 @@ export interface components {
             /**
              * Phi
              * @description Relative displacement Phi = theta_X - theta_Y + e(0) [rad], -1 to 1 (beta is at most 1 rad); within [-beta, beta] for the impacting model.
+             * @example 0
              */
             phi: number;
             /**
              * Psi
              * @description Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.
+             * @example 0.001
              */
             psi: number;
             /**
              * Z
-             * @description Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; 4 pi (both shafts at one revolution per revolution) if absent.
-             * @default 12.566370614359172
+             * @description Sum of the shaft speeds Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; 4 pi (both shafts at one revolution per revolution) if absent. Default: 12.566370614359172.
+             * @example 12.566370614359172
              */
             z?: number;
         };
@@ -1132,16 +2140,19 @@ export interface components {
             /**
              * Field
              * @description Dotted path of the offending field inside the item.
+             * @example design.inertia_x
              */
             field: string;
             /**
              * Value
              * @description The value received (non-finite numbers as strings).
+             * @example -1
              */
             value: unknown;
             /**
              * Rule
              * @description The rule it broke.
+             * @example Input should be greater than 0
              */
             rule: string;
         };
@@ -1158,6 +2169,7 @@ export interface components {
             /**
              * Count
              * @description Number of jobs listed [-].
+             * @example 1
              */
             count: number;
         };
@@ -1169,22 +2181,26 @@ export interface components {
             /**
              * Id
              * @description Job id.
+             * @example j_3f9c2a7e5b1d4c08
              */
             id: string;
             /**
              * Kind
              * @description Job kind.
+             * @example sweep
              * @enum {string}
              */
             kind: "batch" | "sweep" | "basins";
             /**
              * Analysis
              * @description Analysis run (basins for a basins job).
+             * @example plc
              */
             analysis: string;
             /**
              * Status
              * @description queued, running, done, failed or cancelled.
+             * @example running
              * @enum {string}
              */
             status: "queued" | "running" | "done" | "failed" | "cancelled";
@@ -1193,106 +2209,194 @@ export interface components {
             /**
              * Failed Items
              * @description Items whose result is an `error` [-].
+             * @example 0
              */
             failed_items: number;
             /**
              * Error
              * @description Why the job failed (status failed).
+             * @example null
              */
             error: string | null;
             /**
              * Created At
              * @description Submission time [s since 1970-01-01 UTC].
+             * @example 1700000000
              */
             created_at: number;
             /**
              * Started At
              * @description First start [s since 1970-01-01 UTC].
+             * @example 1700000000
              */
             started_at: number | null;
             /**
              * Finished At
              * @description End time [s since 1970-01-01 UTC].
+             * @example null
              */
             finished_at: number | null;
             /**
              * Expires At
              * @description When the finished job and its results are purged [s since 1970-01-01 UTC].
+             * @example null
              */
             expires_at: number | null;
             /**
              * Seed
              * @description Random seed used (random, lhs, sobol sweeps) [-].
+             * @example null
              */
             seed: number | null;
             /**
              * Results Url
              * @description Where the results are.
+             * @example /v1/jobs/j_3f9c2a7e5b1d4c08/results
              */
             results_url: string;
+        };
+        /**
+         * JumpIn
+         * @description A jump between silent and rattling seen on a speed ramp (e.g. from a run-up / run-down
+         *     simulation), drawn on the margin curve.
+         */
+        JumpIn: {
+            /**
+             * Speed Rpm
+             * @description Speed of the jump [rpm], 1 to 1e6.
+             * @example 14200
+             */
+            speed_rpm: number;
+            /**
+             * Direction
+             * @description On the run-up or on the run-down.
+             * @example up
+             * @enum {string}
+             */
+            direction: "up" | "down";
+            /**
+             * Becomes
+             * @description The state after the jump.
+             * @example rattle
+             * @enum {string}
+             */
+            becomes: "rattle" | "silent";
+        };
+        /**
+         * JumpOut
+         * @description One jump between silent and rattling motion along the ramp.
+         */
+        JumpOut: {
+            /**
+             * Time S
+             * @description When [s] (first loss of contact, or last contact change before the silence).
+             * @example 31.6
+             */
+            time_s: number;
+            /**
+             * Speed Rpm
+             * @description Scheduled speed then [rpm].
+             * @example 4054.1
+             */
+            speed_rpm: number;
+            /**
+             * Direction
+             * @description Speed rising, falling or held [-].
+             * @example up
+             * @enum {string}
+             */
+            direction: "up" | "down" | "hold";
+            /**
+             * From State
+             * @description Motion before [-].
+             * @example silent
+             * @enum {string}
+             */
+            from_state: "silent" | "rattling";
+            /**
+             * To State
+             * @description Motion after [-].
+             * @example rattling
+             * @enum {string}
+             */
+            to_state: "silent" | "rattling";
         };
         /**
          * MassConstraintsIn
          * @description Named, optional constraints; an absent key is no constraint, except for the domain
          *     guards: without a removal limit a shaft keeps at least 1e-3 of its inertia, without an
-         *     addition limit at most 100 times it, and an optimum on a guard is reported `infeasible`
-         *     (no optimum exists: the optimiser would strip the shaft or make it ever heavier).
+         *     addition limit at most 100 times it, and an optimum on a guard is reported `unbounded`
+         *     (no optimum exists: the optimiser would strip the shaft or make it ever heavier), with the
+         *     limit to give in `solver.missing_limits`.
          */
         MassConstraintsIn: {
             /**
              * Max Removal Fraction X
              * @description Largest inertia that may be removed from shaft X, as a fraction of its design inertia [-], in [0, 1) (structural integrity).
+             * @example 0.2
              */
             max_removal_fraction_x?: number;
             /**
              * Max Removal Fraction Y
              * @description Largest inertia that may be removed from shaft Y, as a fraction of its design inertia [-], in [0, 1).
+             * @example 0.2
              */
             max_removal_fraction_y?: number;
             /**
              * Max Addition X
              * @description Largest inertia that may be added to shaft X [kg m^2], >= 0.
+             * @example 0.01
              */
             max_addition_x?: number;
             /**
              * Max Addition Y
              * @description Largest inertia that may be added to shaft Y [kg m^2], >= 0.
+             * @example 0.01
              */
             max_addition_y?: number;
             /**
              * Total Change Min
              * @description Lower bound on dI_X + dI_Y [kg m^2]; with total_change_max = 0 too, a pure redistribution.
+             * @example 0
              */
             total_change_min?: number;
             /**
              * Total Change Max
              * @description Upper bound on dI_X + dI_Y [kg m^2].
+             * @example 0
              */
             total_change_max?: number;
             /**
              * Kappa Min Factor
              * @description Keep kappa >= kappa_min_factor * 2 pi^2 [-] (away from the mesh resonance kappa = 2 pi^2).
+             * @example 10
              */
             kappa_min_factor?: number;
             /**
              * Kappa Max Factor
              * @description Keep kappa <= kappa_max_factor * 2 pi^2 [-].
+             * @example 10000
              */
             kappa_max_factor?: number;
             /**
              * Kappa Avoid Band
              * @description Keep kappa outside (lo * 2 pi^2, hi * 2 pi^2) [-]: [lo, hi] with 0 < lo < hi.
+             * @example [
+             *       0.5,
+             *       2
+             *     ]
              */
             kappa_avoid_band?: number[];
             /**
              * Rattle M Max
              * @description Every P(m,1,0) rattle orbit with m <= rattle_m_max stays one-sided (never reaches -beta: no torque reversal), to leading order in delta (see rattle_form) [-].
+             * @example 3
              */
             rattle_m_max?: number;
             /**
              * Rattle Form
-             * @description Bound used for rattle_m_max: leading_order (default) bounds the whole leading-order flight, which equals (22) for odd m and corrects (22)-(23) for even m where the flight is deepest away from mid-flight; eq22_23 uses the paper's (22)-(23) as printed. The optimum is checked with the exact orbit solver in `rattle_check`.
-             * @default leading_order
+             * @description Bound used for rattle_m_max: leading_order (default) bounds the whole leading-order flight, which equals (22) for odd m and corrects (22)-(23) for even m where the flight is deepest away from mid-flight; eq22_23 uses the paper's (22)-(23) as printed. The optimum is checked with the exact orbit solver in `rattle_check`. Default: "leading_order".
+             * @example leading_order
              * @enum {string}
              */
             rattle_form?: "leading_order" | "eq22_23";
@@ -1305,69 +2409,105 @@ export interface components {
             /**
              * Delta
              * @description Rescaled damping [-], 1e-12 to 1e+06.
+             * @example [
+             *       0.0001,
+             *       0.0002
+             *     ]
              */
             delta: number[];
             /**
              * Kappa
              * @description Rescaled stiffness [-], 1e-12 to 1e+15.
+             * @example [
+             *       1000,
+             *       1000
+             *     ]
              */
             kappa: number[];
             /**
              * Beta
              * @description Half backlash [rad], 1e-12 to 1.
+             * @example [
+             *       0.0001,
+             *       0.0001
+             *     ]
              */
             beta: number[];
             /**
              * Epsilon
              * @description Eccentricity [rad], 0 to 1.
+             * @example [
+             *       0.00002,
+             *       0
+             *     ]
              */
             epsilon: number[];
             /**
              * Eta
              * @description Inertia asymmetry [-], in (-1, 1); omitted: all 0.
+             * @example [
+             *       0.2,
+             *       0
+             *     ]
              */
             eta?: number[];
             /**
              * Zeta
              * @description Damping asymmetry [-], in (-1, 1); omitted: all 0.
+             * @example [
+             *       0,
+             *       0
+             *     ]
              */
             zeta?: number[];
         };
         /**
          * ModelIn
          * @description The non-dimensional pump model (physics.md): time in revolutions, angles in radians.
+         * @example {
+         *       "beta": 0.0001,
+         *       "delta": 0.0001,
+         *       "epsilon": 0.00002,
+         *       "eta": 0.2,
+         *       "kappa": 1000,
+         *       "zeta": 0
+         *     }
          */
         ModelIn: {
             /**
              * Delta
              * @description Rescaled mean damping cbar T_p / Ibar [-], 1e-12 to 1e+06.
+             * @example 0.0001
              */
             delta: number;
             /**
              * Kappa
              * @description Rescaled mesh stiffness k r^2 T_p^2 / Ibar [-], 1e-12 to 1e+15.
+             * @example 1000
              */
             kappa: number;
             /**
              * Beta
              * @description Half backlash as an angle b / (2 r) [rad], 1e-12 to 1.
+             * @example 0.0001
              */
             beta: number;
             /**
              * Epsilon
              * @description Eccentricity as an angle e / r [rad], 0 to 1.
+             * @example 0.00002
              */
             epsilon: number;
             /**
              * Eta
-             * @description Inertia asymmetry (I_X - I_Y)/(I_X + I_Y), eq. (5) [-], in (-1, 1).
-             * @default 0
+             * @description Inertia asymmetry (I_X - I_Y)/(I_X + I_Y), eq. (5) [-], in (-1, 1). Default: 0.0.
+             * @example 0.2
              */
             eta?: number;
             /**
              * Zeta
-             * @description Damping asymmetry (c_X - c_Y)/(c_X + c_Y) [-], in (-1, 1); 0 is the paper's 2-dof model (6), zeta = eta its 1-dof model (4).
-             * @default 0
+             * @description Damping asymmetry (c_X - c_Y)/(c_X + c_Y) [-], in (-1, 1); 0 is the paper's 2-dof model (6), zeta = eta its 1-dof model (4). Default: 0.0.
+             * @example 0
              */
             zeta?: number;
         };
@@ -1379,31 +2519,37 @@ export interface components {
             /**
              * Delta
              * @description Rescaled mean damping [-].
+             * @example 0.0001
              */
             delta: number;
             /**
              * Kappa
              * @description Rescaled mesh stiffness [-].
+             * @example 1000
              */
             kappa: number;
             /**
              * Beta
              * @description Half backlash as an angle [rad].
+             * @example 0.0001
              */
             beta: number;
             /**
              * Epsilon
              * @description Eccentricity as an angle [rad].
+             * @example 0.00002
              */
             epsilon: number;
             /**
              * Eta
              * @description Inertia asymmetry [-].
+             * @example 0.2
              */
             eta: number;
             /**
              * Zeta
              * @description Damping asymmetry [-].
+             * @example 0
              */
             zeta: number;
         };
@@ -1415,52 +2561,99 @@ export interface components {
             /**
              * Real
              * @description Real part [-].
+             * @example 0.9999
              */
             real: number | null;
             /**
              * Imag
              * @description Imaginary part [-].
+             * @example 0.001
              */
             imag: number | null;
             /**
              * Abs
              * @description Modulus [-]: all inside 1 means stable.
+             * @example 0.99995
              */
             abs: number | null;
         };
         /**
          * OptimiseMassRequest
          * @description Which inertia to take off or put on each shaft: design, objective and constraints.
+         * @example {
+         *       "constraints": {
+         *         "max_removal_fraction_x": 0.2,
+         *         "max_removal_fraction_y": 0.2,
+         *         "total_change_max": 0,
+         *         "total_change_min": 0
+         *       },
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       },
+         *       "objective": "max_epsilon_crit"
+         *     }
          */
         OptimiseMassRequest: {
             /** @description The pump in SI units. */
             design: components["schemas"]["DesignIn"];
             /**
              * Objective
-             * @description max_epsilon_crit: maximise the exact critical eccentricity; min_modification: the least |dI_X| + |dI_Y| reaching epsilon_crit / epsilon >= target_margin; max_worst_case_margin: maximise min epsilon_crit / epsilon over epsilon_range.
-             * @default max_epsilon_crit
+             * @description max_epsilon_crit: maximise the exact critical eccentricity; min_modification: the least |dI_X| + |dI_Y| reaching epsilon_crit / epsilon >= target_margin; max_worst_case_margin: maximise min epsilon_crit / epsilon over epsilon_range. Default: "max_epsilon_crit".
+             * @example max_epsilon_crit
              * @enum {string}
              */
-            objective?: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin";
+            objective?: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin" | "max_probability_silent";
             /**
              * Target Margin
              * @description Required margin epsilon_crit / epsilon [-], > 0 (min_modification).
+             * @example 1.5
              */
             target_margin?: number;
             /**
              * Epsilon Range
              * @description Eccentricity tolerance band [epsilon_min, epsilon_max] as angles e / r [rad] (max_worst_case_margin).
+             * @example [
+             *       0.00001,
+             *       0.00003
+             *     ]
              */
             epsilon_range?: number[];
             /** @description Named constraints; absent ones are off. */
             constraints?: components["schemas"]["MassConstraintsIn"];
             /**
              * Scale Damping
-             * @description Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); default: drag as designed.
-             * @default false
+             * @description Scale each shaft's drag with its inertia (c_i = c_i0 I_i / I_i0); default: drag as designed. Default: false.
+             * @example false
              */
             scale_damping?: boolean;
-        } & (unknown & unknown);
+            /**
+             * Speed Rpm Range
+             * @description Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6: the margins become the worst over every speed of the range (a semi-infinite program, solved by the exchange method and verified by the exact envelope); max_epsilon_crit then maximises the worst epsilon_crit, min_modification reaches target_margin at every speed.
+             * @example [
+             *       1000,
+             *       6000
+             *     ]
+             */
+            speed_rpm_range?: number[];
+            /** @description Drag law over the speed range (default exponent 0: viscous drag). */
+            drag_law?: components["schemas"]["DragLaw"];
+            /** @description Production spread of the eccentricity, for max_probability_silent and min_probability_silent. */
+            eccentricity_distribution?: components["schemas"]["DistributionIn"];
+            /**
+             * Min Probability Silent
+             * @description Chance constraint: the probability that a pump drawn from eccentricity_distribution is silent at every speed of the range must be at least this [-], in (0, 1).
+             * @example 0.9
+             */
+            min_probability_silent?: number;
+        } & (unknown & unknown & unknown);
         /**
          * OptimiseMassResponse
          * @description Optimal inertia changes, epsilon_crit and margins before and after, active constraints.
@@ -1469,75 +2662,89 @@ export interface components {
             /**
              * Status
              * @description Same as solver.status.
+             * @example optimal
              * @enum {string}
              */
-            status: "optimal" | "infeasible" | "not_converged" | "failed";
+            status: "optimal" | "infeasible" | "unbounded" | "not_converged" | "failed";
             /**
              * Objective
              * @description The objective solved.
+             * @example max_epsilon_crit
              * @enum {string}
              */
-            objective: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin";
+            objective: "max_epsilon_crit" | "min_modification" | "max_worst_case_margin" | "max_probability_silent";
             /** @description The design with the optimal inertias (and drags, with scale_damping); null unless optimal. */
             design_optimised: components["schemas"]["DesignOut"] | null;
             /**
              * Delta Inertia X
              * @description Inertia change on shaft X, dI_X [kg m^2].
+             * @example -0.004
              */
             delta_inertia_x: number | null;
             /**
              * Delta Inertia Y
              * @description Inertia change on shaft Y, dI_Y [kg m^2].
+             * @example 0.004
              */
             delta_inertia_y: number | null;
             /**
              * Epsilon Crit Before
              * @description Exact critical eccentricity of the design [rad].
+             * @example 0.000033
              */
             epsilon_crit_before: number | null;
             /**
              * Epsilon Crit After
              * @description Exact critical eccentricity after [rad].
+             * @example 0.000036
              */
             epsilon_crit_after: number | null;
             /**
              * Eccentricity Crit Before
              * @description epsilon_crit_before * pitch_radius [m].
+             * @example 0.0000016
              */
             eccentricity_crit_before: number | null;
             /**
              * Eccentricity Crit After
              * @description epsilon_crit_after * pitch_radius [m].
+             * @example 0.0000018
              */
             eccentricity_crit_after: number | null;
             /**
              * Margin Before
              * @description epsilon_crit / epsilon of the design [-]; null when unbounded (eccentricity 0).
+             * @example 1.6
              */
             margin_before: number | null;
             /**
              * Margin After
              * @description epsilon_crit / epsilon after [-]; null when unbounded.
+             * @example 1.8
              */
             margin_after: number | null;
             /**
              * Margin Unbounded
              * @description True when the eccentricity is 0: the margins are infinite.
+             * @example false
              */
             margin_unbounded: boolean;
             /**
              * Worst Case Margin Before
              * @description min epsilon_crit / epsilon over epsilon_range, design [-] (max_worst_case_margin).
+             * @example null
              */
             worst_case_margin_before: number | null;
             /**
              * Worst Case Margin After
              * @description The same after [-].
+             * @example null
              */
             worst_case_margin_after: number | null;
             /**
              * Objective Value
              * @description At the optimum: epsilon_crit [rad], the modification |dI_X| + |dI_Y| [kg m^2], or the worst-case margin [-].
+             * @example 0.000036
              */
             objective_value: number | null;
             /**
@@ -1549,11 +2756,13 @@ export interface components {
              * Rattle Check
              * @description Exact check of the optimum with the rattle-orbit solver when rattle_m_max is given and that solver is available: one_sided (bool), two_sided_orbits, min_clearance = min(min_phi) + beta [rad].
              */
-            rattle_check?: {
+            rattle_check: {
                 [key: string]: unknown;
             } | null;
             /** @description Solver status, iterations and time. */
             solver: components["schemas"]["SolverInfoOut"];
+            /** @description With speed_rpm_range, eccentricity_distribution or min_probability_silent: worst speeds and exact worst values. */
+            speed_robust: components["schemas"]["SpeedRobustOut"] | null;
             /** @description The non-dimensional model of the design. */
             model: components["schemas"]["ModelOut"];
             /** @description The model of design_optimised. */
@@ -1561,6 +2770,7 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact for the design: 1-dof (4), 2-dof (6) or general.
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
@@ -1574,67 +2784,80 @@ export interface components {
             /**
              * Type
              * @description Orbit family.
+             * @example P(m,1,0)
              * @enum {string}
              */
             type: "P(m,1,0)" | "P(1,1,1)";
             /**
              * M
              * @description Period [revolutions].
+             * @example 1
              */
             m: number;
             /**
              * Phase
              * @description P(m,1,0) solution: in phase (sigma near 0) or out of phase (near 1/2); null for P(1,1,1).
+             * @example out
              */
             phase: ("in" | "out") | null;
             /**
              * Exists
              * @description The orbit's defining equations have a solution ((18): |arcsin arg| <= 1).
+             * @example true
              */
             exists: boolean;
             /**
              * Admissible
              * @description The solution stays inside the freeplay band between impacts: a real motion of the pump.
+             * @example true
              */
             admissible: boolean;
             /**
              * Sigma
              * @description Impact phase in [0, 1) [revolutions]; P(m,1,0) only.
+             * @example 0.5
              */
             sigma: number | null;
             /**
              * Sigma A
              * @description Impact phase at +beta [revolutions]; P(1,1,1) only.
+             * @example null
              */
             sigma_a: number | null;
             /**
              * Sigma B
              * @description Impact phase at -beta [revolutions]; P(1,1,1) only.
+             * @example null
              */
             sigma_b: number | null;
             /**
              * Impact Velocity
              * @description Relative velocity |Psi| at the +beta impact [rad/revolution].
+             * @example 0.001
              */
             impact_velocity: number | null;
             /**
              * Impact Velocity B
              * @description Relative velocity |Psi| at the -beta impact [rad/revolution]; P(1,1,1) only.
+             * @example null
              */
             impact_velocity_b: number | null;
             /**
              * Min Phi
              * @description Minimum of Phi over the flight(s) [rad].
+             * @example -0.00005
              */
             min_phi: number | null;
             /**
              * Max Phi
              * @description Maximum of Phi over the flight(s) [rad].
+             * @example 0.0001
              */
             max_phi: number | null;
             /**
              * Stable
              * @description All multipliers inside the unit circle; null when not admissible.
+             * @example true
              */
             stable: boolean | null;
             /**
@@ -1645,10 +2868,47 @@ export interface components {
             /**
              * Asymptotic
              * @description The paper's asymptotic values ((19), (22)/(23)) beside the exact ones, keyed by quantity and equation [units as the matching exact field].
+             * @example {
+             *       "admissible_eq22_23": true,
+             *       "sigma_eq19": 0.50001
+             *     }
              */
-            asymptotic?: {
+            asymptotic: {
                 [key: string]: unknown;
             };
+        };
+        /**
+         * OrbitSpecIn
+         * @description The orbit whose branch is followed: `{"orbit": "P(m,1,0)", "m", "phase"}` or
+         *     `{"orbit": "P(1,1,1)", "index"}`.
+         */
+        OrbitSpecIn: {
+            /**
+             * Orbit
+             * @description Orbit family: `P(m,1,0)` (one +beta impact every m revolutions) or `P(1,1,1)` (one impact on each face per revolution) [-].
+             * @example P(m,1,0)
+             * @enum {string}
+             */
+            orbit: "P(m,1,0)" | "P(1,1,1)";
+            /**
+             * M
+             * @description Period of a P(m,1,0) orbit [rev]. Default: 1.
+             * @example 1
+             */
+            m?: number;
+            /**
+             * Phase
+             * @description P(m,1,0) phase at the start: `in` (impact near sigma = 0) or `out` (near 1/2) [-]; the branch passes through its existence fold into the other phase. Default: "in".
+             * @example in
+             * @enum {string}
+             */
+            phase?: "in" | "out";
+            /**
+             * Index
+             * @description Which P(1,1,1) orbit, in the order of POST /v1/rattle at the start value [-]. Default: 0.
+             * @example 0
+             */
+            index?: number;
         };
         /**
          * OrbitStart
@@ -1658,39 +2918,58 @@ export interface components {
             /**
              * Orbit
              * @description Orbit family: `P(m,1,0)` (one +beta impact every m revolutions) or `P(1,1,1)` (one impact on each face per revolution) [-].
+             * @example P(m,1,0)
              * @enum {string}
              */
             orbit: "P(m,1,0)" | "P(1,1,1)";
             /**
              * M
-             * @description Period of a P(m,1,0) orbit [rev].
-             * @default 1
+             * @description Period of a P(m,1,0) orbit [rev]. Default: 1.
+             * @example 1
              */
             m?: number;
             /**
              * Phase
-             * @description P(m,1,0) phase: `in` (impact near sigma = 0) or `out` (near sigma = 1/2) [-].
-             * @default in
+             * @description P(m,1,0) phase: `in` (impact near sigma = 0) or `out` (near sigma = 1/2) [-]. Default: "in".
+             * @example in
              * @enum {string}
              */
             phase?: "in" | "out";
             /**
              * Index
-             * @description Which P(1,1,1) orbit, in the order of POST /v1/rattle [-].
-             * @default 0
+             * @description Which P(1,1,1) orbit, in the order of POST /v1/rattle [-]. Default: 0.
+             * @example 0
              */
             index?: number;
         };
         /**
          * PlcRequest
          * @description Silent-operation (PLC) analysis of one pump.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
          */
-        PlcRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-        } & (unknown | unknown);
+        PlcRequest: components["schemas"]["PlcRequestWithDesign"] | components["schemas"]["PlcRequestWithModel"];
         /**
          * PlcResponse
          * @description Silent-operation analysis: exact epsilon_crit, margin, verdict and the paper's forms.
@@ -1699,41 +2978,49 @@ export interface components {
             /**
              * Epsilon Crit
              * @description Critical eccentricity: the largest epsilon with a silent (permanent-contact) state [rad], exact for any inertias and drags.
+             * @example 0.000033
              */
             epsilon_crit: number | null;
             /**
              * Eccentricity Crit
              * @description Critical eccentricity epsilon_crit * pitch_radius [m]; null for a `model` request.
+             * @example 0.00000165
              */
             eccentricity_crit: number | null;
             /**
              * Margin
              * @description epsilon_crit / epsilon [-]: above 1 a silent state exists. Null when unbounded (epsilon = 0), see `margin_unbounded`.
+             * @example 1.65
              */
             margin: number | null;
             /**
              * Margin Unbounded
              * @description True when epsilon = 0 (a perfect gear): the margin is infinite [-].
+             * @example false
              */
             margin_unbounded: boolean;
             /**
              * Silent
              * @description A silent (permanent linear contact) state exists: epsilon < epsilon_crit.
+             * @example true
              */
             silent: boolean;
             /**
              * Mean Gap
              * @description Mean contact deflection Phi_mean - beta of the silent state [rad].
+             * @example 6.3e-7
              */
             mean_gap: number | null;
             /**
              * Amplitude
              * @description Harmonic amplitude of Phi at this epsilon [rad].
+             * @example 3.8e-7
              */
             amplitude: number | null;
             /**
              * Min Gap
              * @description Smallest Phi - beta over a revolution, mean_gap - amplitude [rad]; < 0 means the teeth separate.
+             * @example 2.5e-7
              */
             min_gap: number | null;
             /** @description The paper's forms evaluated, keyed by equation. */
@@ -1743,9 +3030,138 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact: 1-dof (4), 2-dof (6) or general.
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
+        };
+        /**
+         * ProductionPlotRequest
+         * @description The distribution of worst-case margins over production; needs `eccentricity_distribution`
+         *     or `production`.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       },
+         *       "drag_law": {
+         *         "exponent": 0
+         *       },
+         *       "eccentricity_distribution": {
+         *         "kind": "rayleigh",
+         *         "scale": 8e-7
+         *       },
+         *       "points": 0,
+         *       "speed_rpm": [
+         *         1000,
+         *         6000
+         *       ]
+         *     }
+         */
+        ProductionPlotRequest: {
+            /** @description The pump in SI units at its own speed `speed_rpm`, the reference speed N0 of the drag law. */
+            design: components["schemas"]["DesignIn"];
+            /**
+             * Speed Rpm
+             * @description Speed range [lo, hi] [rpm], 1 <= lo < hi <= 1e6.
+             * @example [
+             *       1000,
+             *       30000
+             *     ]
+             */
+            speed_rpm: number[];
+            /** @description Drag law c_i(N) = c_i (N/N0)^p. */
+            drag_law?: components["schemas"]["DragLaw"];
+            /** @description Eccentricity over production [m]: probability_silent in closed form. */
+            eccentricity_distribution?: components["schemas"]["DistributionIn"];
+            /** @description Several quantities over production: probability_silent by quasi-Monte Carlo (replaces eccentricity_distribution; give one or the other). */
+            production?: components["schemas"]["ProductionSpread"];
+            /**
+             * Points
+             * @description Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle ends are added. Default: 201.
+             * @example 201
+             */
+            points?: number;
+            /**
+             * Bins
+             * @description Histogram bins [-]. Default: 60.
+             * @example 60
+             */
+            bins?: number;
+            /**
+             * Sample
+             * @description Eccentricities drawn (stratified, by inverse CDF) to draw the closed-form case [-]; QMC draws its own pumps. Default: 20000.
+             * @example 20000
+             */
+            sample?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * ProductionSpread
+         * @description Several design quantities distributed independently over production: probability_silent by
+         *     quasi-Monte Carlo (scrambled Sobol' points, several independent scramblings).
+         * @example {
+         *       "distributions": [
+         *         {
+         *           "kind": "rayleigh",
+         *           "quantity": "eccentricity",
+         *           "scale": 8e-7
+         *         },
+         *         {
+         *           "kind": "normal",
+         *           "mean": 0.00025,
+         *           "quantity": "damping_x",
+         *           "sd": 0.00002
+         *         }
+         *       ],
+         *       "samples": 1024,
+         *       "scramblings": 8,
+         *       "seed": 1
+         *     }
+         */
+        ProductionSpread: {
+            /**
+             * Distributions
+             * @description The distributed quantities, each at most once; the others keep the design's values.
+             * @example [
+             *       {
+             *         "kind": "rayleigh",
+             *         "quantity": "eccentricity",
+             *         "scale": 8e-7
+             *       }
+             *     ]
+             */
+            distributions: components["schemas"]["QuantityDistribution"][];
+            /**
+             * Samples
+             * @description Sobol' points per scrambling [-], a power of 2, 64 to 16384. Default: 1024.
+             * @example 1024
+             */
+            samples?: number;
+            /**
+             * Scramblings
+             * @description Independent scramblings [-], 2 to 32 (their spread gives the standard error). Default: 8.
+             * @example 8
+             */
+            scramblings?: number;
+            /**
+             * Seed
+             * @description Seed of the scramblings [-]. Default: 0.
+             * @example 1
+             */
+            seed?: number;
         };
         /**
          * Progress
@@ -1755,50 +3171,316 @@ export interface components {
             /**
              * Done
              * @description Items (or basin rows) finished [-].
+             * @example 300000
              */
             done: number;
             /**
              * Total
              * @description Items (or basin rows) in the job [-].
+             * @example 1000000
              */
             total: number;
             /**
              * Chunks Done
              * @description Chunks finished [-].
+             * @example 3
              */
             chunks_done: number;
             /**
              * Chunks Total
              * @description Chunks in the job [-].
+             * @example 10
              */
             chunks_total: number;
             /**
              * Fraction
              * @description done / total [-].
+             * @example 0.3
              */
             fraction: number;
             /**
              * Eta Seconds
              * @description Estimated time to completion at the current rate [s]; null until a chunk has finished, 0 when finished.
+             * @example 2.1
              */
             eta_seconds: number | null;
         };
         /**
+         * QuantityDistribution
+         * @description One distributed design quantity of the production spread.
+         * @example {
+         *       "kind": "rayleigh",
+         *       "scale": 8e-7
+         *     }
+         * @example {
+         *       "kind": "normal",
+         *       "mean": 0.000001,
+         *       "sd": 3e-7
+         *     }
+         * @example {
+         *       "hi": 0.000002,
+         *       "kind": "uniform",
+         *       "lo": 0
+         *     }
+         */
+        QuantityDistribution: {
+            /**
+             * Kind
+             * @description Distribution family: rayleigh (the length of a radial offset with independent normal components), normal truncated at 0, or uniform.
+             * @example rayleigh
+             * @enum {string}
+             */
+            kind: "rayleigh" | "normal" | "uniform";
+            /**
+             * Scale
+             * @description Rayleigh scale s [unit of the quantity, m for eccentricity], > 0.
+             * @example 8e-7
+             */
+            scale?: number;
+            /**
+             * Mean
+             * @description Mean of the untruncated normal [unit of the quantity].
+             * @example 0.000001
+             */
+            mean?: number;
+            /**
+             * Sd
+             * @description Standard deviation of the untruncated normal [unit of the quantity], > 0.
+             * @example 3e-7
+             */
+            sd?: number;
+            /**
+             * Lo
+             * @description Lower end of the uniform [unit of the quantity], >= 0.
+             * @example 0
+             */
+            lo?: number;
+            /**
+             * Hi
+             * @description Upper end of the uniform [unit of the quantity], > lo.
+             * @example 0.000002
+             */
+            hi?: number;
+            /**
+             * Quantity
+             * @description The design key that varies from pump to pump.
+             * @example damping_x
+             * @enum {string}
+             */
+            quantity: "eccentricity" | "backlash" | "damping_x" | "damping_y" | "inertia_x" | "inertia_y" | "mesh_stiffness" | "pitch_radius";
+        };
+        /**
+         * RampDragLaw
+         * @description Drag law along the ramp: c_i(N) = c_i (N / speed_rpm)^exponent.
+         */
+        RampDragLaw: {
+            /**
+             * Exponent
+             * @description p in [-3, 3] [-]: 0 viscous drag, -1 constant drag torque, 1 drag torque growing with the square of speed. Default: 0.0.
+             * @example 0
+             */
+            exponent?: number;
+        };
+        /**
+         * RampIn
+         * @description A slow speed ramp in dimensional time (design requests only): from speed_rpm_start to
+         *     speed_rpm_end in duration_s, held for hold_s, then (with back) back to speed_rpm_start.
+         */
+        RampIn: {
+            /**
+             * Speed Rpm Start
+             * @description Speed at the start [rpm], 1 to 1e6.
+             * @example 3000
+             */
+            speed_rpm_start: number;
+            /**
+             * Speed Rpm End
+             * @description Speed at the end of the first leg [rpm], 1 to 1e6, != start.
+             * @example 5000
+             */
+            speed_rpm_end: number;
+            /**
+             * Duration S
+             * @description Duration of one leg [s], > 0.
+             * @example 30
+             */
+            duration_s: number;
+            /**
+             * Hold S
+             * @description Dwell at speed_rpm_end between the legs [s], >= 0. Default: 0.0.
+             * @example 0
+             */
+            hold_s?: number;
+            /**
+             * Back
+             * @description Run the return leg too (run-up then run-down) [-]. Default: true.
+             * @example true
+             */
+            back?: boolean;
+        };
+        /**
+         * RampLegOut
+         * @description The quasi-static prediction on one leg of the schedule.
+         */
+        RampLegOut: {
+            /**
+             * Direction
+             * @description Run-up or run-down [-].
+             * @example up
+             * @enum {string}
+             */
+            direction: "up" | "down";
+            /**
+             * Speed Rpm
+             * @description Start and end speed of the leg [rpm].
+             * @example [
+             *       3000,
+             *       5000
+             *     ]
+             */
+            speed_rpm: number[];
+            /**
+             * Acceleration Rpm Per S
+             * @description dN/dt on the leg [rpm/s].
+             * @example 66.7
+             */
+            acceleration_rpm_per_s: number;
+            /**
+             * Margin One Speeds
+             * @description Speeds where the envelope margin (constant speed) crosses 1 [rpm].
+             * @example [
+             *       4004.7
+             *     ]
+             */
+            margin_one_speeds: number[];
+            /**
+             * Ramp Margin One Speeds
+             * @description Speeds where the ramp margin margin(N) (1 + I_Y dOmega/dt / (c_Y(N) Omega)) crosses 1 [rpm]: where the silent state is lost at this acceleration.
+             * @example [
+             *       4053.9
+             *     ]
+             */
+            ramp_margin_one_speeds: number[];
+        };
+        /**
+         * RampSimulateResponse
+         * @description Run-up / run-down: jumps, the quasi-static prediction and a per-revolution record.
+         */
+        RampSimulateResponse: {
+            /** @description The non-dimensional model of the design (at its speed). */
+            model: components["schemas"]["ModelOut"];
+            /**
+             * Reduction
+             * @description Which reduction is exact at the design speed [-].
+             * @example 2dof
+             * @enum {string}
+             */
+            reduction: "1dof" | "2dof" | "general";
+            /**
+             * Jumps
+             * @description Every jump between silent and rattling, in order.
+             */
+            jumps: components["schemas"]["JumpOut"][];
+            /**
+             * Quasi Static
+             * @description Per leg, the predicted loss speeds.
+             */
+            quasi_static: components["schemas"]["RampLegOut"][];
+            /**
+             * Initial State
+             * @description Motion over the first revolutions [-].
+             * @example silent
+             * @enum {string}
+             */
+            initial_state: "silent" | "rattling";
+            /**
+             * Final State
+             * @description Motion over the last revolutions [-].
+             * @example rattling
+             * @enum {string}
+             */
+            final_state: "silent" | "rattling";
+            /**
+             * Revolutions
+             * @description Revolutions of shaft X over the schedule [-].
+             * @example 8000
+             */
+            revolutions: number;
+            /**
+             * Contact Changes
+             * @description Contact changes over the schedule [-].
+             * @example 12000
+             */
+            contact_changes: number;
+            /**
+             * Time S
+             * @description Per sampled revolution: its end time [s].
+             * @example [
+             *       0.02
+             *     ]
+             */
+            time_s: number[];
+            /**
+             * Speed Rpm
+             * @description Scheduled speed [rpm].
+             * @example [
+             *       3000
+             *     ]
+             */
+            speed_rpm: number[];
+            /**
+             * Silent
+             * @description Teeth on one face for the whole revolution [-].
+             * @example [
+             *       true
+             *     ]
+             */
+            silent: boolean[];
+            /**
+             * Contact Changes Per Revolution
+             * @description Contact changes in the revolution [-].
+             * @example [
+             *       0
+             *     ]
+             */
+            contact_changes_per_revolution: number[];
+            /**
+             * Free Fraction
+             * @description Share of the revolution in freeplay [-].
+             * @example [
+             *       0
+             *     ]
+             */
+            free_fraction: number[];
+        };
+        /**
          * RattleRequest
          * @description Rattle-orbit analysis of one pump in the impacting limit.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
          */
-        RattleRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * M Max
-             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX.
-             * @default 4
-             */
-            m_max?: number;
-        } & (unknown | unknown);
+        RattleRequest: components["schemas"]["RattleRequestWithDesign"] | components["schemas"]["RattleRequestWithModel"];
         /**
          * RattleResponse
          * @description Rattle orbits of the impacting model (kappa -> infinity), with admissibility and stability.
@@ -1807,6 +3489,7 @@ export interface components {
             /**
              * M Max
              * @description Largest period listed [revolutions].
+             * @example 4
              */
             m_max: number;
             /**
@@ -1819,6 +3502,7 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact: 1-dof (4), 2-dof (6) or general.
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
@@ -1826,19 +3510,31 @@ export interface components {
         /**
          * ReportRequest
          * @description Silent-operation and rattle analysis of one pump, with a verdict.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
          */
-        ReportRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * M Max
-             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX.
-             * @default 4
-             */
-            m_max?: number;
-        } & (unknown | unknown);
+        ReportRequest: components["schemas"]["ReportRequestWithDesign"] | components["schemas"]["ReportRequestWithModel"];
         /**
          * ReportResponse
          * @description Everything /v1/plc and /v1/rattle return, plus the verdict.
@@ -1847,41 +3543,49 @@ export interface components {
             /**
              * Epsilon Crit
              * @description Critical eccentricity: the largest epsilon with a silent (permanent-contact) state [rad], exact for any inertias and drags.
+             * @example 0.000033
              */
             epsilon_crit: number | null;
             /**
              * Eccentricity Crit
              * @description Critical eccentricity epsilon_crit * pitch_radius [m]; null for a `model` request.
+             * @example 0.00000165
              */
             eccentricity_crit: number | null;
             /**
              * Margin
              * @description epsilon_crit / epsilon [-]: above 1 a silent state exists. Null when unbounded (epsilon = 0), see `margin_unbounded`.
+             * @example 1.65
              */
             margin: number | null;
             /**
              * Margin Unbounded
              * @description True when epsilon = 0 (a perfect gear): the margin is infinite [-].
+             * @example false
              */
             margin_unbounded: boolean;
             /**
              * Silent
              * @description A silent (permanent linear contact) state exists: epsilon < epsilon_crit.
+             * @example true
              */
             silent: boolean;
             /**
              * Mean Gap
              * @description Mean contact deflection Phi_mean - beta of the silent state [rad].
+             * @example 6.3e-7
              */
             mean_gap: number | null;
             /**
              * Amplitude
              * @description Harmonic amplitude of Phi at this epsilon [rad].
+             * @example 3.8e-7
              */
             amplitude: number | null;
             /**
              * Min Gap
              * @description Smallest Phi - beta over a revolution, mean_gap - amplitude [rad]; < 0 means the teeth separate.
+             * @example 2.5e-7
              */
             min_gap: number | null;
             /** @description The paper's forms evaluated, keyed by equation. */
@@ -1891,12 +3595,14 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact: 1-dof (4), 2-dof (6) or general.
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
             /**
              * M Max
              * @description Largest period listed [revolutions].
+             * @example 4
              */
             m_max: number;
             /**
@@ -1907,12 +3613,14 @@ export interface components {
             /**
              * Verdict
              * @description silent: only the silent state; coexisting: silent and an admissible stable rattle orbit (which one the pump sits in depends on its history); rattle: no silent state.
+             * @example coexisting
              * @enum {string}
              */
             verdict: "silent" | "coexisting" | "rattle";
             /**
              * Verdict Reason
              * @description One sentence explaining the verdict.
+             * @example silent state exists ...
              */
             verdict_reason: string;
         };
@@ -1924,47 +3632,60 @@ export interface components {
             /**
              * Id
              * @description Job id.
+             * @example j_3f9c2a7e5b1d4c08
              */
             id: string;
             /**
              * Status
              * @description Job status when the page was read.
+             * @example done
              * @enum {string}
              */
             status: "queued" | "running" | "done" | "failed" | "cancelled";
             /**
              * Offset
              * @description Index of the first item of the page [-].
+             * @example 0
              */
             offset: number;
             /**
              * Limit
              * @description Page size asked for [-].
+             * @example 1000
              */
             limit: number;
             /**
              * Count
              * @description Items in this page [-].
+             * @example 1000
              */
             count: number;
             /**
              * Available
              * @description Items finished so far, contiguous from 0 [-].
+             * @example 1000000
              */
             available: number;
             /**
              * Total
              * @description Items in the job [-].
+             * @example 1000000
              */
             total: number;
             /**
              * Next Offset
              * @description Offset of the next page [-]; null when none is available yet.
+             * @example 1000
              */
             next_offset: number | null;
             /**
              * Results
-             * @description batch: each item's single-analysis response (or its `error`); sweep: {index, inputs (swept values, [unit of each field]), result (the response restricted to `outputs`)}; basins: one row of initial Psi per result.
+             * @description batch: each item's single-analysis response (or its `error`); sweep: {index, inputs (swept values, [unit of each field]), result (the response restricted to `outputs`)}; basins: one row of initial Psi per result ({row, psi [rad/rev], phi [rad] per start, types per start: PLC, P(m,n+,n-) or unsettled (not identified within its revolutions), max_impact_velocity [rad/rev], chatter, counts, identified_at [rev] per start, null when unsettled}).
+             * @example [
+             *       {
+             *         "epsilon_crit": 0.000033
+             *       }
+             *     ]
              */
             results: {
                 [key: string]: unknown;
@@ -1978,138 +3699,95 @@ export interface components {
             /**
              * Tau
              * @description Times [rev].
+             * @example [
+             *       0,
+             *       0.5
+             *     ]
              */
             tau: number[];
             /**
              * Phi
              * @description Relative displacement Phi [rad].
+             * @example [
+             *       0.0001,
+             *       0.0001
+             *     ]
              */
             phi: number[];
             /**
              * Psi
              * @description Relative velocity Psi [rad/rev].
+             * @example [
+             *       0,
+             *       0
+             *     ]
              */
             psi: number[];
             /**
              * Z
              * @description Sum of the shaft speeds Z [rad/rev].
+             * @example [
+             *       12.57,
+             *       12.57
+             *     ]
              */
             z: number[];
             /**
              * Regime
              * @description +1 X drives Y (or stuck at +beta), 0 freeplay, -1 Y drives X [-].
+             * @example [
+             *       1,
+             *       1
+             *     ]
              */
             regime: number[];
         };
         /**
          * SeriesPlotRequest
          * @description A time series of Phi with the +-beta lines (the paper's Figure 5).
+         * @example {
+         *       "initial": "orbit",
+         *       "m": 1,
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "periods": 4
+         *     }
          */
-        SeriesPlotRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * Initial
-             * @description orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless `phase` is given; the stable one grey and thick, the other black, as in Figure 5; when none exists, the run from the silent state, labelled so); plc: the silent steady state; state: `state`.
-             * @default orbit
-             * @enum {string}
-             */
-            initial?: "orbit" | "plc" | "state";
-            /**
-             * M
-             * @description Period m [revolutions] of the orbit to start on.
-             * @default 1
-             */
-            m?: number;
-            /**
-             * Phase
-             * @description Only this P(m,1,0) phase; default both.
-             * @enum {string}
-             */
-            phase?: "in" | "out";
-            /** @description Initial state for initial = state (default: Phi = 0, Psi = 0, Z = 4 pi at tau = 0); ignored otherwise. */
-            state?: components["schemas"]["StateIn"];
-            /**
-             * Stiffness
-             * @description impact: the impacting model (kappa -> infinity, section 3); finite: the finite mesh stiffness kappa.
-             * @default impact
-             * @enum {string}
-             */
-            stiffness?: "impact" | "finite";
-            /**
-             * Periods
-             * @description Revolutions shown [rev].
-             * @default 4
-             */
-            periods?: number;
-            /**
-             * Transient Periods
-             * @description Revolutions simulated before those shown [rev].
-             * @default 0
-             */
-            transient_periods?: number;
-            /**
-             * Points
-             * @description Samples of Phi over the revolutions shown [-].
-             * @default 1500
-             */
-            points?: number;
-            /**
-             * Width
-             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).
-             * @default 800
-             */
-            width?: number;
-        } & (unknown | unknown);
+        SeriesPlotRequest: components["schemas"]["SeriesPlotRequestWithDesign"] | components["schemas"]["SeriesPlotRequestWithModel"];
         /**
          * SimulateRequest
          * @description One pump, one initial state: simulate and classify where the motion ends up.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
          */
-        SimulateRequest: {
-            /** @description The pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description The non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-            /**
-             * Stiffness
-             * @description Mesh model: `finite` (stiffness kappa, eqs. (1), (6)) or `impact` (the impacting limit kappa -> infinity of section 3).
-             * @default finite
-             * @enum {string}
-             */
-            stiffness?: "finite" | "impact";
-            /**
-             * Initial
-             * @description `plc` (the exact silent steady state; its rigid limit for `impact`), an explicit state {phi, psi, z}, or a rattle orbit {orbit, m, phase | index} (its state carried along the exact flight to an integer time).
-             * @default plc
-             */
-            initial?: "plc" | components["schemas"]["InitialState"] | components["schemas"]["OrbitStart"];
-            /**
-             * Periods
-             * @description Revolutions in the statistics window [rev]; periods + transient_periods at most 100000, and for the finite model (periods + transient_periods) x mesh cycles per revolution at most 5e+07. One request computes for at most 5 s (a 422 naming periods beyond; longer runs: a simulate job, POST /v1/jobs).
-             * @default 100
-             */
-            periods?: number;
-            /**
-             * Transient Periods
-             * @description Revolutions discarded before the window [rev]; counts towards the caps of `periods`.
-             * @default 0
-             */
-            transient_periods?: number;
-            /**
-             * Points
-             * @description Samples of the returned series over the window [-].
-             * @default 500
-             */
-            points?: number;
-            /**
-             * Restitution
-             * @description Impact restitution r in (0, 1] (impacting model) [-].
-             * @default 1
-             */
-            restitution?: number;
-        } & (unknown | unknown);
+        SimulateRequest: components["schemas"]["SimulateRequestWithDesign"] | components["schemas"]["SimulateRequestWithModel"];
         /**
          * SimulateResponse
          * @description Attractor, impacts and the downsampled motion of one simulation.
@@ -2120,18 +3798,24 @@ export interface components {
             /**
              * Reduction
              * @description Which reduction is exact: 1-dof (4), 2-dof (6) or general [-].
+             * @example 2dof
              * @enum {string}
              */
             reduction: "1dof" | "2dof" | "general";
             /**
              * Stiffness
              * @description Mesh model used [-].
+             * @example finite
              * @enum {string}
              */
             stiffness: "finite" | "impact";
             /**
              * Window
              * @description Start and end of the statistics window [rev].
+             * @example [
+             *       0,
+             *       100
+             *     ]
              */
             window: number[];
             /** @description Classification and statistics. */
@@ -2139,21 +3823,31 @@ export interface components {
             /**
              * Impact Times
              * @description Impact times in the window, the last 10000 at most [rev].
+             * @example [
+             *       0.99
+             *     ]
              */
             impact_times: number[];
             /**
              * Impact Velocities
              * @description Impact speeds |Psi| [rad/rev].
+             * @example [
+             *       0.00063
+             *     ]
              */
             impact_velocities: number[];
             /**
              * Impact Faces
              * @description Face of each impact, +1 or -1 [-].
+             * @example [
+             *       1
+             *     ]
              */
             impact_faces: number[];
             /**
              * Truncated
              * @description The run stopped early (chatter) [-].
+             * @example false
              */
             truncated: boolean;
             /** @description Downsampled motion over the window. */
@@ -2166,40 +3860,153 @@ export interface components {
         SolverInfoOut: {
             /**
              * Status
-             * @description optimal only for a converged, feasible IPOPT solve; infeasible also when no optimum exists (unbounded).
+             * @description optimal only for a converged, feasible IPOPT solve; infeasible: no point meets the constraints; unbounded: feasible points exist but no optimum (a removal or addition limit is missing, see missing_limits).
+             * @example optimal
              * @enum {string}
              */
-            status: "optimal" | "infeasible" | "not_converged" | "failed";
+            status: "optimal" | "infeasible" | "unbounded" | "not_converged" | "failed";
             /**
              * Iterations
              * @description IPOPT iterations of the start that gave the answer [-].
+             * @example 6
              */
             iterations: number;
             /**
              * Iterations Total
              * @description IPOPT iterations over all starts [-].
+             * @example 6
              */
             iterations_total: number;
             /**
              * Time
              * @description Wall time of the optimisation [s].
+             * @example 0.002
              */
             time: number;
             /**
              * Starts
              * @description IPOPT starts (one per basin found on a grid; the problem is non-convex) [-].
+             * @example 1
              */
             starts: number;
             /**
              * Return Status
              * @description IPOPT's own status string.
+             * @example Solve_Succeeded
              */
             return_status: string;
             /**
              * Message
              * @description Why, when not optimal.
+             * @example
              */
             message: string;
+            /**
+             * Missing Limits
+             * @description For status unbounded: the constraint keys of which at least one must be given for an optimum to exist (e.g. max_removal_fraction_x); empty otherwise.
+             * @example []
+             */
+            missing_limits: string[];
+        };
+        /**
+         * SpeedRobustOut
+         * @description The speed-robust answer: worst speeds and exact worst values before and after.
+         */
+        SpeedRobustOut: {
+            /**
+             * Speed Rpm Range
+             * @description The speed range [rpm].
+             * @example [
+             *       1000,
+             *       6000
+             *     ]
+             */
+            speed_rpm_range: number[];
+            /**
+             * Drag Law
+             * @description The drag law used: {exponent} [-].
+             * @example {
+             *       "exponent": 0
+             *     }
+             */
+            drag_law: {
+                [key: string]: number;
+            };
+            /**
+             * Worst Speed Rpm Before
+             * @description Speed of the design's worst margin [rpm].
+             * @example 6000
+             */
+            worst_speed_rpm_before: number;
+            /**
+             * Worst Eccentricity Crit Before
+             * @description The design's exact worst eccentricity_crit over the range [m].
+             * @example 7.7e-7
+             */
+            worst_eccentricity_crit_before: number;
+            /**
+             * Worst Margin Before
+             * @description Its worst margin [-] (null: eccentricity 0).
+             * @example 0.77
+             */
+            worst_margin_before: number | null;
+            /**
+             * Worst Speed Rpm After
+             * @description Speed of the optimum's worst margin, from its exact envelope [rpm].
+             * @example 6000
+             */
+            worst_speed_rpm_after: number | null;
+            /**
+             * Worst Eccentricity Crit After
+             * @description The optimum's exact worst eccentricity_crit [m].
+             * @example 9.7e-7
+             */
+            worst_eccentricity_crit_after: number | null;
+            /**
+             * Worst Margin After
+             * @description The optimum's exact worst margin [-].
+             * @example 0.97
+             */
+            worst_margin_after: number | null;
+            /**
+             * Verified
+             * @description The optimum was verified by the exact envelope [-].
+             * @example true
+             */
+            verified: boolean;
+            /**
+             * Speeds
+             * @description The final speed set of the exchange method [rpm].
+             * @example [
+             *       1000,
+             *       6000
+             *     ]
+             */
+            speeds: number[];
+            /**
+             * Exchange Rounds
+             * @description Exchange rounds of the start that gave the answer [-].
+             * @example 1
+             */
+            exchange_rounds: number;
+            /**
+             * Probability Silent Before
+             * @description P(silent at every speed) of the design, for eccentricity_distribution [-].
+             * @example null
+             */
+            probability_silent_before: number | null;
+            /**
+             * Probability Silent After
+             * @description The same for the optimum [-].
+             * @example null
+             */
+            probability_silent_after: number | null;
+            /**
+             * Min Probability Silent
+             * @description The chance constraint asked [-].
+             * @example null
+             */
+            min_probability_silent: number | null;
         };
         /**
          * StateIn
@@ -2209,23 +4016,25 @@ export interface components {
             /**
              * Phi
              * @description Relative angle Phi [rad], -1 to 1 (within +-beta for the impacting model).
+             * @example 0
              */
             phi: number;
             /**
              * Psi
              * @description Relative velocity Psi = Phi' [rad/rev], -1000 to 1000.
+             * @example 0
              */
             psi: number;
             /**
              * Z
-             * @description Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; default 4 pi.
-             * @default 12.566370614359172
+             * @description Z = theta_X' + theta_Y' [rad/rev], -1000 to 1000; default 4 pi. Default: 12.566370614359172.
+             * @example 12.566
              */
             z?: number;
             /**
              * Tau
-             * @description Start time tau [rev].
-             * @default 0
+             * @description Start time tau [rev]. Default: 0.0.
+             * @example 0
              */
             tau?: number;
         };
@@ -2237,18 +4046,19 @@ export interface components {
             /**
              * Name
              * @description Quantity shown (symbol or name).
+             * @example delta
              */
             name: string;
             /**
              * Unit
-             * @description Its unit, e.g. rad, kg m^2, - for none.
-             * @default -
+             * @description Its unit, e.g. rad, kg m^2, - for none. Default: "-".
+             * @example -
              */
             unit?: string;
             /**
              * Log
-             * @description Logarithmic scale; values below 1e-150 (e.g. <= 0) are then left out.
-             * @default false
+             * @description Logarithmic scale; values below 1e-150 (e.g. <= 0) are then left out. Default: false.
+             * @example false
              */
             log?: boolean;
         };
@@ -2256,21 +4066,54 @@ export interface components {
          * SweepBase
          * @description The design (or model) every sample starts from: exactly one of `design` or `model`.
          */
-        SweepBase: {
-            /** @description Base pump in SI units; give this or `model`. */
-            design?: components["schemas"]["DesignIn"];
-            /** @description Base non-dimensional model; give this or `design`. */
-            model?: components["schemas"]["ModelIn"];
-        } & (unknown | unknown);
+        SweepBase: components["schemas"]["SweepBaseWithDesign"] | components["schemas"]["SweepBaseWithModel"];
         /**
          * SweepJobSpec
          * @description A design-space study: a base pump plus axes over any of its fields, sampled on a grid or
          *     randomly (plain, Latin hypercube or scrambled Sobol), one analysis per sample.
+         * @example {
+         *       "analysis": "plc",
+         *       "axes": {
+         *         "eccentricity": {
+         *           "num": 30,
+         *           "start": 1e-7,
+         *           "stop": 0.000003
+         *         },
+         *         "inertia_x": {
+         *           "values": [
+         *             0.04,
+         *             0.06,
+         *             0.08
+         *           ]
+         *         }
+         *       },
+         *       "base": {
+         *         "design": {
+         *           "backlash": 0.00002,
+         *           "damping_x": 0.00025,
+         *           "damping_y": 0.00025,
+         *           "eccentricity": 0.000001,
+         *           "inertia_x": 0.06,
+         *           "inertia_y": 0.04,
+         *           "mesh_stiffness": 50000000,
+         *           "pitch_radius": 0.05,
+         *           "speed_rpm": 3000
+         *         }
+         *       },
+         *       "kind": "sweep",
+         *       "outputs": [
+         *         "epsilon_crit",
+         *         "margin",
+         *         "silent"
+         *       ],
+         *       "sampling": "grid"
+         *     }
          */
         SweepJobSpec: {
             /**
              * Kind
              * @description Job kind.
+             * @example sweep
              * @constant
              */
             kind: "sweep";
@@ -2279,37 +4122,47 @@ export interface components {
             /**
              * Axes
              * @description Swept fields: keys of the base `design` or `model`, and their values or ranges [unit of each field].
+             * @example {
+             *       "eccentricity": {
+             *         "num": 30,
+             *         "start": 1e-7,
+             *         "stop": 0.000003
+             *       }
+             *     }
              */
             axes: {
                 [key: string]: components["schemas"]["Axis"];
             };
             /**
              * Sampling
-             * @description grid: every combination (axis order as given, the last axis fastest); random, lhs (Latin hypercube) or sobol (scrambled, scipy.stats.qmc): `samples` points over the ranges (a `values` axis picks among its values).
-             * @default grid
+             * @description grid: every combination (axis order as given, the last axis fastest); random, lhs (Latin hypercube) or sobol (scrambled, scipy.stats.qmc): `samples` points over the ranges (a `values` axis picks among its values). Default: "grid".
+             * @example grid
              * @enum {string}
              */
             sampling?: "grid" | "random" | "lhs" | "sobol";
             /**
              * Samples
              * @description Number of samples [-] (random, lhs, sobol); see the items limits.
+             * @example 1000
              */
             samples?: number;
             /**
              * Seed
              * @description Random seed [-] (random, lhs, sobol), 0 to 2^53 - 1; chosen and echoed when omitted.
+             * @example 7
              */
             seed?: number;
             /**
              * Analysis
-             * @description Analysis run on every sample.
-             * @default plc
+             * @description Analysis run on every sample. Default: "plc".
+             * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope";
             /**
              * Options
              * @description Further request keys of the analysis, the same for every sample (e.g. m_max, objective, constraints) [units as in that request].
+             * @example {}
              */
             options?: {
                 [key: string]: unknown;
@@ -2317,25 +4170,68 @@ export interface components {
             /**
              * Outputs
              * @description Top-level response fields to keep per sample [-]; default all.
+             * @example [
+             *       "epsilon_crit",
+             *       "margin",
+             *       "silent"
+             *     ]
              */
             outputs?: string[];
             /**
              * Chunk Size
              * @description Items per chunk [-] (the unit of progress, persistence and cancellation); default 100000 for plc, 4 for the slower analyses.
+             * @example 100000
              */
             chunk_size?: number;
-        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & {
-            /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            kind: "sweep";
-        });
+        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
         /**
          * SweepPlotRequest
          * @description A heat map of sweep results given as (x, y, z) points, e.g. from POST /v1/batch or a
          *     sweep job. Points on a full grid (every x with every y) are drawn as cells with optional
          *     contour lines; scattered points (random, LHS, Sobol sampling) as coloured markers.
+         * @example {
+         *       "contours": [
+         *         2
+         *       ],
+         *       "point": [
+         *         0.00015,
+         *         0.000015
+         *       ],
+         *       "points": [
+         *         {
+         *           "x": 0.0001,
+         *           "y": 0.00001,
+         *           "z": 3.2
+         *         },
+         *         {
+         *           "x": 0.0002,
+         *           "y": 0.00001,
+         *           "z": 6.4
+         *         },
+         *         {
+         *           "x": 0.0001,
+         *           "y": 0.00002,
+         *           "z": 1.6
+         *         },
+         *         {
+         *           "x": 0.0002,
+         *           "y": 0.00002,
+         *           "z": 3.2
+         *         }
+         *       ],
+         *       "x_axis": {
+         *         "name": "delta",
+         *         "unit": "-"
+         *       },
+         *       "y_axis": {
+         *         "name": "epsilon",
+         *         "unit": "rad"
+         *       },
+         *       "z_axis": {
+         *         "name": "margin",
+         *         "unit": "-"
+         *       }
+         *     }
          */
         SweepPlotRequest: {
             /** @description Horizontal axis. */
@@ -2352,23 +4248,30 @@ export interface components {
             /**
              * Contours
              * @description Contour levels of z [in z_axis.unit] (grid sweeps), e.g. margin 1, the silent boundary.
+             * @example [
+             *       1
+             *     ]
              */
             contours?: number[];
             /**
              * Point
              * @description A point to mark, [x, y] [in the axes' units].
+             * @example [
+             *       0.0002,
+             *       0.00002
+             *     ]
              */
             point?: number[];
             /**
              * Title
-             * @description Figure title.
-             * @default
+             * @description Figure title. Default: "".
+             * @example margin over delta and epsilon
              */
             title?: string;
             /**
              * Width
-             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72).
-             * @default 800
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
              */
             width?: number;
         };
@@ -2380,16 +4283,19 @@ export interface components {
             /**
              * X
              * @description x value [in x_axis.unit], |x| at most 1e150.
+             * @example 0.0002
              */
             x: number;
             /**
              * Y
              * @description y value [in y_axis.unit], |y| at most 1e150.
+             * @example 0.00002
              */
             y: number;
             /**
              * Z
              * @description The swept quantity [in z_axis.unit], |z| at most 1e150; null for a failed point.
+             * @example 3.2
              */
             z: number | null;
         };
@@ -2401,27 +4307,32 @@ export interface components {
             /**
              * Id
              * @description Job id.
+             * @example j_3f9c2a7e5b1d4c08
              */
             id: string;
             /**
              * Status
              * @description Job status; a summary of an unfinished job covers the finished part.
+             * @example done
              * @enum {string}
              */
             status: "queued" | "running" | "done" | "failed" | "cancelled";
             /**
              * Analysis
              * @description Analysis run.
+             * @example plc
              */
             analysis: string;
             /**
              * Count
              * @description Samples summarised [-].
+             * @example 1000000
              */
             count: number;
             /**
              * Failed
              * @description Samples that failed [-].
+             * @example 0
              */
             failed: number;
             /** @description Over all samples. */
@@ -2433,6 +4344,1612 @@ export interface components {
              * @description Per axis.
              */
             axes: components["schemas"]["AxisSummary"][];
+        };
+        /**
+         * WorstPointOut
+         * @description The global minimum of the margin over the speed range (exact, not a grid point).
+         */
+        WorstPointOut: {
+            /**
+             * Speed Rpm
+             * @description Speed of the smallest margin [rpm].
+             * @example 21793.19
+             */
+            speed_rpm: number;
+            /**
+             * Eccentricity Crit
+             * @description Critical eccentricity there [m]: the exact epsilon_crit of the model at that speed times the pitch radius.
+             * @example 2.86e-11
+             */
+            eccentricity_crit: number;
+            /**
+             * Margin
+             * @description eccentricity_crit / eccentricity [-]; null when unbounded (eccentricity 0).
+             * @example 0.000029
+             */
+            margin: number | null;
+            /**
+             * Epsilon Crit
+             * @description Critical eccentricity as an angle there [rad].
+             * @example 5.7e-10
+             */
+            epsilon_crit: number;
+        };
+        /**
+         * AxisWithValues
+         * @description Axis given by `values`. One swept field: explicit `values`, or `start`, `stop` (and `num` for a grid), in the
+         *     field's own unit.
+         */
+        AxisWithValues: {
+            /**
+             * Values
+             * @description Explicit values [unit of the field].
+             * @example [
+             *       0.000001,
+             *       0.000002
+             *     ]
+             */
+            values: number[];
+            /** @description Not allowed together with `values`: give exactly one of `num`, `start`, `stop`, `values`. */
+            start?: null & boolean;
+            /** @description Not allowed together with `values`: give exactly one of `num`, `start`, `stop`, `values`. */
+            stop?: null & boolean;
+            /** @description Not allowed together with `values`: give exactly one of `num`, `start`, `stop`, `values`. */
+            num?: null & boolean;
+            /**
+             * Scale
+             * @description Spacing of grid points or of samples: linear, or log (uniform in log10; start, stop > 0). Default: "linear".
+             * @example linear
+             * @enum {string}
+             */
+            scale?: "linear" | "log";
+        };
+        /**
+         * AxisWithStartStop
+         * @description Axis given by `start` and `stop`. One swept field: explicit `values`, or `start`, `stop` (and `num` for a grid), in the
+         *     field's own unit.
+         */
+        AxisWithStartStop: {
+            /** @description Not allowed together with `start`: give exactly one of `num`, `start`, `stop`, `values`. */
+            values?: null & boolean;
+            /**
+             * Start
+             * @description First value of the range [unit of the field].
+             * @example 1e-7
+             */
+            start: number;
+            /**
+             * Stop
+             * @description Last value of the range (included in a grid) [unit of the field].
+             * @example 0.000002
+             */
+            stop: number;
+            /**
+             * Num
+             * @description Grid points on the range [-] (grid sampling).
+             * @example 20
+             */
+            num?: number;
+            /**
+             * Scale
+             * @description Spacing of grid points or of samples: linear, or log (uniform in log10; start, stop > 0). Default: "linear".
+             * @example linear
+             * @enum {string}
+             */
+            scale?: "linear" | "log";
+        };
+        /**
+         * BasinPlotRequestWithDesign
+         * @description BasinPlotRequest given by `design`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+         *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
+         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+         *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+         *     spent (`unsettled`).
+         */
+        BasinPlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `job_id`, `model`. */
+            model?: null & boolean;
+            /** @description Not allowed together with `design`: give exactly one of `design`, `job_id`, `model`. */
+            job_id?: null & boolean;
+            /**
+             * N Phi
+             * @description Initial Phi values across [-beta, beta] [-]. Default: 8.
+             * @example 8
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Initial Psi values [-] (range +-4 P(1,1,0) impact velocities). Default: 8.
+             * @example 8
+             */
+            n_psi?: number;
+            /**
+             * Periods
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 20.
+             * @example 20
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+             * @example 1980
+             */
+            transient_periods?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity); `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute budget only for small maps). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BasinPlotRequestWithModel
+         * @description BasinPlotRequest given by `model`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+         *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
+         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+         *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+         *     spent (`unsettled`).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "n_phi": 8,
+         *       "n_psi": 8,
+         *       "periods": 20,
+         *       "transient_periods": 1980
+         *     }
+         */
+        BasinPlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `job_id`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /** @description Not allowed together with `model`: give exactly one of `design`, `job_id`, `model`. */
+            job_id?: null & boolean;
+            /**
+             * N Phi
+             * @description Initial Phi values across [-beta, beta] [-]. Default: 8.
+             * @example 8
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Initial Psi values [-] (range +-4 P(1,1,0) impact velocities). Default: 8.
+             * @example 8
+             */
+            n_psi?: number;
+            /**
+             * Periods
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 20.
+             * @example 20
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+             * @example 1980
+             */
+            transient_periods?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity); `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute budget only for small maps). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BasinPlotRequestWithJobId
+         * @description BasinPlotRequest given by `job_id`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
+         *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
+         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
+         *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
+         *     spent (`unsettled`).
+         * @example {
+         *       "job_id": "j_0123456789abcdef"
+         *     }
+         */
+        BasinPlotRequestWithJobId: {
+            /** @description Not allowed together with `job_id`: give exactly one of `design`, `job_id`, `model`. */
+            design?: null & boolean;
+            /** @description Not allowed together with `job_id`: give exactly one of `design`, `job_id`, `model`. */
+            model?: null & boolean;
+            /**
+             * Job Id
+             * @description A finished basins job (POST /v1/jobs, kind basins) to draw, instead of `design` or `model`; visible only to the API key that created it. The grid options below are then the job's own and are ignored here.
+             * @example j_0123456789abcdef
+             */
+            job_id: string;
+            /**
+             * N Phi
+             * @description Initial Phi values across [-beta, beta] [-]. Default: 8.
+             * @example 8
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Initial Psi values [-] (range +-4 P(1,1,0) impact velocities). Default: 8.
+             * @example 8
+             */
+            n_psi?: number;
+            /**
+             * Periods
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 20.
+             * @example 20
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+             * @example 1980
+             */
+            transient_periods?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity); `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute budget only for small maps). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BasinsJobSpecWithDesign
+         * @description BasinsJobSpec given by `design`. Basins of attraction of one pump (impacting model, or the finite-stiffness model) over a
+         *     grid of initial (Phi, Psi); one result per row of initial Psi.
+         */
+        BasinsJobSpecWithDesign: {
+            /**
+             * Kind
+             * @description Job kind.
+             * @example basins
+             * @constant
+             */
+            kind: "basins";
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * N Phi
+             * @description Grid points in initial Phi [-]. Default: 50.
+             * @example 50
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Grid points in initial Psi [-] (one result row each). Default: 50.
+             * @example 50
+             */
+            n_psi?: number;
+            /**
+             * Phi Range
+             * @description Range of initial Phi as fractions of the half backlash beta [-], both ends in [-1, 1] (in either order); default [-1, 1], the whole freeplay band.
+             * @example [
+             *       -1,
+             *       1
+             *     ]
+             */
+            phi_range?: number[];
+            /**
+             * Psi Range
+             * @description Range of initial Psi [rad/rev] (in either order); default +-4 x the P(1,1,0) impact velocity.
+             * @example [
+             *       -0.01,
+             *       0.01
+             *     ]
+             */
+            psi_range?: number[];
+            /**
+             * Periods
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 100.
+             * @example 100
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there, one not identified within periods + transient_periods is `unsettled`. Default: 1900.
+             * @example 1900
+             */
+            transient_periods?: number;
+            /**
+             * Restitution
+             * @description Impact restitution r in (0, 1] [-] (impacting model only). Default: 1.0.
+             * @example 1
+             */
+            restitution?: number;
+            /**
+             * Z
+             * @description Initial Z = theta_X' + theta_Y' of every start [rad/rev]. Default: 12.566370614359172.
+             * @example 12.566
+             */
+            z?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity, restitution r); `finite`: the finite-stiffness model at the pump's kappa (exact event-driven integration; about 100x the work per start at kappa = 1e3; starts x revolutions x mesh cycles per revolution must be <= 5e8). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Chunk Size
+             * @description Rows of initial Psi per chunk [-]; default 1.
+             * @example 1
+             */
+            chunk_size?: number;
+        };
+        /**
+         * BasinsJobSpecWithModel
+         * @description BasinsJobSpec given by `model`. Basins of attraction of one pump (impacting model, or the finite-stiffness model) over a
+         *     grid of initial (Phi, Psi); one result per row of initial Psi.
+         * @example {
+         *       "kind": "basins",
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "n_phi": 20,
+         *       "n_psi": 20,
+         *       "periods": 50,
+         *       "transient_periods": 200
+         *     }
+         */
+        BasinsJobSpecWithModel: {
+            /**
+             * Kind
+             * @description Job kind.
+             * @example basins
+             * @constant
+             */
+            kind: "basins";
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * N Phi
+             * @description Grid points in initial Phi [-]. Default: 50.
+             * @example 50
+             */
+            n_phi?: number;
+            /**
+             * N Psi
+             * @description Grid points in initial Psi [-] (one result row each). Default: 50.
+             * @example 50
+             */
+            n_psi?: number;
+            /**
+             * Phi Range
+             * @description Range of initial Phi as fractions of the half backlash beta [-], both ends in [-1, 1] (in either order); default [-1, 1], the whole freeplay band.
+             * @example [
+             *       -1,
+             *       1
+             *     ]
+             */
+            phi_range?: number[];
+            /**
+             * Psi Range
+             * @description Range of initial Psi [rad/rev] (in either order); default +-4 x the P(1,1,0) impact velocity.
+             * @example [
+             *       -0.01,
+             *       0.01
+             *     ]
+             */
+            psi_range?: number[];
+            /**
+             * Periods
+             * @description The last revolutions of each start's budget, where a start not yet identified gets the periodicity test [rev]. Default: 100.
+             * @example 100
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there, one not identified within periods + transient_periods is `unsettled`. Default: 1900.
+             * @example 1900
+             */
+            transient_periods?: number;
+            /**
+             * Restitution
+             * @description Impact restitution r in (0, 1] [-] (impacting model only). Default: 1.0.
+             * @example 1
+             */
+            restitution?: number;
+            /**
+             * Z
+             * @description Initial Z = theta_X' + theta_Y' of every start [rad/rev]. Default: 12.566370614359172.
+             * @example 12.566
+             */
+            z?: number;
+            /**
+             * Stiffness
+             * @description `impact`: the impacting model (kappa -> infinity, restitution r); `finite`: the finite-stiffness model at the pump's kappa (exact event-driven integration; about 100x the work per start at kappa = 1e3; starts x revolutions x mesh cycles per revolution must be <= 5e8). Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Chunk Size
+             * @description Rows of initial Psi per chunk [-]; default 1.
+             * @example 1
+             */
+            chunk_size?: number;
+        };
+        /**
+         * BatchRequestWithItems
+         * @description BatchRequest given by `items`. Many analyses in one request: exactly one of `items` (each shaped like one analysis request),
+         *     `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
+         * @example {
+         *       "analysis": "plc",
+         *       "items": [
+         *         {
+         *           "design": {
+         *             "backlash": 0.00002,
+         *             "damping_x": 0.00025,
+         *             "damping_y": 0.00025,
+         *             "eccentricity": 0.000001,
+         *             "inertia_x": 0.06,
+         *             "inertia_y": 0.04,
+         *             "mesh_stiffness": 50000000,
+         *             "pitch_radius": 0.05,
+         *             "speed_rpm": 3000
+         *           }
+         *         },
+         *         {
+         *           "model": {
+         *             "beta": 0.0001,
+         *             "delta": 0.0001,
+         *             "epsilon": 0.00002,
+         *             "eta": 0.2,
+         *             "kappa": 1000,
+         *             "zeta": 0
+         *           }
+         *         }
+         *       ]
+         *     }
+         */
+        BatchRequestWithItems: {
+            /**
+             * Analysis
+             * @description Which analysis to run on every item. Default: "plc".
+             * @example plc
+             * @enum {string}
+             */
+            analysis?: "plc" | "rattle" | "report";
+            /**
+             * Items
+             * @description Requests shaped like the single-analysis body (PlcRequest, RattleRequest or ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle and report.
+             * @example [
+             *       {
+             *         "model": {
+             *           "beta": 0.0001,
+             *           "delta": 0.0001,
+             *           "epsilon": 0.00002,
+             *           "eta": 0.2,
+             *           "kappa": 1000,
+             *           "zeta": 0
+             *         }
+             *       }
+             *     ]
+             */
+            items: unknown[];
+            /** @description Not allowed together with `items`: give exactly one of `columns`, `design_columns`, `items`. */
+            columns?: null & boolean;
+            /** @description Not allowed together with `items`: give exactly one of `columns`, `design_columns`, `items`. */
+            design_columns?: null & boolean;
+        };
+        /**
+         * BatchRequestWithColumns
+         * @description BatchRequest given by `columns`. Many analyses in one request: exactly one of `items` (each shaped like one analysis request),
+         *     `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
+         */
+        BatchRequestWithColumns: {
+            /**
+             * Analysis
+             * @description Which analysis to run on every item. Default: "plc".
+             * @example plc
+             * @constant
+             * @enum {string}
+             */
+            analysis?: "plc";
+            /** @description Not allowed together with `columns`: give exactly one of `columns`, `design_columns`, `items`. */
+            items?: null & boolean;
+            /** @description Columnar models (plc only). */
+            columns: components["schemas"]["ModelColumns"];
+            /** @description Not allowed together with `columns`: give exactly one of `columns`, `design_columns`, `items`. */
+            design_columns?: null & boolean;
+        };
+        /**
+         * BatchRequestWithDesignColumns
+         * @description BatchRequest given by `design_columns`. Many analyses in one request: exactly one of `items` (each shaped like one analysis request),
+         *     `columns` (models as arrays) or `design_columns` (designs as arrays; plc only).
+         */
+        BatchRequestWithDesignColumns: {
+            /**
+             * Analysis
+             * @description Which analysis to run on every item. Default: "plc".
+             * @example plc
+             * @constant
+             * @enum {string}
+             */
+            analysis?: "plc";
+            /** @description Not allowed together with `design_columns`: give exactly one of `columns`, `design_columns`, `items`. */
+            items?: null & boolean;
+            /** @description Not allowed together with `design_columns`: give exactly one of `columns`, `design_columns`, `items`. */
+            columns?: null & boolean;
+            /** @description Columnar designs (plc only). */
+            design_columns: components["schemas"]["DesignColumns"];
+        };
+        /**
+         * BifurcationPlotRequestWithDesign
+         * @description BifurcationPlotRequest given by `design`. The bifurcation diagram of one orbit branch (the body of POST /v1/continuation).
+         */
+        BifurcationPlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Parameter
+             * @description The parameter moved: a model key (delta, kappa, beta, epsilon, eta, zeta) or a design key (needs a `design` pump); every model quantity that depends on it moves with it [-].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter, lo < hi, inside its accepted range [the parameter's unit]. A range spanning more than a factor 20 is followed in log p.
+             * @example [
+             *       1e-9,
+             *       0.0001
+             *     ]
+             */
+            range: number[];
+            /** @description The orbit to follow. */
+            orbit: components["schemas"]["OrbitSpecIn"];
+            /**
+             * Points
+             * @description Most points on the branch [-], 2 to 2000; the step is set so that the range is crossed in about this many. Default: 200.
+             * @example 200
+             */
+            points?: number;
+            /**
+             * Switch
+             * @description At every period doubling, also follow the doubled branch P(2m,2,0) [-]. Default: true.
+             * @example true
+             */
+            switch?: boolean;
+            /**
+             * Quantity
+             * @description Vertical axis: impact velocity [rad/rev], min or max Phi [rad] or the impact phase sigma [rev]. Default: "min_phi".
+             * @example min_phi
+             * @enum {string}
+             */
+            quantity?: "impact_velocity" | "min_phi" | "max_phi" | "sigma";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BifurcationPlotRequestWithModel
+         * @description BifurcationPlotRequest given by `model`. The bifurcation diagram of one orbit branch (the body of POST /v1/continuation).
+         * @example {
+         *       "model": {
+         *         "beta": 0.05,
+         *         "delta": 0.01,
+         *         "epsilon": 0.001,
+         *         "kappa": 1000
+         *       },
+         *       "orbit": {
+         *         "m": 1,
+         *         "orbit": "P(m,1,0)",
+         *         "phase": "in"
+         *       },
+         *       "parameter": "epsilon",
+         *       "quantity": "min_phi",
+         *       "range": [
+         *         0.001,
+         *         0.006
+         *       ]
+         *     }
+         */
+        BifurcationPlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Parameter
+             * @description The parameter moved: a model key (delta, kappa, beta, epsilon, eta, zeta) or a design key (needs a `design` pump); every model quantity that depends on it moves with it [-].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter, lo < hi, inside its accepted range [the parameter's unit]. A range spanning more than a factor 20 is followed in log p.
+             * @example [
+             *       1e-9,
+             *       0.0001
+             *     ]
+             */
+            range: number[];
+            /** @description The orbit to follow. */
+            orbit: components["schemas"]["OrbitSpecIn"];
+            /**
+             * Points
+             * @description Most points on the branch [-], 2 to 2000; the step is set so that the range is crossed in about this many. Default: 200.
+             * @example 200
+             */
+            points?: number;
+            /**
+             * Switch
+             * @description At every period doubling, also follow the doubled branch P(2m,2,0) [-]. Default: true.
+             * @example true
+             */
+            switch?: boolean;
+            /**
+             * Quantity
+             * @description Vertical axis: impact velocity [rad/rev], min or max Phi [rad] or the impact phase sigma [rev]. Default: "min_phi".
+             * @example min_phi
+             * @enum {string}
+             */
+            quantity?: "impact_velocity" | "min_phi" | "max_phi" | "sigma";
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BoundaryPlotRequestWithDesign
+         * @description BoundaryPlotRequest given by `design`. The two-parameter boundary plot (the body of POST /v1/boundaries/curves).
+         */
+        BoundaryPlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Parameters
+             * @description The two parameters of the rectangle (model or design keys) [-].
+             * @example [
+             *       "delta",
+             *       "epsilon"
+             *     ]
+             */
+            parameters: ("delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm")[];
+            /**
+             * Ranges
+             * @description [[lo, hi], [lo, hi]] of each parameter, lo < hi [the parameters' units]; a range spanning more than a factor 20 is traced in log scale.
+             * @example [
+             *       [
+             *         0.00001,
+             *         0.003
+             *       ],
+             *       [
+             *         1e-10,
+             *         0.0005
+             *       ]
+             *     ]
+             */
+            ranges: number[][];
+            /**
+             * Periods
+             * @description Periods m of the P(m,1,0) orbits whose boundaries are traced (1..8) [rev]. Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Seed
+             * @description Seed grid points per axis for the starts [-]. Default: 24.
+             * @example 24
+             */
+            seed?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * BoundaryPlotRequestWithModel
+         * @description BoundaryPlotRequest given by `model`. The two-parameter boundary plot (the body of POST /v1/boundaries/curves).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "parameters": [
+         *         "delta",
+         *         "epsilon"
+         *       ],
+         *       "periods": [
+         *         1
+         *       ],
+         *       "ranges": [
+         *         [
+         *           0.00001,
+         *           0.003
+         *         ],
+         *         [
+         *           1e-10,
+         *           0.0005
+         *         ]
+         *       ]
+         *     }
+         */
+        BoundaryPlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Parameters
+             * @description The two parameters of the rectangle (model or design keys) [-].
+             * @example [
+             *       "delta",
+             *       "epsilon"
+             *     ]
+             */
+            parameters: ("delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm")[];
+            /**
+             * Ranges
+             * @description [[lo, hi], [lo, hi]] of each parameter, lo < hi [the parameters' units]; a range spanning more than a factor 20 is traced in log scale.
+             * @example [
+             *       [
+             *         0.00001,
+             *         0.003
+             *       ],
+             *       [
+             *         1e-10,
+             *         0.0005
+             *       ]
+             *     ]
+             */
+            ranges: number[][];
+            /**
+             * Periods
+             * @description Periods m of the P(m,1,0) orbits whose boundaries are traced (1..8) [rev]. Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Seed
+             * @description Seed grid points per axis for the starts [-]. Default: 24.
+             * @example 24
+             */
+            seed?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * ContinuationRequestWithDesign
+         * @description ContinuationRequest given by `design`. Follow one orbit branch through a parameter range (pseudo-arclength, through folds).
+         */
+        ContinuationRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Parameter
+             * @description The parameter moved: a model key (delta, kappa, beta, epsilon, eta, zeta) or a design key (needs a `design` pump); every model quantity that depends on it moves with it [-].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter, lo < hi, inside its accepted range [the parameter's unit]. A range spanning more than a factor 20 is followed in log p.
+             * @example [
+             *       1e-9,
+             *       0.0001
+             *     ]
+             */
+            range: number[];
+            /** @description The orbit to follow. */
+            orbit: components["schemas"]["OrbitSpecIn"];
+            /**
+             * Points
+             * @description Most points on the branch [-], 2 to 2000; the step is set so that the range is crossed in about this many. Default: 200.
+             * @example 200
+             */
+            points?: number;
+            /**
+             * Switch
+             * @description At every period doubling, also follow the doubled branch P(2m,2,0) [-]. Default: true.
+             * @example true
+             */
+            switch?: boolean;
+        };
+        /**
+         * ContinuationRequestWithModel
+         * @description ContinuationRequest given by `model`. Follow one orbit branch through a parameter range (pseudo-arclength, through folds).
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "orbit": {
+         *         "m": 1,
+         *         "orbit": "P(m,1,0)",
+         *         "phase": "in"
+         *       },
+         *       "parameter": "epsilon",
+         *       "points": 200,
+         *       "range": [
+         *         1e-9,
+         *         0.0001
+         *       ]
+         *     }
+         */
+        ContinuationRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Parameter
+             * @description The parameter moved: a model key (delta, kappa, beta, epsilon, eta, zeta) or a design key (needs a `design` pump); every model quantity that depends on it moves with it [-].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter, lo < hi, inside its accepted range [the parameter's unit]. A range spanning more than a factor 20 is followed in log p.
+             * @example [
+             *       1e-9,
+             *       0.0001
+             *     ]
+             */
+            range: number[];
+            /** @description The orbit to follow. */
+            orbit: components["schemas"]["OrbitSpecIn"];
+            /**
+             * Points
+             * @description Most points on the branch [-], 2 to 2000; the step is set so that the range is crossed in about this many. Default: 200.
+             * @example 200
+             */
+            points?: number;
+            /**
+             * Switch
+             * @description At every period doubling, also follow the doubled branch P(2m,2,0) [-]. Default: true.
+             * @example true
+             */
+            switch?: boolean;
+        };
+        /**
+         * CurvesRequestWithDesign
+         * @description CurvesRequest given by `design`. Every boundary over a rectangle of two parameters, traced as polylines.
+         */
+        CurvesRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Parameters
+             * @description The two parameters of the rectangle (model or design keys) [-].
+             * @example [
+             *       "delta",
+             *       "epsilon"
+             *     ]
+             */
+            parameters: ("delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm")[];
+            /**
+             * Ranges
+             * @description [[lo, hi], [lo, hi]] of each parameter, lo < hi [the parameters' units]; a range spanning more than a factor 20 is traced in log scale.
+             * @example [
+             *       [
+             *         0.00001,
+             *         0.003
+             *       ],
+             *       [
+             *         1e-10,
+             *         0.0005
+             *       ]
+             *     ]
+             */
+            ranges: number[][];
+            /**
+             * Periods
+             * @description Periods m of the P(m,1,0) orbits whose boundaries are traced (1..8) [rev]. Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Seed
+             * @description Seed grid points per axis for the starts [-]. Default: 24.
+             * @example 24
+             */
+            seed?: number;
+        };
+        /**
+         * CurvesRequestWithModel
+         * @description CurvesRequest given by `model`. Every boundary over a rectangle of two parameters, traced as polylines.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "parameters": [
+         *         "delta",
+         *         "epsilon"
+         *       ],
+         *       "periods": [
+         *         1,
+         *         2
+         *       ],
+         *       "ranges": [
+         *         [
+         *           0.00001,
+         *           0.003
+         *         ],
+         *         [
+         *           1e-10,
+         *           0.0005
+         *         ]
+         *       ]
+         *     }
+         */
+        CurvesRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Parameters
+             * @description The two parameters of the rectangle (model or design keys) [-].
+             * @example [
+             *       "delta",
+             *       "epsilon"
+             *     ]
+             */
+            parameters: ("delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm")[];
+            /**
+             * Ranges
+             * @description [[lo, hi], [lo, hi]] of each parameter, lo < hi [the parameters' units]; a range spanning more than a factor 20 is traced in log scale.
+             * @example [
+             *       [
+             *         0.00001,
+             *         0.003
+             *       ],
+             *       [
+             *         1e-10,
+             *         0.0005
+             *       ]
+             *     ]
+             */
+            ranges: number[][];
+            /**
+             * Periods
+             * @description Periods m of the P(m,1,0) orbits whose boundaries are traced (1..8) [rev]. Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Seed
+             * @description Seed grid points per axis for the starts [-]. Default: 24.
+             * @example 24
+             */
+            seed?: number;
+        };
+        /**
+         * ExistencePlotRequestWithDesign
+         * @description ExistencePlotRequest given by `design`. The existence diagram (the paper's Figure 4) of one pump: epsilon against delta at the
+         *     pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+         */
+        ExistencePlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Periods
+             * @description Periods m [revolutions] of the P(m,1,0) orbits, one panel each (1 to 4 panels, m in 1..8). Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Delta Range
+             * @description [lo, hi] of the damping axis delta [-], each in 1e-12 to 1e6 (either order; lo = hi widens to a decade either side); default 1.5 decades either side of the pump.
+             * @example [
+             *       0.000003,
+             *       0.003
+             *     ]
+             */
+            delta_range?: number[];
+            /**
+             * Epsilon Range
+             * @description [lo, hi] of the eccentricity axis epsilon [rad], each in 1e-18 to 1 (either order); default from below the lowest existence bound to above beta.
+             * @example [
+             *       1e-12,
+             *       0.001
+             *     ]
+             */
+            epsilon_range?: number[];
+            /**
+             * Grid
+             * @description Grid points per axis [-] of the exact admissibility map. Default: 60.
+             * @example 60
+             */
+            grid?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * ExistencePlotRequestWithModel
+         * @description ExistencePlotRequest given by `model`. The existence diagram (the paper's Figure 4) of one pump: epsilon against delta at the
+         *     pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "periods": [
+         *         1,
+         *         2
+         *       ]
+         *     }
+         */
+        ExistencePlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Periods
+             * @description Periods m [revolutions] of the P(m,1,0) orbits, one panel each (1 to 4 panels, m in 1..8). Default: [1, 2].
+             * @example [
+             *       1,
+             *       2
+             *     ]
+             */
+            periods?: number[];
+            /**
+             * Delta Range
+             * @description [lo, hi] of the damping axis delta [-], each in 1e-12 to 1e6 (either order; lo = hi widens to a decade either side); default 1.5 decades either side of the pump.
+             * @example [
+             *       0.000003,
+             *       0.003
+             *     ]
+             */
+            delta_range?: number[];
+            /**
+             * Epsilon Range
+             * @description [lo, hi] of the eccentricity axis epsilon [rad], each in 1e-18 to 1 (either order); default from below the lowest existence bound to above beta.
+             * @example [
+             *       1e-12,
+             *       0.001
+             *     ]
+             */
+            epsilon_range?: number[];
+            /**
+             * Grid
+             * @description Grid points per axis [-] of the exact admissibility map. Default: 60.
+             * @example 60
+             */
+            grid?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * PlcRequestWithDesign
+         * @description PlcRequest given by `design`. Silent-operation (PLC) analysis of one pump.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         */
+        PlcRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+        };
+        /**
+         * PlcRequestWithModel
+         * @description PlcRequest given by `model`. Silent-operation (PLC) analysis of one pump.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        PlcRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+        };
+        /**
+         * RattleRequestWithDesign
+         * @description RattleRequest given by `design`. Rattle-orbit analysis of one pump in the impacting limit.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         */
+        RattleRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+        };
+        /**
+         * RattleRequestWithModel
+         * @description RattleRequest given by `model`. Rattle-orbit analysis of one pump in the impacting limit.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        RattleRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+        };
+        /**
+         * ReportRequestWithDesign
+         * @description ReportRequest given by `design`. Silent-operation and rattle analysis of one pump, with a verdict.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         */
+        ReportRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+        };
+        /**
+         * ReportRequestWithModel
+         * @description ReportRequest given by `model`. Silent-operation and rattle analysis of one pump, with a verdict.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        ReportRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+        };
+        /**
+         * SeriesPlotRequestWithDesign
+         * @description SeriesPlotRequest given by `design`. A time series of Phi with the +-beta lines (the paper's Figure 5).
+         */
+        SeriesPlotRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Initial
+             * @description orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless `phase` is given; the stable one grey and thick, the other black, as in Figure 5; when none exists, the run from the silent state, labelled so); plc: the silent steady state; state: `state`. Default: "orbit".
+             * @example orbit
+             * @enum {string}
+             */
+            initial?: "orbit" | "plc" | "state";
+            /**
+             * M
+             * @description Period m [revolutions] of the orbit to start on. Default: 1.
+             * @example 1
+             */
+            m?: number;
+            /**
+             * Phase
+             * @description Only this P(m,1,0) phase; default both.
+             * @example out
+             * @enum {string}
+             */
+            phase?: "in" | "out";
+            /** @description Initial state for initial = state (default: Phi = 0, Psi = 0, Z = 4 pi at tau = 0); ignored otherwise. */
+            state?: components["schemas"]["StateIn"];
+            /**
+             * Stiffness
+             * @description impact: the impacting model (kappa -> infinity, section 3); finite: the finite mesh stiffness kappa. Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Periods
+             * @description Revolutions shown [rev]. Default: 4.
+             * @example 4
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions simulated before those shown [rev]. Default: 0.
+             * @example 0
+             */
+            transient_periods?: number;
+            /**
+             * Points
+             * @description Samples of Phi over the revolutions shown [-]. Default: 1500.
+             * @example 1500
+             */
+            points?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * SeriesPlotRequestWithModel
+         * @description SeriesPlotRequest given by `model`. A time series of Phi with the +-beta lines (the paper's Figure 5).
+         * @example {
+         *       "initial": "orbit",
+         *       "m": 1,
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       },
+         *       "periods": 4
+         *     }
+         */
+        SeriesPlotRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Initial
+             * @description orbit: start on the P(m,1,0) orbit(s) (both phases that exist unless `phase` is given; the stable one grey and thick, the other black, as in Figure 5; when none exists, the run from the silent state, labelled so); plc: the silent steady state; state: `state`. Default: "orbit".
+             * @example orbit
+             * @enum {string}
+             */
+            initial?: "orbit" | "plc" | "state";
+            /**
+             * M
+             * @description Period m [revolutions] of the orbit to start on. Default: 1.
+             * @example 1
+             */
+            m?: number;
+            /**
+             * Phase
+             * @description Only this P(m,1,0) phase; default both.
+             * @example out
+             * @enum {string}
+             */
+            phase?: "in" | "out";
+            /** @description Initial state for initial = state (default: Phi = 0, Psi = 0, Z = 4 pi at tau = 0); ignored otherwise. */
+            state?: components["schemas"]["StateIn"];
+            /**
+             * Stiffness
+             * @description impact: the impacting model (kappa -> infinity, section 3); finite: the finite mesh stiffness kappa. Default: "impact".
+             * @example impact
+             * @enum {string}
+             */
+            stiffness?: "impact" | "finite";
+            /**
+             * Periods
+             * @description Revolutions shown [rev]. Default: 4.
+             * @example 4
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions simulated before those shown [rev]. Default: 0.
+             * @example 0
+             */
+            transient_periods?: number;
+            /**
+             * Points
+             * @description Samples of Phi over the revolutions shown [-]. Default: 1500.
+             * @example 1500
+             */
+            points?: number;
+            /**
+             * Width
+             * @description Image width [px] (PNG at 100 dpi; SVG the same size in pt * 100/72). Default: 800.
+             * @example 800
+             */
+            width?: number;
+        };
+        /**
+         * SimulateRequestWithDesign
+         * @description SimulateRequest given by `design`. One pump, one initial state: simulate and classify where the motion ends up.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         */
+        SimulateRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Stiffness
+             * @description Mesh model: `finite` (stiffness kappa, eqs. (1), (6)) or `impact` (the impacting limit kappa -> infinity of section 3). Default: "finite".
+             * @example finite
+             * @enum {string}
+             */
+            stiffness?: "finite" | "impact";
+            /**
+             * Initial
+             * @description `plc` (the exact silent steady state; its rigid limit for `impact`), an explicit state {phi, psi, z}, or a rattle orbit {orbit, m, phase | index} (its state carried along the exact flight to an integer time). Default: "plc".
+             * @example plc
+             */
+            initial?: "plc" | components["schemas"]["InitialState"] | components["schemas"]["OrbitStart"];
+            /**
+             * Periods
+             * @description Revolutions in the statistics window [rev]; periods + transient_periods at most 100000, and for the finite model (periods + transient_periods) x mesh cycles per revolution at most 5e+07. One request computes for at most 5 s (a 422 naming periods beyond; longer runs: a simulate job, POST /v1/jobs). Default: 100.
+             * @example 100
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions discarded before the window [rev]; counts towards the caps of `periods`. Default: 0.
+             * @example 0
+             */
+            transient_periods?: number;
+            /**
+             * Points
+             * @description Samples of the returned series over the window [-]. Default: 500.
+             * @example 500
+             */
+            points?: number;
+            /**
+             * Restitution
+             * @description Impact restitution r in (0, 1] (impacting model) [-]. Default: 1.0.
+             * @example 1
+             */
+            restitution?: number;
+            /** @description Run-up / run-down through a speed ramp (design requests, finite-stiffness model): the response is then the ramp's (jumps between silent and rattling, per-revolution record); `initial` is `plc` or {phi, psi}; periods, transient_periods and restitution are not used. */
+            ramp?: components["schemas"]["RampIn"];
+            /** @description Drag law along the ramp (default viscous). */
+            drag_law?: components["schemas"]["RampDragLaw"];
+        };
+        /**
+         * SimulateRequestWithModel
+         * @description SimulateRequest given by `model`. One pump, one initial state: simulate and classify where the motion ends up.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        SimulateRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Stiffness
+             * @description Mesh model: `finite` (stiffness kappa, eqs. (1), (6)) or `impact` (the impacting limit kappa -> infinity of section 3). Default: "finite".
+             * @example finite
+             * @enum {string}
+             */
+            stiffness?: "finite" | "impact";
+            /**
+             * Initial
+             * @description `plc` (the exact silent steady state; its rigid limit for `impact`), an explicit state {phi, psi, z}, or a rattle orbit {orbit, m, phase | index} (its state carried along the exact flight to an integer time). Default: "plc".
+             * @example plc
+             */
+            initial?: "plc" | components["schemas"]["InitialState"] | components["schemas"]["OrbitStart"];
+            /**
+             * Periods
+             * @description Revolutions in the statistics window [rev]; periods + transient_periods at most 100000, and for the finite model (periods + transient_periods) x mesh cycles per revolution at most 5e+07. One request computes for at most 5 s (a 422 naming periods beyond; longer runs: a simulate job, POST /v1/jobs). Default: 100.
+             * @example 100
+             */
+            periods?: number;
+            /**
+             * Transient Periods
+             * @description Revolutions discarded before the window [rev]; counts towards the caps of `periods`. Default: 0.
+             * @example 0
+             */
+            transient_periods?: number;
+            /**
+             * Points
+             * @description Samples of the returned series over the window [-]. Default: 500.
+             * @example 500
+             */
+            points?: number;
+            /**
+             * Restitution
+             * @description Impact restitution r in (0, 1] (impacting model) [-]. Default: 1.0.
+             * @example 1
+             */
+            restitution?: number;
+            /** @description Run-up / run-down through a speed ramp (design requests, finite-stiffness model): the response is then the ramp's (jumps between silent and rattling, per-revolution record); `initial` is `plc` or {phi, psi}; periods, transient_periods and restitution are not used. */
+            ramp?: components["schemas"]["RampIn"];
+            /** @description Drag law along the ramp (default viscous). */
+            drag_law?: components["schemas"]["RampDragLaw"];
+        };
+        /**
+         * SweepBaseWithDesign
+         * @description SweepBase given by `design`. The design (or model) every sample starts from: exactly one of `design` or `model`.
+         */
+        SweepBaseWithDesign: {
+            /** @description Base pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+        };
+        /**
+         * SweepBaseWithModel
+         * @description SweepBase given by `model`. The design (or model) every sample starts from: exactly one of `design` or `model`.
+         */
+        SweepBaseWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description Base non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
         };
     };
     responses: never;
@@ -2702,6 +6219,7 @@ export interface operations {
                 content: {
                     "image/png": string;
                     "image/svg+xml": string;
+                    "application/octet-stream": string;
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -2753,6 +6271,7 @@ export interface operations {
                 content: {
                     "image/png": string;
                     "image/svg+xml": string;
+                    "application/octet-stream": string;
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -2784,6 +6303,8 @@ export interface operations {
             header?: {
                 /** @description image/png or image/svg+xml (used when `format` is not given). */
                 accept?: string | null;
+                /** @description API key (when GEAR_RATTLE_API_KEYS is set), needed with `job_id`: a job is visible only to the key that created it. */
+                "x-api-key"?: string | null;
             };
             path?: never;
             cookie?: never;
@@ -2804,6 +6325,16 @@ export interface operations {
                 content: {
                     "image/png": string;
                     "image/svg+xml": string;
+                    "application/octet-stream": string;
+                };
+            };
+            /** @description No such job (for this API key). */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -2855,6 +6386,7 @@ export interface operations {
                 content: {
                     "image/png": string;
                     "image/svg+xml": string;
+                    "application/octet-stream": string;
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -2896,7 +6428,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["SimulateResponse"];
+                    "application/json": components["schemas"]["SimulateResponse"] | components["schemas"]["RampSimulateResponse"];
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
@@ -2990,7 +6522,7 @@ export interface operations {
         };
         requestBody: {
             content: {
-                "application/json": components["schemas"]["BatchJobSpec"] | components["schemas"]["SweepJobSpec"] | components["schemas"]["BasinsJobSpec"];
+                "application/json": components["schemas"]["BatchJobSpec"] | components["schemas"]["SweepJobSpec"] | components["schemas"]["BasinsJobSpecWithDesign"] | components["schemas"]["BasinsJobSpecWithModel"];
             };
         };
         responses: {
@@ -3021,7 +6553,16 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
-            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            /** @description This Idempotency-Key was used for a job with a different spec. */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Beyond an items limit, or the job's estimated results alone exceed the per-key quota. */
             413: {
                 headers: {
                     [name: string]: unknown;
@@ -3039,7 +6580,7 @@ export interface operations {
                     "application/json": components["schemas"]["ErrorResponse"];
                 };
             };
-            /** @description Too many unfinished jobs for this API key. */
+            /** @description Too many unfinished or stored jobs for this API key, or its stored results plus this job's estimate pass the per-key quota. */
             429: {
                 headers: {
                     [name: string]: unknown;
@@ -3286,6 +6827,340 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    analyseEnvelope: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EnvelopeRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["EnvelopeResponse"];
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    plotEnvelope: {
+        parameters: {
+            query?: {
+                /** @description Image format; overrides the Accept header. Default png. */
+                format?: ("png" | "svg") | null;
+            };
+            header?: {
+                /** @description image/png or image/svg+xml (used when `format` is not given). */
+                accept?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EnvelopePlotRequest"];
+            };
+        };
+        responses: {
+            /** @description The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`). */
+            200: {
+                headers: {
+                    /** @description Where the pump's point is drawn: `x,y` fractions [-] of the image width and height from the top-left corner, one pair per panel separated by `;`; empty when the figure marks no point. */
+                    "X-Pump-Point"?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": string;
+                    "image/svg+xml": string;
+                    "application/octet-stream": string;
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    plotProduction: {
+        parameters: {
+            query?: {
+                /** @description Image format; overrides the Accept header. Default png. */
+                format?: ("png" | "svg") | null;
+            };
+            header?: {
+                /** @description image/png or image/svg+xml (used when `format` is not given). */
+                accept?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ProductionPlotRequest"];
+            };
+        };
+        responses: {
+            /** @description The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`). */
+            200: {
+                headers: {
+                    /** @description Where the pump's point is drawn: `x,y` fractions [-] of the image width and height from the top-left corner, one pair per panel separated by `;`; empty when the figure marks no point. */
+                    "X-Pump-Point"?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": string;
+                    "image/svg+xml": string;
+                    "application/octet-stream": string;
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    continueOrbit: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ContinuationRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ContinuationResponse"];
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    boundaryCurves: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CurvesRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CurvesResponse"];
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    plotBifurcation: {
+        parameters: {
+            query?: {
+                /** @description Image format; overrides the Accept header. Default png. */
+                format?: ("png" | "svg") | null;
+            };
+            header?: {
+                /** @description image/png or image/svg+xml (used when `format` is not given). */
+                accept?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["BifurcationPlotRequest"];
+            };
+        };
+        responses: {
+            /** @description The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`). */
+            200: {
+                headers: {
+                    /** @description Where the pump's point is drawn: `x,y` fractions [-] of the image width and height from the top-left corner, one pair per panel separated by `;`; empty when the figure marks no point. */
+                    "X-Pump-Point"?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": string;
+                    "image/svg+xml": string;
+                    "application/octet-stream": string;
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    plotBoundaries: {
+        parameters: {
+            query?: {
+                /** @description Image format; overrides the Accept header. Default png. */
+                format?: ("png" | "svg") | null;
+            };
+            header?: {
+                /** @description image/png or image/svg+xml (used when `format` is not given). */
+                accept?: string | null;
+            };
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["BoundaryPlotRequest"];
+            };
+        };
+        responses: {
+            /** @description The figure: PNG (default) or SVG (`format=svg` or `Accept: image/svg+xml`). */
+            200: {
+                headers: {
+                    /** @description Where the pump's point is drawn: `x,y` fractions [-] of the image width and height from the top-left corner, one pair per panel separated by `;`; empty when the figure marks no point. */
+                    "X-Pump-Point"?: string;
+                    [name: string]: unknown;
+                };
+                content: {
+                    "image/png": string;
+                    "image/svg+xml": string;
+                    "application/octet-stream": string;
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */

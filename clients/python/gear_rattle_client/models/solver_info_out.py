@@ -1,36 +1,33 @@
+from __future__ import annotations
+
 from collections.abc import Mapping
-from typing import Any, TypeVar, Optional, BinaryIO, TextIO, TYPE_CHECKING, Generator
+from typing import Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
-from ..types import UNSET, Unset
-
 from ..models.solver_info_out_status import SolverInfoOutStatus
-
-
-
-
-
 
 T = TypeVar("T", bound="SolverInfoOut")
 
 
-
 @_attrs_define
 class SolverInfoOut:
-    """ How the answer was found (IPOPT via CasADi).
+    """How the answer was found (IPOPT via CasADi).
 
-        Attributes:
-            status (SolverInfoOutStatus): optimal only for a converged, feasible IPOPT solve; infeasible also when no
-                optimum exists (unbounded).
-            iterations (int): IPOPT iterations of the start that gave the answer [-].
-            iterations_total (int): IPOPT iterations over all starts [-].
-            time (float): Wall time of the optimisation [s].
-            starts (int): IPOPT starts (one per basin found on a grid; the problem is non-convex) [-].
-            return_status (str): IPOPT's own status string.
-            message (str): Why, when not optimal.
-     """
+    Attributes:
+        status (SolverInfoOutStatus): optimal only for a converged, feasible IPOPT solve; infeasible: no point meets the
+            constraints; unbounded: feasible points exist but no optimum (a removal or addition limit is missing, see
+            missing_limits).
+        iterations (int): IPOPT iterations of the start that gave the answer [-].
+        iterations_total (int): IPOPT iterations over all starts [-].
+        time (float): Wall time of the optimisation [s].
+        starts (int): IPOPT starts (one per basin found on a grid; the problem is non-convex) [-].
+        return_status (str): IPOPT's own status string.
+        message (str): Why, when not optimal.
+        missing_limits (list[str]): For status unbounded: the constraint keys of which at least one must be given for an
+            optimum to exist (e.g. max_removal_fraction_x); empty otherwise.
+    """
 
     status: SolverInfoOutStatus
     iterations: int
@@ -39,11 +36,8 @@ class SolverInfoOut:
     starts: int
     return_status: str
     message: str
+    missing_limits: list[str]
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
-
-
-
-
 
     def to_dict(self) -> dict[str, Any]:
         status = self.status.value
@@ -60,30 +54,29 @@ class SolverInfoOut:
 
         message = self.message
 
+        missing_limits = self.missing_limits
 
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
-        field_dict.update({
-            "status": status,
-            "iterations": iterations,
-            "iterations_total": iterations_total,
-            "time": time,
-            "starts": starts,
-            "return_status": return_status,
-            "message": message,
-        })
+        field_dict.update(
+            {
+                "status": status,
+                "iterations": iterations,
+                "iterations_total": iterations_total,
+                "time": time,
+                "starts": starts,
+                "return_status": return_status,
+                "message": message,
+                "missing_limits": missing_limits,
+            }
+        )
 
         return field_dict
-
-
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
         status = SolverInfoOutStatus(d.pop("status"))
-
-
-
 
         iterations = d.pop("iterations")
 
@@ -97,6 +90,8 @@ class SolverInfoOut:
 
         message = d.pop("message")
 
+        missing_limits = cast(list[str], d.pop("missing_limits"))
+
         solver_info_out = cls(
             status=status,
             iterations=iterations,
@@ -105,8 +100,8 @@ class SolverInfoOut:
             starts=starts,
             return_status=return_status,
             message=message,
+            missing_limits=missing_limits,
         )
-
 
         solver_info_out.additional_properties = d
         return solver_info_out
