@@ -173,10 +173,28 @@ def check_m_max(m_max: int, settings: Settings) -> None:
         )
 
 
+def _fnone(x) -> float | None:
+    if x is None:
+        return None
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+_ORBIT_FLOATS = ("sigma", "sigma_a", "sigma_b", "impact_velocity", "impact_velocity_b",
+                 "min_phi", "max_phi")
+
+
 def orbit_out(o: Orbit) -> dict:
-    """One orbit as JSON-safe dict (OrbitOut shape); complex multipliers as {real, imag, abs}."""
-    d = {f.name: getattr(o, f.name) for f in dc_fields(o) if f.name != "multipliers"}
-    d = json_safe(d)
+    """One orbit as JSON-safe dict (OrbitOut shape); complex multipliers as {real, imag, abs}.
+    Written field by field (the generic json_safe walk cost ~0.2 ms per orbit in 10^4-item
+    batches); the keys and values are those of the dataclass, in its order."""
+    d = {"type": o.type, "m": int(o.m), "phase": o.phase, "exists": bool(o.exists),
+         "admissible": bool(o.admissible)}
+    for k in _ORBIT_FLOATS:
+        d[k] = _fnone(getattr(o, k))
+    d["stable"] = None if o.stable is None else bool(o.stable)
+    d["asymptotic"] = json_safe(o.asymptotic)
+    d["near_boundary"] = bool(o.near_boundary)
     d["multipliers"] = [
         complex_out(z) for z in np.ravel(o.multipliers if o.multipliers is not None else ())
     ]

@@ -104,7 +104,9 @@ def test_rattle_shapes_complex_multipliers_and_nulls(client, model, monkeypatch)
               _orbit(type="P(1,1,1)", phase=None, sigma=None, sigma_a=0.1, sigma_b=0.6,
                      impact_velocity_b=2e-3, multipliers=np.array([1.5 + 0j, 0.2 - 0.3j]),
                      stable=False, asymptotic={"x": np.float64(np.inf), "flag": np.bool_(True)})]
-    monkeypatch.setattr(service, "rattle_orbits", lambda m, m_max=4: orbits)
+    import solver.orbits
+
+    monkeypatch.setattr(solver.orbits, "rattle_orbits", lambda m, m_max=4: orbits)
     r = client.post("/v1/rattle", json={"model": model})
     assert r.status_code == 200, r.text
     assert "NaN" not in r.text and "Infinity" not in r.text
@@ -126,7 +128,10 @@ def test_rattle_shapes_complex_multipliers_and_nulls(client, model, monkeypatch)
 ])
 def test_report_verdict_on_given_orbits(client, model, monkeypatch, epsilon_factor, orbits, expected):
     model["epsilon"] = epsilon_factor * analyse_plc(Model(**model)).epsilon_crit
-    monkeypatch.setattr(service, "rattle_orbits", lambda m, m_max=4: orbits)
+    import solver.orbits
+
+    # service imports rattle_orbits lazily, from solver.orbits
+    monkeypatch.setattr(solver.orbits, "rattle_orbits", lambda m, m_max=4: orbits)
     body = client.post("/v1/report", json={"model": model}).json()
     assert body["verdict"] == expected
     assert body["silent"] is (epsilon_factor < 1)

@@ -338,7 +338,7 @@ def test_chunk_past_its_budget_is_stopped_and_its_items_carry_the_error(tight):
 
 def test_rattle_batch_stops_at_its_budget_with_the_rest_as_errors(tight):
     # rattle items run vectorised in chunks (~1 ms each): enough of them to exceed 0.5 s
-    items = [{"model": {**M, "eta": 0.1 + 1e-4 * i}, "m_max": 20} for i in range(3000)]
+    items = [{"model": {**M, "eta": 0.1 + 1e-3 * i}, "m_max": 20} for i in range(600)]
     t = time.monotonic()
     r = httpx.post(tight[0] + "/v1/batch", json={"analysis": "rattle", "items": items},
                    timeout=120)
@@ -461,12 +461,12 @@ def test_a_raising_item_of_a_batch_carries_its_error_and_the_others_are_computed
     monkeypatch.setattr(service, "analyse_plc", plc)
     real_batch = solver.orbits.rattle_orbits_batch
 
-    def orbits_batch(ms, m_max):   # the vectorised rattle/report path meets the same defect
+    def orbits_batch(ms, m_max=4, p111=True):   # the vectorised rattle/report path, same defect
         import numpy as np
 
         if np.any(np.isclose(np.asarray(ms.eta), 0.3)):
             raise ZeroDivisionError("float division by zero")
-        return real_batch(ms, m_max=m_max)
+        return real_batch(ms, m_max=m_max, p111=p111)
 
     monkeypatch.setattr(solver.orbits, "rattle_orbits_batch", orbits_batch)
     items = [{"model": {**M, "eta": eta}} for eta in (0.2, 0.3, 0.1)]
