@@ -494,3 +494,31 @@ def test_a_raising_item_of_a_job_chunk_carries_its_error(monkeypatch):
                                            {"eta": [0.2, 0.3]}, 0, Settings())
     rows = orjson.loads(data)["rows"]
     assert failed == 1 and "error" in rows[1]["result"] and "orbits" in rows[0]["result"]
+
+
+def test_batch_job_items_are_stored_per_chunk_not_in_the_spec(tmp_path):
+    """The runner (a thread of the server) reads a job's spec on every start: 10^6 items in it
+    were a second of parsing with the GIL held; each chunk's items are stored on their own."""
+    from fastapi.testclient import TestClient
+
+    from app.jobs import service
+    from app.main import create_app
+    from app.settings import Settings
+
+    app = create_app(Settings(db_path=str(tmp_path / "j.sqlite3"), jobs_workers=1))
+    items = [{"model": {**M, "eta": 0.01 * i}} for i in range(5)] + [{"model": "\u00e9"}]
+    with TestClient(app) as c:
+        r = c.post("/v1/jobs", json={"kind": "batch", "items": items, "chunk_size": 4})
+        job_id = r.json()["id"]
+        store = service.jobs_of(app).store
+        assert "items" not in store.spec(job_id) and store.spec(job_id)["items_stored"]
+        assert store.items(job_id, 0) == items[:4] and len(store.items(job_id, 1)) == 2
+        assert store.items(job_id, 1)[0] == items[4]
+        assert set(store.items(job_id, 1)[1]) == {"__item_error__"}  # the invalid one: its error
+        deadline = time.monotonic() + 120
+        while c.get(f"/v1/jobs/{job_id}").json()["status"] != "done":
+            assert time.monotonic() < deadline
+            time.sleep(0.2)
+        res = c.get(f"/v1/jobs/{job_id}/results").json()["results"]
+        assert [x["model"]["eta"] for x in res[:5]] == [0.01 * i for i in range(5)]
+        assert res[5]["error"]["field"] == "model"

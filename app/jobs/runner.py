@@ -72,6 +72,8 @@ class Job:
         start, count = self.bounds[idx]
         s = self.spec
         if s["kind"] == "batch":
+            if s.get("items_stored"):  # the items are in the store, per chunk (see _submit)
+                return work.stored_batch_chunk, (s["analysis"], self.id, idx, settings)
             return work.batch_chunk, (s["analysis"], s["items"][start:start + count], settings)
         if s["kind"] == "sweep":
             if s["sampling"] == "grid":  # the worker computes its grid points itself
@@ -288,6 +290,12 @@ class Runner:
                 stored = self._executor.stores_chunks
                 try:
                     fn, args = job.task(idx, self.settings)
+                    if fn is work.stored_batch_chunk:
+                        if stored:  # the worker reads its chunk's items from the store
+                            args = (self._db_path, *args)
+                        else:  # a Dask worker may have no access to it: the items travel
+                            fn, args = work.batch_chunk, (args[0], self.store.items(job.id, idx),
+                                                          args[3])
                     if stored:
                         start, n = job.bounds[idx]
                         fn, args = work.store_chunk, (self._db_path, job.id, idx, start, n,

@@ -97,11 +97,19 @@ def prepare(spec, settings: Settings) -> dict:
     that an Idempotency-Key is compared by (the spec as the client sent it, items validated)."""
     resolved = plan.resolve(spec, settings)
     given = {**resolved, "seed": getattr(spec, "seed", None)}  # a chosen seed is not the client's
-    return {"blob": orjson.dumps(resolved),
-            "meta": {k: resolved.get(k) for k in ("kind", "analysis", "total", "seed")},
-            "chunks": len(plan.chunk_bounds(resolved["total"], resolved["chunk_size"])),
-            "estimate": int(plan.estimate_bytes(resolved)),
-            "hash": hashlib.sha256(orjson.dumps(given, option=orjson.OPT_SORT_KEYS)).hexdigest()}
+    bounds = plan.chunk_bounds(resolved["total"], resolved["chunk_size"])
+    out = {"meta": {k: resolved.get(k) for k in ("kind", "analysis", "total", "seed")},
+           "chunks": len(bounds), "estimate": int(plan.estimate_bytes(resolved)),
+           "hash": hashlib.sha256(orjson.dumps(given, option=orjson.OPT_SORT_KEYS)).hexdigest(),
+           "item_chunks": None}
+    if resolved["kind"] == "batch":
+        # items stored per chunk: the runner (a thread of the server) then never parses 10^6
+        # items at once, and each worker reads only its own chunk's
+        items = resolved.pop("items")
+        resolved["items_stored"] = True
+        out["item_chunks"] = [orjson.dumps(items[a:a + n]) for a, n in bounds]
+    out["blob"] = orjson.dumps(resolved)
+    return out
 
 
 def prepare_body(body: bytes, settings: Settings) -> tuple[str, Any, Any]:
@@ -140,7 +148,8 @@ def submit_prepared(jobs: Jobs, owner: str, prepared: dict, idempotency_key: str
         job_id, created = jobs.store.create(
             owner, prepared["blob"], prepared["chunks"], idempotency_key, meta=prepared["meta"],
             request_hash=prepared["hash"], estimate=prepared["estimate"],
-            quota_bytes=s.jobs_quota_bytes, max_jobs=s.jobs_max_stored)
+            quota_bytes=s.jobs_quota_bytes, max_jobs=s.jobs_max_stored,
+            item_chunks=prepared.get("item_chunks"))
     except QuotaError as exc:
         raise plan.SpecError(exc.status, [plan.detail(
             "quota_exceeded", ["body"], exc.value, exc.rule)]) from None

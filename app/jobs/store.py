@@ -67,6 +67,12 @@ CREATE TABLE IF NOT EXISTS jobs (
 CREATE UNIQUE INDEX IF NOT EXISTS jobs_idempotency ON jobs (owner, idempotency_key);
 CREATE INDEX IF NOT EXISTS jobs_status ON jobs (status, created_at);
 CREATE INDEX IF NOT EXISTS jobs_owner ON jobs (owner, created_at);
+CREATE TABLE IF NOT EXISTS items (
+    job_id TEXT NOT NULL,
+    idx INTEGER NOT NULL,
+    data BLOB NOT NULL,
+    PRIMARY KEY (job_id, idx)
+);
 CREATE TABLE IF NOT EXISTS chunks (
     job_id TEXT NOT NULL,
     idx INTEGER NOT NULL,
@@ -205,13 +211,14 @@ class JobStore:
     def create(self, owner: str, spec: dict | bytes, chunks_total: int,
                idempotency_key: str | None = None, *, meta: dict | None = None,
                request_hash: str | None = None, estimate: int = 0,
-               quota_bytes: int | None = None, max_jobs: int | None = None
-               ) -> tuple[str, bool]:
+               quota_bytes: int | None = None, max_jobs: int | None = None,
+               item_chunks: list[bytes] | None = None) -> tuple[str, bool]:
         """(job id, created): an ``idempotency_key`` already used by ``owner`` gives that job
         (:class:`IdempotencyConflict` when its ``request_hash`` differs). ``spec`` is the
         resolved spec, or its JSON encoding with its ``meta`` (kind, analysis, total, seed).
         Raises :class:`QuotaError` when ``estimate`` [bytes] does not fit the owner's quota
-        or the owner already has ``max_jobs`` stored jobs."""
+        or the owner already has ``max_jobs`` stored jobs. ``item_chunks``: a batch job's items,
+        one JSON array per chunk, stored beside the spec (the runner never loads them all)."""
         job_id = "j_" + uuid.uuid4().hex[:16]
         blob = spec if isinstance(spec, (bytes, bytearray)) else orjson.dumps(spec)
         meta = meta if meta is not None else spec
@@ -249,7 +256,16 @@ class JobStore:
                        (job_id, owner, meta["kind"], meta["analysis"], blob,
                         meta["total"], chunks_total, time.time(), meta.get("seed"),
                         idempotency_key, request_hash, estimate, quota_bytes))
+            if item_chunks:
+                db.executemany("INSERT INTO items (job_id, idx, data) VALUES (?, ?, ?)",
+                               ((job_id, i, b) for i, b in enumerate(item_chunks)))
         return job_id, True
+
+    def items(self, job_id: str, idx: int) -> list:
+        """The items of chunk ``idx`` of a batch job stored with ``item_chunks``."""
+        row = self._db().execute("SELECT data FROM items WHERE job_id = ? AND idx = ?",
+                                 (job_id, idx)).fetchone()
+        return orjson.loads(row[0])
 
     def used_bytes(self, owner: str) -> int:
         """The owner's use of the store [bytes] (as the quota counts it)."""
@@ -331,6 +347,7 @@ class JobStore:
 
     def delete(self, job_id: str) -> None:
         with self._tx() as db:
+            db.execute("DELETE FROM items WHERE job_id = ?", (job_id,))
             db.execute("DELETE FROM chunks WHERE job_id = ?", (job_id,))
             db.execute("DELETE FROM jobs WHERE id = ?", (job_id,))
         self.reclaim()
@@ -342,6 +359,7 @@ class JobStore:
                 "SELECT id FROM jobs WHERE status IN ('done', 'failed', 'cancelled') AND "
                 "finished_at < ?", (older_than,))]
             for job_id in ids:
+                db.execute("DELETE FROM items WHERE job_id = ?", (job_id,))
                 db.execute("DELETE FROM chunks WHERE job_id = ?", (job_id,))
                 db.execute("DELETE FROM jobs WHERE id = ?", (job_id,))
         if ids:

@@ -95,6 +95,13 @@ def batch_chunk(analysis: str, items: list, settings: Settings) -> tuple[bytes, 
     return _encode({"rows": rows}), len(rows), _failed(rows)
 
 
+def stored_batch_chunk(db_path: str, analysis: str, job_id: str, idx: int, settings: Settings
+                       ) -> tuple[bytes, int, int]:
+    """:func:`batch_chunk` of chunk ``idx`` of a job whose items are in the store."""
+    store, _ = _store(db_path)
+    return batch_chunk(analysis, store.items(job_id, idx), settings)
+
+
 def _keep(result: dict, outputs: list[str] | None) -> dict:
     if outputs is None or "error" in result:
         return result
