@@ -23,6 +23,7 @@ ROUTERS = [
     __import__("app.routes.web", fromlist=["router"]).router,
     __import__("app.routes.docs", fromlist=["router"]).router,
     __import__("app.routes.simulate", fromlist=["router"]).router,
+    __import__("app.routes.downloads", fromlist=["router"]).router,
     __import__("app.routes.jobs", fromlist=["router"]).router,
     __import__("app.routes.envelope", fromlist=["router"]).router,
     __import__("app.routes.plots_envelope", fromlist=["router"]).router,

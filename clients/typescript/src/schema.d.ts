@@ -252,6 +252,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/jobs/{job_id}/results/download": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Results of a job as Arrow, Parquet or CSV
+         * @description The finished results of a job, with the version, spec and seed that produced them.
+         */
+        get: operations["downloadJobResults"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/v1/jobs": {
         parameters: {
             query?: never;
@@ -502,6 +522,26 @@ export interface paths {
          *     period doubling, torus), one colour per kind and phase; the pump is the star.
          */
         post: operations["plotBoundaries"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/boundaries": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Design-space boundaries along one parameter
+         * @description Every event where the pump's state changes as `parameter` moves up through `range`, sorted by value: the PLC margin crossing 1, each P(m,1,0)'s existence fold, admissibility changes on each face and stability changes (period doubling, fold, torus), and the P(1,1,1) existence folds, admissibility and stability changes. Each value is the root of the event's own defining condition. The P(1,1,1) part has a compute budget (wall clock) of 15 s per request: beyond it a 422 naming `range` (ask for less, set `p111` false, or submit a boundaries job).
+         */
+        post: operations["analyseBoundaries"];
         delete?: never;
         options?: never;
         head?: never;
@@ -773,7 +813,7 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries";
             /**
              * Items
              * @description Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest, OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
@@ -897,6 +937,88 @@ export interface components {
          *     }
          */
         BifurcationPlotRequest: components["schemas"]["BifurcationPlotRequestWithDesign"] | components["schemas"]["BifurcationPlotRequestWithModel"];
+        /**
+         * BoundariesRequest
+         * @description One pump and one parameter swept over a range: every event where its state changes.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        BoundariesRequest: components["schemas"]["BoundariesRequestWithDesign"] | components["schemas"]["BoundariesRequestWithModel"];
+        /**
+         * BoundariesResponse
+         * @description Every event along the parameter in the range, sorted by value.
+         */
+        BoundariesResponse: {
+            /**
+             * Parameter
+             * @description The parameter swept.
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] swept, in the parameter's unit.
+             * @example [
+             *       0,
+             *       0.001
+             *     ]
+             */
+            range: number[];
+            /**
+             * Unit
+             * @description The parameter's unit.
+             * @example rad
+             */
+            unit: string;
+            /**
+             * Value
+             * @description The pump's own value of the parameter [its unit].
+             * @example 0.00002
+             */
+            value: number;
+            /**
+             * M Max
+             * @description Largest period listed [revolutions].
+             * @example 4
+             */
+            m_max: number;
+            /**
+             * Events
+             * @description Every event in the range, sorted by value.
+             */
+            events: components["schemas"]["EventOut"][];
+            /** @description The non-dimensional model of the pump as given. */
+            model: components["schemas"]["ModelOut"];
+            /**
+             * Reduction
+             * @description Which reduction is exact: 1-dof (4), 2-dof (6) or general.
+             * @example 2dof
+             * @enum {string}
+             */
+            reduction: "1dof" | "2dof" | "general";
+        };
         /**
          * BoundaryPlotRequest
          * @description The two-parameter boundary plot (the body of POST /v1/boundaries/curves).
@@ -2033,6 +2155,87 @@ export interface components {
             detail: components["schemas"]["ErrorDetail"][];
         };
         /**
+         * EventOut
+         * @description One event: a value of the parameter where something changes as it moves up.
+         */
+        EventOut: {
+            /**
+             * Orbit
+             * @description What changes: the silent state (PLC) or a rattle orbit.
+             * @example P(m,1,0)
+             * @enum {string}
+             */
+            orbit: "PLC" | "P(m,1,0)" | "P(1,1,1)";
+            /**
+             * M
+             * @description Period [revolutions]; null for PLC.
+             * @example 1
+             */
+            m: number | null;
+            /**
+             * Phase
+             * @description P(m,1,0) solution: in phase (sigma near 0) or out of phase; else null.
+             * @example in
+             */
+            phase: ("in" | "out") | null;
+            /**
+             * Index
+             * @description P(1,1,1) orbit index (by sigma_A among the orbits existing beside the value) [-]; else null.
+             * @example null
+             */
+            index: number | null;
+            /**
+             * Kind
+             * @description plc: margin = 1; existence: the orbit is born or dies (for P(m,1,0) the fold of (18) where both phases meet, listed once per phase); admissibility: the orbit starts or stops touching `face`; period_doubling: a multiplier through -1; fold: a real multiplier through +1; torus: a complex pair through the unit circle.
+             * @example period_doubling
+             * @enum {string}
+             */
+            kind: "plc" | "existence" | "admissibility" | "period_doubling" | "fold" | "torus";
+            /**
+             * Value
+             * @description Parameter value of the event [the parameter's unit].
+             * @example 0.000033
+             */
+            value: number;
+            /**
+             * Becomes
+             * @description The state just above the value: silent/rattle (plc), exists/gone (existence), admissible/inadmissible (clear of that face or not), stable/unstable (every multiplier inside the unit circle or not).
+             * @example unstable
+             * @enum {string}
+             */
+            becomes: "silent" | "rattle" | "exists" | "gone" | "admissible" | "inadmissible" | "stable" | "unstable";
+            /**
+             * Face
+             * @description admissibility only: minus = the flight touches -beta, plus = it returns to +beta between impacts; else null.
+             * @example null
+             */
+            face: ("minus" | "plus") | null;
+            /**
+             * Admissible
+             * @description The orbit is admissible just above the value; null for PLC or where it is gone.
+             * @example true
+             */
+            admissible: boolean | null;
+            /**
+             * Stable
+             * @description Every multiplier of the orbit is inside the unit circle just above the value (whether or not admissible); null for PLC or where it is gone.
+             * @example false
+             */
+            stable: boolean | null;
+            /**
+             * Sigma A
+             * @description P(1,1,1) only: impact phase at +beta at the event [revolutions] (at a fold, where the two orbits meet); else null.
+             * @example null
+             */
+            sigma_a?: number | null;
+            /**
+             * U A
+             * @description P(1,1,1) only: time from the +beta to the -beta impact at the event [revolutions]; else null.
+             * @example null
+             */
+            u_a?: number | null;
+        };
+        /**
          * ExistencePlotRequest
          * @description The existence diagram (the paper's Figure 4) of one pump: epsilon against delta at the
          *     pump's beta, eta, zeta and kappa, with the pump's own (delta, epsilon) marked.
@@ -2320,6 +2523,62 @@ export interface components {
              * @enum {string}
              */
             to_state: "silent" | "rattling";
+            /**
+             * Becomes
+             * @description The state after, as POST /v1/plots/envelope takes its `jumps` (speed_rpm, direction, becomes) [-].
+             * @example rattle
+             * @enum {string}
+             */
+            becomes: "rattle" | "silent";
+        };
+        /**
+         * MarginOut
+         * @description Distance from the pump as given to the nearest boundary along one parameter, one way.
+         */
+        MarginOut: {
+            /**
+             * Parameter
+             * @description The parameter moved.
+             * @example eccentricity
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Direction
+             * @description Which way it moves.
+             * @example up
+             * @enum {string}
+             */
+            direction: "up" | "down";
+            /**
+             * Range
+             * @description [lo, hi] searched [parameter's unit]: a factor of 10 each way inside the accepted range (eta, zeta: 0.5 each way inside (-0.99, 0.99); eccentricity down to 0).
+             * @example [
+             *       0.000001,
+             *       0.00001
+             *     ]
+             */
+            range: number[];
+            /**
+             * Value
+             * @description Parameter value of the nearest boundary [its unit]; null when none lies in the searched range.
+             * @example 0.00000163
+             */
+            value: number | null;
+            /**
+             * Factor
+             * @description value / the pump's own value [-] (null for eta, zeta or a zero own value, or when no boundary).
+             * @example 1.63
+             */
+            factor: number | null;
+            /** @description The boundary itself; null when none in range. */
+            event: components["schemas"]["EventOut"] | null;
+            /**
+             * Text
+             * @description The margin in one sentence.
+             * @example eccentricity may grow by 1.63x before the silent state is lost
+             */
+            text: string;
         };
         /**
          * MassConstraintsIn
@@ -3623,6 +3882,11 @@ export interface components {
              * @example silent state exists ...
              */
             verdict_reason: string;
+            /**
+             * Margins
+             * @description For the pump as given, the nearest boundary along each parameter (the design keys for a `design`, the model keys for a `model`), up and down: the silent state lost or gained, or an admissible stable P(m,1,0) (m <= m_max) gained or lost; null when the request set `margins` false.
+             */
+            margins?: components["schemas"]["MarginOut"][] | null;
         };
         /**
          * ResultsPage
@@ -4158,7 +4422,7 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries";
             /**
              * Options
              * @description Further request keys of the analysis, the same for every sample (e.g. m_max, objective, constraints) [units as in that request].
@@ -4183,7 +4447,7 @@ export interface components {
              * @example 100000
              */
             chunk_size?: number;
-        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
+        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
         /**
          * SweepPlotRequest
          * @description A heat map of sweep results given as (x, y, z) points, e.g. from POST /v1/batch or a
@@ -5037,6 +5301,105 @@ export interface components {
             width?: number;
         };
         /**
+         * BoundariesRequestWithDesign
+         * @description BoundariesRequest given by `design`. One pump and one parameter swept over a range: every event where its state changes.
+         * @example {
+         *       "design": {
+         *         "backlash": 0.00002,
+         *         "damping_x": 0.00025,
+         *         "damping_y": 0.00025,
+         *         "eccentricity": 0.000001,
+         *         "inertia_x": 0.06,
+         *         "inertia_y": 0.04,
+         *         "mesh_stiffness": 50000000,
+         *         "pitch_radius": 0.05,
+         *         "speed_rpm": 3000
+         *       }
+         *     }
+         */
+        BoundariesRequestWithDesign: {
+            /** @description The pump in SI units; give this or `model`. */
+            design: components["schemas"]["DesignIn"];
+            /** @description Not allowed together with `design`: give exactly one of `design`, `model`. */
+            model?: null & boolean;
+            /**
+             * Parameter
+             * @description The parameter swept: a model key (moves that quantity alone) or a design key (moves every model quantity that depends on it; speed moves delta and kappa together); design keys need a `design` pump. Units: delta [-], kappa [-], beta [rad], epsilon [rad], eta [-], zeta [-], inertia_x [kg m^2], inertia_y [kg m^2], damping_x [N m s/rad], damping_y [N m s/rad], mesh_stiffness [N/m], pitch_radius [m], backlash [m], eccentricity [m], speed_rpm [1/min].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter [the parameter's unit], lo < hi, inside the parameter's accepted range (that of the `design`/`model` field of the same name; eta, zeta in (-1, 1)).
+             * @example [
+             *       0,
+             *       0.001
+             *     ]
+             */
+            range: number[];
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits whose events are listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+            /**
+             * P111
+             * @description Also list the P(1,1,1) events (existence folds, admissibility and stability changes): slower, within the request's compute budget. Default: true.
+             * @example true
+             */
+            p111?: boolean;
+        };
+        /**
+         * BoundariesRequestWithModel
+         * @description BoundariesRequest given by `model`. One pump and one parameter swept over a range: every event where its state changes.
+         * @example {
+         *       "model": {
+         *         "beta": 0.0001,
+         *         "delta": 0.0001,
+         *         "epsilon": 0.00002,
+         *         "eta": 0.2,
+         *         "kappa": 1000,
+         *         "zeta": 0
+         *       }
+         *     }
+         */
+        BoundariesRequestWithModel: {
+            /** @description Not allowed together with `model`: give exactly one of `design`, `model`. */
+            design?: null & boolean;
+            /** @description The non-dimensional model; give this or `design`. */
+            model: components["schemas"]["ModelIn"];
+            /**
+             * Parameter
+             * @description The parameter swept: a model key (moves that quantity alone) or a design key (moves every model quantity that depends on it; speed moves delta and kappa together); design keys need a `design` pump. Units: delta [-], kappa [-], beta [rad], epsilon [rad], eta [-], zeta [-], inertia_x [kg m^2], inertia_y [kg m^2], damping_x [N m s/rad], damping_y [N m s/rad], mesh_stiffness [N/m], pitch_radius [m], backlash [m], eccentricity [m], speed_rpm [1/min].
+             * @example epsilon
+             * @enum {string}
+             */
+            parameter: "delta" | "kappa" | "beta" | "epsilon" | "eta" | "zeta" | "inertia_x" | "inertia_y" | "damping_x" | "damping_y" | "mesh_stiffness" | "pitch_radius" | "backlash" | "eccentricity" | "speed_rpm";
+            /**
+             * Range
+             * @description [lo, hi] of the parameter [the parameter's unit], lo < hi, inside the parameter's accepted range (that of the `design`/`model` field of the same name; eta, zeta in (-1, 1)).
+             * @example [
+             *       0,
+             *       0.001
+             *     ]
+             */
+            range: number[];
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits whose events are listed; capped by GEAR_RATTLE_MAX_M_MAX. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+            /**
+             * P111
+             * @description Also list the P(1,1,1) events (existence folds, admissibility and stability changes): slower, within the request's compute budget. Default: true.
+             * @example true
+             */
+            p111?: boolean;
+        };
+        /**
          * BoundaryPlotRequestWithDesign
          * @description BoundaryPlotRequest given by `design`. The two-parameter boundary plot (the body of POST /v1/boundaries/curves).
          */
@@ -5640,6 +6003,12 @@ export interface components {
              * @example 4
              */
             m_max?: number;
+            /**
+             * Margins
+             * @description Also give `margins`: the distance to the nearest boundary along each parameter, up and down (about 0.1-0.5 s per pump). Default: true.
+             * @example true
+             */
+            margins?: boolean;
         };
         /**
          * ReportRequestWithModel
@@ -5666,6 +6035,12 @@ export interface components {
              * @example 4
              */
             m_max?: number;
+            /**
+             * Margins
+             * @description Also give `margins`: the distance to the nearest boundary along each parameter, up and down (about 0.1-0.5 s per pump). Default: true.
+             * @example true
+             */
+            margins?: boolean;
         };
         /**
          * SeriesPlotRequestWithDesign
@@ -6451,6 +6826,63 @@ export interface operations {
             };
         };
     };
+    downloadJobResults: {
+        parameters: {
+            query?: {
+                /** @description arrow: Arrow IPC stream (application/vnd.apache.arrow.stream); parquet; csv. */
+                format?: "arrow" | "parquet" | "csv";
+            };
+            header?: {
+                /** @description API key (when GEAR_RATTLE_API_KEYS is set); a job is visible only to the key that created it. */
+                "x-api-key"?: string | null;
+            };
+            path: {
+                job_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Every finished result (the gap-free prefix, in item order) as one table: nested fields flattened to dotted columns, lists as JSON text. Metadata gear_rattle.version, gear_rattle.spec, gear_rattle.seed, gear_rattle.job_id: Arrow/Parquet schema metadata, CSV # lines. */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/vnd.apache.arrow.stream": string;
+                    "application/vnd.apache.parquet": string;
+                    "text/csv": string;
+                };
+            };
+            /** @description No such job (for this API key). */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
     listJobs: {
         parameters: {
             query?: {
@@ -7161,6 +7593,48 @@ export interface operations {
                     "image/png": string;
                     "image/svg+xml": string;
                     "application/octet-stream": string;
+                };
+            };
+            /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+            /** @description Invalid request (malformed JSON, wrong type, missing or unknown field, non-finite number, value outside its rule) or a valid request outside the model's domain; names each field, its value and the rule. */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ErrorResponse"];
+                };
+            };
+        };
+    };
+    analyseBoundaries: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["BoundariesRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["BoundariesResponse"];
                 };
             };
             /** @description Request body larger than GEAR_RATTLE_MAX_BODY_BYTES. */

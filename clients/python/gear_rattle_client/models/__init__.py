@@ -36,6 +36,13 @@ from .bifurcation_plot_request_with_design_quantity import BifurcationPlotReques
 from .bifurcation_plot_request_with_model import BifurcationPlotRequestWithModel
 from .bifurcation_plot_request_with_model_parameter import BifurcationPlotRequestWithModelParameter
 from .bifurcation_plot_request_with_model_quantity import BifurcationPlotRequestWithModelQuantity
+from .boundaries_request_with_design import BoundariesRequestWithDesign
+from .boundaries_request_with_design_parameter import BoundariesRequestWithDesignParameter
+from .boundaries_request_with_model import BoundariesRequestWithModel
+from .boundaries_request_with_model_parameter import BoundariesRequestWithModelParameter
+from .boundaries_response import BoundariesResponse
+from .boundaries_response_parameter import BoundariesResponseParameter
+from .boundaries_response_reduction import BoundariesResponseReduction
 from .boundary_plot_request_with_design import BoundaryPlotRequestWithDesign
 from .boundary_plot_request_with_design_parameters_item import BoundaryPlotRequestWithDesignParametersItem
 from .boundary_plot_request_with_model import BoundaryPlotRequestWithModel
@@ -71,6 +78,7 @@ from .design_in import DesignIn
 from .design_out import DesignOut
 from .distribution_in import DistributionIn
 from .distribution_in_kind import DistributionInKind
+from .download_job_results_format import DownloadJobResultsFormat
 from .drag_law import DragLaw
 from .envelope_plot_request import EnvelopePlotRequest
 from .envelope_request import EnvelopeRequest
@@ -79,6 +87,12 @@ from .envelope_response_probability_method_type_0 import EnvelopeResponseProbabi
 from .epsilon_stats import EpsilonStats
 from .error_detail import ErrorDetail
 from .error_response import ErrorResponse
+from .event_out import EventOut
+from .event_out_becomes import EventOutBecomes
+from .event_out_face_type_0 import EventOutFaceType0
+from .event_out_kind import EventOutKind
+from .event_out_orbit import EventOutOrbit
+from .event_out_phase_type_0 import EventOutPhaseType0
 from .existence_plot_request_with_design import ExistencePlotRequestWithDesign
 from .existence_plot_request_with_model import ExistencePlotRequestWithModel
 from .fractions import Fractions
@@ -95,10 +109,14 @@ from .jump_in import JumpIn
 from .jump_in_becomes import JumpInBecomes
 from .jump_in_direction import JumpInDirection
 from .jump_out import JumpOut
+from .jump_out_becomes import JumpOutBecomes
 from .jump_out_direction import JumpOutDirection
 from .jump_out_from_state import JumpOutFromState
 from .jump_out_to_state import JumpOutToState
 from .list_jobs_status_type_0 import ListJobsStatusType0
+from .margin_out import MarginOut
+from .margin_out_direction import MarginOutDirection
+from .margin_out_parameter import MarginOutParameter
 from .mass_constraints_in import MassConstraintsIn
 from .mass_constraints_in_rattle_form import MassConstraintsInRattleForm
 from .model_columns import ModelColumns
@@ -232,6 +250,13 @@ __all__ = (
     "BifurcationPlotRequestWithModel",
     "BifurcationPlotRequestWithModelParameter",
     "BifurcationPlotRequestWithModelQuantity",
+    "BoundariesRequestWithDesign",
+    "BoundariesRequestWithDesignParameter",
+    "BoundariesRequestWithModel",
+    "BoundariesRequestWithModelParameter",
+    "BoundariesResponse",
+    "BoundariesResponseParameter",
+    "BoundariesResponseReduction",
     "BoundaryPlotRequestWithDesign",
     "BoundaryPlotRequestWithDesignParametersItem",
     "BoundaryPlotRequestWithModel",
@@ -267,6 +292,7 @@ __all__ = (
     "DesignOut",
     "DistributionIn",
     "DistributionInKind",
+    "DownloadJobResultsFormat",
     "DragLaw",
     "EnvelopePlotRequest",
     "EnvelopeRequest",
@@ -275,6 +301,12 @@ __all__ = (
     "EpsilonStats",
     "ErrorDetail",
     "ErrorResponse",
+    "EventOut",
+    "EventOutBecomes",
+    "EventOutFaceType0",
+    "EventOutKind",
+    "EventOutOrbit",
+    "EventOutPhaseType0",
     "ExistencePlotRequestWithDesign",
     "ExistencePlotRequestWithModel",
     "Fractions",
@@ -291,10 +323,14 @@ __all__ = (
     "JumpInBecomes",
     "JumpInDirection",
     "JumpOut",
+    "JumpOutBecomes",
     "JumpOutDirection",
     "JumpOutFromState",
     "JumpOutToState",
     "ListJobsStatusType0",
+    "MarginOut",
+    "MarginOutDirection",
+    "MarginOutParameter",
     "MassConstraintsIn",
     "MassConstraintsInRattleForm",
     "ModelColumns",

@@ -2,6 +2,7 @@ from enum import Enum
 
 
 class BatchJobSpecAnalysis(str, Enum):
+    BOUNDARIES = "boundaries"
     ENVELOPE = "envelope"
     OPTIMISE = "optimise"
     PLC = "plc"

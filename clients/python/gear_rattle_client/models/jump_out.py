@@ -6,6 +6,7 @@ from typing import Any, TypeVar
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.jump_out_becomes import JumpOutBecomes
 from ..models.jump_out_direction import JumpOutDirection
 from ..models.jump_out_from_state import JumpOutFromState
 from ..models.jump_out_to_state import JumpOutToState
@@ -23,6 +24,8 @@ class JumpOut:
         direction (JumpOutDirection): Speed rising, falling or held [-].
         from_state (JumpOutFromState): Motion before [-].
         to_state (JumpOutToState): Motion after [-].
+        becomes (JumpOutBecomes): The state after, as POST /v1/plots/envelope takes its `jumps` (speed_rpm, direction,
+            becomes) [-].
     """
 
     time_s: float
@@ -30,6 +33,7 @@ class JumpOut:
     direction: JumpOutDirection
     from_state: JumpOutFromState
     to_state: JumpOutToState
+    becomes: JumpOutBecomes
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -43,6 +47,8 @@ class JumpOut:
 
         to_state = self.to_state.value
 
+        becomes = self.becomes.value
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -52,6 +58,7 @@ class JumpOut:
                 "direction": direction,
                 "from_state": from_state,
                 "to_state": to_state,
+                "becomes": becomes,
             }
         )
 
@@ -70,12 +77,15 @@ class JumpOut:
 
         to_state = JumpOutToState(d.pop("to_state"))
 
+        becomes = JumpOutBecomes(d.pop("becomes"))
+
         jump_out = cls(
             time_s=time_s,
             speed_rpm=speed_rpm,
             direction=direction,
             from_state=from_state,
             to_state=to_state,
+            becomes=becomes,
         )
 
         jump_out.additional_properties = d

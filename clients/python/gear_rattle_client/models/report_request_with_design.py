@@ -23,11 +23,14 @@ class ReportRequestWithDesign:
         model (None | Unset): Not allowed together with `design`: give exactly one of `design`, `model`.
         m_max (int | Unset): Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by
             GEAR_RATTLE_MAX_M_MAX. Default: 4.
+        margins (bool | Unset): Also give `margins`: the distance to the nearest boundary along each parameter, up and
+            down (about 0.1-0.5 s per pump). Default: true.
     """
 
     design: DesignIn
     model: None | Unset = UNSET
     m_max: int | Unset = UNSET
+    margins: bool | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         design = self.design.to_dict()
@@ -35,6 +38,8 @@ class ReportRequestWithDesign:
         model = self.model
 
         m_max = self.m_max
+
+        margins = self.margins
 
         field_dict: dict[str, Any] = {}
 
@@ -47,6 +52,8 @@ class ReportRequestWithDesign:
             field_dict["model"] = model
         if m_max is not UNSET:
             field_dict["m_max"] = m_max
+        if margins is not UNSET:
+            field_dict["margins"] = margins
 
         return field_dict
 
@@ -61,10 +68,13 @@ class ReportRequestWithDesign:
 
         m_max = d.pop("m_max", UNSET)
 
+        margins = d.pop("margins", UNSET)
+
         report_request_with_design = cls(
             design=design,
             model=model,
             m_max=m_max,
+            margins=margins,
         )
 
         return report_request_with_design

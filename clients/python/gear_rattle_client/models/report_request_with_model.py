@@ -23,11 +23,14 @@ class ReportRequestWithModel:
         design (None | Unset): Not allowed together with `model`: give exactly one of `design`, `model`.
         m_max (int | Unset): Largest period m [revolutions] of the P(m,1,0) orbits listed; capped by
             GEAR_RATTLE_MAX_M_MAX. Default: 4.
+        margins (bool | Unset): Also give `margins`: the distance to the nearest boundary along each parameter, up and
+            down (about 0.1-0.5 s per pump). Default: true.
     """
 
     model: ModelIn
     design: None | Unset = UNSET
     m_max: int | Unset = UNSET
+    margins: bool | Unset = UNSET
 
     def to_dict(self) -> dict[str, Any]:
         model = self.model.to_dict()
@@ -35,6 +38,8 @@ class ReportRequestWithModel:
         design = self.design
 
         m_max = self.m_max
+
+        margins = self.margins
 
         field_dict: dict[str, Any] = {}
 
@@ -47,6 +52,8 @@ class ReportRequestWithModel:
             field_dict["design"] = design
         if m_max is not UNSET:
             field_dict["m_max"] = m_max
+        if margins is not UNSET:
+            field_dict["margins"] = margins
 
         return field_dict
 
@@ -61,10 +68,13 @@ class ReportRequestWithModel:
 
         m_max = d.pop("m_max", UNSET)
 
+        margins = d.pop("margins", UNSET)
+
         report_request_with_model = cls(
             model=model,
             design=design,
             m_max=m_max,
+            margins=margins,
         )
 
         return report_request_with_model

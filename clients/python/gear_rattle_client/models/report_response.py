@@ -8,9 +8,11 @@ from attrs import field as _attrs_field
 
 from ..models.report_response_reduction import ReportResponseReduction
 from ..models.report_response_verdict import ReportResponseVerdict
+from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.closed_forms import ClosedForms
+    from ..models.margin_out import MarginOut
     from ..models.model_out import ModelOut
     from ..models.orbit_out import OrbitOut
 
@@ -46,6 +48,9 @@ class ReportResponse:
         verdict (ReportResponseVerdict): silent: only the silent state; coexisting: silent and an admissible stable
             rattle orbit (which one the pump sits in depends on its history); rattle: no silent state.
         verdict_reason (str): One sentence explaining the verdict.
+        margins (list[MarginOut] | None | Unset): For the pump as given, the nearest boundary along each parameter (the
+            design keys for a `design`, the model keys for a `model`), up and down: the silent state lost or gained, or an
+            admissible stable P(m,1,0) (m <= m_max) gained or lost; null when the request set `margins` false.
     """
 
     epsilon_crit: float | None
@@ -63,6 +68,7 @@ class ReportResponse:
     orbits: list[OrbitOut]
     verdict: ReportResponseVerdict
     verdict_reason: str
+    margins: list[MarginOut] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -105,6 +111,18 @@ class ReportResponse:
 
         verdict_reason = self.verdict_reason
 
+        margins: list[dict[str, Any]] | None | Unset
+        if isinstance(self.margins, Unset):
+            margins = UNSET
+        elif isinstance(self.margins, list):
+            margins = []
+            for margins_type_0_item_data in self.margins:
+                margins_type_0_item = margins_type_0_item_data.to_dict()
+                margins.append(margins_type_0_item)
+
+        else:
+            margins = self.margins
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -126,12 +144,15 @@ class ReportResponse:
                 "verdict_reason": verdict_reason,
             }
         )
+        if margins is not UNSET:
+            field_dict["margins"] = margins
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.closed_forms import ClosedForms
+        from ..models.margin_out import MarginOut
         from ..models.model_out import ModelOut
         from ..models.orbit_out import OrbitOut
 
@@ -202,6 +223,28 @@ class ReportResponse:
 
         verdict_reason = d.pop("verdict_reason")
 
+        def _parse_margins(data: object) -> list[MarginOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                margins_type_0 = []
+                _margins_type_0 = data
+                for margins_type_0_item_data in _margins_type_0:
+                    margins_type_0_item = MarginOut.from_dict(margins_type_0_item_data)
+
+                    margins_type_0.append(margins_type_0_item)
+
+                return margins_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[MarginOut] | None | Unset, data)
+
+        margins = _parse_margins(d.pop("margins", UNSET))
+
         report_response = cls(
             epsilon_crit=epsilon_crit,
             eccentricity_crit=eccentricity_crit,
@@ -218,6 +261,7 @@ class ReportResponse:
             orbits=orbits,
             verdict=verdict,
             verdict_reason=verdict_reason,
+            margins=margins,
         )
 
         report_response.additional_properties = d

@@ -2,6 +2,7 @@ from enum import Enum
 
 
 class SweepJobSpecAnalysis(str, Enum):
+    BOUNDARIES = "boundaries"
     ENVELOPE = "envelope"
     OPTIMISE = "optimise"
     PLC = "plc"
