@@ -722,7 +722,7 @@ export interface components {
          * BasinPlotRequest
          * @description A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
          *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
-         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
          *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
          *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
          *     spent (`unsettled`).
@@ -4706,7 +4706,7 @@ export interface components {
          * BasinPlotRequestWithDesign
          * @description BasinPlotRequest given by `design`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
          *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
-         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
          *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
          *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
          *     spent (`unsettled`).
@@ -4738,7 +4738,7 @@ export interface components {
             periods?: number;
             /**
              * Transient Periods
-             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there; one still unidentified after periods + transient_periods is `unsettled` (rattle orbits with multipliers near 1 can need ~10^4 revolutions at delta = 1e-2). n_phi x n_psi x (periods + transient_periods) at most 640000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
              * @example 1980
              */
             transient_periods?: number;
@@ -4760,7 +4760,7 @@ export interface components {
          * BasinPlotRequestWithModel
          * @description BasinPlotRequest given by `model`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
          *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
-         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
          *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
          *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
          *     spent (`unsettled`).
@@ -4806,7 +4806,7 @@ export interface components {
             periods?: number;
             /**
              * Transient Periods
-             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there; one still unidentified after periods + transient_periods is `unsettled` (rattle orbits with multipliers near 1 can need ~10^4 revolutions at delta = 1e-2). n_phi x n_psi x (periods + transient_periods) at most 640000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
              * @example 1980
              */
             transient_periods?: number;
@@ -4828,7 +4828,7 @@ export interface components {
          * BasinPlotRequestWithJobId
          * @description BasinPlotRequest given by `job_id`. A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
          *     exactly one of `design`, `model` (the map is computed within the request's compute budget:
-         *     at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+         *     at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
          *     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
          *     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
          *     spent (`unsettled`).
@@ -4867,7 +4867,7 @@ export interface components {
             periods?: number;
             /**
              * Transient Periods
-             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most 288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+             * @description Revolutions each start may run before those `periods` [rev]; a start identified earlier (proven PLC, or converged impacts) stops there; one still unidentified after periods + transient_periods is `unsettled` (rattle orbits with multipliers near 1 can need ~10^4 revolutions at delta = 1e-2). n_phi x n_psi x (periods + transient_periods) at most 640000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
              * @example 1980
              */
             transient_periods?: number;

@@ -16,7 +16,7 @@ class BasinPlotRequestWithJobId:
     """BasinPlotRequest given by `job_id`. A basin-of-attraction map (impacting or finite-stiffness model) over initial
     (Phi, Psi):
     exactly one of `design`, `model` (the map is computed within the request's compute budget:
-    at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+    at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
     POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
     attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
     spent (`unsettled`).
@@ -31,8 +31,10 @@ class BasinPlotRequestWithJobId:
             periods (int | Unset): The last revolutions of each start's budget, where a start not yet identified gets the
                 periodicity test [rev]. Default: 20.
             transient_periods (int | Unset): Revolutions each start may run before those `periods` [rev]; a start identified
-                earlier (proven PLC, or converged impacts) stops there. n_phi x n_psi x (periods + transient_periods) at most
-                288000 (422 naming transient_periods beyond; larger maps: a basins job). Default: 1980.
+                earlier (proven PLC, or converged impacts) stops there; one still unidentified after periods + transient_periods
+                is `unsettled` (rattle orbits with multipliers near 1 can need ~10^4 revolutions at delta = 1e-2). n_phi x n_psi
+                x (periods + transient_periods) at most 640000 (422 naming transient_periods beyond; larger maps: a basins job).
+                Default: 1980.
             stiffness (BasinPlotRequestWithJobIdStiffness | Unset): `impact`: the impacting model (kappa -> infinity);
                 `finite`: the finite-stiffness model at the pump's kappa (more work per start: within the request's compute
                 budget only for small maps). Default: "impact".

@@ -125,7 +125,7 @@ def sync_detailed(
         body (BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel):
             A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
             exactly one of `design`, `model` (the map is computed within the request's compute budget:
-            at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+            at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
             POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
             attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
             spent (`unsettled`).
@@ -179,7 +179,7 @@ def sync(
         body (BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel):
             A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
             exactly one of `design`, `model` (the map is computed within the request's compute budget:
-            at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+            at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
             POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
             attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
             spent (`unsettled`).
@@ -228,7 +228,7 @@ async def asyncio_detailed(
         body (BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel):
             A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
             exactly one of `design`, `model` (the map is computed within the request's compute budget:
-            at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+            at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
             POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
             attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
             spent (`unsettled`).
@@ -280,7 +280,7 @@ async def asyncio(
         body (BasinPlotRequestWithDesign | BasinPlotRequestWithJobId | BasinPlotRequestWithModel):
             A basin-of-attraction map (impacting or finite-stiffness model) over initial (Phi, Psi):
             exactly one of `design`, `model` (the map is computed within the request's compute budget:
-            at most 12 x 12 starts and 288000 start-revolutions) or `job_id` (a finished basins job of
+            at most 12 x 12 starts and 640000 start-revolutions) or `job_id` (a finished basins job of
             POST /v1/jobs, up to 200 x 200 starts, drawn as stored). Each start runs until its
             attractor is identified (proven PLC, or a periodic impact sequence) or its revolutions are
             spent (`unsettled`).
