@@ -50,9 +50,11 @@ class MarginCurveData:
     exponent: float
     probability_silent: float | None
     unbounded: bool
+    coexistence: list = ()
 
 
-def margin_curve_data(design: Design, env: Envelope, jumps: list[Jump] = (), points: int = 1500):
+def margin_curve_data(design: Design, env: Envelope, jumps: list[Jump] = (), points: int = 1500,
+                      coexistence: list | None = None):
     """The figure's arrays from an envelope (one more vectorised solver call for the curve)."""
     lo, hi = env.speed_range
     e = float(design.eccentricity)
@@ -69,7 +71,8 @@ def margin_curve_data(design: Design, env: Envelope, jumps: list[Jump] = (), poi
         speed_rpm=s, margin=margin, worst_speed=env.worst_speed_rpm,
         worst_margin=(env.worst_margin if e > 0 else env.worst_eccentricity_crit / ec.max()),
         rattle_speeds=env.rattle_speeds, jumps=list(jumps), speed_range=(lo, hi),
-        exponent=env.exponent, probability_silent=env.probability_silent, unbounded=unbounded)
+        exponent=env.exponent, probability_silent=env.probability_silent, unbounded=unbounded,
+        coexistence=list(coexistence or []))
 
 
 def margin_curve_figure(data: MarginCurveData, width_px: int = 800) -> Rendered:
@@ -79,6 +82,9 @@ def margin_curve_figure(data: MarginCurveData, width_px: int = 800) -> Rendered:
     for k, (a, b) in enumerate(data.rattle_speeds):
         ax.axvspan(a, b, color=C_RATTLE, alpha=0.18, lw=0,
                    label="rattle speeds (margin < 1)" if k == 0 else None)
+    for k, iv in enumerate(data.coexistence):
+        ax.axvspan(*iv["speed_rpm"], facecolor="none", edgecolor=C_CURVE, hatch="//", alpha=0.35,
+                   lw=0, label="silent, a stable rattle orbit coexists" if k == 0 else None)
     ax.plot(data.speed_rpm, data.margin, color=C_CURVE, lw=1.6,
             label="margin" if not data.unbounded else "eccentricity_crit / its maximum")
     if not data.unbounded:

@@ -122,6 +122,26 @@ class ProductionSpread(BaseModel):
         return self
 
 
+class CoexistenceIn(BaseModel):
+    """Ask for the speed intervals where an admissible stable rattle orbit coexists with the
+    silent state (the rattle side of the envelope)."""
+
+    model_config = ConfigDict(**STRICT)
+
+    m_max: JSONInt = _f("Largest period m [revolutions] of the P(m,1,0) orbits searched, 1 to 8.",
+                        4, default=4, ge=1, le=8)
+    p111: bool = _f("Also search P(1,1,1) (torque reversal; slower, within the request's 5 s "
+                    "budget).", False, default=False)
+
+
+class CoexistenceOut(BaseModel):
+    """One speed interval where the pump is silent and a stable admissible rattle orbit coexists."""
+
+    speed_rpm: list[float] = _f("The interval [lo, hi] [rpm]; interior ends are events located by "
+                                "root finding on their defining conditions.", [1000.0, 13728.22])
+    orbits: list[str] = _f("The stable admissible orbits there, e.g. 'P(1,1,0) in'.", ["P(1,1,0) in"])
+
+
 EXAMPLE_ENVELOPE = {"design": EXAMPLE_DESIGN, "speed_rpm": [1000.0, 30000.0],
                     "drag_law": {"exponent": 1.0},
                     "eccentricity_distribution": {"kind": "rayleigh", "scale": 8e-7}, "points": 201}
@@ -142,6 +162,9 @@ class EnvelopeRequest(BaseModel):
     production: ProductionSpread = Field(
         None, description="Several quantities over production: probability_silent by quasi-Monte "
                           "Carlo (replaces eccentricity_distribution; give one or the other).")
+    coexistence: CoexistenceIn = Field(
+        None, description="Also give the speed intervals where a stable admissible rattle orbit "
+                          "coexists with the silent state.")
     points: JSONInt = _f(f"Equally spaced curve speeds [-], 0 to {MAX_POINTS} (0: no curve); the "
                          "worst point and the rattle ends are added.", 201, default=201, ge=0,
                          le=MAX_POINTS)
@@ -211,3 +234,7 @@ class EnvelopeResponse(BaseModel):
         "closed_form (one distributed quantity, the eccentricity) or qmc.", "closed_form")
     probability_samples: int = _f("Pumps sampled by quasi-Monte Carlo [-] (0 for the closed form).", 0)
     certificate: CertificateOut = Field(description="Size of the global-minimum proof.")
+    coexistence: list[CoexistenceOut] | None = _f(
+        "With `coexistence` in the request: every speed interval where the silent state and an "
+        "admissible stable rattle orbit both exist (which state the pump is in depends on its "
+        "history), sorted; null when not asked.", None, default=None)

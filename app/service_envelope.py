@@ -71,9 +71,25 @@ def production_envelope(req: EnvelopeRequest, sample: int):
     return envelope_result(req, production_sample=sample)
 
 
+#: Wall-clock budget of the P(1,1,1) search of one request [s] (as POST /v1/simulate's).
+COEXISTENCE_WALL_SECONDS = 5.0
+
+
+def coexistence(req: EnvelopeRequest) -> list | None:
+    """The coexistence intervals of a request, or None when not asked."""
+    if req.coexistence is None:
+        return None
+    from solver.envelope.coexistence import coexistence as solve
+
+    res = solve(_design(req), req.speed_rpm, req.drag_law.exponent, req.coexistence.m_max,
+                req.coexistence.p111, wall_seconds=COEXISTENCE_WALL_SECONDS)
+    return res.intervals
+
+
 def envelope(req: EnvelopeRequest) -> dict:
     """POST /v1/envelope: the response dict of one request."""
     res = envelope_result(req)
+    co = coexistence(req)
     r = req.design.pitch_radius
     return {
         "speed_rpm": [float(x) for x in req.speed_rpm],
@@ -91,6 +107,7 @@ def envelope(req: EnvelopeRequest) -> dict:
         "probability_method": res.probability_method,
         "probability_samples": res.probability_samples,
         "certificate": {"cells": res.cells, "stationary_points": res.stationary},
+        "coexistence": co,
     }
 
 
@@ -126,7 +143,7 @@ def envelope_items(items: list) -> list[dict]:
     for i, req in enumerate(reqs):
         if req is None:
             continue
-        if req.production is not None:
+        if req.production is not None or req.coexistence is not None:
             try:
                 out[i] = envelope(req)
             except SolverError as exc:
@@ -247,6 +264,8 @@ def columns_results(cols: dict, lo, hi, p, points, distributions, outputs=None) 
             row["probability_samples"] = 0
         if k_cert:
             row["certificate"] = {"cells": cells[j], "stationary_points": stat[j]}
+        if need("coexistence"):
+            row["coexistence"] = None
         rows.append(row)
     return rows
 
@@ -285,7 +304,7 @@ def sweep_rows(base: dict, options: dict, outputs, inputs: dict, start: int) -> 
             {"design": {**base, **{k: float(arrays[k][0]) for k in fields}}, **options})
     except ValidationError:
         return None
-    if req.production is not None:
+    if req.production is not None or req.coexistence is not None:
         return None
     cols = {}
     for k in DESIGN_FIELDS:

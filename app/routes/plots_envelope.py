@@ -12,7 +12,7 @@ from typing import Literal
 from fastapi import APIRouter, Response
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
-from .. import plots_envelope
+from .. import plots_envelope, service_envelope
 from ..jsonio import JSONRoute
 from ..schemas import ERROR_RESPONSES, STRICT, JSONInt
 from ..schemas_envelope import EXAMPLE_ENVELOPE, EnvelopeRequest, Speed
@@ -84,10 +84,13 @@ class ProductionPlotRequest(EnvelopeRequest):
 def plot_envelope(req: EnvelopePlotRequest, format: FormatQuery = None,
                   accept: AcceptHeader = None) -> Response:
     """The margin (log axis) against speed: margin = 1, the rattle intervals shaded, the exact
-    worst point and the given run-up / run-down jumps marked. `X-Pump-Point`: the worst point."""
+    worst point and the given run-up / run-down jumps marked; with `coexistence`, the speeds
+    where a stable rattle orbit coexists with the silent state hatched. `X-Pump-Point`: the
+    worst point."""
     env = envelope_result(req)
     jumps = [plots_envelope.Jump(j.speed_rpm, j.direction, j.becomes) for j in req.jumps]
-    data = plots_envelope.margin_curve_data(_design(req), env, jumps)
+    data = plots_envelope.margin_curve_data(_design(req), env, jumps,
+                                            coexistence=service_envelope.coexistence(req))
     return _draw(plots_envelope.margin_curve_figure, data, req.width, choose_format(format, accept),
                  accept)
 

@@ -143,6 +143,12 @@ class _Lines:
                 continue
             if al.parameter not in DESIGN_FIELDS or al.design is None:
                 raise DomainError("parameter", al.parameter, "unknown parameter")
+            moved = getattr(al, "design_fields", None)
+            if moved is not None:  # a pump moved along its own path (solver.envelope: speed with a drag law)
+                dsel |= sel
+                for f, v in moved(values[sel]).items():
+                    dparts[f][sel] = v
+                continue
             dsel |= sel
             for f in DESIGN_FIELDS:
                 dparts[f][sel] = values[sel] if f == al.parameter else float(getattr(al.design, f))
