@@ -37,7 +37,9 @@ class BoundariesRequest(PumpRequest):
     p111: bool = Field(True, examples=[True],
                        description="Also list the P(1,1,1) events (existence folds, "
                        "admissibility and stability changes): slower, within the request's "
-                       "compute budget.")
+                       "compute budget. Set explicitly to true, a P(1,1,1) search past the "
+                       "budget is a 422 naming `range`; left at its default, the response "
+                       "then carries the other events with `p111_status` = \"budget\".")
 
 
 class BoundariesResponse(BaseModel):
@@ -51,6 +53,10 @@ class BoundariesResponse(BaseModel):
                          examples=[2.0e-5])
     m_max: int = Field(description="Largest period listed [revolutions].", examples=[4])
     events: list[EventOut] = Field(description="Every event in the range, sorted by value.")
+    p111_status: Literal["complete", "skipped", "budget"] = Field(
+        description="complete: the P(1,1,1) events are listed; skipped: p111 was false; budget: "
+        "the P(1,1,1) search did not fit the request's compute budget and is left out (every "
+        "PLC and P(m,1,0) event is listed all the same).", examples=["complete"])
     model: ModelOut = Field(description="The non-dimensional model of the pump as given.")
     reduction: Reduction = Field(description="Which reduction is exact: 1-dof (4), 2-dof (6) or "
                                  "general.", examples=["2dof"])

@@ -45,19 +45,27 @@ def boundaries(req: BoundariesRequest, settings: Settings | None = None,
     pump, m = solver_pump(req)
     lo, hi = req.range
     al = along(pump, req.parameter)    # DomainError naming `parameter` -> 422
+    status = "complete" if req.p111 else "skipped"
     try:
         with np.errstate(all="ignore"):
             events = one_parameter_events(pump, req.parameter, lo, hi, m_max=req.m_max,
                                           p111=req.p111, wall_seconds=wall_seconds)
     except BudgetExceeded as exc:
-        raise RequestDomainError(
-            ("range",), [lo, hi],
-            f"the P(1,1,1) events of this range need more than the {exc.seconds:g} s compute "
-            "budget of one request; ask for a narrower range, or p111 = false, or submit a "
-            "boundaries job (POST /v1/jobs)") from exc
+        if "p111" in req.model_fields_set:
+            raise RequestDomainError(
+                ("range",), [lo, hi],
+                f"the P(1,1,1) events of this range need more than the {exc.seconds:g} s compute "
+                "budget of one request; ask for a narrower range, or p111 = false, or submit a "
+                "boundaries job (POST /v1/jobs)") from exc
+        # p111 left at its default: the PLC and P(m,1,0) events (always complete) are answered,
+        # and the response says that the P(1,1,1) part did not fit the budget
+        with np.errstate(all="ignore"):
+            events = one_parameter_events(pump, req.parameter, lo, hi, m_max=req.m_max,
+                                          p111=False)
+        status = "budget"
     return {"parameter": req.parameter, "range": [lo, hi], "unit": UNITS[req.parameter],
             "value": al.value, "m_max": req.m_max, "events": [event_out(e) for e in events],
-            "model": model_out(m), "reduction": m.reduction}
+            "p111_status": status, "model": model_out(m), "reduction": m.reduction}
 
 
 def margins(pump, m_max: int) -> list[dict]:

@@ -1,8 +1,15 @@
 """Benchmarks of the design-space boundaries (issue 11), each beside a baseline run in the same
 process. Plain script: ``python3 -m uv run --frozen python benchmarks/bench_boundaries.py``
-(optionally a section name: ``continuation``, ``curves``).
+(optionally a section name: ``events``, ``continuation``, ``curves``).
 
 Sections (each a function in SECTIONS; other sections add theirs there):
+
+- events: one-parameter events (PLC and every P(m,1,0), m_max = 4) along epsilon over
+  [0, 1e-3] for 20 random pumps, one pump per call and all 20 in one batched call, beside the
+  baseline "grid + bisection on flags": pm10_orbits on a 2000-point grid (geometric and linear
+  halves), then every flag change (exists, both faces, stable, PLC) bisected 40 times; also the
+  report's margins (9 design keys, up and down) of one design, and the P(1,1,1) events of the
+  paper pump along epsilon (its continuation, seeded by three complete P(1,1,1) searches).
 
 - continuation: a 200-point continuation of P(1,1,0) along epsilon through its existence fold
   (with its events located on their conditions), beside the baseline "grid + bisection on
@@ -127,7 +134,71 @@ def curves():
           f"{tb * 1e3:.0f} ms; ratio baseline / curves {tb / t:.2f}")
 
 
-SECTIONS = {"continuation": continuation, "curves": curves}
+def events():
+    from solver.boundaries.events import lines_events, one_parameter_events
+    from solver.boundaries.margins import pump_margins
+    from solver.model import Design
+    from solver.orbits import pm10_orbits
+    from solver.plc import epsilon_crit
+
+    rng = np.random.default_rng(0)
+    pumps = [Model(10 ** rng.uniform(-4.5, -3), 10 ** rng.uniform(2, 5), 10 ** rng.uniform(-4.5, -3),
+                   1e-5, rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)) for _ in range(20)]
+    lo, hi = 0.0, 1e-3
+    one_parameter_events(pumps[0], "epsilon", lo, hi, 4, p111=False)   # compile, warm
+
+    def run_each():
+        return [one_parameter_events(p, "epsilon", lo, hi, 4, p111=False) for p in pumps]
+
+    def run_batched():
+        return lines_events([(p, "epsilon", lo, hi) for p in pumps], m_max=4)
+
+    def flags_of(p, e):
+        mod = Model(p.delta, p.kappa, p.beta, e, p.eta, p.zeta)
+        r = pm10_orbits(mod, m_max=4)
+        beta = np.asarray(mod.beta)
+        bits = [np.asarray(epsilon_crit(mod) > e).reshape(-1, 1)]
+        bits += [r.exists[..., 0].reshape(-1, 4),
+                 (r.exists & (r.min_phi > -beta)).reshape(-1, 8),
+                 (r.exists & (r.max_phi <= beta)).reshape(-1, 8),
+                 (r.exists & np.all(np.abs(r.multipliers) < 1, axis=-1)).reshape(-1, 8)]
+        return np.concatenate(bits, axis=-1)
+
+    def baseline():
+        out = []
+        for p in pumps:
+            grid = np.unique(np.concatenate([np.linspace(lo, hi, 1000), np.geomspace(hi * 1e-10, hi, 1000)]))
+            f = flags_of(p, grid)
+            k, c = np.nonzero(f[1:] != f[:-1])
+            a, b = grid[k], grid[k + 1]
+            fa = f[k, c]
+            for _ in range(40):
+                mid = 0.5 * (a + b)
+                same = flags_of(p, mid)[np.arange(mid.size), c] == fa
+                a, b = np.where(same, mid, a), np.where(same, b, mid)
+            out.append(0.5 * (a + b))
+        return out
+
+    t1, ev = _best(run_each, 3)
+    t2, _ = _best(run_batched, 3)
+    tb, ref = _best(baseline, 1)
+    n_ev = sum(len(e) for e in ev)
+    print(f"events, m_max = 4, epsilon in [0, 1e-3], 20 random pumps ({n_ev} events): "
+          f"{t1 / 20 * 1e3:.1f} ms per pump one call each, {t2 / 20 * 1e3:.1f} ms per pump batched")
+    print(f"  baseline 2000-point grid + 40 bisections on flags ({sum(len(r) for r in ref)} "
+          f"changes): {tb / 20 * 1e3:.0f} ms per pump; ratio baseline / events {tb / t1:.1f}")
+    d = Design(0.06, 0.04, 2.5e-4, 2.5e-4, 5e7, 0.05, 2e-5, 1e-6, 3000.0)
+    pump_margins(d)
+    tm, ms = _best(lambda: pump_margins(d), 3)
+    print(f"  report margins of one design (9 design keys, up and down, {len(ms)} margins): "
+          f"{tm * 1e3:.0f} ms")
+    tp, evp = _best(lambda: one_parameter_events(PAPER, "epsilon", 1e-5, 1e-4, 1, p111=True), 1)
+    n111 = sum(e.orbit == "P(1,1,1)" for e in evp)
+    print(f"  with P(1,1,1) (paper pump, epsilon in [1e-5, 1e-4], {n111} P(1,1,1) events): "
+          f"{tp * 1e3:.0f} ms")
+
+
+SECTIONS = {"events": events, "continuation": continuation, "curves": curves}
 
 if __name__ == "__main__":
     for name in sys.argv[1:] or list(SECTIONS):

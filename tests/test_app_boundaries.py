@@ -95,11 +95,15 @@ def test_p111_budget_is_a_422_naming_range(client, monkeypatch):
     from app import service_boundaries
 
     monkeypatch.setattr(service_boundaries, "REQUEST_WALL_SECONDS", 1e-3)
-    r = client.post("/v1/boundaries", json={"model": MODEL, "parameter": "epsilon",
-                                            "range": [1e-5, 1e-4], "m_max": 1})
+    body = {"model": MODEL, "parameter": "epsilon", "range": [1e-5, 1e-4], "m_max": 1}
+    r = client.post("/v1/boundaries", json={**body, "p111": True})
     assert r.status_code == 422
     d = r.json()["detail"][0]
     assert d["field"] == "range" and "compute budget" in d["rule"]
+    # p111 left at its default: the other events, and the status says what is left out
+    r = client.post("/v1/boundaries", json=body)
+    assert r.status_code == 200 and r.json()["p111_status"] == "budget"
+    assert r.json()["events"] == client.post("/v1/boundaries", json={**body, "p111": False}).json()["events"]
 
 
 def test_report_margins_in_every_direction(client, design):

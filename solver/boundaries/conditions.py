@@ -204,9 +204,11 @@ def pm10_conditions(models: Model, m_max: int, multipliers: bool = True) -> PM10
     return pm10_conditions_flat(f, m_max, multipliers, shape)
 
 
-def pm10_conditions_flat(f: dict, m_max: int, multipliers: bool = True, shape=None) -> PM10Conditions:
+def pm10_conditions_flat(f: dict, m_max: int, multipliers: bool = True, shape=None,
+                         orbit_mask=None) -> PM10Conditions:
     """:func:`pm10_conditions` on a dict of equal-length 1-d float arrays (the model keys), with
-    no validation: the inner loop of the event search, where every model is already checked."""
+    no validation: the inner loop of the event search, where every model is already checked.
+    ``orbit_mask`` (n, m_max, 2) bool limits the multipliers to those orbits (NaN elsewhere)."""
     n = f["delta"].size
     shape = (n,) if shape is None else shape
     arg, sigma, v, w_post, mom_post, min_phi, max_phi = flight_scan.pm10_table(
@@ -232,9 +234,12 @@ def pm10_conditions_flat(f: dict, m_max: int, multipliers: bool = True, shape=No
     admissible = ex2 & (minus > 0) & (plus > 0)
     mult = np.full((n, m_max, 2, 3), np.nan + 0j)
     if multipliers and exists.any():
-        ii, jj = np.nonzero(exists)
-        ii2, jj2 = np.concatenate([ii, ii]), np.concatenate([jj, jj])
-        kk = np.repeat([0, 1], ii.size)
+        if orbit_mask is None:
+            ii, jj = np.nonzero(exists)
+            ii2, jj2 = np.concatenate([ii, ii]), np.concatenate([jj, jj])
+            kk = np.repeat([0, 1], ii.size)
+        else:
+            ii2, jj2, kk = np.nonzero(ex2 & orbit_mask)
         lx = f["delta"] * (1 + f["zeta"]) / (1 + f["eta"])
         ly = f["delta"] * (1 - f["zeta"]) / (1 - f["eta"])
         par = _Par(eta=f["eta"][ii2], zeta=f["zeta"][ii2], delta=f["delta"][ii2],

@@ -6,7 +6,7 @@ parameters at once, one vectorised pass) return :class:`Event` lists sorted by v
 conditions are those of :mod:`solver.boundaries.conditions` (F > 0 on the good side, F = 0 at
 the event); every event is the root of one of them, found by a bracketing solver on F itself
 (Anderson-Bjorck regula falsi with a bisection safeguard, vectorised over all brackets; stopped
-at 1e-13 relative width), not by bisection on a flag.
+at 1e-12 relative width), not by bisection on a flag.
 
 Closed forms where they exist (derived; tests/test_boundaries_events.py):
 
@@ -62,7 +62,7 @@ GRID_GEOMETRIC = 48
 GRID_PER_DECADE = 32
 HIDDEN_ITERATIONS = 8
 #: Relative bracket width at which a root is accepted.
-XTOL_REL = 1e-13
+XTOL_REL = 1e-12
 M_MAX_EVENTS = 20
 
 
@@ -168,11 +168,20 @@ def _columns(m_max):
     return cols
 
 
-def _matrix(lines: _Lines, line, values, multipliers=True):
-    """Condition matrix (n, K) in :func:`_columns` order, and the PM10Conditions."""
+def _matrix(lines: _Lines, line, values, multipliers=True, cols=None):
+    """Condition matrix (n, K) in :func:`_columns` order, and the PM10Conditions. With ``cols``
+    (one column per value), only the multipliers that column needs are computed."""
     f = lines.fields(line, values)
     n = np.size(values)
-    pc = C.pm10_conditions_flat(f, lines.m_max, multipliers=multipliers)
+    mask = None
+    if cols is not None and multipliers:
+        allc = _columns(lines.m_max)
+        mask = np.zeros((n, lines.m_max, 2), bool)
+        for i, c in enumerate(np.asarray(cols)):
+            kind, m, ph, _ = allc[c]
+            if m is not None and ph is not None:
+                mask[i, m - 1, 0 if ph == "in" else 1] = True
+    pc = C.pm10_conditions_flat(f, lines.m_max, multipliers=multipliers, orbit_mask=mask)
     blocks = [C.plc(C._unchecked(f)).reshape(n, 1), pc.existence.reshape(n, -1)]
     for name in _FACES + _STAB:
         blocks.append(getattr(pc, name).reshape(n, -1))
@@ -447,7 +456,7 @@ def lines_events(specs, m_max: int = 4, p111: bool = False,
             brackets.append((li, int(c) + n_cheap, vals[k], vals[k + 1], G[k, c], G[k + 1, c]))
 
         def fl(x, c, li=li):
-            Gx, _ = _matrix(L, np.full(np.size(x), li), x)
+            Gx, _ = _matrix(L, np.full(np.size(x), li), x, cols=np.asarray(c) + n_cheap)
             return Gx[np.arange(np.size(x)), np.asarray(c) + n_cheap]
         for c, a, b, fa, fb in _hidden_pairs(vals, G, fl):
             brackets.append((li, c + n_cheap, a, b, fa, fb))
@@ -461,7 +470,7 @@ def lines_events(specs, m_max: int = 4, p111: bool = False,
             for mult in (False, True):
                 s = need_mult[idx] == mult
                 if s.any():
-                    Gx, _ = _matrix(L, bl[idx][s], x[s], multipliers=mult)
+                    Gx, _ = _matrix(L, bl[idx][s], x[s], multipliers=mult, cols=bc[idx][s])
                     out[s] = Gx[np.arange(s.sum()), bc[idx][s]]
             return out
 

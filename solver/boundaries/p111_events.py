@@ -34,7 +34,7 @@ from ..orbits.flight import _Par
 from . import conditions as C
 
 SEEDS = 3
-DS_MAX = 0.02
+DS_MAX = 0.05
 DS_MIN = 1e-7
 MAX_STEPS = 600
 FD = 1e-7
