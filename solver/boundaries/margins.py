@@ -113,15 +113,16 @@ def pump_margins(pump, m_max: int = 4, parameters=None) -> list[Margin]:
     for p, al, (lo, v0, hi) in zip(parameters, alongs, ranges):
         events = next(evs) if lo < hi else []
         unit = UNITS[p]
+        u = "" if unit == "-" else f" {unit}"
         for direction in ("up", "down"):
             a, b = (v0, hi) if direction == "up" else (lo, v0)
             if not a < b:
                 continue
             found = _nearest(al, events, v0, a, b, direction, m_max)
             if found is None:
-                span = (f"to {_fmt(b)} {unit}" if direction == "up" else f"to {_fmt(a)} {unit}")
+                span = f"to {_fmt(b)}{u}" if direction == "up" else f"to {_fmt(a)}{u}"
                 text = (f"{p} may {'grow' if direction == 'up' else 'fall'} {span} without "
-                        f"crossing a boundary (searched [{_fmt(a)}, {_fmt(b)}] {unit})")
+                        f"crossing a boundary (searched [{_fmt(a)}, {_fmt(b)}]{u})")
                 out.append(Margin(p, direction, (a, b), None, None, None, text))
                 continue
             e, gained = found
@@ -130,9 +131,9 @@ def pump_margins(pump, m_max: int = 4, parameters=None) -> list[Margin]:
             if factor is not None:
                 amount = f"by {factor:.3g}x" if direction == "up" else f"by {1 / factor:.3g}x"
                 text = (f"{p} may {'grow' if direction == 'up' else 'fall'} {amount} (to "
-                        f"{_fmt(e.value)} {unit}) before {what}")
+                        f"{_fmt(e.value)}{u}) before {what}")
             else:
-                text = f"{p} may move {direction} to {_fmt(e.value)} {unit} before {what}"
+                text = f"{p} may move {direction} to {_fmt(e.value)}{u} before {what}"
             out.append(Margin(p, direction, (a, b), e.value, factor, e, text))
     return out
 
