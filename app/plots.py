@@ -160,6 +160,14 @@ class SeriesRun:
     attractor: str
     colour: str
     width: float = 1.6
+    style: str = "-"
+
+
+#: The paper's phase names ((19)): sigma near 0 is "in phase", near 1/2 "out of phase".
+PHASE_TEXT = {"in": "in phase", "out": "out of phase"}
+#: Unstable orbits, one colour and dash each so that two of them are never drawn alike
+#: (stable ones stay grey and thick, as in the paper's Figure 5).
+UNSTABLE_STYLE = {"out": ("#000000", "-"), "in": ("#D55E00", "--")}
 
 
 @dataclass(frozen=True)
@@ -221,7 +229,7 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
     runs = []
     if initial == "plc":
         res = simulate(model, initial="plc", **kw)
-        runs.append(SeriesRun(res.series.tau, res.series.phi, "from the silent (PLC) state",
+        runs.append(SeriesRun(res.series.tau, res.series.phi, _plc_start_label(model),
                               res.attractor.type, "#0072B2"))
     elif initial == "state":
         st = dict(state)
@@ -238,19 +246,22 @@ def series_data(model, initial="orbit", m: int = 1, phase: str | None = None,
                 continue
             s = pm10_initial_state(model, m, ph)
             stable = bool(orb.stable[m - 1, k])
+            admissible = bool(orb.admissible[m - 1, k])
             res = simulate(model, initial={"phi": s["phi"], "psi": s["psi"], "z": s["z"]},
                            tau0=s["tau"], **kw)
+            what = ("stable" if stable and admissible else "inadmissible" if not admissible
+                    else "unstable")
+            colour, style = ("#999999", "-") if what == "stable" else UNSTABLE_STYLE[ph]
             runs.append(SeriesRun(
-                res.series.tau, res.series.phi,
-                f"P({m},1,0) {ph} of phase ({'stable' if stable else 'unstable'})",
-                res.attractor.type, "#999999" if stable else "#000000",
-                2.6 if stable else 1.2))
+                res.series.tau, res.series.phi, f"P({m},1,0) {PHASE_TEXT[ph]} ({what})",
+                res.attractor.type, colour, 2.6 if what == "stable" else 1.2, style))
         if not runs:
-            # a figure is still useful: say so, and show where the silent start goes instead
-            which = f"P({m},1,0) {phase} of phase" if phase else f"P({m},1,0)"
+            # a figure is still useful: say so, and show where the permanent-contact start goes
+            which = f"P({m},1,0) {PHASE_TEXT[phase]}" if phase else f"P({m},1,0)"
             res = simulate(model, initial="plc", **kw)
             runs.append(SeriesRun(res.series.tau, res.series.phi,
-                                  f"no {which} orbit exists ((18)); from the PLC state",
+                                  f"no {which} orbit exists ((18)); "
+                                  + _plc_start_label(model)[0].lower() + _plc_start_label(model)[1:],
                                   res.attractor.type, "#0072B2"))
     title = "; ".join(dict.fromkeys(notes))
     return SeriesData(runs, float(model.beta), stiffness, title)
@@ -382,12 +393,22 @@ def existence_figure(data: ExistenceData, width_px: int = 800) -> Rendered:
     return rendered
 
 
+def _plc_start_label(model) -> str:
+    """Truthful name of the permanent-contact start: the silent state only where it exists."""
+    from solver.plc import analyse_plc
+
+    with np.errstate(all="ignore"):
+        silent = bool(np.all(analyse_plc(model).silent))
+    return ("From the silent (PLC) state" if silent else
+            "From the permanent-contact steady state (no silent state: it separates)")
+
+
 def series_figure(data: SeriesData, width_px: int = 800) -> Rendered:
     """The paper's Figure 5: Phi against tau with the +-beta freeplay boundaries."""
     fig = _figure(width_px, 0.5)
     ax = fig.subplots()
     for run in data.runs:
-        ax.plot(run.tau, run.phi, color=run.colour, lw=run.width,
+        ax.plot(run.tau, run.phi, color=run.colour, lw=run.width, ls=run.style,
                 label=f"{run.label} -> {run.attractor}")
     for s in (1, -1):
         ax.axhline(s * data.beta, color=C_BETA, lw=1.2, ls="--")
@@ -414,13 +435,33 @@ BASIN_COLOURS = ["#56B4E9", "#E69F00", "#009E73", "#CC79A7", "#F0E442", "#0072B2
                  "#999999", "#000000"]
 
 
+def _basin_colours(kinds: list) -> list:
+    """PLC sky blue, unidentified classes grey or white, and each periodic attractor its own
+    colour: the other Okabe-Ito colours without grey, then tab20 without its greys and its
+    PLC-like blues (22 in all before any repeats; a repeat never takes PLC's colour)."""
+    import matplotlib as mpl
+
+    tab = [mpl.colors.to_hex(c) for c in mpl.colormaps["tab20"].colors]
+    rattle = ([c for c in BASIN_COLOURS[1:] if c != "#999999"]
+              + [c for c in tab if c not in ("#7f7f7f", "#c7c7c7", "#aec7e8", "#9edae5", "#1f77b4")])
+    out, k = [], 0
+    for kind in kinds:
+        if kind == "PLC":
+            out.append(BASIN_COLOURS[0])
+        elif kind in _UNIDENTIFIED:
+            out.append(_UNIDENTIFIED[kind])
+        else:
+            out.append(rattle[k % len(rattle)])
+            k += 1
+    return out
+
+
 def basin_figure(data: BasinData, width_px: int = 800) -> Rendered:
     """Basin-of-attraction map over initial (Phi, Psi), one colour per attractor."""
     fig = _figure(width_px, 0.62)
     ax = fig.subplots()
     kinds = sorted(set(data.types.ravel().tolist()), key=_type_order)
-    colours = [_UNIDENTIFIED.get(k) or BASIN_COLOURS[i % len(BASIN_COLOURS)]
-               for i, k in enumerate(kinds)]
+    colours = _basin_colours(kinds)
     codes = np.vectorize({k: i for i, k in enumerate(kinds)}.get)(data.types)
     ax.pcolormesh(data.phi, data.psi, codes, cmap=ListedColormap(colours), vmin=-0.5,
                   vmax=len(kinds) - 0.5, shading="nearest")
