@@ -630,14 +630,17 @@ def continue_orbit(pump, parameter: str, value_range, orbit: dict, points: int =
             back, bt, breason = [y0], [-t0], "range"
         else:
             back, bt, breason = _march(prob, y0, -t0, points, h_nom, deadline, graze)
-        fwd, ft, freason = _march(prob, y0, t0, max(2, points - len(back) + 1), h_nom, deadline,
-                                  graze)
+        if len(back) >= points:
+            fwd, ft, freason = [y0], [t0], "points"
+        else:
+            fwd, ft, freason = _march(prob, y0, t0, points - len(back) + 1, h_nom, deadline,
+                                      graze)
         if "points" not in (breason, freason) or time.monotonic() > deadline:
             break
         h_nom *= 2.0
     ys = back[::-1] + fwd[1:]
     ts = [-t for t in bt[::-1]] + ft[1:]
-    branch = _finish(prob, ys, ts, freason, breason)
+    branch = _finish(prob, ys, ts, freason, breason, deadline)
     if switch:
         for ei, ev in enumerate(branch.events):
             if ev["kind"] == "period_doubling" and spec.name != "P(2m,2,0)" and time.monotonic() < deadline:
@@ -760,7 +763,7 @@ def _extremum_test(prob, y, leg, u0, face):
     return float(par.beta) + phi if face == "minus" else float(par.beta) - phi
 
 
-def _finish(prob: _Problem, ys, ts, reason, start_reason) -> Branch:
+def _finish(prob: _Problem, ys, ts, reason, start_reason, deadline=np.inf) -> Branch:
     ys_a, ts_a = np.array(ys), np.array(ts)
     values = np.array([prob.value_of(v) for v in ys_a[:, -1]])
     states = ys_a[:, :-1].reshape(len(ys), prob.n, 3)
@@ -768,7 +771,7 @@ def _finish(prob: _Problem, ys, ts, reason, start_reason) -> Branch:
     diag = _diagnostics(pars, prob.spec, states)
     diag["_pars"] = pars
     br = Branch(prob.spec, values, states, ts_a, diag, reason=reason, start_reason=start_reason)
-    events = _events(prob, br, ys_a, ts_a)
+    events = _events(prob, br, ys_a, ts_a, deadline)
     # a branch that ends grazing: the orbit touches the face it arrives at with zero speed
     # (located by Brent on the approach speed); the admissibility event is at that end
     for end, why in ((len(ys) - 1, reason), (0, start_reason)):
@@ -795,7 +798,7 @@ def _phase_of(spec, x):
     return "in" if np.cos(TWO_PI * x[0, 0]) > 0 else "out"
 
 
-def _events(prob: _Problem, br: Branch, ys, ts) -> list:
+def _events(prob: _Problem, br: Branch, ys, ts, deadline=np.inf) -> list:
     """Every sign change of a test function between consecutive points, located exactly."""
     d = br.diagnostics
     tests = {
@@ -837,7 +840,9 @@ def _events(prob: _Problem, br: Branch, ys, ts) -> list:
                     la, lb = local(ys[k]), local(ys[k + 1])
                     if np.isfinite(la) and np.isfinite(lb) and la * lb < 0:
                         test = local
-            y_e = _locate_between(prob, ys[k], ys[k + 1], test, t=ts[k])
+            # past the budget an event is bracketed only (interpolated, located: false)
+            y_e = (_locate_between(prob, ys[k], ys[k + 1], test, t=ts[k])
+                   if time.monotonic() < deadline else None)
             located = y_e is not None and not isinstance(y_e, _Unlocated)
             if y_e is None:
                 y_e = ys[k] + (ys[k + 1] - ys[k]) * (g[k] / (g[k] - g[k + 1]))
@@ -948,7 +953,7 @@ def _switch(prob: _Problem, ev: dict, deadline: float, points: int) -> Branch | 
         return None
 
     ys, ts, reason = _march(dprob, y1, t1, max(2, points), h_nom, deadline, stop)
-    return _finish(dprob, [y0] + ys, [d] + ts, reason, "period_doubling")
+    return _finish(dprob, [y0] + ys, [d] + ts, reason, "period_doubling", deadline)
 
 
 def _asym(dspec, y):
