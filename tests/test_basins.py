@@ -165,3 +165,15 @@ def test_plc_is_never_inferred_from_a_quiet_window():
     assert longer.impact_times.size >= 1 and 5.0 + t_pk < longer.impact_times[0] < 20.0
     assert longer.attractor.type == "PLC"
     assert simulate(m, "finite", "plc", periods=5, points=2).attractor.type == "PLC"
+
+
+def test_silent_pump_map_does_not_depend_on_the_last_bit():
+    """Every start of the silent pump is proven PLC, and stays so with delta, kappa and epsilon
+    each nudged up by one ulp: a proof, unlike a chaotic transient, does not hang on rounding
+    (the coexisting pump's individual classes do, README science notes)."""
+    up = lambda x: float(np.nextafter(x, np.inf))  # noqa: E731
+    nudged = Model(delta=up(SILENT.delta), kappa=up(SILENT.kappa), beta=SILENT.beta,
+                   epsilon=up(SILENT.epsilon))
+    for m in (SILENT, nudged):
+        b = basins(m, n_phi=8, n_psi=8, periods=20, transient_periods=1980)
+        assert b.counts == {"PLC": 64}
