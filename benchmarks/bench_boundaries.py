@@ -180,14 +180,25 @@ def events():
             out.append(0.5 * (a + b))
         return out
 
+    def cpu(fn, repeat=3):
+        best = np.inf
+        for _ in range(repeat):
+            c = time.process_time()
+            fn()
+            best = min(best, time.process_time() - c)
+        return best
+
     t1, ev = _best(run_each, 3)
     t2, _ = _best(run_batched, 3)
     tb, ref = _best(baseline, 1)
+    c1, cb = cpu(run_each), cpu(baseline, 1)
     n_ev = sum(len(e) for e in ev)
     print(f"events, m_max = 4, epsilon in [0, 1e-3], 20 random pumps ({n_ev} events): "
-          f"{t1 / 20 * 1e3:.1f} ms per pump one call each, {t2 / 20 * 1e3:.1f} ms per pump batched")
+          f"{t1 / 20 * 1e3:.1f} ms per pump one call each, {t2 / 20 * 1e3:.1f} ms per pump batched "
+          f"(wall clock); process CPU time {c1 / 20 * 1e3:.1f} ms per pump")
     print(f"  baseline 2000-point grid + 40 bisections on flags ({sum(len(r) for r in ref)} "
-          f"changes): {tb / 20 * 1e3:.0f} ms per pump; ratio baseline / events {tb / t1:.1f}")
+          f"changes): {tb / 20 * 1e3:.0f} ms per pump wall, {cb / 20 * 1e3:.0f} ms CPU; "
+          f"ratio baseline / events {tb / t1:.1f}")
     d = Design(0.06, 0.04, 2.5e-4, 2.5e-4, 5e7, 0.05, 2e-5, 1e-6, 3000.0)
     pump_margins(d)
     tm, ms = _best(lambda: pump_margins(d), 3)

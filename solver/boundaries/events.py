@@ -440,14 +440,23 @@ def lines_events(specs, m_max: int = 4, p111: bool = False,
         all_val.append(vals)
     lines_idx = np.concatenate(all_line)
     vals_all = np.concatenate(all_val)
-    G_all, _ = _matrix(L, lines_idx, vals_all)
+    G_all, pc_all = _matrix(L, lines_idx, vals_all)
+    # a complex multiplier at a node, per orbit (a torus needs a complex pair on the circle)
+    cplx_all = np.any(np.abs(pc_all.multipliers.imag) > 1e-12, axis=-1)
     brackets = []   # (line, col, a, b, fa, fb)
     for li in range(len(alongs)):
         sel = lines_idx == li
         vals, G = vals_all[sel], G_all[sel][:, n_cheap:]
+        cplx = cplx_all[sel]
         i, col = _sign_brackets(vals, G)
         for k, c in zip(i, col):
-            kind, m, _, _ = cols[int(c) + n_cheap]
+            kind, m, ph, _ = cols[int(c) + n_cheap]
+            # prod(1 - l_i l_j) also changes sign where a real pair's product passes 1 (a
+            # neutral saddle, next to every existence fold): not a torus unless a complex pair
+            # is there at one end of the cell
+            if kind == "torus" and not (cplx[k, m - 1, 0 if ph == "in" else 1]
+                                        or cplx[k + 1, m - 1, 0 if ph == "in" else 1]):
+                continue
             # a multiplier +1 of P(m,1,0) occurs only at its existence fold (module docstring):
             # the fold condition's approach to zero there is that fold, not a new event
             if kind == "fold" and any(zc == m and zlo <= vals[k] and vals[k + 1] <= zhi
