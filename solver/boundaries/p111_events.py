@@ -34,7 +34,7 @@ from ..orbits.flight import _Par
 from . import conditions as C
 
 SEEDS = 3
-DS_MAX = 0.05
+DS_MAX = 0.02
 DS_MIN = 1e-7
 MAX_STEPS = 600
 FD = 1e-7
@@ -328,7 +328,8 @@ def p111_line_events(al, lo, hi, deadline=None, wall_seconds=None):
                 if yf is None:
                     continue
                 above = tx[k - 1] < 0      # x decreased into the turn: the curve lies above it
-                raw.append((yf[2], "existence", None, "exists" if above else "gone", yf[0], yf[1], yf))
+                raw.append((yf[2], "existence", None, "exists" if above else "gone", yf[0], yf[1],
+                            (pts[k - 1], pts[k + 1])))
             for name, kind in (("minus_face", "admissibility"), ("plus_face", "admissibility"),
                                ("period_doubling", "period_doubling"), ("fold", "fold"),
                                ("torus", "torus")):
@@ -365,16 +366,28 @@ def p111_line_events(al, lo, hi, deadline=None, wall_seconds=None):
         v = float(cv.value(x))
         if not (lo <= v <= hi):
             continue
+        if kind == "existence":
+            # the two orbits born (or dying) together: each one's state on its own branch, next
+            # to the fold (the curve points either side of the turn)
+            ranks = []
+            for yb in y_up:
+                c = C.p111_conditions(cv.models(yb[2]), np.array([yb[0]]), np.array([yb[1]]))
+                ranks.append((float(np.mod(yb[0], 1.0)), bool(c["admissible"][0]), bool(c["stable"][0])))
+            # the pair's two orbits straddle the fold's sigma_A just beside it: the lower one's
+            # rank is the number of orbits below the fold's sigma_A, minus that lower orbit
+            i0 = max(0, _index(cv, curves, x, sa, above=(becomes != "gone")) - 1)
+            for j, (_, adm, st) in enumerate(sorted(ranks)):
+                out.append(Event("P(1,1,1)", 1, None, i0 + j, kind, v, becomes, None,
+                                 adm if becomes != "gone" else None,
+                                 st if becomes != "gone" else None, float(np.mod(sa, 1.0)), float(ua)))
+            continue
         c = C.p111_conditions(cv.models(y_up[2]), np.array([y_up[0]]), np.array([y_up[1]]))
         adm, st = bool(c["admissible"][0]), bool(c["stable"][0])
         if becomes is None:
             becomes = "stable" if st else "unstable"
         idx = _index(cv, curves, x, sa, above=(becomes != "gone"))
-        copies = (idx, idx + 1) if kind == "existence" else (idx,)
-        for i in copies:
-            out.append(Event("P(1,1,1)", 1, None, i, kind, v, becomes, face,
-                             adm if becomes != "gone" else None, st if becomes != "gone" else None,
-                             float(np.mod(sa, 1.0)), float(ua)))
+        out.append(Event("P(1,1,1)", 1, None, idx, kind, v, becomes, face, adm, st,
+                         float(np.mod(sa, 1.0)), float(ua)))
     return out
 
 
