@@ -98,7 +98,8 @@ class BranchPoint(BaseModel):
 class BranchEvent(BaseModel):
     """An event on the branch, in the event shape of POST /v1/boundaries."""
 
-    orbit: str = _f("Orbit family: `P(m,1,0)`, `P(1,1,1)` or `P(2m,2,0)` [-].", "P(m,1,0)")
+    orbit: str = _f("Orbit family: `P(m,1,0)`, `P(1,1,1)`, or the doubled `P(2m,2,0)` and "
+                    "`P(2,2,2)` [-].", "P(m,1,0)")
     m: int | None = _f("Period [rev].", 1)
     phase: Literal["in", "out"] | None = _f("P(m,1,0) phase at the event; null otherwise.", "in")
     index: int | None = _f("P(1,1,1) index of the followed orbit; null otherwise [-].", None)
@@ -135,7 +136,8 @@ class ContinuationResponse(Branch):
     unit: str = _f("Its unit [-].", "rad")
     range: list[float] = Field(description="The range followed [the parameter's unit].")
     branches: list[Branch] = Field(description="Branches switched to at the period doublings: "
-                                               "P(2m,2,0) (two +beta impacts every 2m rev).")
+                                               "P(2m,2,0) (two +beta impacts every 2m rev) from "
+                                               "P(m,1,0), P(2,2,2) from P(1,1,1).")
     model: ModelOut = Field(description="The pump's own model.")
     reduction: Reduction = _f("Which reduction of the equations is exact.", "2dof")
 

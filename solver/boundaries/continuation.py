@@ -75,7 +75,7 @@ H_MIN_FRACTION = 1e-7
 class OrbitSpec:
     """The combinatorial type of a periodic impacting orbit.
 
-    name : "P(m,1,0)", "P(1,1,1)" or "P(2m,2,0)" (the family); m : period [rev];
+    name : "P(m,1,0)", "P(1,1,1)", "P(2m,2,0)" or "P(2,2,2)" (the family); m : period [rev];
     faces : face of each impact in order (+1: +beta, -1: -beta); phase, index: the orbit asked for.
     """
 
@@ -90,8 +90,8 @@ class OrbitSpec:
         return len(self.faces)
 
     def doubled(self) -> "OrbitSpec":
-        return OrbitSpec("P(2m,2,0)" if self.name == "P(m,1,0)" else f"2x{self.name}",
-                         2 * self.m, self.faces * 2)
+        name = {"P(m,1,0)": "P(2m,2,0)", "P(1,1,1)": "P(2,2,2)"}.get(self.name, f"2x{self.name}")
+        return OrbitSpec(name, 2 * self.m, self.faces * 2)
 
 
 # ------------------------------------------------------------------------------------------
