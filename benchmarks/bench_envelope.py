@@ -15,6 +15,14 @@ designs, each beside a dense-grid baseline measured in the same run.
   the vectorised solver call alone (``worst_point`` + ``level_crossings`` over all designs) and
   the dense-grid baseline of 2000 speeds per design (on a tenth of the designs, scaled).
 
+- robust (section ``robust``, solver.optimise.robust): a speed-robust mass redistribution
+  (max_worst_case_margin over a speed range: exchange method with the resonance dip as a moving
+  speed, verified by the exact envelope) below the mesh resonance and with it inside the range,
+  beside the single-speed optimisation of solver.optimise.mass on the same design and limits.
+  Target < 50 ms.
+
+``--sections`` picks among envelope, job and robust (default: all).
+
 Every figure is the best of ``--repeat`` runs (the machine is shared: the best run is the one
 least disturbed by other programs); the load average is printed beside them.
 Targets: one envelope with its exact worst point < 5 ms; the 10^5-design job < 10 s.
@@ -144,14 +152,44 @@ def job(n: int, repeat: int) -> None:
           f"exact worst margin by more than 1 % for {100 * miss:.1f} % of the designs)")
 
 
+def speed_robust(repeat: int) -> None:
+    """Section robust: speed-robust optimisation beside the single-speed one (same run)."""
+    from solver.optimise import optimise_mass
+
+    box = {"max_removal_fraction_x": 0.2, "max_removal_fraction_y": 0.2,
+           "max_addition_x": 0.02, "max_addition_y": 0.02}
+    optimise_mass(PUMP, box, "max_epsilon_crit")                     # NLPs built, warm
+    t_1, _ = best_of(lambda: optimise_mass(PUMP, box, "max_epsilon_crit"), repeat)
+    print("speed-robust mass redistribution (max_worst_case_margin, target < 50 ms):")
+    print(f"  single-speed max_epsilon_crit (baseline):          {1e3 * t_1:7.1f} ms")
+    for label, rng, p in (("1000-6000 rpm, viscous drag", (1000.0, 6000.0), 0.0),
+                          ("1000-30000 rpm, resonance inside", (1000.0, 30000.0), 0.0),
+                          ("2000-25000 rpm, p = -1, resonance inside", (2000.0, 25000.0), -1.0)):
+        def run(rng=rng, p=p):
+            return optimise_mass(PUMP, box, "max_worst_case_margin", speed_rpm_range=rng,
+                                 drag_law={"exponent": p})
+        run()
+        t, res = best_of(run, repeat)
+        sr = res.speed_robust
+        print(f"  {label:<42s} {1e3 * t:7.1f} ms  ({t / t_1:4.1f}x single)  {res.status}, "
+              f"worst margin {sr['worst_margin_before']:.4g} -> {sr['worst_margin_after']:.4g} "
+              f"at {sr['worst_speed_rpm_after']:.1f} rpm, {res.solver.starts} IPOPT runs")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--designs", type=int, default=100_000)
     ap.add_argument("--repeat", type=int, default=7)
+    ap.add_argument("--sections", nargs="*", default=["envelope", "job", "robust"],
+                    choices=["envelope", "job", "robust"])
     args = ap.parse_args()
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
-    one_envelope(args.repeat)
-    job(args.designs, args.repeat)
+    if "envelope" in args.sections:
+        one_envelope(args.repeat)
+    if "job" in args.sections:
+        job(args.designs, args.repeat)
+    if "robust" in args.sections:
+        speed_robust(args.repeat)
 
 
 if __name__ == "__main__":

@@ -223,3 +223,46 @@ def test_concurrent_robust_solves_from_threads_match_serial():
         assert r.status == "optimal"
         assert r.speed_robust["worst_eccentricity_crit_after"] == \
             serial.speed_robust["worst_eccentricity_crit_after"]
+
+
+def _random_problem(rng):
+    """A random pump (delta 3e-5..1e-2, kappa 1e2..1e5, eta, zeta in +-0.5), speed range, drag
+    exponent and box of mass changes (the resonance is inside the range for some)."""
+    delta, kappa = 10 ** rng.uniform(-4.5, -2), 10 ** rng.uniform(2, 5)
+    eta, zeta = rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)
+    ibar, rpm, r = 0.05, 3000.0, 0.05
+    tp = 60 / rpm
+    cbar = delta * ibar / tp
+    d = Design(ibar * (1 + eta), ibar * (1 - eta), cbar * (1 + zeta), cbar * (1 - zeta),
+               kappa * ibar / (r * r * tp * tp), r, 2 * r * 1e-3, r * 2e-5, rpm)
+    lo = 10 ** rng.uniform(1, 4)
+    hi = min(lo * 10 ** rng.uniform(0.2, 2), 1e6)
+    p = float(rng.choice([-3, -1, 0, 0.5, 1, 3]))
+    box = {"max_removal_fraction_x": float(rng.uniform(0.05, 0.5)),
+           "max_removal_fraction_y": float(rng.uniform(0.05, 0.5)),
+           "max_addition_x": float(rng.uniform(0, 1)) * d.inertia_x,
+           "max_addition_y": float(rng.uniform(0, 1)) * d.inertia_y}
+    return d, (lo, hi), p, box
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_random_problems_against_brute_force(seed):
+    """max_worst_case_margin is at least the best of a 31 x 31 grid of mass changes (exact
+    envelope at each); min_modification with a target 60 % of the way from the design's worst
+    to the grid's best needs no more change than the cheapest grid point reaching it."""
+    rng = np.random.default_rng(100 + seed)
+    d, speeds, p, box = _random_problem(rng)
+    gx, gy, worst = brute_worst(d, box, speeds, p, n=31)
+    res = optimise_mass(d, box, "max_worst_case_margin", speed_rpm_range=speeds,
+                        drag_law={"exponent": p})
+    assert res.status == "optimal"
+    assert res.speed_robust["worst_eccentricity_crit_after"] >= worst.max() * (1 - 1e-9)
+    w0 = float(worst_point(d, *speeds, p).eccentricity_crit[0])
+    target = (w0 + 0.6 * (worst.max() - w0)) / d.eccentricity
+    res = optimise_mass(d, box, "min_modification", target_margin=float(target),
+                        speed_rpm_range=speeds, drag_law={"exponent": p})
+    assert res.status == "optimal"
+    assert res.speed_robust["worst_eccentricity_crit_after"] >= target * d.eccentricity * (1 - 1e-9)
+    ok = worst >= target * d.eccentricity
+    change = np.abs(gx) * d.inertia_x + np.abs(gy) * d.inertia_y
+    assert res.objective_value <= change[ok].min() * (1 + 1e-9)

@@ -130,7 +130,7 @@ def check_exponent(p, field="drag_law.exponent") -> float:
 # parameters: design values, then per fixed speed row (period T_j [s], drag scale
 # (N_j / N_d)^p), then per moving speed (the bracket is in the variable bounds)
 _P_HEAD = ("inertia_x", "inertia_y", "damping_x", "damping_y", "k_r2", "log_ref", "inertia_ref",
-           "period_d", "exponent")
+           "period_d", "exponent", "s_lo", "s_hi")
 _NH = len(_P_HEAD)
 
 
@@ -173,11 +173,13 @@ class _Built:
         w2 = (2.0 * math.pi) ** 2
         sres, wid = _dip(ix, iy, cx, cy, pv["k_r2"], pv["period_d"], pv["exponent"], ca)
         for k in range(MAX_MOVING):
-            sk = sres + wid * z[ncore + k]            # the dip's speed, in dip widths
+            # the dip's speed, in dip widths, clamped to the range: a dip the design moves out
+            # of the range leaves the range end as its worst speed there (the end rows), and
+            # the clamped stationarity row is then 0 identically
+            sk = ca.fmin(ca.fmax(sres + wid * z[ncore + k], pv["s_lo"]), pv["s_hi"])
             lk = ell(pv["period_d"] * ca.exp(-sk), ca.exp(pv["exponent"] * sk))
             rows.append(ca.gradient(lk, z[ncore + k]))   # stationarity across the dip
             rows.append(lk - z[2] if kind == _KIND_MAX else lk)
-            rows.append(sk)                            # the dip stays inside the speed range
         del w2
         self.nz, self.ncore, self.total_row = z.numel(), ncore, total_row
         self.solver = ca.nlpsol(f"robust_{kind}_{nrows}", "ipopt",
@@ -284,7 +286,8 @@ class _Problem:
         nrows = next(n for n in ROW_SIZES if n >= len(speeds))
         p = np.zeros(_NH + 2 * nrows)
         p[:_NH] = (i.ix0, i.iy0, i.cx0, i.cy0, self.kr2, self.log_ref, i.iref,
-                   60.0 / self.n_d, self.p)
+                   60.0 / self.n_d, self.p, math.log(self.lo / self.n_d),
+                   math.log(self.hi / self.n_d))
         for j in range(nrows):
             n = speeds[min(j, len(speeds) - 1)]
             p[_NH + 2 * j] = 60.0 / n
@@ -302,7 +305,6 @@ class _Problem:
             lbx = np.concatenate([i.x_lo, [lo_tau]])
             ubx = np.concatenate([i.x_hi, [np.inf]])
             row_lb = 0.0
-        s_lo, s_hi = math.log(self.lo / self.n_d), math.log(self.hi / self.n_d)
         mlo, mhi = np.zeros(MAX_MOVING), np.zeros(MAX_MOVING)
         mlo[:len(moving)], mhi[:len(moving)] = -DIP_RANGE, DIP_RANGE
         lbx, ubx = np.concatenate([lbx, mlo]), np.concatenate([ubx, mhi])
@@ -315,8 +317,8 @@ class _Problem:
             ubg.append(np.inf)
         for k in range(MAX_MOVING):
             on = k < len(moving)
-            lbg += [0.0 if on else -np.inf, row_lb if on else -np.inf, s_lo if on else -np.inf]
-            ubg += [0.0 if on else np.inf, np.inf, s_hi if on else np.inf]
+            lbg += [0.0 if on else -np.inf, row_lb if on else -np.inf]
+            ubg += [0.0 if on else np.inf, np.inf]
         return lbx, ubx, np.array(lbg), np.array(ubg)
 
     def z0(self, xx, xy, speeds, moving=()):
@@ -328,6 +330,24 @@ class _Problem:
             pts = list(speeds) + [self.dip_speed(xx, xy, a) for a in moving]
             core = [xx, xy, float(np.min(self.logs(xx, xy, pts)))]
         return np.concatenate([core, s])
+
+    def grid_worst(self, gx, gy, speeds, n_log=64):
+        """Approximate worst L over the range on arrays of x (for ranking starts only): the
+        given speeds, a log grid of n_log speeds and each design's own resonance dip floor
+        (its analytic speed, :func:`_dip`, clamped to the range)."""
+        pts = np.unique(np.concatenate([np.asarray(speeds, float),
+                                        np.geomspace(self.lo, self.hi, n_log)]))
+        w = np.min(self.logs(gx, gy, pts), axis=-1)
+        sres, _ = self.dip(gx, gy)
+        n_res = np.clip(self.n_d * np.exp(sres), self.lo, self.hi)
+        i = self.inst
+        ix, iy, cx, cy = _m._modified(i.ix0, i.iy0, i.cx0, i.cy0, gx, gy, self.scale_damping)
+        tp = 60.0 / n_res
+        ds = (n_res / self.n_d) ** self.p
+        with np.errstate(all="ignore"):
+            at_dip = _m._log_epsilon_crit(ix, iy, cx * ds, cy * ds, self.kr2 * tp**2, tp, np) \
+                - self.log_ref
+        return np.minimum(w, np.where(np.isfinite(at_dip), at_dip, w))
 
     def dip(self, xx, xy):
         """(s_res, width) of :func:`_dip` for the design at x."""
@@ -368,7 +388,7 @@ class _Problem:
             axes = [np.unique(np.concatenate([np.linspace(a, b, n_grid), [0.0] if a <= 0 <= b else []]))
                     for a, b in zip(i.x_lo, hi)]
             gx, gy = np.meshgrid(*axes, indexing="ij")
-        worst = np.min(self.logs(gx, gy, speeds), axis=-1)
+        worst = self.grid_worst(gx, gy, speeds)
         viol = i.violation(gx, gy) if not self.kind == _KIND_MIN else self._lin_violation(gx, gy)
         if self.kind == _KIND_MIN:
             viol = np.maximum(viol, self.thr_log - self.log_ref - worst)
@@ -415,8 +435,15 @@ class _Problem:
             return None, {"return_status": f"error: {exc}", "success": False, "iter_count": 0}
 
 
+#: IPOPT statuses taken as converged. "Acceptable" (KKT to IPOPT's acceptable_tol 1e-6) occurs
+#: at extreme resonance dips (eccentricity_crit ~ 1e-17 m, dip width ~ 1e-8 in ln N), where the
+#: 1e-9 tolerance is below the problem's rounding; the answer is still verified by the exact
+#: envelope before it is reported
+_CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+
+
 def _ok(out, st):
-    return out is not None and st["success"] and st["return_status"] == "Solve_Succeeded"
+    return out is not None and st["success"] and st["return_status"] in _CONVERGED
 
 
 def optimise_mass_robust(design: Design, constraints=None, objective="max_worst_case_margin", *,
