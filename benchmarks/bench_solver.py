@@ -82,6 +82,29 @@ def main():
           f"P(1,1,1) cycle residuals at 2e4 points: compiled {c_nb * 1e3:.1f} ms, numpy {c_np * 1e3:.1f} ms "
           f"({c_np / c_nb:.1f}x)")
 
+    # the complete rattle analysis (issue 13): P(m,1,0) m <= 4 both phases with stability and the
+    # certified P(1,1,1) search, vectorised over designs, beside the former per-design path (the
+    # grid + Newton + deflation search of tests/support/p111_reference.py, one design at a time)
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
+    from tests.support.p111_reference import p111_orbits_reference  # noqa: E402
+    n3 = 2000
+    m3 = random_models(n3, rng)
+    orbits.rattle_orbits_batch(random_models(20, rng))  # warm-up
+    res3, w3, c3 = timed(orbits.rattle_orbits_batch, m3, m_max=4)
+    rate3 = n3 / c3
+    k3 = 20
+    ones = [Model(m3.delta[i], m3.kappa[i], m3.beta[i], m3.epsilon[i], m3.eta[i], m3.zeta[i]) for i in range(k3)]
+    _, _, c_old = timed(lambda: [(orbits.pm10_orbits(m, m_max=4), p111_orbits_reference(m)) for m in ones])
+    old_rate = k3 / c_old
+    _, _, c_one = timed(lambda: [orbits.rattle_orbits(m, m_max=4) for m in ones])
+    n_p111 = sum(o.type == "P(1,1,1)" for r in res3 for o in r)
+    print(f"complete rattle analysis (P(m,1,0) m <= 4 + stability, certified P(1,1,1)), {n3} designs "
+          f"vectorised: cpu {c3:.2f} s, {rate3:.0f} designs/s (target >= 1000); {n_p111} P(1,1,1) roots")
+    print(f"  former per-design path (P(m,1,0) + grid/Newton/deflation P(1,1,1)): {old_rate:.1f} designs/s "
+          f"(vectorised is {rate3 / old_rate:.0f}x faster); new path one design at a time: "
+          f"{k3 / c_one:.0f} designs/s")
+
 
 if __name__ == "__main__":
     main()
