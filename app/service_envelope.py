@@ -176,18 +176,22 @@ def _envelope_vectorised(reqs: list[EnvelopeRequest], where: list[int], out: lis
 
 def _rattle_lists(n, lo, hi, rattling_lo, ci, cs, cd) -> list[list]:
     """Per design the [lo, hi] rattle intervals from the sorted crossings (their directions
-    alternate: the margin is continuous) and the state at the low end."""
+    alternate: the margin is continuous) and the state at the low end: per design the ends are
+    lo (if rattling there), the crossings, hi (if rattling there), taken in pairs."""
     counts = np.bincount(ci, minlength=n)
     rattling_hi = rattling_lo ^ (counts % 2 == 1)
+    jl, jh = np.flatnonzero(rattling_lo), np.flatnonzero(rattling_hi)
+    owner = np.concatenate([jl, ci, jh])
+    order_key = np.concatenate([np.full(jl.size, -1.0), np.arange(ci.size, dtype=float),
+                                np.full(jh.size, np.inf)])
+    values = np.concatenate([lo[jl], cs, hi[jh]])
+    order = np.lexsort((order_key, owner))
+    pairs = values[order].reshape(-1, 2).tolist()
+    pair_owner = owner[order][::2]
+    starts = np.searchsorted(pair_owner, np.arange(n + 1)).tolist()
     out: list[list] = [[] for _ in range(n)]
-    touched = np.flatnonzero(rattling_lo | (counts > 0))
-    starts = np.concatenate([[0], np.cumsum(counts)])
-    speeds = cs.tolist()
-    for j in touched.tolist():
-        b = ([float(lo[j])] if rattling_lo[j] else []) + speeds[starts[j]:starts[j + 1]]
-        if rattling_hi[j]:
-            b.append(float(hi[j]))
-        out[j] = [[b[k], b[k + 1]] for k in range(0, len(b) - 1, 2)]
+    for j in np.flatnonzero(np.diff(starts)).tolist():
+        out[j] = pairs[starts[j]:starts[j + 1]]
     return out
 
 

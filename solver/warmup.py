@@ -35,6 +35,7 @@ def warm() -> dict[str, float]:
                                                     transient_periods=2, workers=2),
         "ramp (run-up / run-down)": _warm_ramp,
         "continuation": _warm_continuation,
+        "envelope (worst point, crossings)": _warm_envelope,
     }
     took = {}
     for name, fn in steps.items():
@@ -49,6 +50,14 @@ def _warm_ramp():
     from .simulate.ramp import Ramp, simulate_ramp
     simulate_ramp(Design(0.06, 0.04, 0.025, 0.025, 5e7, 0.05, 1.5e-3, 1.2e-4, 3000.0),
                   Ramp(3000.0, 3100.0, 0.05, back=False))
+
+
+def _warm_envelope():
+    from .envelope import level_crossings, worst_point
+    from .model import Design
+    d = Design(0.06, 0.04, 2.5e-4, 2.5e-4, 5e7, 0.05, 2e-5, 1e-6, 3000.0)
+    worst_point(d, 1000.0, 30000.0, 1.0)
+    level_crossings(d, 1000.0, 30000.0, 1e-6, 1.0)
 
 
 def _warm_continuation():

@@ -27,6 +27,9 @@ from .specs import BasinsJobSpec, BatchJobSpec, SweepJobSpec
 #: Default items per chunk: whole vectorised solver calls for plc, a few items otherwise.
 CHUNK_PLC = 100_000
 CHUNK_ORBIT = 4
+#: envelope items per chunk: ~0.1 ms each vectorised, so 10^5 designs are four chunks the workers
+#: share (one chunk of 10^5 would keep the other workers idle)
+CHUNK_ENVELOPE = 25_000
 #: Default samples per chunk of a PLC sweep: stored as binary columns (17 bytes a design for
 #: epsilon_crit, margin, silent) and solved in blocks of :data:`app.jobs.work.PLC_BLOCK`, so a
 #: larger chunk costs no memory or speed and halves the per-chunk bookkeeping; 10^6 designs
@@ -95,7 +98,8 @@ def _resolve_batch(spec: BatchJobSpec, settings: Settings) -> dict:
     out = spec.model_dump()
     # validated exactly as POST /v1/batch validates its items, before anything is stored
     out["items"], _ = checked_items(a, out["items"])
-    out["chunk_size"] = spec.chunk_size or (CHUNK_ORBIT if a.orbit else CHUNK_PLC)
+    out["chunk_size"] = spec.chunk_size or (CHUNK_ORBIT if a.orbit else
+                                            CHUNK_ENVELOPE if a.name == "envelope" else CHUNK_PLC)
     out["total"] = len(spec.items)
     return out
 
@@ -172,7 +176,8 @@ def _resolve_sweep(spec: SweepJobSpec, settings: Settings) -> dict:
             "sampling": spec.sampling, "samples": spec.samples, "seed": seed,
             "options": spec.options, "outputs": spec.outputs,
             "chunk_size": spec.chunk_size or (CHUNK_ORBIT if a.orbit else
-                                              CHUNK_PLC_SWEEP if a.name == "plc" else CHUNK_PLC),
+                                              CHUNK_PLC_SWEEP if a.name == "plc" else
+                                              CHUNK_ENVELOPE if a.name == "envelope" else CHUNK_PLC),
             "total": total}
 
 

@@ -178,21 +178,31 @@ class _Law:
         return _Law(**{k: getattr(self, k)[idx] for k in self.__dataclass_fields__})
 
 
+def _c(x):
+    """A C-contiguous float64 array (one compiled signature per kernel, loaded from the cache)."""
+    return np.ascontiguousarray(x, dtype=np.float64)
+
+
+def _i(x):
+    return np.ascontiguousarray(x, dtype=np.int64)
+
+
 def _arrays(law: _Law) -> tuple:
-    return (law.p, law.lk0, law.ld0, law.a1, law.b1, law.c1, law.px, law.qx, law.py, law.qy, law.lz)
+    return tuple(_c(a) for a in (law.p, law.lk0, law.ld0, law.a1, law.b1, law.c1, law.px, law.qx,
+                                 law.py, law.qy, law.lz))
 
 
 def _pt(law: _Law, idx, t, second: bool = False):
     """(ln g, G[, G']) at t[i] of design idx[i]: the compiled form of :func:`_point`."""
     out = np.empty((idx.size, 3))
-    kernel.points(idx, np.ascontiguousarray(t, dtype=float), *_arrays(law), second, out)
+    kernel.points(_i(idx), _c(t), *_arrays(law), bool(second), out)
     return (out[:, 0], out[:, 1], out[:, 2]) if second else (out[:, 0], out[:, 1])
 
 
 def _enc(law: _Law, idx, ta, tb, lga, lgb, second: bool = True):
     """Enclosures of ln g, G (and G') over the cells: the compiled form of :func:`_enclose`."""
     out = np.empty((idx.size, 6))
-    kernel.enclose(idx, ta, tb, lga, lgb, *_arrays(law), second, out)
+    kernel.enclose(_i(idx), _c(ta), _c(tb), _c(lga), _c(lgb), *_arrays(law), bool(second), out)
     return (out[:, 0], out[:, 1]), (out[:, 2], out[:, 3]), (out[:, 4], out[:, 5])
 
 
@@ -232,7 +242,7 @@ def _tighten(law: _Law, idx, ta, tb, lga, ga, lgb, gb):
     with the slope bounds from the exact end values (compiled: kernel.tighten; the numpy form
     is :func:`_tighten_reference`)."""
     out = np.empty((idx.size, 6))
-    kernel.tighten(idx, ta, tb, lga, ga, lgb, gb, *_arrays(law), out)
+    kernel.tighten(_i(idx), _c(ta), _c(tb), _c(lga), _c(ga), _c(lgb), _c(gb), *_arrays(law), out)
     return (out[:, 0], out[:, 1]), (out[:, 2], out[:, 3]), (out[:, 4], out[:, 5])
 
 
@@ -404,8 +414,8 @@ def _split_cells(idx, ta, tb, k):
 
 
 #: Cell edges seeded around the predicted dip: t* +- width * SEED_RATIO^j, j < SEED_STEPS.
-SEED_RATIO = 8.0
-SEED_STEPS = 7
+SEED_RATIO = 32.0
+SEED_STEPS = 3
 
 
 def _dip_estimate(law: _Law):

@@ -28,7 +28,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.special import log_ndtr, ndtri
-from scipy.stats import qmc
 
 from ..errors import DomainError
 from ..boundaries.params import DESIGN_RANGE, UNITS
@@ -138,6 +137,9 @@ def probability_silent_qmc(design: Design, speed_lo: float, speed_hi: float, exp
         raise DomainError("samples", samples, "must be a power of 2, >= 2")
     if scramblings < 2:
         raise DomainError("scramblings", scramblings, "must be >= 2 (for the standard error)")
+    # imported here: scipy.stats costs seconds to import, and only QMC needs it
+    from scipy.stats import qmc
+
     keys = list(distributions)
     ecc = distributions.get("eccentricity")
     rng = np.random.default_rng(seed)
