@@ -337,7 +337,8 @@ def test_chunk_past_its_budget_is_stopped_and_its_items_carry_the_error(tight):
 
 
 def test_rattle_batch_stops_at_its_budget_with_the_rest_as_errors(tight):
-    items = [{"model": {**M, "eta": 0.1 + 0.01 * i}, "m_max": 20} for i in range(40)]
+    # rattle items run vectorised in chunks (~1 ms each): enough of them to exceed 0.5 s
+    items = [{"model": {**M, "eta": 0.1 + 1e-3 * i}, "m_max": 20} for i in range(600)]
     t = time.monotonic()
     r = httpx.post(tight[0] + "/v1/batch", json={"analysis": "rattle", "items": items},
                    timeout=120)
@@ -345,7 +346,7 @@ def test_rattle_batch_stops_at_its_budget_with_the_rest_as_errors(tight):
     results = r.json()["results"]
     late = [x for x in results if "error" in x and x["error"]["rule"].startswith("budget_exceeded")]
     assert late and "orbits" in results[0]
-    assert len(late) + sum("orbits" in x for x in results) == 40
+    assert len(late) + sum("orbits" in x for x in results) == len(items)
     assert time.monotonic() - t < 15
 
 
@@ -458,6 +459,16 @@ def test_a_raising_item_of_a_batch_carries_its_error_and_the_others_are_computed
     monkeypatch.setattr(solver.orbits, "rattle_orbits", orbits)
     monkeypatch.setattr(service, "rattle_orbits", orbits, raising=False)
     monkeypatch.setattr(service, "analyse_plc", plc)
+    real_batch = solver.orbits.rattle_orbits_batch
+
+    def orbits_batch(ms, m_max=4, p111=True):   # the vectorised rattle/report path, same defect
+        import numpy as np
+
+        if np.any(np.isclose(np.asarray(ms.eta), 0.3)):
+            raise ZeroDivisionError("float division by zero")
+        return real_batch(ms, m_max=m_max, p111=p111)
+
+    monkeypatch.setattr(solver.orbits, "rattle_orbits_batch", orbits_batch)
     items = [{"model": {**M, "eta": eta}} for eta in (0.2, 0.3, 0.1)]
     with TestClient(create_app(Settings()), raise_server_exceptions=False) as c:
         for analysis in ("plc", "rattle", "report"):
