@@ -13,7 +13,8 @@ run; the load average is printed first (the machine is shared: envelope figures 
   against the exact minimum is printed (a grid does not find the dip's bottom). Target < 5 ms.
 - ``job``: a Sobol sweep of ``--designs`` designs (inertia_x, damping_y, mesh_stiffness) with
   analysis ``envelope`` (points 0, outputs worst / rattle_speeds / probability_silent) through
-  POST /v1/jobs on a TestClient app with the local executor, from submission to done; beside the
+  POST /v1/jobs on a TestClient app with the local executor, from submission to done (the best
+  of ``--repeat`` // 2 jobs on one server, and the first one, which starts the workers); beside the
   vectorised solver call alone (``worst_point`` + ``level_crossings`` over all designs) and the
   dense-grid baseline of 2000 speeds per design (on a tenth of the designs, scaled). Target
   < 10 s for 10^5 designs.
@@ -141,7 +142,8 @@ def job(n: int, repeat: int) -> None:
     print(f"\nenvelope job over {n} designs (Sobol sweep of inertia_x, damping_y, mesh_stiffness; "
           f"1000..30000 rpm, p = 1):")
     print(f"  job, submission to done (local executor):  {t_j:8.3f} s   "
-          f"({1e6 * t_j / n:.1f} us per design)")
+          f"({1e6 * t_j / n:.1f} us per design; best of {len(times)} jobs on one server, whose "
+          f"worker processes stay up; the first job, paying the workers' start: {times[0]:.3f} s)")
     print(f"  solver alone (worst_point + level_crossings, vectorised): {t_s:8.3f} s   "
           f"(job overhead {t_j / t_s:.2f}x)")
     print(f"  dense-grid baseline (2000 speeds per design, {n // 10} designs, scaled to {n}): "
