@@ -405,7 +405,9 @@ export interface paths {
         /**
          * Margin against speed with the rattle speeds
          * @description The margin (log axis) against speed: margin = 1, the rattle intervals shaded, the exact
-         *     worst point and the given run-up / run-down jumps marked. `X-Pump-Point`: the worst point.
+         *     worst point and the given run-up / run-down jumps marked; with `coexistence`, the speeds
+         *     where a stable rattle orbit coexists with the silent state hatched. `X-Pump-Point`: the
+         *     worst point.
          */
         post: operations["plotEnvelope"];
         delete?: never;
@@ -1009,6 +1011,13 @@ export interface components {
              * @description Every event in the range, sorted by value.
              */
             events: components["schemas"]["EventOut"][];
+            /**
+             * P111 Status
+             * @description complete: the P(1,1,1) events are listed; skipped: p111 was false; budget: the P(1,1,1) search did not fit the request's compute budget and is left out (every PLC and P(m,1,0) event is listed all the same).
+             * @example complete
+             * @enum {string}
+             */
+            p111_status: "complete" | "skipped" | "budget";
             /** @description The non-dimensional model of the pump as given. */
             model: components["schemas"]["ModelOut"];
             /**
@@ -1304,6 +1313,48 @@ export interface components {
             stiff_limit: number | null;
         } & {
             [key: string]: unknown;
+        };
+        /**
+         * CoexistenceIn
+         * @description Ask for the speed intervals where an admissible stable rattle orbit coexists with the
+         *     silent state (the rattle side of the envelope).
+         */
+        CoexistenceIn: {
+            /**
+             * M Max
+             * @description Largest period m [revolutions] of the P(m,1,0) orbits searched, 1 to 8. Default: 4.
+             * @example 4
+             */
+            m_max?: number;
+            /**
+             * P111
+             * @description Also search P(1,1,1) (torque reversal; slower, within the request's 5 s budget). Default: false.
+             * @example false
+             */
+            p111?: boolean;
+        };
+        /**
+         * CoexistenceOut
+         * @description One speed interval where the pump is silent and a stable admissible rattle orbit coexists.
+         */
+        CoexistenceOut: {
+            /**
+             * Speed Rpm
+             * @description The interval [lo, hi] [rpm]; interior ends are events located by root finding on their defining conditions.
+             * @example [
+             *       1000,
+             *       13728.22
+             *     ]
+             */
+            speed_rpm: number[];
+            /**
+             * Orbits
+             * @description The stable admissible orbits there, e.g. 'P(1,1,0) in'.
+             * @example [
+             *       "P(1,1,0) in"
+             *     ]
+             */
+            orbits: string[];
         };
         /**
          * ContinuationRequest
@@ -1925,6 +1976,8 @@ export interface components {
             eccentricity_distribution?: components["schemas"]["DistributionIn"];
             /** @description Several quantities over production: probability_silent by quasi-Monte Carlo (replaces eccentricity_distribution; give one or the other). */
             production?: components["schemas"]["ProductionSpread"];
+            /** @description Also give the speed intervals where a stable admissible rattle orbit coexists with the silent state. */
+            coexistence?: components["schemas"]["CoexistenceIn"];
             /**
              * Points
              * @description Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle ends are added. Default: 201.
@@ -1990,6 +2043,8 @@ export interface components {
             eccentricity_distribution?: components["schemas"]["DistributionIn"];
             /** @description Several quantities over production: probability_silent by quasi-Monte Carlo (replaces eccentricity_distribution; give one or the other). */
             production?: components["schemas"]["ProductionSpread"];
+            /** @description Also give the speed intervals where a stable admissible rattle orbit coexists with the silent state. */
+            coexistence?: components["schemas"]["CoexistenceIn"];
             /**
              * Points
              * @description Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle ends are added. Default: 201.
@@ -2060,6 +2115,12 @@ export interface components {
             probability_samples: number;
             /** @description Size of the global-minimum proof. */
             certificate: components["schemas"]["CertificateOut"];
+            /**
+             * Coexistence
+             * @description With `coexistence` in the request: every speed interval where the silent state and an admissible stable rattle orbit both exist (which state the pump is in depends on its history), sorted; null when not asked.
+             * @example null
+             */
+            coexistence?: components["schemas"]["CoexistenceOut"][] | null;
         };
         /**
          * EpsilonStats
@@ -3342,6 +3403,8 @@ export interface components {
             eccentricity_distribution?: components["schemas"]["DistributionIn"];
             /** @description Several quantities over production: probability_silent by quasi-Monte Carlo (replaces eccentricity_distribution; give one or the other). */
             production?: components["schemas"]["ProductionSpread"];
+            /** @description Also give the speed intervals where a stable admissible rattle orbit coexists with the silent state. */
+            coexistence?: components["schemas"]["CoexistenceIn"];
             /**
              * Points
              * @description Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle ends are added. Default: 201.
@@ -5346,7 +5409,7 @@ export interface components {
             m_max?: number;
             /**
              * P111
-             * @description Also list the P(1,1,1) events (existence folds, admissibility and stability changes): slower, within the request's compute budget. Default: true.
+             * @description Also list the P(1,1,1) events (existence folds, admissibility and stability changes): slower, within the request's compute budget. Set explicitly to true, a P(1,1,1) search past the budget is a 422 naming `range`; left at its default, the response then carries the other events with `p111_status` = "budget". Default: true.
              * @example true
              */
             p111?: boolean;
@@ -5394,7 +5457,7 @@ export interface components {
             m_max?: number;
             /**
              * P111
-             * @description Also list the P(1,1,1) events (existence folds, admissibility and stability changes): slower, within the request's compute budget. Default: true.
+             * @description Also list the P(1,1,1) events (existence folds, admissibility and stability changes): slower, within the request's compute budget. Set explicitly to true, a P(1,1,1) search past the budget is a 422 naming `range`; left at its default, the response then carries the other events with `p111_status` = "budget". Default: true.
              * @example true
              */
             p111?: boolean;

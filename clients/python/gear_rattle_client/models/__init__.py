@@ -41,6 +41,7 @@ from .boundaries_request_with_design_parameter import BoundariesRequestWithDesig
 from .boundaries_request_with_model import BoundariesRequestWithModel
 from .boundaries_request_with_model_parameter import BoundariesRequestWithModelParameter
 from .boundaries_response import BoundariesResponse
+from .boundaries_response_p111_status import BoundariesResponseP111Status
 from .boundaries_response_parameter import BoundariesResponseParameter
 from .boundaries_response_reduction import BoundariesResponseReduction
 from .boundary_plot_request_with_design import BoundaryPlotRequestWithDesign
@@ -56,6 +57,8 @@ from .branch_point import BranchPoint
 from .branch_point_phase_type_0 import BranchPointPhaseType0
 from .certificate_out import CertificateOut
 from .closed_forms import ClosedForms
+from .coexistence_in import CoexistenceIn
+from .coexistence_out import CoexistenceOut
 from .continuation_request_with_design import ContinuationRequestWithDesign
 from .continuation_request_with_design_parameter import ContinuationRequestWithDesignParameter
 from .continuation_request_with_model import ContinuationRequestWithModel
@@ -255,6 +258,7 @@ __all__ = (
     "BoundariesRequestWithModel",
     "BoundariesRequestWithModelParameter",
     "BoundariesResponse",
+    "BoundariesResponseP111Status",
     "BoundariesResponseParameter",
     "BoundariesResponseReduction",
     "BoundaryPlotRequestWithDesign",
@@ -270,6 +274,8 @@ __all__ = (
     "BranchPointPhaseType0",
     "CertificateOut",
     "ClosedForms",
+    "CoexistenceIn",
+    "CoexistenceOut",
     "ContinuationRequestWithDesign",
     "ContinuationRequestWithDesignParameter",
     "ContinuationRequestWithModel",

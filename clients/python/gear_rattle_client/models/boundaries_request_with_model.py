@@ -33,7 +33,9 @@ class BoundariesRequestWithModel:
             m_max (int | Unset): Largest period m [revolutions] of the P(m,1,0) orbits whose events are listed; capped by
                 GEAR_RATTLE_MAX_M_MAX. Default: 4.
             p111 (bool | Unset): Also list the P(1,1,1) events (existence folds, admissibility and stability changes):
-                slower, within the request's compute budget. Default: true.
+                slower, within the request's compute budget. Set explicitly to true, a P(1,1,1) search past the budget is a 422
+                naming `range`; left at its default, the response then carries the other events with `p111_status` = "budget".
+                Default: true.
     """
 
     model: ModelIn

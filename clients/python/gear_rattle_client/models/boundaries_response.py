@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.boundaries_response_p111_status import BoundariesResponseP111Status
 from ..models.boundaries_response_parameter import BoundariesResponseParameter
 from ..models.boundaries_response_reduction import BoundariesResponseReduction
 
@@ -28,6 +29,9 @@ class BoundariesResponse:
         value (float): The pump's own value of the parameter [its unit].
         m_max (int): Largest period listed [revolutions].
         events (list[EventOut]): Every event in the range, sorted by value.
+        p111_status (BoundariesResponseP111Status): complete: the P(1,1,1) events are listed; skipped: p111 was false;
+            budget: the P(1,1,1) search did not fit the request's compute budget and is left out (every PLC and P(m,1,0)
+            event is listed all the same).
         model (ModelOut): The non-dimensional model the analysis used (echoed in every response).
         reduction (BoundariesResponseReduction): Which reduction is exact: 1-dof (4), 2-dof (6) or general.
     """
@@ -38,6 +42,7 @@ class BoundariesResponse:
     value: float
     m_max: int
     events: list[EventOut]
+    p111_status: BoundariesResponseP111Status
     model: ModelOut
     reduction: BoundariesResponseReduction
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -58,6 +63,8 @@ class BoundariesResponse:
             events_item = events_item_data.to_dict()
             events.append(events_item)
 
+        p111_status = self.p111_status.value
+
         model = self.model.to_dict()
 
         reduction = self.reduction.value
@@ -72,6 +79,7 @@ class BoundariesResponse:
                 "value": value,
                 "m_max": m_max,
                 "events": events,
+                "p111_status": p111_status,
                 "model": model,
                 "reduction": reduction,
             }
@@ -102,6 +110,8 @@ class BoundariesResponse:
 
             events.append(events_item)
 
+        p111_status = BoundariesResponseP111Status(d.pop("p111_status"))
+
         model = ModelOut.from_dict(d.pop("model"))
 
         reduction = BoundariesResponseReduction(d.pop("reduction"))
@@ -113,6 +123,7 @@ class BoundariesResponse:
             value=value,
             m_max=m_max,
             events=events,
+            p111_status=p111_status,
             model=model,
             reduction=reduction,
         )

@@ -7,9 +7,11 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.envelope_response_probability_method_type_0 import EnvelopeResponseProbabilityMethodType0
+from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.certificate_out import CertificateOut
+    from ..models.coexistence_out import CoexistenceOut
     from ..models.curve_out import CurveOut
     from ..models.drag_law import DragLaw
     from ..models.worst_point_out import WorstPointOut
@@ -40,6 +42,9 @@ class EnvelopeResponse:
         probability_samples (int): Pumps sampled by quasi-Monte Carlo [-] (0 for the closed form).
         certificate (CertificateOut): Size of the proof that `worst` is the global minimum (branch and bound on interval
             enclosures of the curve and its first two derivatives in log-speed).
+        coexistence (list[CoexistenceOut] | None | Unset): With `coexistence` in the request: every speed interval where
+            the silent state and an admissible stable rattle orbit both exist (which state the pump is in depends on its
+            history), sorted; null when not asked.
     """
 
     speed_rpm: list[float]
@@ -53,6 +58,7 @@ class EnvelopeResponse:
     probability_method: EnvelopeResponseProbabilityMethodType0 | None
     probability_samples: int
     certificate: CertificateOut
+    coexistence: list[CoexistenceOut] | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -88,6 +94,18 @@ class EnvelopeResponse:
 
         certificate = self.certificate.to_dict()
 
+        coexistence: list[dict[str, Any]] | None | Unset
+        if isinstance(self.coexistence, Unset):
+            coexistence = UNSET
+        elif isinstance(self.coexistence, list):
+            coexistence = []
+            for coexistence_type_0_item_data in self.coexistence:
+                coexistence_type_0_item = coexistence_type_0_item_data.to_dict()
+                coexistence.append(coexistence_type_0_item)
+
+        else:
+            coexistence = self.coexistence
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -105,12 +123,15 @@ class EnvelopeResponse:
                 "certificate": certificate,
             }
         )
+        if coexistence is not UNSET:
+            field_dict["coexistence"] = coexistence
 
         return field_dict
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.certificate_out import CertificateOut
+        from ..models.coexistence_out import CoexistenceOut
         from ..models.curve_out import CurveOut
         from ..models.drag_law import DragLaw
         from ..models.worst_point_out import WorstPointOut
@@ -166,6 +187,28 @@ class EnvelopeResponse:
 
         certificate = CertificateOut.from_dict(d.pop("certificate"))
 
+        def _parse_coexistence(data: object) -> list[CoexistenceOut] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                coexistence_type_0 = []
+                _coexistence_type_0 = data
+                for coexistence_type_0_item_data in _coexistence_type_0:
+                    coexistence_type_0_item = CoexistenceOut.from_dict(coexistence_type_0_item_data)
+
+                    coexistence_type_0.append(coexistence_type_0_item)
+
+                return coexistence_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[CoexistenceOut] | None | Unset, data)
+
+        coexistence = _parse_coexistence(d.pop("coexistence", UNSET))
+
         envelope_response = cls(
             speed_rpm=speed_rpm,
             drag_law=drag_law,
@@ -178,6 +221,7 @@ class EnvelopeResponse:
             probability_method=probability_method,
             probability_samples=probability_samples,
             certificate=certificate,
+            coexistence=coexistence,
         )
 
         envelope_response.additional_properties = d

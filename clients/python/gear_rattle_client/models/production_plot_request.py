@@ -8,6 +8,7 @@ from attrs import define as _attrs_define
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.coexistence_in import CoexistenceIn
     from ..models.design_in import DesignIn
     from ..models.distribution_in import DistributionIn
     from ..models.drag_law import DragLaw
@@ -34,6 +35,9 @@ class ProductionPlotRequest:
             production (ProductionSpread | Unset): Several design quantities distributed independently over production:
                 probability_silent by
                 quasi-Monte Carlo (scrambled Sobol' points, several independent scramblings).
+            coexistence (CoexistenceIn | Unset): Ask for the speed intervals where an admissible stable rattle orbit
+                coexists with the
+                silent state (the rattle side of the envelope).
             points (int | Unset): Equally spaced curve speeds [-], 0 to 10000 (0: no curve); the worst point and the rattle
                 ends are added. Default: 201.
             bins (int | Unset): Histogram bins [-]. Default: 60.
@@ -47,6 +51,7 @@ class ProductionPlotRequest:
     drag_law: DragLaw | Unset = UNSET
     eccentricity_distribution: DistributionIn | Unset = UNSET
     production: ProductionSpread | Unset = UNSET
+    coexistence: CoexistenceIn | Unset = UNSET
     points: int | Unset = UNSET
     bins: int | Unset = UNSET
     sample: int | Unset = UNSET
@@ -68,6 +73,10 @@ class ProductionPlotRequest:
         production: dict[str, Any] | Unset = UNSET
         if not isinstance(self.production, Unset):
             production = self.production.to_dict()
+
+        coexistence: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.coexistence, Unset):
+            coexistence = self.coexistence.to_dict()
 
         points = self.points
 
@@ -91,6 +100,8 @@ class ProductionPlotRequest:
             field_dict["eccentricity_distribution"] = eccentricity_distribution
         if production is not UNSET:
             field_dict["production"] = production
+        if coexistence is not UNSET:
+            field_dict["coexistence"] = coexistence
         if points is not UNSET:
             field_dict["points"] = points
         if bins is not UNSET:
@@ -104,6 +115,7 @@ class ProductionPlotRequest:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.coexistence_in import CoexistenceIn
         from ..models.design_in import DesignIn
         from ..models.distribution_in import DistributionIn
         from ..models.drag_law import DragLaw
@@ -135,6 +147,13 @@ class ProductionPlotRequest:
         else:
             production = ProductionSpread.from_dict(_production)
 
+        _coexistence = d.pop("coexistence", UNSET)
+        coexistence: CoexistenceIn | Unset
+        if isinstance(_coexistence, Unset):
+            coexistence = UNSET
+        else:
+            coexistence = CoexistenceIn.from_dict(_coexistence)
+
         points = d.pop("points", UNSET)
 
         bins = d.pop("bins", UNSET)
@@ -149,6 +168,7 @@ class ProductionPlotRequest:
             drag_law=drag_law,
             eccentricity_distribution=eccentricity_distribution,
             production=production,
+            coexistence=coexistence,
             points=points,
             bins=bins,
             sample=sample,

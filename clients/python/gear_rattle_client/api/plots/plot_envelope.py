@@ -92,7 +92,9 @@ def sync_detailed(
     """Margin against speed with the rattle speeds
 
      The margin (log axis) against speed: margin = 1, the rattle intervals shaded, the exact
-    worst point and the given run-up / run-down jumps marked. `X-Pump-Point`: the worst point.
+    worst point and the given run-up / run-down jumps marked; with `coexistence`, the speeds
+    where a stable rattle orbit coexists with the silent state hatched. `X-Pump-Point`: the
+    worst point.
 
     Args:
         format_ (None | PlotEnvelopeFormatType0 | Unset): Image format; overrides the Accept
@@ -133,7 +135,9 @@ def sync(
     """Margin against speed with the rattle speeds
 
      The margin (log axis) against speed: margin = 1, the rattle intervals shaded, the exact
-    worst point and the given run-up / run-down jumps marked. `X-Pump-Point`: the worst point.
+    worst point and the given run-up / run-down jumps marked; with `coexistence`, the speeds
+    where a stable rattle orbit coexists with the silent state hatched. `X-Pump-Point`: the
+    worst point.
 
     Args:
         format_ (None | PlotEnvelopeFormatType0 | Unset): Image format; overrides the Accept
@@ -169,7 +173,9 @@ async def asyncio_detailed(
     """Margin against speed with the rattle speeds
 
      The margin (log axis) against speed: margin = 1, the rattle intervals shaded, the exact
-    worst point and the given run-up / run-down jumps marked. `X-Pump-Point`: the worst point.
+    worst point and the given run-up / run-down jumps marked; with `coexistence`, the speeds
+    where a stable rattle orbit coexists with the silent state hatched. `X-Pump-Point`: the
+    worst point.
 
     Args:
         format_ (None | PlotEnvelopeFormatType0 | Unset): Image format; overrides the Accept
@@ -208,7 +214,9 @@ async def asyncio(
     """Margin against speed with the rattle speeds
 
      The margin (log axis) against speed: margin = 1, the rattle intervals shaded, the exact
-    worst point and the given run-up / run-down jumps marked. `X-Pump-Point`: the worst point.
+    worst point and the given run-up / run-down jumps marked; with `coexistence`, the speeds
+    where a stable rattle orbit coexists with the silent state hatched. `X-Pump-Point`: the
+    worst point.
 
     Args:
         format_ (None | PlotEnvelopeFormatType0 | Unset): Image format; overrides the Accept
