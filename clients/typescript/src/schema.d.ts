@@ -1107,7 +1107,7 @@ export interface components {
         BranchEvent: {
             /**
              * Orbit
-             * @description Orbit family: `P(m,1,0)`, `P(1,1,1)` or `P(2m,2,0)` [-].
+             * @description Orbit family: `P(m,1,0)`, `P(1,1,1)`, or the doubled `P(2m,2,0)` and `P(2,2,2)` [-].
              * @example P(m,1,0)
              */
             orbit: string;
@@ -1440,7 +1440,7 @@ export interface components {
             range: number[];
             /**
              * Branches
-             * @description Branches switched to at the period doublings: P(2m,2,0) (two +beta impacts every 2m rev).
+             * @description Branches switched to at the period doublings: P(2m,2,0) (two +beta impacts every 2m rev) from P(m,1,0), P(2,2,2) from P(1,1,1).
              */
             branches: components["schemas"]["Branch"][];
             /** @description The pump's own model. */

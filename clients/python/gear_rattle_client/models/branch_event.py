@@ -18,7 +18,7 @@ class BranchEvent:
     """An event on the branch, in the event shape of POST /v1/boundaries.
 
     Attributes:
-        orbit (str): Orbit family: `P(m,1,0)`, `P(1,1,1)` or `P(2m,2,0)` [-].
+        orbit (str): Orbit family: `P(m,1,0)`, `P(1,1,1)`, or the doubled `P(2m,2,0)` and `P(2,2,2)` [-].
         m (int | None): Period [rev].
         phase (BranchEventPhaseType0 | None): P(m,1,0) phase at the event; null otherwise.
         index (int | None): P(1,1,1) index of the followed orbit; null otherwise [-].

@@ -34,7 +34,7 @@ class ContinuationResponse:
         unit (str): Its unit [-].
         range_ (list[float]): The range followed [the parameter's unit].
         branches (list[Branch]): Branches switched to at the period doublings: P(2m,2,0) (two +beta impacts every 2m
-            rev).
+            rev) from P(m,1,0), P(2,2,2) from P(1,1,1).
         model (ModelOut): The non-dimensional model the analysis used (echoed in every response).
         reduction (ContinuationResponseReduction): Which reduction of the equations is exact.
     """
