@@ -337,7 +337,8 @@ def test_chunk_past_its_budget_is_stopped_and_its_items_carry_the_error(tight):
 
 
 def test_rattle_batch_stops_at_its_budget_with_the_rest_as_errors(tight):
-    items = [{"model": {**M, "eta": 0.1 + 0.01 * i}, "m_max": 20} for i in range(40)]
+    # rattle items run vectorised in chunks (~1 ms each): enough of them to exceed 0.5 s
+    items = [{"model": {**M, "eta": 0.1 + 1e-3 * i}, "m_max": 20} for i in range(600)]
     t = time.monotonic()
     r = httpx.post(tight[0] + "/v1/batch", json={"analysis": "rattle", "items": items},
                    timeout=120)
@@ -345,7 +346,7 @@ def test_rattle_batch_stops_at_its_budget_with_the_rest_as_errors(tight):
     results = r.json()["results"]
     late = [x for x in results if "error" in x and x["error"]["rule"].startswith("budget_exceeded")]
     assert late and "orbits" in results[0]
-    assert len(late) + sum("orbits" in x for x in results) == 40
+    assert len(late) + sum("orbits" in x for x in results) == len(items)
     assert time.monotonic() - t < 15
 
 
@@ -458,6 +459,16 @@ def test_a_raising_item_of_a_batch_carries_its_error_and_the_others_are_computed
     monkeypatch.setattr(solver.orbits, "rattle_orbits", orbits)
     monkeypatch.setattr(service, "rattle_orbits", orbits, raising=False)
     monkeypatch.setattr(service, "analyse_plc", plc)
+    real_batch = solver.orbits.rattle_orbits_batch
+
+    def orbits_batch(ms, m_max=4, p111=True):   # the vectorised rattle/report path, same defect
+        import numpy as np
+
+        if np.any(np.isclose(np.asarray(ms.eta), 0.3)):
+            raise ZeroDivisionError("float division by zero")
+        return real_batch(ms, m_max=m_max, p111=p111)
+
+    monkeypatch.setattr(solver.orbits, "rattle_orbits_batch", orbits_batch)
     items = [{"model": {**M, "eta": eta}} for eta in (0.2, 0.3, 0.1)]
     with TestClient(create_app(Settings()), raise_server_exceptions=False) as c:
         for analysis in ("plc", "rattle", "report"):
@@ -494,3 +505,31 @@ def test_a_raising_item_of_a_job_chunk_carries_its_error(monkeypatch):
                                            {"eta": [0.2, 0.3]}, 0, Settings())
     rows = orjson.loads(data)["rows"]
     assert failed == 1 and "error" in rows[1]["result"] and "orbits" in rows[0]["result"]
+
+
+def test_batch_job_items_are_stored_per_chunk_not_in_the_spec(tmp_path):
+    """The runner (a thread of the server) reads a job's spec on every start: 10^6 items in it
+    were a second of parsing with the GIL held; each chunk's items are stored on their own."""
+    from fastapi.testclient import TestClient
+
+    from app.jobs import service
+    from app.main import create_app
+    from app.settings import Settings
+
+    app = create_app(Settings(db_path=str(tmp_path / "j.sqlite3"), jobs_workers=1))
+    items = [{"model": {**M, "eta": 0.01 * i}} for i in range(5)] + [{"model": "\u00e9"}]
+    with TestClient(app) as c:
+        r = c.post("/v1/jobs", json={"kind": "batch", "items": items, "chunk_size": 4})
+        job_id = r.json()["id"]
+        store = service.jobs_of(app).store
+        assert "items" not in store.spec(job_id) and store.spec(job_id)["items_stored"]
+        assert store.items(job_id, 0) == items[:4] and len(store.items(job_id, 1)) == 2
+        assert store.items(job_id, 1)[0] == items[4]
+        assert set(store.items(job_id, 1)[1]) == {"__item_error__"}  # the invalid one: its error
+        deadline = time.monotonic() + 120
+        while c.get(f"/v1/jobs/{job_id}").json()["status"] != "done":
+            assert time.monotonic() < deadline
+            time.sleep(0.2)
+        res = c.get(f"/v1/jobs/{job_id}/results").json()["results"]
+        assert [x["model"]["eta"] for x in res[:5]] == [0.01 * i for i in range(5)]
+        assert res[5]["error"]["field"] == "model"
