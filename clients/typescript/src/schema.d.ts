@@ -3186,6 +3186,12 @@ export interface components {
              */
             multipliers: components["schemas"]["Multiplier"][];
             /**
+             * Near Boundary
+             * @description The orbit lies within 1e-9 (relative) of an existence or admissibility boundary (a near-degenerate or fold-pair root, a flight within 1e-9 of +-beta, a grazing approach): a change of the inputs in their last digits may add, remove or re-classify it [-].
+             * @example false
+             */
+            near_boundary: boolean;
+            /**
              * Asymptotic
              * @description The paper's asymptotic values ((19), (22)/(23)) beside the exact ones, keyed by quantity and equation [units as the matching exact field].
              * @example {
@@ -5176,7 +5182,7 @@ export interface components {
             analysis?: "plc" | "rattle" | "report";
             /**
              * Items
-             * @description Requests shaped like the single-analysis body (PlcRequest, RattleRequest or ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle and report.
+             * @description Requests shaped like the single-analysis body (PlcRequest, RattleRequest or ReportRequest); at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 10000) for rattle and report.
              * @example [
              *       {
              *         "model": {

@@ -19,8 +19,8 @@ class BatchRequestWithItems:
 
         Attributes:
             items (list[Any]): Requests shaped like the single-analysis body (PlcRequest, RattleRequest or ReportRequest);
-                at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 100) for rattle
-                and report.
+                at most GEAR_RATTLE_MAX_BATCH_ITEMS (default 10000), GEAR_RATTLE_MAX_BATCH_ORBIT_ITEMS (default 10000) for
+                rattle and report.
             analysis (BatchRequestWithItemsAnalysis | Unset): Which analysis to run on every item. Default: "plc".
             columns (None | Unset): Not allowed together with `items`: give exactly one of `columns`, `design_columns`,
                 `items`.

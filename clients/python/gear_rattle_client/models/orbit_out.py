@@ -38,6 +38,9 @@ class OrbitOut:
             max_phi (float | None): Maximum of Phi over the flight(s) [rad].
             stable (bool | None): All multipliers inside the unit circle; null when not admissible.
             multipliers (list[Multiplier]): Floquet multipliers of the impact-to-impact map [-]; empty if not applicable.
+            near_boundary (bool): The orbit lies within 1e-9 (relative) of an existence or admissibility boundary (a near-
+                degenerate or fold-pair root, a flight within 1e-9 of +-beta, a grazing approach): a change of the inputs in
+                their last digits may add, remove or re-classify it [-].
             asymptotic (OrbitOutAsymptotic): The paper's asymptotic values ((19), (22)/(23)) beside the exact ones, keyed by
                 quantity and equation [units as the matching exact field].
     """
@@ -56,6 +59,7 @@ class OrbitOut:
     max_phi: float | None
     stable: bool | None
     multipliers: list[Multiplier]
+    near_boundary: bool
     asymptotic: OrbitOutAsymptotic
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
@@ -103,6 +107,8 @@ class OrbitOut:
             multipliers_item = multipliers_item_data.to_dict()
             multipliers.append(multipliers_item)
 
+        near_boundary = self.near_boundary
+
         asymptotic = self.asymptotic.to_dict()
 
         field_dict: dict[str, Any] = {}
@@ -123,6 +129,7 @@ class OrbitOut:
                 "max_phi": max_phi,
                 "stable": stable,
                 "multipliers": multipliers,
+                "near_boundary": near_boundary,
                 "asymptotic": asymptotic,
             }
         )
@@ -221,6 +228,8 @@ class OrbitOut:
 
             multipliers.append(multipliers_item)
 
+        near_boundary = d.pop("near_boundary")
+
         asymptotic = OrbitOutAsymptotic.from_dict(d.pop("asymptotic"))
 
         orbit_out = cls(
@@ -238,6 +247,7 @@ class OrbitOut:
             max_phi=max_phi,
             stable=stable,
             multipliers=multipliers,
+            near_boundary=near_boundary,
             asymptotic=asymptotic,
         )
 
