@@ -173,10 +173,28 @@ def check_m_max(m_max: int, settings: Settings) -> None:
         )
 
 
+def _fnone(x) -> float | None:
+    if x is None:
+        return None
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+_ORBIT_FLOATS = ("sigma", "sigma_a", "sigma_b", "impact_velocity", "impact_velocity_b",
+                 "min_phi", "max_phi")
+
+
 def orbit_out(o: Orbit) -> dict:
-    """One orbit as JSON-safe dict (OrbitOut shape); complex multipliers as {real, imag, abs}."""
-    d = {f.name: getattr(o, f.name) for f in dc_fields(o) if f.name != "multipliers"}
-    d = json_safe(d)
+    """One orbit as JSON-safe dict (OrbitOut shape); complex multipliers as {real, imag, abs}.
+    Written field by field (the generic json_safe walk cost ~0.2 ms per orbit in 10^4-item
+    batches); the keys and values are those of the dataclass, in its order."""
+    d = {"type": o.type, "m": int(o.m), "phase": o.phase, "exists": bool(o.exists),
+         "admissible": bool(o.admissible)}
+    for k in _ORBIT_FLOATS:
+        d[k] = _fnone(getattr(o, k))
+    d["stable"] = None if o.stable is None else bool(o.stable)
+    d["asymptotic"] = json_safe(o.asymptotic)
+    d["near_boundary"] = bool(o.near_boundary)
     d["multipliers"] = [
         complex_out(z) for z in np.ravel(o.multipliers if o.multipliers is not None else ())
     ]
@@ -345,6 +363,123 @@ def _budget_error(budget: float) -> dict:
                                  "(POST /v1/jobs)"}])
 
 
+_RATTLE_ITEMS = {"rattle": TypeAdapter(list[RattleRequest]), "report": TypeAdapter(list[ReportRequest])}
+
+
+#: Items computed per vectorised solver call in a rattle/report batch: the budget is checked
+#: between chunks, and a chunk costs about 0.1-0.3 s on one core.
+RATTLE_CHUNK = 128
+
+
+def _rattle_orbits_many(models: list[Model], m_max: int):
+    """rattle_orbits of many models in one vectorised solver call (None if that call raises:
+    the caller then computes each item on its own, isolating the failing one)."""
+    import solver.orbits
+
+    arr = Model(*(np.array([float(getattr(m, k)) for m in models]) for k in MODEL_FIELDS))
+    try:
+        with np.errstate(all="ignore"):
+            return solver.orbits.rattle_orbits_batch(arr, m_max=m_max)
+    except Exception:  # noqa: BLE001 - retried item by item (isolation)
+        return None
+
+
+def _one_item(req, analysis: str, settings: Settings) -> dict:
+    fn = rattle if analysis == "rattle" else report
+    try:
+        return fn(req, settings)
+    except SolverError as exc:
+        return _item_error([solver_detail(exc)])
+    except Exception as exc:  # noqa: BLE001 - isolate the item (issue 15, item 4)
+        return _item_error([internal_detail(exc)])
+
+
+def rattle_items(items: list, analysis: str, settings: Settings,
+                 budget: float | None = None) -> list[dict]:
+    """Rattle or report analyses of many items, results in item order (the /v1/batch rattle and
+    report path): every item validated in one pydantic call, then per chunk of RATTLE_CHUNK
+    items one vectorised solver call per distinct m_max (P(m,1,0) and the certified P(1,1,1)
+    search compiled over all of them; for reports one vectorised PLC call). Each result equals
+    the single-item response (:func:`rattle`, :func:`report`). An invalid item, or one the solver
+    refuses, carries its own ``error``; if a vectorised call raises, its items are computed one by
+    one so that only the failing one does; with a ``budget`` [s], the items of chunks not
+    started within it carry a budget_exceeded error."""
+    from solver.report import has_stable_rattle, verdict, verdict_reason
+
+    deadline = None if budget is None else time.monotonic() + budget
+    results: list[dict | None] = [None] * len(items)
+    bad: dict[int, list[dict]] = {}
+    try:
+        _RATTLE_ITEMS[analysis].validate_python(items)
+    except ValidationError as exc:
+        for e in exc.errors(include_url=False):
+            bad.setdefault(e["loc"][0], []).append({**e, "loc": e["loc"][1:]})
+    for i, errs in bad.items():
+        results[i] = _item_error(pydantic_details(errs))
+    cls = RattleRequest if analysis == "rattle" else ReportRequest
+    good = [i for i in range(len(items)) if i not in bad]
+    for start in range(0, len(good), RATTLE_CHUNK):
+        chunk = good[start:start + RATTLE_CHUNK]
+        if deadline is not None and time.monotonic() > deadline:
+            for i in chunk:
+                results[i] = _budget_error(budget)
+            continue
+        groups: dict[int, list[tuple[int, Model, Any]]] = {}
+        for i in chunk:
+            try:
+                req = cls.model_validate(items[i])
+                check_m_max(req.m_max, settings)
+                m = to_solver_model(req)
+            except SolverError as exc:
+                results[i] = _item_error([solver_detail(exc)])
+                continue
+            groups.setdefault(req.m_max, []).append((i, m, req))
+        for m_max, entries in groups.items():
+            models = [m for _, m, _ in entries]
+            many = _rattle_orbits_many(models, m_max)
+            if many is None:
+                for i, _, req in entries:
+                    results[i] = _one_item(req, analysis, settings)
+                continue
+            if analysis == "report":
+                arr = Model(*(np.array([float(getattr(m, k)) for m in models]) for k in MODEL_FIELDS))
+                try:
+                    radii = np.array([r.design.pitch_radius if r.design is not None else np.nan
+                                      for _, _, r in entries], float)
+                    rows = plc_rows(plc_columns(_analyse_plc(arr), arr, radii))
+                except Exception:  # noqa: BLE001 - item by item (isolation)
+                    for i, _, req in entries:
+                        results[i] = _one_item(req, analysis, settings)
+                    continue
+            for j, ((i, m, req), orbs) in enumerate(zip(entries, many)):
+                part = _rattle_part(orbs, m_max)
+                if analysis == "rattle":
+                    results[i] = {"model": model_out(m), "reduction": m.reduction, **part}
+                    continue
+                row = rows[j]
+                if row["epsilon_crit"] is None:
+                    exc = RequestDomainError((_group(req),), None, OVERFLOW_RULE)
+                    results[i] = _item_error([solver_detail(exc)])
+                    continue
+                margins = None
+                if getattr(req, "margins", False):
+                    # the margins search runs per pump (app.service_boundaries), as in report()
+                    from .service_boundaries import report_margins
+
+                    try:
+                        margins = report_margins(req, req.m_max)
+                    except SolverError as exc:
+                        results[i] = _item_error([solver_detail(exc)])
+                        continue
+                    except Exception as exc:  # noqa: BLE001 - isolate the item
+                        results[i] = _item_error([internal_detail(exc)])
+                        continue
+                v = verdict(bool(row["silent"]), has_stable_rattle(orbs))
+                results[i] = {**row, **part, "verdict": v, "verdict_reason": verdict_reason(v),
+                              "margins": margins}
+    return results
+
+
 def _batch_each(items: list, cls, fn, settings: Settings, budget: float | None = None
                 ) -> list[dict]:
     """Each item validated and computed on its own (a failing one carries its `error`); with a
@@ -428,10 +563,8 @@ def batch(req: BatchRequest, settings: Settings) -> dict:
     budget = settings.batch_budget_seconds
     if req.analysis == "plc":
         results = batch_plc_isolated(req.items)
-    elif req.analysis == "rattle":
-        results = _batch_each(req.items, RattleRequest, rattle, settings, budget)
     else:
-        results = _batch_each(req.items, ReportRequest, report, settings, budget)
+        results = rattle_items(req.items, req.analysis, settings, budget)
     failed = sum(1 for r in results if "error" in r)
     return {
         "analysis": req.analysis,
