@@ -61,9 +61,8 @@ def _warm_envelope():
 
 
 def _warm_continuation():
-    from .boundaries.continuation import continue_orbit
-    continue_orbit(Model(1e-2, 1e3, 5e-2, 1e-3), "epsilon", (1e-3, 1.2e-3),
-                   {"orbit": "P(m,1,0)", "m": 1, "phase": "in"}, points=4, wall_seconds=60)
+    from .boundaries.continuation import ensure_compiled
+    ensure_compiled()
 
 
 def main() -> None:

@@ -266,3 +266,21 @@ def test_p111_branch_that_grazes_ends_cleanly_at_the_located_graze():
     assert abs(np.min(np.abs(br.diagnostics["approach"][-1]))) < 1e-12
     last = [e for e in br.events if e["kind"] == "admissibility"][-1]
     assert last["value"] == br.values[-1] and last["face"] == "plus" and last["located"]
+
+
+def test_first_continuation_after_import_is_not_cut_by_the_compile():
+    """In a fresh interpreter the first continuation request (the README's example, budget 5 s)
+    follows its whole branch: the kernels' one-time load comes before the budget starts, so the
+    result does not depend on whether the process has warmed up (the first request after a bare
+    `uvicorn app.main:app` used to end with reason "budget" after one point)."""
+    import subprocess
+    import sys
+    code = ("from solver.boundaries.continuation import continue_orbit\n"
+            "from solver.model import Model\n"
+            "b = continue_orbit(Model(1e-4, 1e3, 1e-4, 2e-5, 0.2), 'epsilon', (1e-9, 1e-4),\n"
+            "                   {'orbit': 'P(m,1,0)', 'm': 1, 'phase': 'in'}, points=200)\n"
+            "print(b.reason, len(b.values))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert out.returncode == 0, out.stderr[-2000:]
+    reason, n = out.stdout.split()
+    assert reason == "range" and int(n) > 100

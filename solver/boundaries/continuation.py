@@ -51,6 +51,7 @@ orbit again, at a second period doubling).
 
 from __future__ import annotations
 
+import threading
 import time
 from dataclasses import dataclass, field
 
@@ -585,6 +586,28 @@ def orbit_spec(orbit: dict) -> OrbitSpec:
     raise DomainError("orbit.orbit", kind, 'must be "P(m,1,0)" or "P(1,1,1)"')
 
 
+_COMPILE_LOCK = threading.Lock()
+_compiled = False
+
+
+def ensure_compiled() -> None:
+    """Load (or compile) the numba kernels of a continuation once per process, before any budget
+    starts: ``wall_seconds`` bounds the computation, not numba's one-time compile (about 1 s from
+    the on-disk cache on a quiet machine, several times that under load, ~20 s cold). Without
+    this the first request after a server start could end with reason ``budget`` after one point
+    (test_first_continuation_after_import_is_not_cut_by_the_compile)."""
+    global _compiled
+    if _compiled:
+        return
+    with _COMPILE_LOCK:
+        if _compiled:
+            return
+        _compiled = True
+        from ..model import Model
+        continue_orbit(Model(1e-2, 1e3, 5e-2, 1e-3), "epsilon", (1e-3, 1.2e-3),
+                       {"orbit": "P(m,1,0)", "m": 1, "phase": "in"}, points=4, wall_seconds=600)
+
+
 def continue_orbit(pump, parameter: str, value_range, orbit: dict, points: int = 200,
                    wall_seconds: float = 5.0, switch: bool = True) -> Branch:
     """Follow one orbit branch through ``value_range`` of ``parameter`` (module docstring).
@@ -604,6 +627,7 @@ def continue_orbit(pump, parameter: str, value_range, orbit: dict, points: int =
     -------
     Branch (children: the doubled branches)
     """
+    ensure_compiled()
     deadline = time.monotonic() + float(wall_seconds)
     lo, hi = float(value_range[0]), float(value_range[1])
     check_range(parameter, lo, hi)
