@@ -23,7 +23,7 @@ def warm() -> dict[str, float]:
     steps = {
         "P(m,1,0) table": lambda: orbits.pm10_orbits(Model(np.array([1e-4, 1e-3]), 1e3, 1e-3, 1e-4),
                                                      m_max=2),
-        "P(1,1,1) search": lambda: orbits.p111_orbits(model, n_starts=8),
+        "P(1,1,1) search": lambda: orbits.p111_orbits(model),
         "simulate, impacting": lambda: simulate.simulate(model, "impact", {"phi": 0.0, "psi": 0.0},
                                                          periods=2, points=2),
         "simulate, finite": lambda: simulate.simulate(model, "finite", "plc", periods=2, points=2),

@@ -192,23 +192,21 @@ def test_domain_error_from_solver_maps_to_422(client, model, monkeypatch):
 def test_convergence_error_is_422_not_500(client, model, monkeypatch):
     from solver.errors import ConvergenceError
 
-    import app.service as service
 
     def boom(m, m_max=4):
         raise ConvergenceError("P(1,1,1) root finding did not converge")
 
-    monkeypatch.setattr(service, "rattle_orbits", boom)
+    monkeypatch.setattr("solver.orbits.rattle_orbits", boom)  # app.service imports it lazily
     d = _detail(client.post("/v1/rattle", json={"model": model}))[0]
     assert d["type"] == "ConvergenceError" and "converge" in d["rule"]
 
 
 def test_not_implemented_solver_feature_is_501(client, model, monkeypatch):
-    import app.service as service
 
     def todo(m, m_max=4):
         raise NotImplementedError
 
-    monkeypatch.setattr(service, "rattle_orbits", todo)
+    monkeypatch.setattr("solver.orbits.rattle_orbits", todo)  # app.service imports it lazily
     assert _detail(client.post("/v1/report", json={"model": model}), 501)[0]["type"] == "not_implemented"
 
 
