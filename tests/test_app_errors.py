@@ -192,7 +192,6 @@ def test_domain_error_from_solver_maps_to_422(client, model, monkeypatch):
 def test_convergence_error_is_422_not_500(client, model, monkeypatch):
     from solver.errors import ConvergenceError
 
-
     def boom(m, m_max=4):
         raise ConvergenceError("P(1,1,1) root finding did not converge")
 
@@ -202,7 +201,6 @@ def test_convergence_error_is_422_not_500(client, model, monkeypatch):
 
 
 def test_not_implemented_solver_feature_is_501(client, model, monkeypatch):
-
     def todo(m, m_max=4):
         raise NotImplementedError
 
