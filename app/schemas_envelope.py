@@ -169,18 +169,10 @@ class EnvelopeRequest(BaseModel):
                          "worst point and the rattle ends are added.", 201, default=201, ge=0,
                          le=MAX_POINTS)
 
-    @field_validator("speed_rpm")
-    @classmethod
-    def _increasing(cls, v):
-        if not v[0] < v[1]:
-            raise ValueError("must be increasing and non-empty: [lo, hi] with lo < hi")
-        return v
-
-    @model_validator(mode="after")
-    def _check(self):
-        if self.production is not None and self.eccentricity_distribution is not None:
-            raise ValueError("give eccentricity_distribution or production, not both")
-        return self
+    # An increasing range and "eccentricity_distribution or production, not both" are rules the
+    # schema cannot state: app.service_envelope.check_request makes them domain 422s (as every
+    # valid-but-outside-the-domain request), so schema-valid bodies are never refused by the
+    # schema layer (schemathesis' positive-data check).
 
 
 class WorstPointOut(BaseModel):

@@ -13,7 +13,7 @@ import numpy as np
 from pydantic import TypeAdapter, ValidationError
 
 from solver.envelope import Distribution, envelope as solver_envelope
-from solver.envelope.core import (eccentricity_crit_at, intervals_from_crossings, level_crossings,
+from solver.envelope.core import (eccentricity_crit_at, level_crossings,
                                   worst_point)
 from solver.errors import DomainError, SolverError
 from solver.model import DESIGN_FIELDS, Design
@@ -43,9 +43,21 @@ def _list(x) -> list:
     return [finite_or_none(v) for v in np.asarray(x, float).tolist()]
 
 
+def check_request(req: EnvelopeRequest) -> None:
+    """The request rules the schema cannot state, as 422s naming field, value and rule."""
+    lo, hi = req.speed_rpm
+    if not lo < hi:
+        raise RequestDomainError(("speed_rpm",), [lo, hi],
+                                 "must be increasing and non-empty: [lo, hi] with lo < hi")
+    if req.production is not None and req.eccentricity_distribution is not None:
+        raise RequestDomainError(("production",), "given with eccentricity_distribution",
+                                 "give eccentricity_distribution or production, not both")
+
+
 def envelope_result(req: EnvelopeRequest, production_sample: int = 0):
     """The solver's :class:`~solver.envelope.Envelope` of a request (``production_sample``: see
     :func:`solver.envelope.envelope`)."""
+    check_request(req)
     design = _design(req)
     spread = req.production
     distributions = None
@@ -142,6 +154,11 @@ def envelope_items(items: list) -> list[dict]:
     vec = []
     for i, req in enumerate(reqs):
         if req is None:
+            continue
+        try:
+            check_request(req)
+        except SolverError as exc:
+            out[i] = _item_error([solver_detail(exc)])
             continue
         if req.production is not None or req.coexistence is not None:
             try:
@@ -307,6 +324,10 @@ def sweep_rows(base: dict, options: dict, outputs, inputs: dict, start: int) -> 
         req = EnvelopeRequest.model_validate(
             {"design": {**base, **{k: float(arrays[k][0]) for k in fields}}, **options})
     except ValidationError:
+        return None
+    try:
+        check_request(req)
+    except DomainError:
         return None
     if req.production is not None or req.coexistence is not None:
         return None
