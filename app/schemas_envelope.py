@@ -5,11 +5,27 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
+from pydantic_core import PydanticCustomError
 
 from solver.envelope import EXPONENT_RANGE, MAX_POINTS, SPEED_RANGE
 
 from .schemas import EXAMPLE_DESIGN, STRICT, DesignIn, JSONInt
+
+
+def _domain(rule: str) -> PydanticCustomError:
+    """A rule the JSON schema cannot state (a power of 2, a joint cap, parameters that go
+    together): a 422 of type ``domain_error`` naming field, value and rule, like every
+    valid-but-outside-the-domain request (never a schema-layer refusal of a schema-valid body)."""
+    return PydanticCustomError("domain_error", "{rule}", {"rule": rule})
+
 
 #: Distribution parameters are lengths or the quantity's own unit; generous finite bounds.
 PARAM_MAX = 1e6
@@ -65,10 +81,10 @@ class DistributionIn(BaseModel):
         need = {"rayleigh": ("scale",), "normal": ("mean", "sd"), "uniform": ("lo", "hi")}[self.kind]
         for name in need:
             if getattr(self, name) is None:
-                raise ValueError(f"a {self.kind} distribution needs '{name}'")
+                raise _domain(f"a {self.kind} distribution needs '{name}'")
         other = [n for n in ("scale", "mean", "sd", "lo", "hi") if n not in need and getattr(self, n) is not None]
         if other:
-            raise ValueError(f"a {self.kind} distribution takes only {', '.join(need)}, not {', '.join(other)}")
+            raise _domain(f"a {self.kind} distribution takes only {', '.join(need)}, not {', '.join(other)}")
         return self
 
     @field_validator("hi")
@@ -76,7 +92,7 @@ class DistributionIn(BaseModel):
     def _above_lo(cls, hi, info: ValidationInfo):
         lo = info.data.get("lo")
         if hi is not None and lo is not None and not hi > lo:
-            raise ValueError(f"must be > lo = {lo!r} (uniform)")
+            raise _domain(f"must be > lo = {lo!r} (uniform)")
         return hi
 
 
@@ -108,17 +124,17 @@ class ProductionSpread(BaseModel):
     @classmethod
     def _power_of_two(cls, v):
         if v & (v - 1):
-            raise ValueError("must be a power of 2 (Sobol' points keep their balance)")
+            raise _domain("must be a power of 2 (Sobol' points keep their balance)")
         return v
 
     @model_validator(mode="after")
     def _check(self):
         if self.samples * self.scramblings > MAX_QMC_PUMPS:
-            raise ValueError(f"samples * scramblings must be <= {MAX_QMC_PUMPS} (the compute budget "
+            raise _domain(f"samples * scramblings must be <= {MAX_QMC_PUMPS} (the compute budget "
                              f"of one request), got {self.samples * self.scramblings}")
         keys = [d.quantity for d in self.distributions]
         if len(set(keys)) != len(keys):
-            raise ValueError(f"each quantity at most once, got {keys}")
+            raise _domain(f"each quantity at most once, got {keys}")
         return self
 
 

@@ -10,17 +10,39 @@ from __future__ import annotations
 from typing import Literal
 
 from fastapi import APIRouter, Response
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
+from pydantic_core import PydanticCustomError
 
 from .. import plots_envelope, service_envelope
 from ..jsonio import JSONRoute
 from ..schemas import ERROR_RESPONSES, STRICT, JSONInt
 from ..schemas_envelope import EXAMPLE_ENVELOPE, EnvelopeRequest, Speed
-from ..service_envelope import envelope_result, production_envelope, _design
-from .plots import IMAGE_RESPONSE, AcceptHeader, FormatQuery, _draw, _width, choose_format
+from ..service_envelope import _design, envelope_result, production_envelope
+from .plots import (
+    IMAGE_RESPONSE,
+    AcceptHeader,
+    FormatQuery,
+    _draw,
+    _width,
+    choose_format,
+)
 
 router = APIRouter(prefix="/v1/plots", tags=["plots"], route_class=JSONRoute,
                    responses=ERROR_RESPONSES)
+
+
+def _domain(rule: str) -> PydanticCustomError:
+    """A rule the JSON schema cannot state (a power of 2, a joint cap, parameters that go
+    together): a 422 of type ``domain_error`` naming field, value and rule, like every
+    valid-but-outside-the-domain request (never a schema-layer refusal of a schema-valid body)."""
+    return PydanticCustomError("domain_error", "{rule}", {"rule": rule})
 
 
 class JumpIn(BaseModel):
@@ -53,8 +75,9 @@ class EnvelopePlotRequest(EnvelopeRequest):
     def _jumps_inside(cls, jumps, info: ValidationInfo):
         rng = info.data.get("speed_rpm")
         for j in jumps:
-            if rng and not rng[0] <= j.speed_rpm <= rng[1]:
-                raise ValueError(f"every jump must lie inside speed_rpm {rng}: one is at "
+            # a reversed range is named by the service (speed_rpm), not through the jumps
+            if rng and rng[0] < rng[1] and not rng[0] <= j.speed_rpm <= rng[1]:
+                raise _domain(f"every jump must lie inside speed_rpm {rng}: one is at "
                                  f"{j.speed_rpm!r} rpm")
         return jumps
 
@@ -75,7 +98,7 @@ class ProductionPlotRequest(EnvelopeRequest):
     @model_validator(mode="after")
     def _needs_a_distribution(self):
         if self.eccentricity_distribution is None and self.production is None:
-            raise ValueError("a production plot needs eccentricity_distribution or production")
+            raise _domain("a production plot needs eccentricity_distribution or production")
         return self
 
 
