@@ -188,3 +188,22 @@ def test_bad_input_is_a_domain_error():
             one_parameter_events(m, *args)
     with pytest.raises(DomainError, match="m_max"):
         one_parameter_events(m, "epsilon", 0.0, 1e-4, m_max=21)
+
+
+def test_p111_fold_with_a_singular_corrector_is_not_a_crash():
+    """Found by schemathesis: zeta = 1.1e-16 (one ulp off the 2-dof model) made the P(1,1,1) fold
+    corrector meet a singular chord system (numpy LinAlgError: a 500 on /v1/boundaries). The fold
+    is then not located on that chord; the other events are unchanged against zeta = 0."""
+    from solver.boundaries.events import one_parameter_events
+    from solver.model import Model
+
+    nudged = one_parameter_events(Model(1e-4, 1e3, 1e-4, 2e-5, 0.2, 1.1102230246251565e-16),
+                                  "epsilon", 0.0, 1e-3, m_max=4)
+    exact = one_parameter_events(Model(1e-4, 1e3, 1e-4, 2e-5, 0.2, 0.0), "epsilon", 0.0, 1e-3,
+                                 m_max=4)
+    key = lambda e: (e.orbit, e.m, e.phase, e.kind, getattr(e, "face", None))  # noqa: E731
+    pm = [e for e in nudged if e.orbit != "P(1,1,1)"]
+    pe = [e for e in exact if e.orbit != "P(1,1,1)"]
+    assert [key(e) for e in pm] == [key(e) for e in pe]
+    for a, b in zip(pm, pe):
+        assert abs(a.value - b.value) <= 1e-9 * max(abs(b.value), 1e-12)

@@ -227,7 +227,10 @@ def _on_curve(cv: _Curve, y0, t0, s):
     for _ in range(10):
         r = cv.resid(z)[0]
         a = np.vstack([cv.jac(z)[0], t0])
-        d = np.linalg.solve(a, np.concatenate([r, [t0 @ (z - yp)]]))
+        try:
+            d = np.linalg.solve(a, np.concatenate([r, [t0 @ (z - yp)]]))
+        except np.linalg.LinAlgError:   # the chord is tangent to the curve: no corrected point
+            return None
         z = z - d
         if np.max(np.abs(d)) < 1e-13:
             break
@@ -252,6 +255,8 @@ def _solve_fold(cv: _Curve, ya, yb):
         if not (min(a, b) < s < max(a, b)):
             s = 0.5 * (a + b)
         z = _on_curve(cv, ya, t0, s)
+        if z is None:   # the fold is not located (reported as not found, never a wrong root)
+            return None
         f = _fold_det(cv, z)
         if np.sign(f) == np.sign(fa):
             a, fa = s, f
