@@ -258,3 +258,21 @@ def test_a_ramp_past_its_compute_budget_is_a_422_naming_duration():
         ramp_route(req, wall_seconds=1e-3)
     assert e.value.loc == ("ramp", "duration_s") and e.value.value == 60.0
     assert "compute budget" in e.value.rule
+
+
+def test_a_ramp_no_double_can_integrate_is_a_422_naming_ramp():
+    """Found by schemathesis: duration_s = 5e-324 (schema-valid, > 0) left double precision inside
+    the ramp run; it is a domain 422 naming `ramp`, not a solver error on `body`."""
+    from fastapi.testclient import TestClient
+
+    from app.main import app
+
+    body = {"design": {"backlash": 2e-05, "damping_x": 0.00025, "damping_y": 0.00025,
+                       "eccentricity": 1e-06, "inertia_x": 0.06, "inertia_y": 0.04,
+                       "mesh_stiffness": 5e7, "pitch_radius": 0.05, "speed_rpm": 3000.0},
+            "ramp": {"back": True, "duration_s": 5e-324, "hold_s": 0, "speed_rpm_end": 5000,
+                     "speed_rpm_start": 3000}}
+    r = TestClient(app).post("/v1/simulate", json=body)
+    assert r.status_code == 422
+    d = r.json()["detail"][0]
+    assert d["type"] == "domain_error" and d["field"] == "ramp" and "integrated" in d["rule"]

@@ -249,7 +249,7 @@ def budget_error(exc: WallClockExceeded, loc: tuple, value, work: str, smaller: 
 
 def ramp_route(req: SimulateRequest, wall_seconds: float) -> dict:
     """A run-up / run-down (solver.simulate.ramp) shaped as :class:`RampSimulateResponse`."""
-    from solver.errors import DomainError
+    from solver.errors import DomainError, SolverError
     from solver.model import Design
     from solver.simulate.ramp import Ramp, simulate_ramp
 
@@ -275,6 +275,11 @@ def ramp_route(req: SimulateRequest, wall_seconds: float) -> dict:
         loc = tuple(exc.quantity.split(".")) if exc.quantity.startswith(("ramp", "drag_law")) \
             else ("design",)
         raise RequestDomainError(loc, exc.value, exc.rule) from exc
+    except SolverError as exc:
+        # e.g. duration_s = 5e-324: an acceleration no double can carry (found by schemathesis);
+        # the ramp asked for is outside what the model can integrate, so it is named
+        raise RequestDomainError(("ramp",), req.ramp.model_dump(),
+                                 f"this ramp cannot be integrated: {exc}") from exc
     m = design.to_model()
     n = res.revolution_time_s.size
     take = np.unique(np.linspace(0, n - 1, min(n, req.points)).astype(int)) if n else []
