@@ -230,8 +230,11 @@ def test_simulation_and_plots_conform_to_the_spec(case):
     _check(case)
 
 
+# The job spec is a oneOf of bundled variants (app/spec.py's generator-friendly rewrite) that
+# schemathesis 4 cannot generate from (UnsupportedSchema): the job routes are exercised with their
+# explicit examples here and with adversarial bodies by tests/test_hardening.py.
 @schema.include(path_regex=r"^/v1/jobs").parametrize()
-@settings(max_examples=5, **{**COMMON, "phases": [Phase.explicit, Phase.generate]})
+@settings(max_examples=5, **{**COMMON, "phases": [Phase.explicit]})
 def test_jobs_conform_to_the_spec(case):
     response = _check(case)
     if case.method.upper() == "POST" and response.status_code in (200, 202):
