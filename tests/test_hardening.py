@@ -310,7 +310,13 @@ def test_cancel_stops_running_workers_and_another_key_is_served(hard):
         assert httpx.delete(f"{url}/v1/jobs/{job_id}", headers=K1).json()["status"] == "cancelled"
     time.sleep(4.0)
     assert not any(_alive(w) for w in workers)  # stopped, not left to finish their chunks
-    assert _cpu_cores(pid) < 0.2  # back to idle within 5 s of the cancel
+    # back to idle: the killed workers' chunks (~8 s each, 8 of them) do not run on. The
+    # replacement pool's start-up (a forkserver importing the solver) costs a few CPU seconds
+    # that, on a loaded CI machine, can reach past the first second window: poll for an idle
+    # second within 20 s, well short of the ~60 CPU seconds the cancelled chunks would take.
+    deadline = time.monotonic() + 20.0
+    while (load := _cpu_cores(pid)) >= 0.2:
+        assert time.monotonic() < deadline, load
 
 
 def test_chunk_past_its_budget_is_stopped_and_its_items_carry_the_error(tight):
