@@ -30,8 +30,10 @@ import numpy as np
 
 from ..model import MODEL_FIELDS, Model
 from ..orbits import flight_scan, p111_orbits
-from ..orbits.flight import _Par
+from ..orbits import p111_kernel
+from ..orbits.flight import TWO_PI, _Par, flight, flight_extremes, impact, map_jacobian, phi_psi
 from . import conditions as C
+from . import p111_graph as G
 
 SEEDS = 3
 DS_MAX = 0.02
@@ -308,8 +310,14 @@ def _root_on_segment(cv: _Curve, ya, yb, name, fa, fb):
 
 def p111_line_events(al, lo, hi, deadline=None, wall_seconds=None):
     """P(1,1,1) events along ``al`` in [lo, hi] (module docstring), unsorted."""
-    from .events import BudgetExceeded, Event
+    from .events import BudgetExceeded, Event, _eps_only_factor
 
+    fac = _eps_only_factor(al)
+    if fac is not None:
+        try:
+            return p111_eps_events(al, lo, hi, fac, deadline)[0]
+        except TimeoutError:
+            raise BudgetExceeded(wall_seconds if wall_seconds is not None else 0.0) from None
     cv = _Curve(al, lo, hi)
     try:
         curves = _curves(cv, deadline)
@@ -411,4 +419,272 @@ def _index(cv, curves, x, sa, above=True):
     return int(np.searchsorted(np.array(vals), s - 1e-9)) if vals else 0
 
 
-__all__ = ["p111_line_events", "MODEL_FIELDS"]
+# ------------------------------------------------------------------------------------------
+# Along epsilon (or the design's eccentricity): the graph (G) of solver.boundaries.p111_graph.
+
+_COND_KINDS = (("minus_face", "admissibility", "minus"), ("plus_face", "admissibility", "plus"),
+               ("period_doubling", "period_doubling", None), ("fold", "fold", None),
+               ("torus", "torus", None))
+
+
+class _Graph:
+    """The P(1,1,1) curve (G) of one pump along epsilon, with the model at any epsilon."""
+
+    def __init__(self, al, lo, hi, fac):
+        from .events import _Lines
+
+        self.fac = fac
+        self.lines = _Lines([al], np.array([lo]), np.array([hi]), 1)
+        mid = self.lines.models(np.zeros(1, int), np.array([0.5 * (lo + hi)]))
+        self.base = {k: float(np.ravel(getattr(mid, k))[0]) for k in MODEL_FIELDS}
+        self.consts = G.constants(_Par.of(mid))
+
+    def models(self, eps):
+        eps = np.atleast_1d(np.asarray(eps, float))
+        return C._unchecked({k: (eps if k == "epsilon" else np.full(eps.size, self.base[k]))
+                             for k in MODEL_FIELDS})
+
+    def at(self, u):
+        return G.graph(self.consts, u)
+
+    def conditions(self, u):
+        g = self.at(u)
+        u = np.atleast_1d(np.asarray(u, float))
+        return g, orbit_conditions(self.models(g["eps"]), g["sigma_a"], u)
+
+
+def orbit_conditions(models, sa, ua):
+    """Face and multiplier conditions of P(1,1,1) orbits at (sigma_A, u_A) (1-d arrays), as
+    :func:`solver.boundaries.conditions.p111_conditions` (same keys and signs), with two
+    differences: the periodic state comes from the closed form (*) of the certified search
+    (solver.orbits.p111_kernel.p111_points, free of the O(eps / delta) cancellation of the cycle
+    map), and period_doubling / fold are the trace forms of :func:`multiplier_traces`."""
+    sa, ua = np.atleast_1d(np.asarray(sa, float)), np.atleast_1d(np.asarray(ua, float))
+    n = sa.size
+    par = C._par_of(models, sa.shape)
+    cc = lambda a: np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), (n,)))  # noqa: E731
+    with np.errstate(all="ignore"):
+        w_a, m_a, _, _, _ = p111_kernel.p111_points(cc(par.eta), cc(par.lam_x), cc(par.lam_y),
+                                                    cc(par.w0x), cc(par.beta), cc(par.eps),
+                                                    cc(sa), cc(ua))
+        sb, ub = sa + ua, 1.0 - ua
+        _, thd_a, _, m_b = flight(par, sa, w_a, m_a, ua)
+        w_b = impact(par, sb, thd_a)
+        _, psi_b_pre, _ = phi_psi(par, par.beta, sa, w_a, m_a, ua)
+        _, psi_a_pre, _ = phi_psi(par, -par.beta, sb, w_b, m_b, ub)
+        two = lambda x, y: np.concatenate([cc(x), cc(y)])  # noqa: E731
+        pp = par.map(lambda x: np.concatenate([cc(x), cc(x)]))
+        mn, mx, _, _ = flight_extremes(pp, two(par.beta, -par.beta), two(sa, sb), two(w_a, w_b),
+                                       two(m_a, m_b), two(ua, ub))
+        beta = cc(par.beta)
+        vscale = TWO_PI * cc(par.delta) + np.abs(psi_a_pre) + np.abs(psi_b_pre)
+        minus = np.minimum(np.minimum(mn[:n], mn[n:]) + beta, 2.0 * beta) / beta
+        minus = np.minimum(minus, -psi_b_pre / vscale)
+        mxx = np.maximum(mx[:n], mx[n:])
+        plus = np.where(np.isfinite(mxx), (beta - mxx) / beta, C.NO_MAXIMUM)
+        plus = np.minimum(plus, psi_a_pre / vscale)
+        ja = map_jacobian(par, sa, w_a, m_a, ua)
+        jb = map_jacobian(par, sb, w_b, m_b, ub)
+        j = jb @ ja
+        ev = np.linalg.eigvals(j)
+    ev = np.take_along_axis(ev, np.argsort(-np.abs(ev), axis=-1), axis=-1)
+    out = {"minus_face": minus, "plus_face": plus, "multipliers": ev,
+           "admissible": (minus > 0) & (plus > 0)}
+    out.update(C.multiplier_conditions(ev))
+    out.update(multiplier_traces(par, j))
+    # stable: the third multiplier is exp(-delta) < 1, and the other two (sum s, product
+    # p < 1) lie inside the unit circle iff |s| < 1 + p: both trace conditions positive
+    out["stable"] = out["admissible"] & (out["period_doubling"] > 0) & (out["fold"] > 0)
+    return out
+
+
+def multiplier_traces(par, j):
+    """period_doubling and fold conditions of P(1,1,1) from the trace of its one-revolution map J.
+
+    Identities (checked on every orbit of random pumps: test_p111_multiplier_identities): one
+    multiplier is exp(-delta) and det J = exp(-(lam_X + lam_Y)), so the other two, l1 and l2,
+    have l1 + l2 = s := tr J - exp(-delta) and l1 l2 = p := exp(delta - lam_X - lam_Y), and
+    (1 + l1)(1 + l2) = 1 + s + p, (1 - l1)(1 - l2) = 1 - s + p carry the signs of det(I + J) and
+    det(I - J) (the third factor 1 -+ exp(-delta) is positive). The trace is accurate to the
+    rounding of J's entries, while eigenvalues near a double root (where the complex pair of a
+    stable orbit meets the real axis just before a period doubling) carry the square root of it
+    (~1e-5 here). Since p < 1 for |zeta| < 1 (lam_X + lam_Y - delta = delta (1 + (eta - zeta)^2
+    - zeta^2) / (1 - eta^2) > 0), a complex pair has modulus sqrt(p) < 1: P(1,1,1) never meets a
+    torus bifurcation."""
+    tr = np.trace(j, axis1=-2, axis2=-1)
+    s = tr - np.exp(-par.delta)
+    p = np.exp(par.delta - par.lam_x - par.lam_y)
+    return {"period_doubling": 1.0 + s + p, "fold": 1.0 - s + p}
+
+
+def _crossings(u, e, ok, level):
+    """Cells of the grid where E - level changes sign (orbits at that epsilon)."""
+    r = e - level
+    return np.nonzero(ok[:-1] & ok[1:] & (np.sign(r[:-1]) * np.sign(r[1:]) < 0))[0]
+
+
+def p111_eps_events(al, lo, hi, fac, deadline=None):
+    """P(1,1,1) events along epsilon = fac * value over [lo, hi] from the graph (G), unsorted.
+
+    Every orbit of every epsilon lies on (G) (solver.boundaries.p111_graph), so the events are
+    the critical points of E(u) in range (existence folds) and the sign changes along u of each
+    face and multiplier condition, each solved on its own condition to the last bit of u.
+    Returns (events, check): ``check`` lists, at lo, the middle and hi, the number of orbits of
+    the certified search and the number of roots of E(u) = epsilon on the grid (equal: the grid
+    resolves every orbit there)."""
+    from .events import Event, _hidden_pairs
+
+    gr = _Graph(al, lo, hi, fac)
+    e_lo, e_hi = fac * lo, fac * hi
+    u, g = G.refined_grid(gr.consts, e_hi)
+    e, slope, det = g["eps"], g["slope"], g["det"]
+    # a cell where det M changes sign holds a pole of E (|c| -> infinity): not part of a curve
+    fin = np.isfinite(e) & np.isfinite(slope) & (e < 1.0)
+    cell_ok = fin[:-1] & fin[1:] & (np.sign(det[:-1]) == np.sign(det[1:]))
+    node_ok = fin.copy()
+    # --- existence folds: sign changes of dE/du (and pairs hidden inside one cell)
+    fold_br = [(k, u[k], u[k + 1], slope[k], slope[k + 1]) for k in
+               np.nonzero(cell_ok & (np.sign(slope[:-1]) * np.sign(slope[1:]) < 0))[0]]
+    sl = np.where(np.r_[cell_ok, False] | np.r_[False, cell_ok], slope, np.nan)[:, None]
+    for _, a, b, fa, fb in _hidden_pairs(u, sl, lambda x, c: gr.at(x)["slope"]):
+        fold_br.append((int(np.searchsorted(u, a, "right") - 1), a, b, fa, fb))
+    events = []   # (eps, kind, face, becomes, u, sa, above_u)
+    if fold_br:
+        fb_ = np.array([b[1:] for b in fold_br])
+        uf, _, _ = G.bisect_u(lambda x, idx: gr.at(x)["slope"], *fb_.T)
+        gf = gr.at(uf)
+        for j, (k, a, b, fa, fb) in enumerate(fold_br):
+            ef = float(gf["eps"][j])
+            if not (e_lo <= ef <= e_hi):
+                continue
+            born = fa < 0 < fb or (fa < 0 and fb > 0)   # E falls then rises: a minimum
+            h = 1e-4 * (b - a)   # clear of the rounding noise of the multipliers at the fold
+            events.append((ef, "existence", None, "exists" if born else "gone", float(uf[j]),
+                           float(gf["sigma_a"][j]), (float(uf[j]) - h, float(uf[j]) + h)))
+    # --- face and multiplier conditions along u, on the nodes whose epsilon can reach the range
+    near = node_ok & (e <= e_hi * 4 + 1e-300) & (e >= e_lo * 0.25)
+    near = near | np.r_[near[1:], False] | np.r_[False, near[:-1]]
+    near &= node_ok
+    idx = np.nonzero(near)[0]
+    if idx.size >= 2:
+        if deadline is not None and time.monotonic() > deadline:
+            raise TimeoutError
+        cnd = orbit_conditions(gr.models(e[idx]), g["sigma_a"][idx], u[idx])
+        cplx = np.any(np.abs(cnd["multipliers"].imag) > 1e-12, axis=-1)
+        pos = np.full(u.size, -1)
+        pos[idx] = np.arange(idx.size)
+        k = idx[:-1][(np.diff(idx) == 1)]
+        k = k[cell_ok[k]]
+        fold_cells = {fb[0] for fb in fold_br} | {fb[0] + 1 for fb in fold_br} | {
+            fb[0] - 1 for fb in fold_br}
+        br = []
+        for name, kind, face in _COND_KINDS:
+            col = cnd[name]
+            ga, gb = col[pos[k]], col[pos[k + 1]]
+            ch = np.nonzero(np.isfinite(ga) & np.isfinite(gb) & (np.sign(ga) * np.sign(gb) < 0))[0]
+            for c in ch:
+                kc = int(k[c])
+                if name == "torus" and not (cplx[pos[kc]] or cplx[pos[kc + 1]]):
+                    continue
+                # det(I - J) vanishes at every existence fold (a multiplier +1 there): that
+                # zero is the fold itself, not a second event
+                if name == "fold" and kc in fold_cells:
+                    continue
+                br.append((name, kind, face, kc, u[kc], u[kc + 1], ga[c], gb[c]))
+        if br:
+            names = np.array([b[0] for b in br])
+
+            def fun(x, ii):
+                _, cc = gr.conditions(x)
+                return np.array([cc[names[i]][j] for j, i in enumerate(ii)])
+            arr = np.array([b[4:] for b in br], float)
+            ur, ua_, ub_ = G.bisect_u(fun, *arr.T)
+            gg, cc = gr.conditions(ur)
+            for j, (name, kind, face, kc, a, b, fa, fb) in enumerate(br):
+                val = cc[name][j]
+                if not (np.isfinite(val) and abs(val) <= 1e-6 * (abs(fa) + abs(fb))):
+                    continue   # a pole (an impact speed through zero), not a zero
+                ev = float(gg["eps"][j])
+                if not (e_lo <= ev <= e_hi):
+                    continue
+                if kind == "torus":
+                    lam = cc["multipliers"][j]
+                    if not np.any((np.abs(lam.imag) > 1e-9) & (np.abs(np.abs(lam) - 1) < 1e-6)):
+                        continue
+                up = 1.0 if gg["slope"][j] > 0 else -1.0      # direction of u where eps grows
+                h = 1e-4 * (b - a)   # the state above, clear of the conditions' rounding noise
+                events.append((ev, kind, face, None, float(ur[j]), float(gg["sigma_a"][j]),
+                               float(ur[j] + up * h)))
+    # --- completeness check against the certified search at lo, middle and hi
+    check = []
+    levels = np.array([e_lo, 0.5 * (e_lo + e_hi), e_hi])
+    from ..orbits import p111_orbits_batch
+    found = p111_orbits_batch(gr.models(levels))
+    for lv, os in zip(levels, found):
+        n_graph = len(_crossings(u, e, np.r_[cell_ok, True] & node_ok, lv)) if lv > 0 else None
+        check.append((float(lv / fac), len(os), n_graph))
+    # --- the events, with the state above each
+    out = []
+    for ev, kind, face, becomes, uu, sa, above in events:
+        sa, uu = _polish(gr, ev, sa, uu)
+        v = float(ev / fac)
+        v = min(max(v, lo), hi)
+        if kind == "existence":
+            gp, cp = gr.conditions(np.array(above))
+            pair = sorted(zip(gp["sigma_a"], cp["admissible"], cp["stable"]))
+            kk = int(np.clip(np.searchsorted(u, uu), 1, u.size - 2))
+            i0 = _rank(gr, u, e, cell_ok & node_ok[:-1] & node_ok[1:],
+                       ev * (1 + 1e-9) if becomes == "exists" else ev * (1 - 1e-9), sa,
+                       exclude=(uu, 1.01 * (u[kk + 1] - u[kk - 1])))
+            for jj, (_, adm, st) in enumerate(pair):
+                out.append(Event("P(1,1,1)", 1, None, i0 + jj, kind, v, becomes, None,
+                                 bool(adm) if becomes == "exists" else None,
+                                 bool(st) if becomes == "exists" else None, float(sa), float(uu)))
+            continue
+        gp, cp = gr.conditions(np.array([above]))
+        adm, st = bool(cp["admissible"][0]), bool(cp["stable"][0])
+        if kind == "admissibility":
+            becomes = "admissible" if cp[face + "_face"][0] > 0 else "inadmissible"
+        else:
+            becomes = "stable" if st else "unstable"
+        idx_ = _rank(gr, u, e, cell_ok & node_ok[:-1] & node_ok[1:], float(gp["eps"][0]), sa,
+                     own=above)
+        out.append(Event("P(1,1,1)", 1, None, idx_, kind, v, becomes, face, adm, st, float(sa), float(uu)))
+    return out, check
+
+
+def _polish(gr, eps, sa, ua):
+    """(sigma_A, u_A) of a reported event polished on the residuals (25), (26) themselves at its
+    epsilon (least-squares Newton steps, well defined at a fold where their Jacobian is singular):
+    the graph's point agrees with the residuals to their rounding, this removes the last digits."""
+    m = gr.models(np.array([eps]))
+    y = np.array([sa, ua], float)
+    best = (np.max(np.abs(C.p111_residuals(m, y[0], y[1]))), y.copy())
+    for _ in range(3):
+        r = C.p111_residuals(m, y[0], y[1]).ravel()
+        j = C.p111_jacobian(m, y[0], y[1]).reshape(2, 2)
+        y = y - np.linalg.lstsq(j, r, rcond=1e-10)[0]
+        rn = np.max(np.abs(C.p111_residuals(m, y[0], y[1])))
+        if rn < best[0]:
+            best = (rn, y.copy())
+    return float(np.mod(best[1][0], 1.0)), float(best[1][1])
+
+
+def _rank(gr, u, e, cells, level, sa, exclude=(0.0, 0.0), own=None):
+    """Rank of an orbit by sigma_A among the orbits at epsilon = level (roots of E(u) = level):
+    the orbit on the curve at u = ``own`` (its crossing is the one nearest to it), or, for a fold
+    pair, sigma_A = sa among the crossings farther than exclude[1] from exclude[0]."""
+    k = _crossings(u, e, np.r_[cells, True], level)
+    if k.size == 0:
+        return 0
+    # each crossing solved on E(u) = level (sigma_A moves fast with u in the thin layers)
+    uc, _, _ = G.bisect_u(lambda x, i: gr.at(x)["eps"] - level, u[k], u[k + 1], e[k] - level,
+                          e[k + 1] - level, iters=80)
+    s_all = gr.at(uc)["sigma_a"]
+    if own is not None:
+        mine = int(np.argmin(np.abs(uc - own)))
+        return int(np.sum(np.delete(s_all, mine) < s_all[mine]))
+    s_all = s_all[np.abs(uc - exclude[0]) > exclude[1]]
+    return int(np.sum(s_all < float(np.mod(sa, 1.0))))
+
+__all__ = ["p111_line_events", "p111_eps_events", "MODEL_FIELDS"]
