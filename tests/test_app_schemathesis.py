@@ -61,7 +61,7 @@ from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 from app.jobs import service
 from app.main import create_app
-from app.routes import simulate as simulate_route
+from app import schemas_simulate as simulate_route
 from app.settings import Settings
 
 load_all_checks()

@@ -71,10 +71,10 @@ def test_simulate_past_the_request_budget_is_a_422_naming_periods(client, monkey
     JOB_WALL_SECONDS."""
     import time
 
-    from app.routes import simulate as route
+    from app import schemas_simulate as budgets
 
-    assert route.REQUEST_WALL_SECONDS <= 5.0 < route.JOB_WALL_SECONDS
-    monkeypatch.setattr(route, "REQUEST_WALL_SECONDS", 0.2)
+    assert budgets.REQUEST_WALL_SECONDS <= 5.0 < budgets.JOB_WALL_SECONDS
+    monkeypatch.setattr(budgets, "REQUEST_WALL_SECONDS", 0.2)
     # 10^5 revolutions of the finite model: about a second of work, five budgets
     body = {"model": _model(), "periods": 100_000, "points": 100}
     start = time.monotonic()
@@ -91,9 +91,9 @@ def test_simulate_of_an_overdamped_finite_model_ends_within_the_budget(client, m
     client's timeout; the budget answers it with a 422 naming periods instead."""
     import time
 
-    from app.routes import simulate as route
+    from app import schemas_simulate as budgets
 
-    monkeypatch.setattr(route, "REQUEST_WALL_SECONDS", 0.3)
+    monkeypatch.setattr(budgets, "REQUEST_WALL_SECONDS", 0.3)
     start = time.monotonic()
     r = client.post("/v1/simulate", json={"model": _model(delta=1e6, beta=1e-4, epsilon=2e-5)})
     assert time.monotonic() - start < 3.0
@@ -153,16 +153,16 @@ def test_simulate_state_at_its_bounds_conforms(client, stiffness):
 def test_simulate_non_finite_motion_is_a_422_naming_initial(client, monkeypatch):
     """Should a motion still leave double precision, the route answers a 422 naming `initial`
     rather than nulls where the schema promises numbers (the old 500)."""
-    from app.routes import simulate as route
+    from app import service_simulate as route
 
-    real = route.simulate
+    real = route.simulate_run
 
     def overflowing(*args, **kw):
         res = real(*args, **kw)
         res.series.phi[3] = np.inf
         return res
 
-    monkeypatch.setattr(route, "simulate", overflowing)
+    monkeypatch.setattr(route, "simulate_run", overflowing)
     r = client.post("/v1/simulate", json={"model": _model(), "periods": 5, "points": 10})
     assert r.status_code == 422, r.text
     (d,) = r.json()["detail"]

@@ -270,9 +270,9 @@ def test_simulating_plots_past_the_request_budget_are_a_422_naming_the_size(clie
     budget, never a hang."""
     import time
 
-    from app.routes import simulate as route
+    from app import schemas_simulate
 
-    monkeypatch.setattr(route, "REQUEST_WALL_SECONDS", 0.05)
+    monkeypatch.setattr(schemas_simulate, "REQUEST_WALL_SECONDS", 0.05)
     stiff = {**MODEL, "kappa": 1e9}  # ~5000 mesh cycles per revolution: seconds of work
     cases = [("/v1/plots/time-series", {"model": stiff, "stiffness": "finite", "initial": "plc",
                                         "periods": 200, "transient_periods": 2000}, "periods",

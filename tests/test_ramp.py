@@ -250,7 +250,8 @@ def test_resonance_dip_entry_lags_by_the_ramp_rate():
 
 def test_a_ramp_past_its_compute_budget_is_a_422_naming_duration():
     from app.errors import RequestDomainError
-    from app.routes.simulate import SimulateRequest, ramp_route
+    from app.schemas_simulate import SimulateRequest
+    from app.service_simulate import ramp as ramp_route
     d = {k: float(v) for k, v in PUMP.as_dict().items()}
     req = SimulateRequest.model_validate({"design": d, "ramp": {
         "speed_rpm_start": 3000, "speed_rpm_end": 5000, "duration_s": 60}})

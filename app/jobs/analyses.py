@@ -1,11 +1,20 @@
-"""The analyses a job can run, as the single-analysis routes run them.
+"""The analyses a job can run: one registry, :data:`REGISTRY`, name -> :class:`Analysis`.
 
-Each entry names the request model, the response model and the service function of one
+Each entry names the request model, the service function and the response model of one
 single-analysis endpoint, so that a job item is validated, computed and shaped exactly like
-``POST /v1/<analysis>`` (and like an item of ``POST /v1/batch``).
+``POST /v1/<analysis>`` (and like an item of ``POST /v1/batch``). Everything the jobs need to
+know about an analysis is in its entry: the job-spec schema (app/jobs/specs.py: the
+``analysis`` enum, the sweep's per-analysis option rules), the plan (app/jobs/plan.py: item
+limits, chunk sizes, wall-clock allowances, result-size estimates) and the workers
+(app/jobs/work.py) read it from here and name no analysis of their own, except for the
+vectorised PLC paths (binary columns).
 
-``simulate`` comes from app/routes/simulate.py (its request and response models and the route
-function); a build without it answers a job asking for it with a 422 naming ``analysis``.
+Adding an analysis is one entry here, over its schemas module (request/response models) and
+its service module (``request -> response dict``), both below the routes: the route, the CLI
+and the jobs then share one code path (README, "Layout").
+
+The service modules are imported when an item runs, not with this module: the job-spec schema
+needs the request models only (CasADi, for example, loads with app/service_optimise.py).
 """
 
 from __future__ import annotations
@@ -15,35 +24,113 @@ from typing import Any, Callable
 
 from pydantic import BaseModel
 
-from .. import schemas, service
+from .. import schemas
+from ..schemas_boundaries import BoundariesRequest, BoundariesResponse
+from ..schemas_envelope import EnvelopeRequest, EnvelopeResponse
+from ..schemas_optimise import OptimiseMassRequest, OptimiseMassResponse
+from ..schemas_simulate import (JOB_WALL_SECONDS as SIMULATE_JOB_SECONDS, RampSimulateResponse,
+                                SimulateRequest, SimulateResponse)
 
 
 @dataclass(frozen=True)
 class Analysis:
-    """How one analysis validates an item, computes it and what its response looks like."""
+    """How one analysis validates an item, computes it, what its response looks like, and how
+    a job schedules it."""
 
     name: str
     request: type[BaseModel]
     response: type[BaseModel]
     run: Callable[[Any, Any], dict]     # (validated request, Settings) -> response dict
-    orbit: bool                          # slow per item (root finding, IPOPT, integration)
+    #: slow per item (root finding, IPOPT, integration): small chunks (:data:`CHUNK_ORBIT`)
+    #: and the orbit items limit (GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS)
+    orbit: bool
+    #: the pump groups an item (or a sweep's base) may give
     groups: tuple[str, ...] = ("design", "model")
+    #: wall-clock allowance of one item of a chunk [s], on top of the chunk's base budget
+    item_seconds: float = 60.0
+    #: estimated JSON bytes of one result, from the options common to the items (for a batch:
+    #: the largest of their size options; see :func:`app.jobs.plan.estimate_bytes`)
+    row_bytes: Callable[[dict], int] = lambda options: 2_000
+    #: the request key that sizes ``row_bytes`` in a batch's items (None: none does)
+    size_key: str | None = None
+    #: items per chunk of a batch when the spec gives none (None: :data:`CHUNK_ORBIT` for an
+    #: orbit analysis); and of a sweep (None: as for a batch)
+    chunk: int | None = None
+    sweep_chunk: int | None = None
+    #: vectorised over a chunk's items: ``items -> results`` (each an item's response or its
+    #: ``error``), replacing the per-item loop over :attr:`run`
+    run_items: Callable[[list], list] | None = None
+    #: may be the analysis of a sweep (False: batch jobs only)
+    sweep: bool = True
 
+
+#: Default items per chunk of the slow analyses.
+CHUNK_ORBIT = 4
+
+
+def _int_option(options: dict, key: str, default: int, worst: int) -> int:
+    """An integer size option, ``worst`` when it is given but not an integer (checked later)."""
+    v = options.get(key, default)
+    return v if isinstance(v, int) else worst
+
+
+# ---- service calls (imported per call: see the module docstring)
 
 def _plc(req, settings) -> dict:
+    from .. import service
+
     return service.plc(req)
 
 
-def _optimise(req, settings) -> dict:
-    from ..routes.optimise import optimise
+def _plc_items(items: list) -> list:
+    from .. import service
 
-    return optimise(req)
+    return service.batch_plc_isolated(items)
+
+
+def _rattle(req, settings) -> dict:
+    from .. import service
+
+    return service.rattle(req, settings)
+
+
+def _report(req, settings) -> dict:
+    from .. import service
+
+    return service.report(req, settings)
+
+
+def _optimise(req, settings) -> dict:
+    from .. import service_optimise
+
+    return service_optimise.optimise(req)
+
+
+def _envelope(req, settings) -> dict:
+    from .. import service_envelope
+
+    return service_envelope.envelope(req)
+
+
+def _envelope_items(items: list) -> list:
+    from .. import service_envelope
+
+    return service_envelope.envelope_items(items)
 
 
 def _simulate(req, settings) -> dict:
-    from ..routes.simulate import simulate_route
+    from .. import service_simulate
 
-    return simulate_route(req)
+    return service_simulate.simulate(req, SIMULATE_JOB_SECONDS)
+
+
+def _simulate_ramp(req, settings) -> dict:
+    from .. import service_simulate
+    from ..errors import RequestDomainError
+
+    if req.ramp is None:
+        raise RequestDomainError(("ramp",), None, "is required for the simulate_ramp analysis")
+    return service_simulate.ramp(req, SIMULATE_JOB_SECONDS)
 
 
 def _boundaries(req, settings) -> dict:
@@ -52,59 +139,54 @@ def _boundaries(req, settings) -> dict:
     return service_boundaries.boundaries(req, settings, service_boundaries.JOB_WALL_SECONDS)
 
 
-def _simulate_ramp(req, settings) -> dict:
-    from ..errors import RequestDomainError
-    from ..routes.simulate import JOB_WALL_SECONDS, ramp_route
+# ---- result sizes (measured on typical pumps: plc 590-660 bytes, rattle 6.3 kB at m_max 4 and
+# 27 kB at 20, simulate 42 kB at 500 points), with headroom
 
-    if req.ramp is None:
-        raise RequestDomainError(("ramp",), None, "is required for the simulate_ramp analysis")
-    return ramp_route(req, JOB_WALL_SECONDS)
+def _orbit_rows(extra: int):
+    def size(options: dict) -> int:
+        m_max = _int_option(options, "m_max", 4, 20)
+        return 2_000 + 1_400 * (2 * m_max + 4) + extra
+    return size
+
+
+def _simulate_rows(options: dict) -> int:
+    pts = _int_option(options, "points", 500, 10**5)
+    return 4_000 + 90 * pts + 60 * 10_000  # the series, and up to 10^4 listed impacts
+
+
+def _envelope_rows(options: dict) -> int:  # ~100 bytes per curve point (4 arrays) + fixed part
+    return 1_500 + 100 * (_int_option(options, "points", 201, 10**4) + 3)
+
+
+# ---- the registry
+
+REGISTRY: dict[str, Analysis] = {a.name: a for a in (
+    Analysis("plc", schemas.PlcRequest, schemas.PlcResponse, _plc, orbit=False,
+             item_seconds=1e-3, row_bytes=lambda options: 800, chunk=100_000,
+             sweep_chunk=250_000, run_items=_plc_items),
+    Analysis("rattle", schemas.RattleRequest, schemas.RattleResponse, _rattle, orbit=True,
+             item_seconds=10.0, row_bytes=_orbit_rows(0), size_key="m_max"),
+    Analysis("report", schemas.ReportRequest, schemas.ReportResponse, _report, orbit=True,
+             item_seconds=10.0, row_bytes=_orbit_rows(800), size_key="m_max"),
+    Analysis("optimise", OptimiseMassRequest, OptimiseMassResponse, _optimise, orbit=True,
+             groups=("design",), item_seconds=60.0),
+    # simulate items stop at their own budget (SIMULATE_JOB_SECONDS)
+    Analysis("simulate", SimulateRequest, SimulateResponse, _simulate, orbit=True,
+             item_seconds=40.0, row_bytes=_simulate_rows, size_key="points"),
+    # run-up / run-down (solver.simulate.ramp), design items
+    Analysis("simulate_ramp", SimulateRequest, RampSimulateResponse, _simulate_ramp, orbit=True,
+             groups=("design",), row_bytes=lambda options: 60_000),
+    # ~0.1 ms an item vectorised (one with a QMC spread at its cap of 65536 pumps a few seconds);
+    # 25000 items a chunk, so that 10^5 designs are four chunks the workers share
+    Analysis("envelope", EnvelopeRequest, EnvelopeResponse, _envelope, orbit=False,
+             groups=("design",), item_seconds=5.0, row_bytes=_envelope_rows, chunk=25_000,
+             run_items=_envelope_items),
+    Analysis("boundaries", BoundariesRequest, BoundariesResponse, _boundaries, orbit=True),
+)}
+
+NAMES = tuple(REGISTRY)
 
 
 def get(name: str) -> Analysis | None:
-    """The analysis called ``name``, or None when it is not available in this build."""
-    if name == "plc":
-        return Analysis("plc", schemas.PlcRequest, schemas.PlcResponse, _plc, orbit=False)
-    if name == "rattle":
-        return Analysis("rattle", schemas.RattleRequest, schemas.RattleResponse, service.rattle,
-                        orbit=True)
-    if name == "report":
-        return Analysis("report", schemas.ReportRequest, schemas.ReportResponse, service.report,
-                        orbit=True)
-    if name == "optimise":
-        from ..routes.optimise import OptimiseMassRequest, OptimiseMassResponse
-
-        return Analysis("optimise", OptimiseMassRequest, OptimiseMassResponse, _optimise,
-                        orbit=True, groups=("design",))
-    if name == "envelope":
-        from .. import service_envelope
-        from ..schemas_envelope import EnvelopeRequest, EnvelopeResponse
-
-        # vectorised over a chunk's items in app/jobs/work.py (service_envelope.envelope_items)
-        return Analysis("envelope", EnvelopeRequest, EnvelopeResponse,
-                        lambda req, settings: service_envelope.envelope(req), orbit=False,
-                        groups=("design",))
-    if name == "simulate":
-        try:
-            from ..routes import simulate as route
-        except ImportError:
-            return None
-        return Analysis("simulate", route.SimulateRequest, route.SimulateResponse,
-                        _simulate, orbit=True)
-    if name == "simulate_ramp":     # run-up / run-down (solver.simulate.ramp), design items
-        try:
-            from ..routes import simulate as route
-        except ImportError:
-            return None
-        return Analysis("simulate_ramp", route.SimulateRequest, route.RampSimulateResponse,
-                        _simulate_ramp, orbit=True, groups=("design",))
-    if name == "boundaries":
-        from ..schemas_boundaries import BoundariesRequest, BoundariesResponse
-
-        return Analysis("boundaries", BoundariesRequest, BoundariesResponse, _boundaries,
-                        orbit=True)
-    return None
-
-
-NAMES = ("plc", "rattle", "report", "optimise", "simulate", "simulate_ramp", "envelope",
-         "boundaries")
+    """The analysis called ``name``, or None when there is none."""
+    return REGISTRY.get(name)

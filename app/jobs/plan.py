@@ -24,17 +24,14 @@ from ..settings import Settings
 from . import analyses
 from .specs import BasinsJobSpec, BatchJobSpec, SweepJobSpec
 
-#: Default items per chunk: whole vectorised solver calls for plc, a few items otherwise.
-CHUNK_PLC = 100_000
-CHUNK_ORBIT = 4
-#: envelope items per chunk: ~0.1 ms each vectorised, so 10^5 designs are four chunks the workers
-#: share (one chunk of 10^5 would keep the other workers idle)
-CHUNK_ENVELOPE = 25_000
-#: Default samples per chunk of a PLC sweep: stored as binary columns (17 bytes a design for
-#: epsilon_crit, margin, silent) and solved in blocks of :data:`app.jobs.work.PLC_BLOCK`, so a
-#: larger chunk costs no memory or speed and halves the per-chunk bookkeeping; 10^6 designs
-#: are 4 chunks, evenly shared by 2 or 4 workers.
-CHUNK_PLC_SWEEP = 250_000
+#: Default items per chunk: each analysis' own (app/jobs/analyses.py), else a few items of a
+#: slow analysis. A PLC sweep's 250000 samples a chunk are stored as binary columns (17 bytes a
+#: design for epsilon_crit, margin, silent) and solved in blocks of
+#: :data:`app.jobs.work.PLC_BLOCK`, so a larger chunk costs no memory or speed and halves the
+#: per-chunk bookkeeping; 10^6 designs are 4 chunks, evenly shared by 2 or 4 workers.
+CHUNK_ORBIT = analyses.CHUNK_ORBIT
+CHUNK_PLC = analyses.REGISTRY["plc"].chunk
+CHUNK_PLC_SWEEP = analyses.REGISTRY["plc"].sweep_chunk
 #: Sobol points are balanced in powers of two; other sizes are fine for a sweep.
 _SOBOL_WARNING = "The balance properties of Sobol' points require n to be a power of 2"
 
@@ -52,17 +49,22 @@ def _bad(loc: tuple, value: Any, rule: str, status: int = 422) -> SpecError:
     return SpecError(status, [detail("job_spec", ("body", *loc), value, rule)])
 
 
-def _limit(analysis: str, settings: Settings) -> tuple[int, str]:
-    if analysis in ("plc", "envelope"):  # both vectorised over a chunk's items
+def _limit(a: analyses.Analysis, settings: Settings) -> tuple[int, str]:
+    if not a.orbit:  # fast items, vectorised over a chunk's items
         return settings.jobs_max_items, "GEAR_RATTLE_JOBS_MAX_ITEMS"
     return settings.jobs_max_orbit_items, "GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS"
+
+
+def _chunk(a: analyses.Analysis, sweep: bool) -> int:
+    """Default items per chunk of analysis ``a`` in a batch or a sweep."""
+    return (sweep and a.sweep_chunk) or a.chunk or (CHUNK_ORBIT if a.orbit else CHUNK_PLC)
 
 
 def _analysis(name: str) -> analyses.Analysis:
     a = analyses.get(name)
     if a is None:
-        raise _bad(("analysis",), name, f"analysis '{name}' is not available in this build "
-                                        "(its single-analysis endpoint does not exist yet)")
+        raise _bad(("analysis",), name, f"no analysis '{name}'; one of "
+                                        f"{', '.join(analyses.NAMES)}")
     return a
 
 
@@ -91,15 +93,14 @@ def resolve(spec, settings: Settings) -> dict:
 
 def _resolve_batch(spec: BatchJobSpec, settings: Settings) -> dict:
     a = _analysis(spec.analysis)
-    limit, name = _limit(a.name, settings)
+    limit, name = _limit(a, settings)
     if len(spec.items) > limit:
         raise _bad(("items",), len(spec.items), f"at most {limit} items for analysis "
                                                 f"'{a.name}' ({name})", 413)
     out = spec.model_dump()
     # validated exactly as POST /v1/batch validates its items, before anything is stored
     out["items"], _ = checked_items(a, out["items"])
-    out["chunk_size"] = spec.chunk_size or (CHUNK_ORBIT if a.orbit else
-                                            CHUNK_ENVELOPE if a.name == "envelope" else CHUNK_PLC)
+    out["chunk_size"] = spec.chunk_size or _chunk(a, sweep=False)
     out["total"] = len(spec.items)
     return out
 
@@ -168,16 +169,14 @@ def _resolve_sweep(spec: SweepJobSpec, settings: Settings) -> dict:
                             else ("body", "options", *loc), d["value"], d["rule"]))
         raise SpecError(422, details) from None
     # the size limit last: a spec that is invalid anyway gets its 422, not a 413
-    limit, name = _limit(a.name, settings)
+    limit, name = _limit(a, settings)
     if total > limit:
         raise _bad(("axes",) if spec.sampling == "grid" else ("samples",), total,
                    f"at most {limit} samples for analysis '{a.name}' ({name})", 413)
     return {"kind": "sweep", "analysis": a.name, "group": group, "base": base, "axes": axes,
             "sampling": spec.sampling, "samples": spec.samples, "seed": seed,
             "options": spec.options, "outputs": spec.outputs,
-            "chunk_size": spec.chunk_size or (CHUNK_ORBIT if a.orbit else
-                                              CHUNK_PLC_SWEEP if a.name == "plc" else
-                                              CHUNK_ENVELOPE if a.name == "envelope" else CHUNK_PLC),
+            "chunk_size": spec.chunk_size or _chunk(a, sweep=True),
             "total": total}
 
 
@@ -341,30 +340,13 @@ def checked_items(analysis: analyses.Analysis, items: list) -> tuple[list, int]:
 # --------------------------------------------------------------------------------------------
 # Result sizes and chunk budgets (issue 15, items 2 and 3)
 
-#: Estimated JSON bytes of one result row (measured on typical pumps: plc 590-660, rattle
-#: 6.3 kB at m_max 4 and 27 kB at 20, simulate 42 kB at 500 points), with headroom.
-_ROW_BYTES = {"plc": 800, "optimise": 2_000, "simulate_ramp": 60_000}
-#: Wall-clock allowance of one item of a chunk [s] (on top of the base budget): the slowest
-#: items seen (rattle/report at m_max 20 on extreme models ~1.5 s; simulate items stop at their
-#: own 30 s budget; an optimisation ~10 s; a basin row at the solver's work cap).
-ITEM_SECONDS = {"plc": 1e-3, "rattle": 10.0, "report": 10.0, "optimise": 60.0,
-                "simulate": 40.0, "basins": 300.0,
-                # an envelope item takes ~0.1 ms vectorised; one with a QMC spread at its cap
-                # of 65536 pumps a few seconds
-                "envelope": 5.0}
+#: Wall-clock allowance of one basin row of a chunk [s] (at the solver's work cap); that of an
+#: analysis' item is its registry entry's ``item_seconds`` (app/jobs/analyses.py).
+BASIN_ROW_SECONDS = 300.0
 
 
 def _row_bytes(analysis: str, options: dict) -> int:
-    if analysis in ("rattle", "report"):
-        m_max = options.get("m_max", 4) if isinstance(options.get("m_max", 4), int) else 20
-        return 2_000 + 1_400 * (2 * m_max + 4) + (800 if analysis == "report" else 0)
-    if analysis == "envelope":  # ~100 bytes per curve point (4 arrays) plus the fixed part
-        pts = options.get("points", 201) if isinstance(options.get("points", 201), int) else 10**4
-        return 1_500 + 100 * (pts + 3)
-    if analysis == "simulate":
-        pts = options.get("points", 500) if isinstance(options.get("points", 500), int) else 10**5
-        return 4_000 + 90 * pts + 60 * 10_000  # the series, and up to 10^4 listed impacts
-    return _ROW_BYTES.get(analysis, 2_000)
+    return analyses.REGISTRY[analysis].row_bytes(options)
 
 
 def _plc_sweep_row_bytes(spec: dict) -> int:
@@ -398,9 +380,9 @@ def estimate_bytes(spec: dict) -> int:
             per = min(per, 200 * len(spec["outputs"]) + 400)
         return total * (per + 60 * len(spec["axes"]))
     per = _row_bytes(spec["analysis"], {})
-    if spec["analysis"] in ("rattle", "report", "simulate"):
+    key = analyses.REGISTRY[spec["analysis"]].size_key
+    if key is not None:
         opts = [it for it in spec["items"][:1000] if isinstance(it, dict)]
-        key = "m_max" if spec["analysis"] != "simulate" else "points"
         vals = [it.get(key) for it in opts if isinstance(it.get(key), int)]
         per = _row_bytes(spec["analysis"], {key: max(vals)} if vals else {})
     return total * per
@@ -408,6 +390,7 @@ def estimate_bytes(spec: dict) -> int:
 
 def chunk_budget(spec: dict, count: int, settings: Settings) -> float:
     """Wall-clock budget of a chunk of ``count`` items [s]: the base budget plus each item's
-    allowance (:data:`ITEM_SECONDS`)."""
-    per = ITEM_SECONDS.get(spec["analysis"], 60.0) * settings.jobs_item_budget_factor
+    allowance (its analysis' ``item_seconds``, :data:`BASIN_ROW_SECONDS` for a basin row)."""
+    a = analyses.get(spec["analysis"])
+    per = (BASIN_ROW_SECONDS if a is None else a.item_seconds) * settings.jobs_item_budget_factor
     return settings.jobs_chunk_budget_seconds + count * per

@@ -72,13 +72,9 @@ def _run_items(analysis: str, items: list, settings: Settings) -> list[dict]:
         for i, e in stored.items():
             out[i] = e
         return out
-    if analysis == "plc":
-        return service.batch_plc_isolated(items)
-    if analysis == "envelope":  # one vectorised solver call per stage for the whole chunk
-        from .. import service_envelope
-
-        return service_envelope.envelope_items(items)
     a = analyses.get(analysis)
+    if a.run_items is not None:  # vectorised over the chunk (plc, envelope)
+        return a.run_items(items)
 
     def run(req, s):
         try:

@@ -30,8 +30,9 @@ from ..schemas import (ERROR_RESPONSES, EXAMPLE_MODEL, STRICT, ErrorResponse, JS
                        PumpRequest, _integral_float, to_solver_model)
 from ..settings import Settings, get_settings
 from .jobs import owner as job_owner
-from . import simulate as _simulate_route
-from .simulate import STATE_LIMITS, budget_error
+from .. import schemas_simulate as _simulate_schemas
+from ..schemas_simulate import STATE_LIMITS
+from ..service_simulate import budget_error
 
 router = APIRouter(prefix="/v1/plots", tags=["plots"], route_class=JSONRoute,
                    responses=ERROR_RESPONSES)
@@ -231,7 +232,7 @@ def plot_time_series(req: SeriesPlotRequest, format: FormatQuery = None,
     try:
         data = plots.series_data(m, req.initial, req.m, req.phase, req.stiffness, req.periods,
                                  req.transient_periods, req.points, state,
-                                 wall_seconds=_simulate_route.REQUEST_WALL_SECONDS)
+                                 wall_seconds=_simulate_schemas.REQUEST_WALL_SECONDS)
     except WallClockExceeded as exc:
         raise budget_error(exc, ("periods",), req.periods,
                            f"this figure of {req.periods + req.transient_periods} revolutions "
@@ -354,7 +355,7 @@ def plot_basins(req: BasinPlotRequest, request: Request,
     m = to_solver_model(req)
     try:
         data = plots.basin_data(m, req.n_phi, req.n_psi, req.periods, req.transient_periods,
-                                wall_seconds=_simulate_route.REQUEST_WALL_SECONDS,
+                                wall_seconds=_simulate_schemas.REQUEST_WALL_SECONDS,
                                 stiffness=req.stiffness)
     except WallClockExceeded as exc:
         raise budget_error(exc, ("n_phi",), req.n_phi,
