@@ -50,7 +50,7 @@ def run_analysis(command: str, text: bytes, settings) -> tuple[int, bytes]:
     from solver.errors import SolverError
 
     from .errors import error_body, pydantic_details, solver_detail
-    from .jsonio import dumps, loads
+    from .jsoncodec import dumps, loads
 
     request_model, fn, response_model = _analysis(command)
     try:
@@ -119,16 +119,25 @@ def _wants_job(args: argparse.Namespace) -> bool:
     return jobs_cli.wants(args)
 
 
+#: Commands that read no setting (their service function takes none).
+NO_SETTINGS = {"plc", "warmup", "export-openapi"}
+
+
+def _settings():
+    from .settings import get_settings
+
+    return get_settings()
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     parser = argparse.ArgumentParser(prog="gear-rattle", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    from .settings import get_settings
-
-    settings = get_settings()
     p = sub.add_parser("serve", help="run the HTTP service (uvicorn app.main:app)")
-    p.add_argument("--host", default=settings.host, help="default: GEAR_RATTLE_HOST or %(default)s")
-    p.add_argument("--port", type=int, default=settings.port, help="default: %(default)s")
+    # the settings (pydantic_settings) are read by the commands that use them, after parsing:
+    # `gear-rattle plc FILE` needs none (tests/test_cli_imports.py)
+    p.add_argument("--host", default=None, help="default: GEAR_RATTLE_HOST or 127.0.0.1")
+    p.add_argument("--port", type=int, default=None, help="default: GEAR_RATTLE_PORT or 8000")
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--no-warmup", action="store_true",
                    help="do not compile the solver's kernels in the background at start-up")
@@ -143,6 +152,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     p.add_argument("-o", "--output", default=str(DEFAULT_SPEC), help="path, or - for stdout")
     args = parser.parse_args(argv)
+    settings = _settings() if args.command not in NO_SETTINGS else None
 
     if args.command == "warmup":
         from solver import warmup
@@ -156,7 +166,9 @@ def main(argv: list[str] | None = None) -> int:
             # the kernels compile on first use (~25 s once per machine, then ~1 s from numba's
             # cache): do it while the server already answers, not in the first design request
             threading.Thread(target=_warm_quietly, name="solver-warmup", daemon=True).start()
-        uvicorn.run("app.main:app", host=args.host, port=args.port, workers=args.workers)
+        uvicorn.run("app.main:app", host=args.host or settings.host,
+                    port=settings.port if args.port is None else args.port,
+                    workers=args.workers)
         return 0
     if args.command == "export-openapi":
         text = openapi_json()

@@ -11,15 +11,17 @@
 from __future__ import annotations
 
 import math
-from typing import Any, Iterable
-
-from fastapi import FastAPI, Request
-from fastapi.exceptions import RequestValidationError
-from fastapi.responses import JSONResponse
-from starlette.exceptions import HTTPException as StarletteHTTPException
+from typing import TYPE_CHECKING, Any, Iterable
 
 from solver.errors import DomainError, SolverError
 from solver.model import DESIGN_FIELDS, MODEL_FIELDS
+
+if TYPE_CHECKING:  # FastAPI is imported by the handlers only: the CLI formats its errors with
+    # this module and must not load FastAPI (tests/test_cli_imports.py)
+    from fastapi import FastAPI, Request
+    from fastapi.exceptions import RequestValidationError
+    from fastapi.responses import JSONResponse
+    from starlette.exceptions import HTTPException as StarletteHTTPException
 
 #: Inputs echoed back are elided above this many characters (a 30 MB batch is not echoed);
 #: field names, location parts and rule texts are cut the same way (a 50 MB unknown key is a
@@ -162,6 +164,8 @@ def error_body(details: list[dict]) -> dict:
 
 
 def _json(status: int, details: list[dict], headers: dict | None = None) -> JSONResponse:
+    from fastapi.responses import JSONResponse
+
     return JSONResponse(error_body(details), status_code=status, headers=headers)
 
 
@@ -206,6 +210,9 @@ async def _http_handler(request: Request, exc: StarletteHTTPException) -> JSONRe
 
 def install(app: FastAPI) -> None:
     """Register the handlers on an app."""
+    from fastapi.exceptions import RequestValidationError
+    from starlette.exceptions import HTTPException as StarletteHTTPException
+
     app.add_exception_handler(RequestValidationError, _validation_handler)
     app.add_exception_handler(SolverError, _solver_handler)
     app.add_exception_handler(NotImplementedError, _not_implemented_handler)

@@ -33,8 +33,10 @@ from .schemas import (
     model_out,
     to_solver_model,
 )
-from .settings import Settings
 
+if TYPE_CHECKING:  # Settings (pydantic_settings) only in annotations: the CLI's plc path needs
+    # none (tests/test_cli_imports.py)
+    from .settings import Settings
 if TYPE_CHECKING:  # the orbit solver (numba, scipy) is imported where it is used, so that
     from solver.orbits import Orbit  # the CLI's plc path starts without compiling anything
 

@@ -45,7 +45,7 @@ def main() -> None:
     print(f"python -c pass                 {bare:7.3f} s")
     print(f"python -c 'import numpy, pydantic' {base:7.3f} s")
     print(f"gear-rattle plc FILE           {cli:7.3f} s   ({cli - bare:.3f} s over the "
-          f"interpreter, {cli / base:.2f} x numpy+pydantic)")
+          f"interpreter, {cli / base:.2f} x numpy+pydantic; target < 1 s warm)")
 
 
 if __name__ == "__main__":
