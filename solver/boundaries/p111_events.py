@@ -447,7 +447,11 @@ class _Graph:
     def at(self, u):
         return G.graph(self.consts, u)
 
+    deadline = None
+
     def conditions(self, u):
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            raise TimeoutError
         g = self.at(u)
         u = np.atleast_1d(np.asarray(u, float))
         return g, orbit_conditions(self.models(g["eps"]), g["sigma_a"], u)
@@ -535,11 +539,12 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
     from .events import Event, _hidden_pairs
 
     gr = _Graph(al, lo, hi, fac)
+    gr.deadline = deadline
     e_lo, e_hi = fac * lo, fac * hi
     u, g = G.refined_grid(gr.consts, e_hi)
     e, slope, det = g["eps"], g["slope"], g["det"]
     # a cell where det M changes sign holds a pole of E (|c| -> infinity): not part of a curve
-    fin = np.isfinite(e) & np.isfinite(slope) & (e < 1.0)
+    fin = np.isfinite(e) & np.isfinite(slope) & (e < 4.0)
     cell_ok = fin[:-1] & fin[1:] & (np.sign(det[:-1]) == np.sign(det[1:]))
     node_ok = fin.copy()
     # --- existence folds: sign changes of dE/du (and pairs hidden inside one cell)
@@ -618,11 +623,15 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
     # --- completeness check against the certified search at lo, middle and hi
     check = []
     levels = np.array([e_lo, 0.5 * (e_lo + e_hi), e_hi])
+    from ..errors import DomainError
     from ..orbits import p111_orbits_batch
-    found = p111_orbits_batch(gr.models(levels))
-    for lv, os in zip(levels, found):
+    try:
+        found = [len(os) for os in p111_orbits_batch(gr.models(levels))]
+    except DomainError:   # the certified search refuses (far corners of the domain): no check
+        found = [None] * levels.size
+    for lv, n_found in zip(levels, found):
         n_graph = len(_crossings(u, e, np.r_[cell_ok, True] & node_ok, lv)) if lv > 0 else None
-        check.append((float(lv / fac), len(os), n_graph))
+        check.append((float(lv / fac), n_found, n_graph))
     # --- the events, with the state above each
     out = []
     for ev, kind, face, becomes, uu, sa, above in events:

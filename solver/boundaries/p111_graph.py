@@ -149,8 +149,8 @@ MAX_NODES = 200000
 
 def refined_grid(consts, e_hi, u=None, rounds=40):
     """Nodes in (0, 1) (:func:`u_grid`) split until every cell whose epsilon reaches below
-    4 e_hi has sigma_A turning by at most MAX_TURN and E changing by at most MAX_RATIO; returns
-    (u, graph at u)."""
+    4 e_hi, or that holds a minimum of E, has sigma_A turning by at most MAX_TURN and E changing
+    by at most MAX_RATIO; returns (u, graph at u)."""
     u = u_grid() if u is None else u
     g = graph(consts, u)
     for _ in range(rounds):
@@ -158,7 +158,9 @@ def refined_grid(consts, e_hi, u=None, rounds=40):
         turn = np.abs((sa[1:] - sa[:-1] + 0.5) % 1.0 - 0.5)
         with np.errstate(all="ignore"):
             ratio = np.maximum(e[1:], e[:-1]) / np.minimum(e[1:], e[:-1])
-            low = np.fmin(e[1:], e[:-1]) <= 4.0 * e_hi
+            # a cell reaching the range, or holding a minimum of E (which may dip into it)
+            low = (np.fmin(e[1:], e[:-1]) <= 4.0 * e_hi) | (
+                (g["slope"][:-1] < 0) & (g["slope"][1:] > 0) & (np.fmin(e[1:], e[:-1]) < 1.0))
         same = np.sign(g["det"][1:]) == np.sign(g["det"][:-1])
         split = low & same & ((turn > MAX_TURN) | ~(ratio <= MAX_RATIO)) & (
             (u[1:] - u[:-1]) > 4.0 * np.spacing(u[1:]))
