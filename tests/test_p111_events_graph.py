@@ -170,9 +170,11 @@ def test_brute_force_grid_changes_are_all_explained_by_listed_events(pump):
     """On a 400-point epsilon grid of the certified search, every change of the orbit count or of
     the sorted (admissible, stable) flags between neighbours has a listed P(1,1,1) event between
     them, and every listed existence event sits in a cell where the count changes by 2 (or
-    where another event also sits)."""
+    where another event also sits). The graph's own completeness check agrees: its root count at
+    lo, middle and hi equals the certified search's."""
     lo, hi = 1e-6, 1e-4
-    ev = _p111(one_parameter_events(pump, "epsilon", lo, hi, 1))
+    ev, check = p111_eps_events(along(pump, "epsilon"), lo, hi, 1.0)
+    assert all(n_search == n_graph for _, n_search, n_graph in check)
     eps = np.linspace(lo, hi, 400)
     res = p111_orbits_batch(Model(np.full(eps.size, pump.delta), pump.kappa, pump.beta, eps,
                                   pump.eta, pump.zeta))
@@ -190,9 +192,37 @@ def test_brute_force_grid_changes_are_all_explained_by_listed_events(pump):
             assert abs(len(res[i + 1]) - len(res[i])) == 2
 
 
-def test_eps_path_is_checked_complete_against_the_certified_search():
-    """The graph's root count at lo, middle and hi equals the certified search's (the grid in u
-    resolves every orbit there); the eccentricity (design key) path is the epsilon path scaled."""
-    for m in PUMPS:
-        _, check = p111_eps_events(along(m, "epsilon"), 1e-6, 1e-4, 1.0)
-        assert all(n_search == n_graph for _, n_search, n_graph in check)
+def test_stability_changes_confirmed_by_impacting_simulation():
+    """At delta = 1e-3 (so that a stable orbit contracts within a few thousand revolutions):
+    2 % below the listed period doubling of the orbit continued from sigma_A ~ 0.46, the kicked
+    impacting simulation settles back on that P(1,1,1) (impact phases to 1e-5), 2 % above it it
+    leaves it; 2 % above the listed fold pair, the pair's stable orbit is an attractor."""
+    from solver.orbits import orbit_start
+    from solver.simulate import simulate
+
+    base = Model(1e-3, 1e3, 1e-3, 2e-4, 0.2)
+    ev = _p111(one_parameter_events(base, "epsilon", 6e-4, 9e-4, 1))
+    pd = [e for e in ev if e.kind == "period_doubling" and e.sigma_a < 0.5]
+    folds = [e for e in ev if e.kind == "existence"]
+    assert len(pd) == 1 and pd[0].becomes == "unstable" and len(folds) == 2
+    cases = [(pd[0].value * 0.98, pd[0].sigma_a, True), (pd[0].value * 1.02, pd[0].sigma_a, False)]
+    born = [e for e in folds if e.stable][0]
+    cases.append((born.value * 1.02, None, True))
+    for eps, sa, stable in cases:
+        mm = _at(base, eps)
+        os = p111_orbits(mm)
+        if sa is None:   # the stable member of the pair born at the fold
+            i = [k for k, o in enumerate(os) if o["stable"] and abs(o["sigma_a"] - born.sigma_a) < 0.02][0]
+        else:
+            i = min(range(len(os)), key=lambda k: abs(os[k]["sigma_a"] - sa))
+        assert os[i]["stable"] == stable
+        st = orbit_start(mm, "P(1,1,1)", index=i)
+        run = simulate(mm, "impact", {"phi": st["phi"], "psi": st["psi"] + 1e-7, "z": st["z"]},
+                       periods=32, transient_periods=6000, points=10)
+        if stable:
+            assert run.attractor.type == "P(1,1,1)"
+            ph = np.sort(np.mod(np.asarray(run.impact_times)[:2], 1.0))
+            ref = np.sort([os[i]["sigma_a"], os[i]["sigma_b"]])
+            np.testing.assert_allclose(ph, ref, atol=1e-5)
+        else:
+            assert run.attractor.type != "P(1,1,1)"

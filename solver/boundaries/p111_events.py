@@ -1,5 +1,11 @@
 """P(1,1,1) events along one parameter: existence folds, admissibility and stability changes.
 
+Along epsilon (and the design's eccentricity, epsilon = e / r) every orbit of every epsilon lies
+on one explicit curve over u_A (:mod:`solver.boundaries.p111_graph`, (G)); the events are found
+on it by :func:`p111_eps_events` (critical points of E(u) for the folds, sign changes along u of
+the face conditions and of the trace forms of the multiplier conditions,
+:func:`multiplier_traces`), each solved to the last bit of u. Along any other parameter:
+
 P(1,1,1) orbits are zeros of the two arrival residuals (25), (26) in (sigma_A, u_A)
 (:func:`solver.boundaries.conditions.p111_residuals`). Along a parameter their zero set is a
 union of curves in (sigma_A, u_A, x), x in [0, 1] the normalised parameter (geometric when the
@@ -308,12 +314,14 @@ def _root_on_segment(cv: _Curve, ya, yb, name, fa, fb):
     return x, sa, ua
 
 
-def p111_line_events(al, lo, hi, deadline=None, wall_seconds=None):
-    """P(1,1,1) events along ``al`` in [lo, hi] (module docstring), unsorted."""
+def p111_line_events(al, lo, hi, deadline=None, wall_seconds=None, method="auto"):
+    """P(1,1,1) events along ``al`` in [lo, hi] (module docstring), unsorted. Along epsilon or
+    the eccentricity (``method`` "auto") from the exact graph (:func:`p111_eps_events`); along
+    any other parameter (or with ``method`` "continuation") by continuation from seeds."""
     from .events import BudgetExceeded, Event, _eps_only_factor
 
     fac = _eps_only_factor(al)
-    if fac is not None:
+    if fac is not None and method == "auto":
         try:
             return p111_eps_events(al, lo, hi, fac, deadline)[0]
         except TimeoutError:
