@@ -5,10 +5,15 @@ from __future__ import annotations
 
 import ast
 import json
+import time
 
+import pytest
 from conftest import REPO
+from fastapi.testclient import TestClient
 
 from app.jobs import analyses, plan
+from app.main import create_app
+from app.schemas import EXAMPLE_DESIGN
 from app.settings import Settings
 
 APP = REPO / "app"
@@ -47,19 +52,21 @@ def test_no_job_service_schemas_or_cli_module_imports_a_route():
 
 
 def test_job_spec_schema_lists_the_registry():
-    """The job-spec schema's `analysis` enums are the registry's names (a batch: every
-    analysis; a sweep: those that may be swept), and every sweepable analysis has its own
-    option rule in the sweep's `allOf`."""
+    """The job-spec schema's `analysis` enums (batch and sweep) are the registry's names, every
+    analysis has its own option rule in the sweep's `allOf`, and the batch's `items` names each
+    analysis' request model."""
     # the committed spec (tests/test_app_openapi.py: equal to the served one)
     schemas = json.loads((REPO / "openapi" / "openapi.json").read_text())["components"]["schemas"]
-    batch = schemas["BatchJobSpec"]["properties"]["analysis"]["enum"]
-    assert batch == list(analyses.REGISTRY)
-    sweepable = [n for n, a in analyses.REGISTRY.items() if a.sweep]
-    sweep = schemas["SweepJobSpec"]["properties"]["analysis"]["enum"]
-    assert sweep == sweepable
+    names = list(analyses.REGISTRY)
+    assert {"continuation", "curves", "boundaries", "simulate", "optimise"} <= set(names)
+    batch = schemas["BatchJobSpec"]["properties"]
+    assert batch["analysis"]["enum"] == names
+    for n, a in analyses.REGISTRY.items():
+        assert f"{n}: {a.request.__name__}" in batch["items"]["description"]
+    assert schemas["SweepJobSpec"]["properties"]["analysis"]["enum"] == names
     ruled = [r["if"]["properties"]["analysis"]["const"] for r in schemas["SweepJobSpec"]["allOf"]
              if "analysis" in r.get("if", {}).get("properties", {})]
-    assert ruled == sweepable
+    assert ruled == names
 
 
 def test_plan_reads_chunks_limits_and_budgets_from_the_registry():
@@ -86,3 +93,131 @@ def test_plan_reads_chunks_limits_and_budgets_from_the_registry():
     assert plan.estimate_bytes(spec) == 2 * (2_000 + 1_400 * (2 * 20 + 4))
     assert plan.chunk_budget({"kind": "basins", "analysis": "basins"}, 1, s) == (
         s.jobs_chunk_budget_seconds + plan.BASIN_ROW_SECONDS * s.jobs_item_budget_factor)
+
+
+# --------------------------------------------------------------------------------------------
+# continuation and curves as job analyses (issue 11): each item as its single POST answers it
+
+MODEL = {"delta": 1e-4, "kappa": 1e3, "beta": 1e-4, "epsilon": 2e-5, "eta": 0.2, "zeta": 0.0}
+P110 = {"orbit": "P(m,1,0)", "m": 1, "phase": "in"}
+
+
+@pytest.fixture(scope="module")
+def client(tmp_path_factory):
+    settings = Settings(db_path=str(tmp_path_factory.mktemp("jobs") / "jobs.sqlite3"))
+    with TestClient(create_app(settings)) as c:
+        yield c
+
+
+def _results(c: TestClient, body: dict, timeout: float = 120.0) -> tuple[dict, list[dict]]:
+    r = c.post("/v1/jobs", json=body)
+    assert r.status_code == 202, r.text
+    job_id, t0 = r.json()["id"], time.monotonic()
+    while (job := c.get(f"/v1/jobs/{job_id}").json())["status"] not in ("done", "failed",
+                                                                          "cancelled"):
+        assert time.monotonic() - t0 < timeout, job
+        time.sleep(0.05)
+    assert job["status"] == "done", job
+    page = c.get(f"/v1/jobs/{job_id}/results").json()
+    return job, page["results"]
+
+
+def test_continuation_batch_job_equals_the_single_posts(client):
+    """Three continuation items (a P(2,1,0) branch along epsilon, a P(1,1,0) branch along the
+    design speed, a P(1,1,1) branch along eta) give exactly the POST /v1/continuation bodies,
+    number for number; an invalid item (points 1) and one outside the domain (range from -1)
+    each carry their own error, with the field the single POST names."""
+    good = [{"model": MODEL, "parameter": "epsilon", "range": [1e-9, 1e-4],
+             "orbit": {"orbit": "P(m,1,0)", "m": 2, "phase": "out"}, "points": 40,
+             "switch": False},
+            {"design": EXAMPLE_DESIGN, "parameter": "speed_rpm", "range": [2000.0, 4000.0],
+             "orbit": P110, "points": 40},
+            {"model": MODEL, "parameter": "eta", "range": [-0.5, 0.5],
+             "orbit": {"orbit": "P(1,1,1)", "index": 0}, "points": 30}]
+    bad = [{**good[0], "points": 1}, {**good[0], "range": [-1.0, 1e-4]}]
+    job, rows = _results(client, {"kind": "batch", "analysis": "continuation",
+                                  "items": [good[0], bad[0], good[1], bad[1], good[2]]})
+    assert job["progress"]["total"] == 5 and job["failed_items"] == 2
+    for got, item in zip([rows[0], rows[2], rows[4]], good):
+        want = client.post("/v1/continuation", json=item)
+        assert want.status_code == 200
+        assert got == want.json()
+        assert got["reason"] in ("range", "points") and len(got["points"]) >= 10
+    for got, item in zip([rows[1], rows[3]], bad):
+        want = client.post("/v1/continuation", json=item)
+        assert want.status_code == 422
+        field = want.json()["detail"][0]["field"]
+        assert got["error"]["field"] == field and field in ("points", "range")
+
+
+def test_curves_batch_job_equals_the_single_posts(client):
+    """Two curves items (Fig. 4's delta-epsilon rectangle for m = 1, and speed against
+    eccentricity of a design) give exactly the POST /v1/boundaries/curves bodies; a rectangle
+    with the same parameter twice carries its own error."""
+    good = [{"model": MODEL, "parameters": ["delta", "epsilon"],
+             "ranges": [[1e-5, 3e-3], [1e-10, 5e-4]], "periods": [1], "seed": 8},
+            {"design": EXAMPLE_DESIGN, "parameters": ["speed_rpm", "eccentricity"],
+             "ranges": [[1000.0, 6000.0], [1e-7, 5e-6]], "periods": [1], "seed": 8}]
+    bad = {**good[0], "parameters": ["delta", "delta"]}
+    job, rows = _results(client, {"kind": "batch", "analysis": "curves",
+                                  "items": [good[0], good[1], bad]})
+    assert job["failed_items"] == 1
+    for got, item in zip(rows, good):
+        want = client.post("/v1/boundaries/curves", json=item)
+        assert want.status_code == 200
+        assert got == want.json()
+        assert got["reason"] == "complete" and "plc" in {c["name"] for c in got["curves"]}
+    assert "existence P(1,1,0)" in {c["name"] for c in rows[0]["curves"]}
+    want = client.post("/v1/boundaries/curves", json=bad)
+    assert want.status_code == 422
+    assert rows[2]["error"]["field"] == want.json()["detail"][0]["field"]
+
+
+def test_continuation_sweep_over_a_design_key_equals_the_single_posts(client):
+    """A sweep of continuation bodies over the design's eccentricity: each sample's result is
+    the POST /v1/continuation body of the base design with that eccentricity (restricted to
+    `outputs`)."""
+    options = {"parameter": "speed_rpm", "range": [2000.0, 4000.0], "orbit": P110,
+               "points": 40}
+    ecc = [1e-6, 2e-6]
+    job, rows = _results(client, {"kind": "sweep", "analysis": "continuation",
+                                  "base": {"design": EXAMPLE_DESIGN},
+                                  "axes": {"eccentricity": {"values": ecc}}, "options": options,
+                                  "outputs": ["points", "events", "reason"]})
+    assert [r["inputs"]["eccentricity"] for r in rows] == ecc
+    for row, e in zip(rows, ecc):
+        want = client.post("/v1/continuation", json={
+            "design": {**EXAMPLE_DESIGN, "eccentricity": e}, **options}).json()
+        assert row["result"] == {k: want[k] for k in ("points", "events", "reason")}
+    # the eccentricity moves the branch: the two samples differ
+    assert rows[0]["result"]["points"] != rows[1]["result"]["points"]
+
+
+def test_a_continuation_sweep_with_a_bad_option_is_a_422_naming_it(client):
+    """The sweep's options are validated like the first sample's request, before anything
+    runs: an orbit period out of bounds is a 422 naming options.orbit.m."""
+    r = client.post("/v1/jobs", json={"kind": "sweep", "analysis": "continuation",
+                                      "base": {"model": MODEL},
+                                      "axes": {"eta": {"values": [0.1, 0.2]}},
+                                      "options": {"parameter": "epsilon", "range": [1e-9, 1e-4],
+                                                  "orbit": {"orbit": "P(m,1,0)", "m": 0}}})
+    assert r.status_code == 422, r.text
+    d = r.json()["detail"][0]
+    assert d["field"] == "options.orbit.m" and d["value"] == 0
+
+
+def test_continuation_and_curves_items_stop_at_the_job_budget(monkeypatch):
+    """A job item computes within its own wall-clock budget (CONTINUATION_JOB_SECONDS): past it
+    a branch ends with reason `budget` and a curves answer with reason `budget`, as a request
+    past its 5 s does, never a hang (the chunk's budget then bounds the whole item)."""
+    from app.schemas_continuation import ContinuationRequest, CurvesRequest
+
+    monkeypatch.setattr(analyses, "CONTINUATION_JOB_SECONDS", 1e-9)
+    cont = analyses.REGISTRY["continuation"]
+    req = ContinuationRequest.model_validate({"model": MODEL, "parameter": "epsilon",
+                                              "range": [1e-9, 1e-4], "orbit": P110})
+    assert cont.run(req, Settings())["reason"] == "budget"
+    curves = analyses.REGISTRY["curves"]
+    req = CurvesRequest.model_validate({"model": MODEL, "parameters": ["delta", "epsilon"],
+                                        "ranges": [[1e-5, 3e-3], [1e-10, 5e-4]]})
+    assert curves.run(req, Settings())["reason"] == "budget"

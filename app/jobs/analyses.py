@@ -26,6 +26,8 @@ from pydantic import BaseModel
 
 from .. import schemas
 from ..schemas_boundaries import BoundariesRequest, BoundariesResponse
+from ..schemas_continuation import (ContinuationRequest, ContinuationResponse, CurvesRequest,
+                                    CurvesResponse)
 from ..schemas_envelope import EnvelopeRequest, EnvelopeResponse
 from ..schemas_optimise import OptimiseMassRequest, OptimiseMassResponse
 from ..schemas_simulate import (JOB_WALL_SECONDS as SIMULATE_JOB_SECONDS, RampSimulateResponse,
@@ -60,8 +62,6 @@ class Analysis:
     #: vectorised over a chunk's items: ``items -> results`` (each an item's response or its
     #: ``error``), replacing the per-item loop over :attr:`run`
     run_items: Callable[[list], list] | None = None
-    #: may be the analysis of a sweep (False: batch jobs only)
-    sweep: bool = True
 
 
 #: Default items per chunk of the slow analyses.
@@ -139,6 +139,24 @@ def _boundaries(req, settings) -> dict:
     return service_boundaries.boundaries(req, settings, service_boundaries.JOB_WALL_SECONDS)
 
 
+#: Wall-clock budget of one continuation or curves item of a job [s] (a request's is
+#: :data:`app.schemas_continuation.REQUEST_WALL_SECONDS`): a branch cut by it ends with reason
+#: ``budget``, a curve with end ``budget`` and the response's reason ``budget``, as in a request.
+CONTINUATION_JOB_SECONDS = 30.0
+
+
+def _continuation(req, settings) -> dict:
+    from .. import service_continuation
+
+    return service_continuation.continuation(req, wall_seconds=CONTINUATION_JOB_SECONDS)
+
+
+def _curves(req, settings) -> dict:
+    from .. import service_continuation
+
+    return service_continuation.curves(req, wall_seconds=CONTINUATION_JOB_SECONDS)
+
+
 # ---- result sizes (measured on typical pumps: plc 590-660 bytes, rattle 6.3 kB at m_max 4 and
 # 27 kB at 20, simulate 42 kB at 500 points), with headroom
 
@@ -152,6 +170,12 @@ def _orbit_rows(extra: int):
 def _simulate_rows(options: dict) -> int:
     pts = _int_option(options, "points", 500, 10**5)
     return 4_000 + 90 * pts + 60 * 10_000  # the series, and up to 10^4 listed impacts
+
+
+def _continuation_rows(options: dict) -> int:
+    # measured: 0.5-0.8 kB a branch point (multipliers included) and the doubled branches
+    # followed at period doublings (switch) about as many points again
+    return 4_000 + 2 * 800 * _int_option(options, "points", 200, 10**4)
 
 
 def _envelope_rows(options: dict) -> int:  # ~100 bytes per curve point (4 arrays) + fixed part
@@ -182,6 +206,11 @@ REGISTRY: dict[str, Analysis] = {a.name: a for a in (
              groups=("design",), item_seconds=5.0, row_bytes=_envelope_rows, chunk=25_000,
              run_items=_envelope_items),
     Analysis("boundaries", BoundariesRequest, BoundariesResponse, _boundaries, orbit=True),
+    # each item stops at its own budget (CONTINUATION_JOB_SECONDS), with reason `budget`
+    Analysis("continuation", ContinuationRequest, ContinuationResponse, _continuation,
+             orbit=True, item_seconds=40.0, row_bytes=_continuation_rows, size_key="points"),
+    Analysis("curves", CurvesRequest, CurvesResponse, _curves, orbit=True, item_seconds=40.0,
+             row_bytes=lambda options: 100_000),
 )}
 
 NAMES = tuple(REGISTRY)

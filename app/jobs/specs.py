@@ -12,14 +12,10 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..schemas import EXAMPLE_DESIGN, EXAMPLE_MODEL, STRICT, DesignIn, JSONInt, ModelIn
 
-def _available() -> tuple[str, ...]:
-    from . import analyses
+from . import analyses
 
-    return tuple(n for n in analyses.NAMES if analyses.get(n) is not None)
-
-
-#: The analyses of this build (simulate joins once its single-analysis endpoint exists).
-AnalysisName = Literal[_available()]  # type: ignore[valid-type]
+#: The analyses a job can run: the names of the registry (app/jobs/analyses.py).
+AnalysisName = Literal[analyses.NAMES]  # type: ignore[valid-type]
 Status = Literal["queued", "running", "done", "failed", "cancelled"]
 
 
@@ -46,9 +42,12 @@ class BatchJobSpec(BaseModel):
     kind: Literal["batch"] = _f("Job kind.", "batch")
     analysis: AnalysisName = _f("Analysis run on every item.", "plc", default="plc")
     items: list[Any] = _f(
-        "Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest, "
-        "OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the "
-        "results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].",
+        "Request bodies of the analysis ("
+        + ", ".join(f"{n}: {a.request.__name__}" for n, a in analyses.REGISTRY.items())
+        + "); an invalid item gets its own `error` in the results. At most "
+        "GEAR_RATTLE_JOBS_MAX_ITEMS ("
+        + ", ".join(n for n, a in analyses.REGISTRY.items() if not a.orbit)
+        + ") or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS (the others) [-].",
         [{"design": EXAMPLE_DESIGN}], min_length=1)
     chunk_size: JSONInt = _f(_CHUNK, 1000, default=None, ge=1, le=1_000_000)
 
@@ -138,8 +137,6 @@ def _inline(node: Any, defs: dict) -> Any:
 
 def _sweep_schema(schema: dict, cls=None) -> None:
     """The rules of a sweep that JSON Schema can state (others are 422s naming the field)."""
-    from . import analyses
-
     rules = [
         {"if": {"properties": {"base": {"required": ["design"]}}},
          "then": {"properties": {"axes": _axis_rules("design")}},
@@ -150,10 +147,7 @@ def _sweep_schema(schema: dict, cls=None) -> None:
          "else": {"not": {"required": ["samples"]}, "properties": {"axes": {
              "additionalProperties": {"anyOf": [{"required": ["values"]}, {"required": ["num"]}]}}}}},
     ]
-    for name in analyses.NAMES:
-        a = analyses.get(name)
-        if a is None:
-            continue
+    for name, a in analyses.REGISTRY.items():
         req = a.request.model_json_schema()
         req = _inline(req, req.pop("$defs", {}))
         opts = {k: v for k, v in req.get("properties", {}).items() if k not in ("design", "model")}

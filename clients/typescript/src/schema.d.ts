@@ -815,10 +815,10 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries" | "continuation" | "curves";
             /**
              * Items
-             * @description Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest, OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
+             * @description Request bodies of the analysis (plc: PlcRequest, rattle: RattleRequest, report: ReportRequest, optimise: OptimiseMassRequest, simulate: SimulateRequest, simulate_ramp: SimulateRequest, envelope: EnvelopeRequest, boundaries: BoundariesRequest, continuation: ContinuationRequest, curves: CurvesRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc, envelope) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS (the others) [-].
              * @example [
              *       {
              *         "design": {
@@ -4491,7 +4491,7 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries" | "continuation" | "curves";
             /**
              * Options
              * @description Further request keys of the analysis, the same for every sample (e.g. m_max, objective, constraints) [units as in that request].
@@ -4516,7 +4516,7 @@ export interface components {
              * @example 100000
              */
             chunk_size?: number;
-        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
+        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
         /**
          * SweepPlotRequest
          * @description A heat map of sweep results given as (x, y, z) points, e.g. from POST /v1/batch or a

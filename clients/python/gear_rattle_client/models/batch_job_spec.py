@@ -17,9 +17,11 @@ class BatchJobSpec:
 
     Attributes:
         kind (Literal['batch']): Job kind.
-        items (list[Any]): Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest,
-            OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most
-            GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
+        items (list[Any]): Request bodies of the analysis (plc: PlcRequest, rattle: RattleRequest, report:
+            ReportRequest, optimise: OptimiseMassRequest, simulate: SimulateRequest, simulate_ramp: SimulateRequest,
+            envelope: EnvelopeRequest, boundaries: BoundariesRequest, continuation: ContinuationRequest, curves:
+            CurvesRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc,
+            envelope) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS (the others) [-].
         analysis (BatchJobSpecAnalysis | Unset): Analysis run on every item. Default: "plc".
         chunk_size (int | Unset): Items per chunk [-] (the unit of progress, persistence and cancellation); default
             100000 for plc, 4 for the slower analyses.

@@ -3,6 +3,8 @@ from enum import Enum
 
 class BatchJobSpecAnalysis(str, Enum):
     BOUNDARIES = "boundaries"
+    CONTINUATION = "continuation"
+    CURVES = "curves"
     ENVELOPE = "envelope"
     OPTIMISE = "optimise"
     PLC = "plc"
