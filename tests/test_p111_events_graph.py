@@ -226,3 +226,35 @@ def test_stability_changes_confirmed_by_impacting_simulation():
             np.testing.assert_allclose(ph, ref, atol=1e-5)
         else:
             assert run.attractor.type != "P(1,1,1)"
+
+
+def test_events_along_backlash_from_the_graph_at_each_value_match_brute_force():
+    """Along beta (the graph at each value, solver/boundaries/p111_sweep.py): the example at
+    epsilon = 7e-05 has the mirror pair's period doublings (both listed, near mirror images), the
+    fold where the pair born at the imperfect pitchfork dies (two `existence` events, `gone`), and
+    on a 300-point beta grid of the certified search every change of the sorted (admissible,
+    stable) flags has a listed event in its cell; each period doubling equals brentq on the trace
+    form of the certified search's multipliers to 1e-10."""
+    m = _at(EXAMPLE, 7e-5)
+    lo, hi = 8e-5, 1.1e-4
+    ev = _p111(one_parameter_events(m, "beta", lo, hi, 1))
+    kinds = sorted(e.kind for e in ev)
+    assert kinds == ["existence", "existence", "period_doubling", "period_doubling"]
+    pd = [e for e in ev if e.kind == "period_doubling"]
+    assert abs(pd[0].sigma_a + pd[1].sigma_a - 1) < 1e-2
+    assert all(e.becomes == "gone" for e in ev if e.kind == "existence")
+    bs = np.linspace(lo, hi, 300)
+    res = p111_orbits_batch(Model(np.full(bs.size, m.delta), m.kappa, bs, m.epsilon, m.eta, m.zeta))
+    vals = np.array([e.value for e in ev])
+    for i in range(bs.size - 1):
+        if _signature(res[i]) != _signature(res[i + 1]):
+            assert ((vals > bs[i]) & (vals <= bs[i + 1])).any(), (bs[i], bs[i + 1])
+    delta = m.delta
+    p = np.exp(delta - delta / 1.2 - delta / 0.8)
+    for e in pd:
+        def f(b, e=e):
+            os = p111_orbits(Model(m.delta, m.kappa, b, m.epsilon, m.eta, m.zeta))
+            o = min(os, key=lambda o: abs((o["sigma_a"] - e.sigma_a + 0.5) % 1 - 0.5))
+            return 1.0 + float(np.sum(o["multipliers"]).real) - np.exp(-delta) + p
+        ref = optimize.brentq(f, e.value * (1 - 2e-5), e.value * (1 + 2e-5), xtol=1e-22, rtol=1e-14)
+        assert abs(e.value / ref - 1) < 1e-10

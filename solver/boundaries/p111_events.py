@@ -4,7 +4,9 @@ Along epsilon (and the design's eccentricity, epsilon = e / r) every orbit of ev
 on one explicit curve over u_A (:mod:`solver.boundaries.p111_graph`, (G)); the events are found
 on it by :func:`p111_eps_events` (critical points of E(u) for the folds, sign changes along u of
 the face conditions and of the trace forms of the multiplier conditions,
-:func:`multiplier_traces`), each solved to the last bit of u. Along any other parameter:
+:func:`multiplier_traces`), each solved to the last bit of u. Along any other parameter the
+same graph is taken at each value (:mod:`solver.boundaries.p111_sweep`). The former path, kept as
+``method="continuation"`` (benchmarks/bench_p111_events.py times it):
 
 P(1,1,1) orbits are zeros of the two arrival residuals (25), (26) in (sigma_A, u_A)
 (:func:`solver.boundaries.conditions.p111_residuals`). Along a parameter their zero set is a
@@ -327,6 +329,11 @@ def p111_line_events(al, lo, hi, deadline=None, wall_seconds=None, method="auto"
         except TimeoutError:
             raise BudgetExceeded(wall_seconds if wall_seconds is not None else 0.0) from None
     cv = _Curve(al, lo, hi)
+    if method == "auto":
+        try:
+            return _sweep_line_events(cv, lo, hi, deadline)
+        except TimeoutError:
+            raise BudgetExceeded(wall_seconds if wall_seconds is not None else 0.0) from None
     try:
         curves = _curves(cv, deadline)
         raw = []   # (x, kind, face, becomes, sa, ua, y_above)
@@ -668,6 +675,56 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
                      own=above)
         out.append(Event("P(1,1,1)", 1, None, idx_, kind, v, becomes, face, adm, st, float(sa), float(uu)))
     return out, check
+
+
+def _sweep_line_events(cv, lo, hi, deadline):
+    """P(1,1,1) events along any parameter from the graph at each value
+    (:mod:`solver.boundaries.p111_sweep`), with the state above each one."""
+    from .events import Event
+    from .p111_sweep import Sweep, _Slice, sweep_events
+
+    raw, _ = sweep_events(cv, deadline)
+    sw = Sweep(cv)
+    kinds = {"minus_face": ("admissibility", "minus"), "plus_face": ("admissibility", "plus"),
+             "period_doubling": ("period_doubling", None), "fold": ("fold", None)}
+    out, seen = [], []
+    for x, name, _, u, sa, up in sorted(raw, key=lambda r: r[0]):
+        if any(abs(x - xx) <= 1e-12 and nn == name and abs(u - uu) < 1e-9 for xx, nn, uu in seen):
+            continue
+        seen.append((x, name, u))
+        v = float(cv.value(x))
+        if not (lo <= v <= hi):
+            continue
+        dx = 1e-7
+        gone = name == "existence" and up < 0
+        s = _Slice(sw, min(1.0, x + dx) if not gone else max(0.0, x - dx))
+        if s.roots.size == 0:
+            continue
+        sa_all = G.graph(s.consts, s.roots)["sigma_a"]
+        c = orbit_conditions(s.model, sa_all, s.roots)
+        order = np.argsort(sa_all)
+        rank = np.empty(order.size, int)
+        rank[order] = np.arange(order.size)
+        if name == "existence":
+            near = np.argsort(np.abs(s.roots - u))[:2]
+            m = cv.models(np.array([x]))
+            sa_f = float(G.graph(G.constants(_Par.of(m)), np.array([u]))["sigma_a"][0])
+            for k in sorted(near, key=lambda k: rank[k]):
+                out.append(Event("P(1,1,1)", 1, None, int(rank[k]), "existence", v,
+                                 "gone" if gone else "exists", None,
+                                 None if gone else bool(c["admissible"][k]),
+                                 None if gone else bool(c["stable"][k]), sa_f, float(u)))
+            continue
+        k = int(np.argmin(np.abs(s.roots - u)))
+        kind, face = kinds[name]
+        adm, st = bool(c["admissible"][k]), bool(c["stable"][k])
+        if kind == "admissibility":
+            becomes = "admissible" if c[name][k] > 0 else "inadmissible"
+        else:
+            becomes = "stable" if st else "unstable"
+        out.append(Event("P(1,1,1)", 1, None, int(rank[k]), kind, v, becomes, face, adm, st,
+                         float(np.mod(sa, 1.0)), float(u)))
+    return out
 
 
 def _polish(gr, eps, sa, ua):
