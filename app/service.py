@@ -524,7 +524,12 @@ def batch_plc_isolated(items: list) -> list[dict]:
 def _columns_model(req: BatchRequest, settings: Settings) -> tuple[Model, np.ndarray | None]:
     name = "columns" if req.columns is not None else "design_columns"
     data = getattr(req, name).model_dump()
-    data = {k: v for k, v in data.items() if v is not None}
+    return columns_model(name, {k: v for k, v in data.items() if v is not None}, settings)
+
+
+def columns_model(name: str, data: dict, settings: Settings) -> tuple[Model, np.ndarray | None]:
+    """The solver model of a validated columnar request (``name`` columns or design_columns;
+    ``data``: column -> list or float array); equal lengths and the row cap checked here."""
     lengths = {k: len(v) for k, v in data.items()}
     if len(set(lengths.values())) > 1:
         raise RequestDomainError((name,), lengths, "every column must have the same length")
@@ -543,18 +548,24 @@ def _columns_model(req: BatchRequest, settings: Settings) -> tuple[Model, np.nda
         raise RequestDomainError((name, exc.quantity), exc.value, exc.rule) from exc
 
 
+def batch_columns(m: Model, r: np.ndarray | None) -> dict:
+    """The columnar batch response (numpy arrays; ``reduction`` a numpy str array) of
+    :func:`columns_model`'s result: shared by the JSON and the Arrow paths (app/bulk.py)."""
+    m = m.broadcast()
+    n = int(np.size(m.delta))
+    cols = plc_columns(_analyse_plc(m), m, r)
+    if r is None:
+        del cols["eccentricity_crit"]
+    return {"analysis": "plc", "count": n, "failed": 0, "results": None, "columns": cols}
+
+
 def batch(req: BatchRequest, settings: Settings) -> dict:
     """POST /v1/batch. Returns a dict with numpy arrays in the columnar form (encode with
     :func:`app.jsonio.dumps`)."""
     if req.items is None:
-        m, r = _columns_model(req, settings)
-        m = m.broadcast()
-        n = int(np.size(m.delta))
-        cols = plc_columns(_analyse_plc(m), m, r)
-        if r is None:
-            del cols["eccentricity_crit"]
-        cols["reduction"] = cols["reduction"].tolist()  # orjson encodes no numpy str arrays
-        return {"analysis": "plc", "count": n, "failed": 0, "results": None, "columns": cols}
+        out = batch_columns(*_columns_model(req, settings))
+        out["columns"]["reduction"] = out["columns"]["reduction"].tolist()  # orjson: no numpy str
+        return out
 
     n = len(req.items)
     limit = settings.max_batch_items if req.analysis == "plc" else settings.max_batch_orbit_items

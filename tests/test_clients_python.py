@@ -54,8 +54,17 @@ def generated(tmp_path_factory) -> Path:
          "openapi-python-client", "generate", "--path", str(SPEC), "--output-path", str(out)],
         capture_output=True, text=True, timeout=280, env=env)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    # a warning means some operation or response was dropped or typed loosely
-    assert "Warning" not in proc.stdout + proc.stderr, proc.stdout + proc.stderr
+    # a warning means some operation or response was dropped or typed loosely; the one
+    # expected: the Arrow IPC request body of POST /v1/batch, a media type the generator has no
+    # body type for (skipped: its typed JSON body stays; README "Bulk formats")
+    log = proc.stdout + proc.stderr
+    expected = ("WARNING parsing POST /v1/batch within batch.\n\n"
+                "Unsupported content type application/vnd.apache.arrow.stream\n")
+    assert log.count(expected) == 1, log
+    rest = log.replace(expected, "").replace(
+        "Warning(s) encountered while generating. Client was generated, but some pieces may be "
+        "missing", "", 1)
+    assert "warning" not in rest.lower(), log
     sys.path.insert(0, str(out))
     for name in [m for m in sys.modules if m.startswith("gear_rattle_client")]:
         del sys.modules[name]

@@ -1,15 +1,69 @@
-"""POST /v1/batch: many analyses in one request, PLC items in one vectorised solver call."""
+"""POST /v1/batch: many analyses in one request, PLC items in one vectorised solver call.
+
+Content negotiation (issue 14, item 4): the columnar form may also come as an Arrow IPC stream
+(``Content-Type: application/vnd.apache.arrow.stream``, rules in app/bulk.py), and any batch
+answers in Arrow IPC when ``Accept`` asks for it; JSON otherwise. Errors are always JSON.
+"""
+
+from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Depends, Response
+import anyio
+from fastapi import APIRouter, Depends, Request, Response
 
-from .. import service
+from .. import __version__, bulk, service
 from ..jsonio import JSONRoute, dumps
 from ..schemas import ERROR_RESPONSES, BatchRequest, BatchResponse
 from ..settings import Settings, get_settings
 
-router = APIRouter(prefix="/v1", tags=["batch"], route_class=JSONRoute, responses=ERROR_RESPONSES)
+BINARY = {"schema": {"type": "string", "format": "binary"}}
+
+
+def arrow_batch(body: bytes, accept: str | None, settings: Settings) -> Response:
+    """The whole Arrow-body request (parse, validate, compute, encode): run in a worker thread,
+    or in an offload process for a large body, never on the event loop."""
+    form, arrays, _ = bulk.read_columns(body)
+    out = service.batch_columns(*service.columns_model(form, arrays, settings))
+    return _respond(out, accept, form)
+
+
+def _respond(out: dict, accept: str | None, form: str | None) -> Response:
+    headers = {"x-gear-rattle-version": __version__, "vary": "accept"}
+    if bulk.wants_arrow(accept):
+        meta = bulk.batch_metadata(__version__, out, form)
+        tbl = (bulk.columns_table(out, meta) if out["columns"] is not None
+               else bulk.table(out["results"], meta))
+        return Response(bulk.stream_bytes(tbl), media_type=bulk.ARROW_STREAM, headers=headers)
+    if out["columns"] is not None and not isinstance(out["columns"]["reduction"], list):
+        out["columns"]["reduction"] = out["columns"]["reduction"].tolist()  # orjson: no numpy str
+    # encoded here with orjson (numpy arrays, non-finite -> null) rather than re-validated
+    return Response(dumps(out), media_type="application/json", headers=headers)
+
+
+class BatchRoute(JSONRoute):
+    """:class:`JSONRoute` that also takes an Arrow IPC body (the FastAPI body model is JSON)."""
+
+    def get_route_handler(self):
+        handler = super().get_route_handler()
+
+        async def route_handler(request: Request):
+            if (request.method == "POST"
+                    and bulk.media_type(request.headers.get("content-type")) == bulk.ARROW_STREAM):
+                from .. import offload
+
+                body = await request.body()
+                settings = request.app.state.settings
+                if offload.wanted(request, body, settings):
+                    return await offload.run(request, body, settings)
+                return await anyio.to_thread.run_sync(
+                    arrow_batch, body, request.headers.get("accept"), settings)
+            return await handler(request)
+
+        return route_handler
+
+
+router = APIRouter(prefix="/v1", tags=["batch"], route_class=BatchRoute, responses=ERROR_RESPONSES)
 
 
 @router.post(
@@ -17,11 +71,32 @@ router = APIRouter(prefix="/v1", tags=["batch"], route_class=JSONRoute, response
     response_model=BatchResponse,
     operation_id="analyseBatch",
     summary="Many analyses in one request",
+    # openapi-python-client 0.29 (default options) skips this request media type with a warning
+    # and keeps the typed JSON body; declaring it as application/octet-stream instead would
+    # make its generated batch module fail to import (README "Bulk formats")
+    openapi_extra={"requestBody": {"content": {bulk.ARROW_STREAM: BINARY}}},
+    # the Arrow answer (Accept: application/vnd.apache.arrow.stream) is stated here and in
+    # `x-alternative-content`, not in the 200 content map: openapi-fetch types `data` as the
+    # union of every 200 media type, so `data.count` would no longer compile (README)
+    responses={200: {"description": "The batch result: JSON by default, an Arrow IPC stream "
+                                    "when Accept asks for application/vnd.apache.arrow.stream.",
+                     "x-alternative-content": {bulk.ARROW_STREAM: BINARY}}},
 )
-def batch(req: BatchRequest, settings: Annotated[Settings, Depends(get_settings)]) -> Response:
+def batch(req: BatchRequest, request: Request,
+          settings: Annotated[Settings, Depends(get_settings)]) -> Response:
     """`items`: results in request order, each shaped like the single-analysis response; an
     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
     `columns` / `design_columns`: one array per field in, one array per output field out
-    (plc only; the fast path for 10^5 designs)."""
-    # encoded here with orjson (numpy arrays, non-finite -> null) rather than re-validated
-    return Response(dumps(service.batch(req, settings)), media_type="application/json")
+    (plc only; the fast path for 10^5 designs).
+
+    Arrow IPC (`application/vnd.apache.arrow.stream`): the columnar form may be sent as an
+    Arrow stream instead of JSON, one column per array (any design key makes it
+    `design_columns`, else `columns`; schema metadata `analysis`, default plc), with the same
+    rules and the same 422 bodies. `Accept: application/vnd.apache.arrow.stream` returns the
+    result as an Arrow stream (output columns with dotted names such as `closed_forms.eq7`,
+    non-finite values as nulls; schema metadata `gear_rattle.version`, `gear_rattle.analysis`,
+    `gear_rattle.form`, `gear_rattle.count`, `gear_rattle.failed`), from either body."""
+    out = service.batch(req, settings)
+    form = None if req.items is not None else (
+        "columns" if req.columns is not None else "design_columns")
+    return _respond(out, request.headers.get("accept"), form)

@@ -103,6 +103,14 @@ export interface paths {
          *     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
          *     `columns` / `design_columns`: one array per field in, one array per output field out
          *     (plc only; the fast path for 10^5 designs).
+         *
+         *     Arrow IPC (`application/vnd.apache.arrow.stream`): the columnar form may be sent as an
+         *     Arrow stream instead of JSON, one column per array (any design key makes it
+         *     `design_columns`, else `columns`; schema metadata `analysis`, default plc), with the same
+         *     rules and the same 422 bodies. `Accept: application/vnd.apache.arrow.stream` returns the
+         *     result as an Arrow stream (output columns with dotted names such as `closed_forms.eq7`,
+         *     non-finite values as nulls; schema metadata `gear_rattle.version`, `gear_rattle.analysis`,
+         *     `gear_rattle.form`, `gear_rattle.count`, `gear_rattle.failed`), from either body.
          */
         post: operations["analyseBatch"];
         delete?: never;
@@ -6560,10 +6568,11 @@ export interface operations {
         requestBody: {
             content: {
                 "application/json": components["schemas"]["BatchRequest"];
+                "application/vnd.apache.arrow.stream": string;
             };
         };
         responses: {
-            /** @description Successful Response */
+            /** @description The batch result: JSON by default, an Arrow IPC stream when Accept asks for application/vnd.apache.arrow.stream. */
             200: {
                 headers: {
                     [name: string]: unknown;

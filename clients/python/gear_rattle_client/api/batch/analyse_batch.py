@@ -84,6 +84,14 @@ def sync_detailed(
     `columns` / `design_columns`: one array per field in, one array per output field out
     (plc only; the fast path for 10^5 designs).
 
+    Arrow IPC (`application/vnd.apache.arrow.stream`): the columnar form may be sent as an
+    Arrow stream instead of JSON, one column per array (any design key makes it
+    `design_columns`, else `columns`; schema metadata `analysis`, default plc), with the same
+    rules and the same 422 bodies. `Accept: application/vnd.apache.arrow.stream` returns the
+    result as an Arrow stream (output columns with dotted names such as `closed_forms.eq7`,
+    non-finite values as nulls; schema metadata `gear_rattle.version`, `gear_rattle.analysis`,
+    `gear_rattle.form`, `gear_rattle.count`, `gear_rattle.failed`), from either body.
+
     Args:
         body (BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems):
             Many analyses in one request: exactly one of `items` (each shaped like one analysis
@@ -121,6 +129,14 @@ def sync(
     `columns` / `design_columns`: one array per field in, one array per output field out
     (plc only; the fast path for 10^5 designs).
 
+    Arrow IPC (`application/vnd.apache.arrow.stream`): the columnar form may be sent as an
+    Arrow stream instead of JSON, one column per array (any design key makes it
+    `design_columns`, else `columns`; schema metadata `analysis`, default plc), with the same
+    rules and the same 422 bodies. `Accept: application/vnd.apache.arrow.stream` returns the
+    result as an Arrow stream (output columns with dotted names such as `closed_forms.eq7`,
+    non-finite values as nulls; schema metadata `gear_rattle.version`, `gear_rattle.analysis`,
+    `gear_rattle.form`, `gear_rattle.count`, `gear_rattle.failed`), from either body.
+
     Args:
         body (BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems):
             Many analyses in one request: exactly one of `items` (each shaped like one analysis
@@ -152,6 +168,14 @@ async def asyncio_detailed(
     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
     `columns` / `design_columns`: one array per field in, one array per output field out
     (plc only; the fast path for 10^5 designs).
+
+    Arrow IPC (`application/vnd.apache.arrow.stream`): the columnar form may be sent as an
+    Arrow stream instead of JSON, one column per array (any design key makes it
+    `design_columns`, else `columns`; schema metadata `analysis`, default plc), with the same
+    rules and the same 422 bodies. `Accept: application/vnd.apache.arrow.stream` returns the
+    result as an Arrow stream (output columns with dotted names such as `closed_forms.eq7`,
+    non-finite values as nulls; schema metadata `gear_rattle.version`, `gear_rattle.analysis`,
+    `gear_rattle.form`, `gear_rattle.count`, `gear_rattle.failed`), from either body.
 
     Args:
         body (BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems):
@@ -187,6 +211,14 @@ async def asyncio(
     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
     `columns` / `design_columns`: one array per field in, one array per output field out
     (plc only; the fast path for 10^5 designs).
+
+    Arrow IPC (`application/vnd.apache.arrow.stream`): the columnar form may be sent as an
+    Arrow stream instead of JSON, one column per array (any design key makes it
+    `design_columns`, else `columns`; schema metadata `analysis`, default plc), with the same
+    rules and the same 422 bodies. `Accept: application/vnd.apache.arrow.stream` returns the
+    result as an Arrow stream (output columns with dotted names such as `closed_forms.eq7`,
+    non-finite values as nulls; schema metadata `gear_rattle.version`, `gear_rattle.analysis`,
+    `gear_rattle.form`, `gear_rattle.count`, `gear_rattle.failed`), from either body.
 
     Args:
         body (BatchRequestWithColumns | BatchRequestWithDesignColumns | BatchRequestWithItems):
