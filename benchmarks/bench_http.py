@@ -13,7 +13,13 @@ the end. Figures:
   Content-Length (what the server itself costs; the client then takes ~10 us a request);
 - POST /v1/batch with 10^4 designs as items, end to end (client encode + request + decode),
   target <= 0.3 s;
-- POST /v1/batch columnar with 10^5 designs, end to end, target <= 1 s.
+- POST /v1/batch columnar with 10^5 designs, end to end, target <= 1 s;
+- POST /v1/batch columnar with 10^6 designs end to end in Apache Arrow IPC (the client builds
+  the Arrow stream from numpy arrays, posts it, reads the Arrow answer into numpy arrays; target
+  < 1 s) beside the same request in JSON (orjson encode, post, orjson decode, numpy arrays) in
+  the same run, with the ratio and each path's parts (client encode, request, client decode).
+  A 10^6-row design_columns body is 72 MB in Arrow (170 MB in JSON), above the default 64 MiB
+  GEAR_RATTLE_MAX_BODY_BYTES: the server this script starts gets 512 MiB (--url: set it there).
 """
 
 from __future__ import annotations
@@ -30,6 +36,7 @@ from pathlib import Path
 import httpx
 import numpy as np
 import orjson
+import pyarrow as pa
 
 REPO = Path(__file__).resolve().parent.parent
 DESIGN = {"inertia_x": 0.06, "inertia_y": 0.04, "damping_x": 2.5e-4, "damping_y": 2.5e-4,
@@ -53,7 +60,7 @@ def start_server() -> tuple[subprocess.Popen, str]:
         port = s.getsockname()[1]
     proc = subprocess.Popen([sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1",
                              "--port", str(port), "--log-level", "warning"], cwd=REPO,
-                            env={**os.environ})
+                            env={**os.environ, "GEAR_RATTLE_MAX_BODY_BYTES": str(512 << 20)})
     url = f"http://127.0.0.1:{port}"
     for _ in range(600):
         try:
@@ -130,40 +137,103 @@ def timed_post(client: httpx.Client, payload: dict, repeat: int = 3) -> tuple[fl
     return best, out
 
 
+ARROW = "application/vnd.apache.arrow.stream"
+
+
+def arrow_columnar(client: httpx.Client, cols: dict[str, np.ndarray]):
+    """(encode, request, decode) seconds and the columns of one Arrow-in, Arrow-out batch."""
+    t0 = time.perf_counter()
+    tbl = pa.table(cols)
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_stream(sink, tbl.schema) as w:
+        w.write_table(tbl)
+    body = sink.getvalue()
+    t1 = time.perf_counter()
+    r = client.post("/v1/batch", content=memoryview(body),
+                    headers={"content-type": ARROW, "accept": ARROW})
+    t2 = time.perf_counter()
+    assert r.status_code == 200, r.text[:500]
+    out = pa.ipc.open_stream(r.content).read_all()
+    res = {n: out.column(n).to_numpy(zero_copy_only=False) for n in out.schema.names}
+    t3 = time.perf_counter()
+    return (t1 - t0, t2 - t1, t3 - t2), res
+
+
+def json_columnar(client: httpx.Client, cols: dict[str, np.ndarray]):
+    """The same batch in JSON: (encode, request, decode) seconds and the columns as numpy."""
+    t0 = time.perf_counter()
+    body = orjson.dumps({"analysis": "plc", "design_columns": cols},
+                        option=orjson.OPT_SERIALIZE_NUMPY)
+    t1 = time.perf_counter()
+    r = client.post("/v1/batch", content=body, headers={"content-type": "application/json"})
+    t2 = time.perf_counter()
+    assert r.status_code == 200, r.text[:500]
+    res = {}
+    for k, v in orjson.loads(r.content)["columns"].items():
+        for kk, vv in (v.items() if isinstance(v, dict) else [("", v)]):
+            res[f"{k}.{kk}" if kk else k] = (np.array(vv) if k == "reduction" or
+                                             isinstance(vv[0], bool) else
+                                             np.array(vv, dtype=float))  # null -> NaN
+    t3 = time.perf_counter()
+    return (t1 - t0, t2 - t1, t3 - t2), res
+
+
+def best_of(fn, repeat: int):
+    runs = [fn() for _ in range(repeat)]
+    return min(runs, key=lambda x: sum(x[0]))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--url", help="benchmark a running server instead of starting one")
     ap.add_argument("--requests", type=int, default=2000)
+    ap.add_argument("--columnar-only", action="store_true", help="only the 10^6-design batches")
+    ap.add_argument("--repeat", type=int, default=3, help="runs of each 10^6 batch (best shown)")
     args = ap.parse_args()
     proc, url = (None, args.url) if args.url else start_server()
     try:
         with httpx.Client(base_url=url, timeout=120) as c:
             print(f"server {url}, {args.requests} sequential requests per endpoint, one connection")
-            clients = (("httpx client", lambda *a: latency_run(c, *a)),
-                       ("raw keep-alive socket client (prebuilt requests: the server's own cost)",
-                        lambda *a: raw_run(url, *a)))
-            for title, run in clients:
-                print(title)
-                h = run("GET", "/healthz", None, args.requests)
-                pd = run("POST", "/v1/plc", orjson.dumps({"design": DESIGN}), args.requests)
-                pm = run("POST", "/v1/plc", orjson.dumps({"model": MODEL}), args.requests)
-                for name, (rps, p50, p99) in (("GET /healthz", h), ("POST /v1/plc design", pd),
-                                              ("POST /v1/plc model", pm)):
-                    print(f"  {name:20s} {rps:7.0f} req/s   p50 {p50 * 1e3:6.2f} ms   "
-                          f"p99 {p99 * 1e3:6.2f} ms")
-                print(f"  ratio plc/healthz (req/s): design {pd[0] / h[0]:.2f}, "
-                      f"model {pm[0] / h[0]:.2f}   (target >= 0.7)")
+            if not args.columnar_only:
+                clients = (("httpx client", lambda *a: latency_run(c, *a)),
+                           ("raw keep-alive socket client (prebuilt requests: the server's own cost)",
+                            lambda *a: raw_run(url, *a)))
+                for title, run in clients:
+                    print(title)
+                    h = run("GET", "/healthz", None, args.requests)
+                    pd = run("POST", "/v1/plc", orjson.dumps({"design": DESIGN}), args.requests)
+                    pm = run("POST", "/v1/plc", orjson.dumps({"model": MODEL}), args.requests)
+                    for name, (rps, p50, p99) in (("GET /healthz", h), ("POST /v1/plc design", pd),
+                                                  ("POST /v1/plc model", pm)):
+                        print(f"  {name:20s} {rps:7.0f} req/s   p50 {p50 * 1e3:6.2f} ms   "
+                              f"p99 {p99 * 1e3:6.2f} ms")
+                    print(f"  ratio plc/healthz (req/s): design {pd[0] / h[0]:.2f}, "
+                          f"model {pm[0] / h[0]:.2f}   (target >= 0.7)")
 
-            cols = random_designs(10_000)
-            items = [{"design": {k: float(v[i]) for k, v in cols.items()}} for i in range(10_000)]
-            t, out = timed_post(c, {"analysis": "plc", "items": items})
-            assert out["count"] == 10_000 and out["failed"] == 0
-            print(f"  POST /v1/batch 10^4 design items, end to end: {t:.3f} s   (target <= 0.3 s)")
+                cols = random_designs(10_000)
+                items = [{"design": {k: float(v[i]) for k, v in cols.items()}} for i in range(10_000)]
+                t, out = timed_post(c, {"analysis": "plc", "items": items})
+                assert out["count"] == 10_000 and out["failed"] == 0
+                print(f"  POST /v1/batch 10^4 design items, end to end: {t:.3f} s   (target <= 0.3 s)")
 
-            cols = random_designs(100_000, seed=1)
-            t, out = timed_post(c, {"analysis": "plc", "design_columns": cols})
-            assert out["count"] == 100_000
-            print(f"  POST /v1/batch columnar 10^5 designs, end to end: {t:.3f} s   (target <= 1 s)")
+                cols = random_designs(100_000, seed=1)
+                t, out = timed_post(c, {"analysis": "plc", "design_columns": cols})
+                assert out["count"] == 100_000
+                print(f"  POST /v1/batch columnar 10^5 designs, end to end: {t:.3f} s   (target <= 1 s)")
+
+            n = 1_000_000
+            cols = random_designs(n, seed=2)
+            arrow_columnar(c, random_designs(10_000))  # the offload workers' first Arrow request
+            ta, ra = best_of(lambda: arrow_columnar(c, cols), args.repeat)
+            tj, rj = best_of(lambda: json_columnar(c, cols), max(1, args.repeat - 1))
+            assert list(ra) == list(rj) and all(
+                np.array_equal(ra[k], rj[k], equal_nan=ra[k].dtype.kind == "f") for k in ra)
+            for name, t in (("JSON ", tj), ("Arrow", ta)):
+                print(f"  POST /v1/batch columnar 10^6 designs {name}, end to end: {sum(t):.3f} s "
+                      f"(client encode {t[0]:.3f} s, request {t[1]:.3f} s, client decode "
+                      f"{t[2]:.3f} s), {n / sum(t):.3g} designs/s")
+            print(f"  ratio JSON / Arrow: {sum(tj) / sum(ta):.1f}   (Arrow target < 1 s; the "
+                  "results of both equal, NaN positions included)")
     finally:
         if proc is not None:
             proc.terminate()
