@@ -1,5 +1,11 @@
 """P(1,1,1) events along one parameter: existence folds, admissibility and stability changes.
 
+Along epsilon (and the design's eccentricity, epsilon = e / r) every orbit of every epsilon lies
+on one explicit curve over u_A (:mod:`solver.boundaries.p111_graph`, (G)); the events are found
+on it by :func:`p111_eps_events` (critical points of E(u) for the folds, sign changes along u of
+the face conditions and of the trace forms of the multiplier conditions,
+:func:`multiplier_traces`), each solved to the last bit of u. Along any other parameter:
+
 P(1,1,1) orbits are zeros of the two arrival residuals (25), (26) in (sigma_A, u_A)
 (:func:`solver.boundaries.conditions.p111_residuals`). Along a parameter their zero set is a
 union of curves in (sigma_A, u_A, x), x in [0, 1] the normalised parameter (geometric when the
@@ -308,12 +314,14 @@ def _root_on_segment(cv: _Curve, ya, yb, name, fa, fb):
     return x, sa, ua
 
 
-def p111_line_events(al, lo, hi, deadline=None, wall_seconds=None):
-    """P(1,1,1) events along ``al`` in [lo, hi] (module docstring), unsorted."""
+def p111_line_events(al, lo, hi, deadline=None, wall_seconds=None, method="auto"):
+    """P(1,1,1) events along ``al`` in [lo, hi] (module docstring), unsorted. Along epsilon or
+    the eccentricity (``method`` "auto") from the exact graph (:func:`p111_eps_events`); along
+    any other parameter (or with ``method`` "continuation") by continuation from seeds."""
     from .events import BudgetExceeded, Event, _eps_only_factor
 
     fac = _eps_only_factor(al)
-    if fac is not None:
+    if fac is not None and method == "auto":
         try:
             return p111_eps_events(al, lo, hi, fac, deadline)[0]
         except TimeoutError:
@@ -447,7 +455,11 @@ class _Graph:
     def at(self, u):
         return G.graph(self.consts, u)
 
+    deadline = None
+
     def conditions(self, u):
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            raise TimeoutError
         g = self.at(u)
         u = np.atleast_1d(np.asarray(u, float))
         return g, orbit_conditions(self.models(g["eps"]), g["sigma_a"], u)
@@ -535,11 +547,12 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
     from .events import Event, _hidden_pairs
 
     gr = _Graph(al, lo, hi, fac)
+    gr.deadline = deadline
     e_lo, e_hi = fac * lo, fac * hi
     u, g = G.refined_grid(gr.consts, e_hi)
     e, slope, det = g["eps"], g["slope"], g["det"]
     # a cell where det M changes sign holds a pole of E (|c| -> infinity): not part of a curve
-    fin = np.isfinite(e) & np.isfinite(slope) & (e < 1.0)
+    fin = np.isfinite(e) & np.isfinite(slope) & (e < 4.0)
     cell_ok = fin[:-1] & fin[1:] & (np.sign(det[:-1]) == np.sign(det[1:]))
     node_ok = fin.copy()
     # --- existence folds: sign changes of dE/du (and pairs hidden inside one cell)
@@ -618,11 +631,15 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
     # --- completeness check against the certified search at lo, middle and hi
     check = []
     levels = np.array([e_lo, 0.5 * (e_lo + e_hi), e_hi])
+    from ..errors import DomainError
     from ..orbits import p111_orbits_batch
-    found = p111_orbits_batch(gr.models(levels))
-    for lv, os in zip(levels, found):
+    try:
+        found = [len(os) for os in p111_orbits_batch(gr.models(levels))]
+    except DomainError:   # the certified search refuses (far corners of the domain): no check
+        found = [None] * levels.size
+    for lv, n_found in zip(levels, found):
         n_graph = len(_crossings(u, e, np.r_[cell_ok, True] & node_ok, lv)) if lv > 0 else None
-        check.append((float(lv / fac), len(os), n_graph))
+        check.append((float(lv / fac), n_found, n_graph))
     # --- the events, with the state above each
     out = []
     for ev, kind, face, becomes, uu, sa, above in events:
