@@ -42,7 +42,9 @@ from ..orbits import p111_kernel
 TWO_PI = 2.0 * np.pi
 
 
-@nb.njit(cache=True)
+# error_model="numpy": det M = 0 (the curve leaving every finite epsilon) gives inf/NaN, not
+# a ZeroDivisionError (delta = 999999 in schemathesis)
+@nb.njit(cache=True, error_model="numpy")
 def _graph_kernel(eta, lx, ly, w0x, beta, u, out, rows):
     """out[i] = (c1, c2, dc1, dc2, detM) at u[i] (c = eps (cos, sin) 2 pi theta, (G))."""
     co = np.empty((16, 2))
