@@ -30,6 +30,12 @@ from . import p111_graph as G
 
 N_NODES = 33
 MAX_SPLIT = 12
+#: At most this many slices per line (each a refined graph): beyond, a cell is left unexplained.
+MAX_SLICES = 600
+
+
+class _TooMany(Exception):
+    pass
 
 
 class _Slice:
@@ -104,6 +110,8 @@ def sweep_events(curve, deadline=None):
 
     def sl(x):
         if x not in slices:
+            if len(slices) >= MAX_SLICES:
+                raise _TooMany
             check_time()
             slices[x] = _Slice(sw, x)
         return slices[x]
@@ -119,7 +127,11 @@ def sweep_events(curve, deadline=None):
     stack = [(xs[i], xs[i + 1], 0) for i in range(len(xs) - 1)]
     while stack:
         xa, xb, depth = stack.pop()
-        A, B = sl(xa), sl(xb)
+        try:
+            A, B = sl(xa), sl(xb)
+        except _TooMany:
+            unexplained.append((xa, xb))
+            continue
         folds = []
         if A.crit.size == B.crit.size and np.all(A.crit_min == B.crit_min):
             for j in np.nonzero(np.sign(A.crit_h) * np.sign(B.crit_h) < 0)[0]:
