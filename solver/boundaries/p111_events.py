@@ -472,12 +472,13 @@ class _Graph:
         return g, orbit_conditions(self.models(g["eps"]), g["sigma_a"], u)
 
 
-def orbit_conditions(models, sa, ua):
+def orbit_conditions(models, sa, ua, faces=True):
     """Face and multiplier conditions of P(1,1,1) orbits at (sigma_A, u_A) (1-d arrays), as
     :func:`solver.boundaries.conditions.p111_conditions` (same keys and signs), with two
     differences: the periodic state comes from the closed form (*) of the certified search
     (solver.orbits.p111_kernel.p111_points, free of the O(eps / delta) cancellation of the cycle
-    map), and period_doubling / fold are the trace forms of :func:`multiplier_traces`."""
+    map), and period_doubling / fold are the trace forms of :func:`multiplier_traces`. With
+    ``faces`` false the flight extremes are skipped (faces and admissible then NaN / False)."""
     sa, ua = np.atleast_1d(np.asarray(sa, float)), np.atleast_1d(np.asarray(ua, float))
     n = sa.size
     par = C._par_of(models, sa.shape)
@@ -493,8 +494,11 @@ def orbit_conditions(models, sa, ua):
         _, psi_a_pre, _ = phi_psi(par, -par.beta, sb, w_b, m_b, ub)
         two = lambda x, y: np.concatenate([cc(x), cc(y)])  # noqa: E731
         pp = par.map(lambda x: np.concatenate([cc(x), cc(x)]))
-        mn, mx, _, _ = flight_extremes(pp, two(par.beta, -par.beta), two(sa, sb), two(w_a, w_b),
-                                       two(m_a, m_b), two(ua, ub))
+        if faces:
+            mn, mx, _, _ = flight_extremes(pp, two(par.beta, -par.beta), two(sa, sb),
+                                           two(w_a, w_b), two(m_a, m_b), two(ua, ub))
+        else:   # multiplier conditions only (root finding on them): no flight extremes
+            mn = mx = np.full(2 * n, np.nan)
         beta = cc(par.beta)
         vscale = TWO_PI * cc(par.delta) + np.abs(psi_a_pre) + np.abs(psi_b_pre)
         minus = np.minimum(np.minimum(mn[:n], mn[n:]) + beta, 2.0 * beta) / beta

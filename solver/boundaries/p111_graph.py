@@ -175,3 +175,25 @@ def refined_grid(consts, e_hi, u=None, rounds=40):
         u = np.concatenate([u, um])[order]
         g = {key: np.concatenate([g[key], gm[key]])[order] for key in g}
     return u, g
+
+
+def section_u(fun, a, b, fa, points=48):
+    """One root in u of the vectorised fun on [a, b] (fun(a) = fa, a sign change inside), by
+    repeated k-section: each round evaluates ``points`` interior nodes in one call and keeps the
+    first cell with a sign change, down to ~2 ulps (a scalar bisection would call fun ~60 times,
+    this ~8)."""
+    for _ in range(20):
+        if abs(b - a) <= 2.0 * np.spacing(max(abs(a), abs(b))):
+            break
+        x = np.linspace(a, b, points + 2)[1:-1]
+        fx = fun(x)
+        s = np.sign(fx) != np.sign(fa)
+        if not s.any():
+            a = x[-1]
+            fa = fx[-1]
+            continue
+        k = int(np.argmax(s))
+        b = x[k]
+        if k > 0:
+            a, fa = x[k - 1], fx[k - 1]
+    return 0.5 * (a + b)

@@ -164,9 +164,8 @@ def sweep_events(curve, deadline=None):
                                   min(ua_, ub_) - abs(ub_ - ua_) - 1e-9, max(ua_, ub_) + abs(ub_ - ua_) + 1e-9)
                 if br is None:
                     return np.nan, uc0
-                uc, _, _ = G.bisect_u(lambda z, i: G.graph(s.consts, z)["slope"], *([v] for v in br),
-                                      iters=80)
-                return float(s.h(uc)[0]), float(uc[0])
+                uc = G.section_u(lambda z: G.graph(s.consts, z)["slope"], br[0], br[1], br[2])
+                return float(s.h(np.array([uc]))[0]), float(uc)
             a, b, fa, fb = xa, xb, A.crit_h[j], B.crit_h[j]
             xf, uf = None, None
             for _ in range(80):
@@ -225,9 +224,9 @@ def sweep_events(curve, deadline=None):
                     br = _window_root(hh, ua_ + t * (ub_ - ua_), lo_u, hi_u)
                     if br is None:
                         return np.nan, np.nan, np.nan
-                    ur, _, _ = G.bisect_u(lambda z, i: hh(z), *([v] for v in br), iters=80)
+                    ur = np.array([G.section_u(hh, br[0], br[1], br[2])])
                     sa = G.graph(consts, ur)["sigma_a"]
-                    c = orbit_conditions(mod, sa, ur)
+                    c = orbit_conditions(mod, sa, ur, faces=name.endswith("_face"))
                     return float(c[name][0]), float(ur[0]), float(sa[0])
                 a, b, fa, fb = xa, xb, ga, gb
                 res = None
