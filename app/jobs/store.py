@@ -29,6 +29,7 @@ system (:meth:`JobStore.reclaim`).
 
 from __future__ import annotations
 
+import hashlib
 import os
 import sqlite3
 import threading
@@ -219,9 +220,15 @@ class JobStore:
         Raises :class:`QuotaError` when ``estimate`` [bytes] does not fit the owner's quota
         or the owner already has ``max_jobs`` stored jobs. ``item_chunks``: a batch job's items,
         one JSON array per chunk, stored beside the spec (the runner never loads them all)."""
-        job_id = "j_" + uuid.uuid4().hex[:16]
         blob = spec if isinstance(spec, (bytes, bytearray)) else orjson.dumps(spec)
         meta = meta if meta is not None else spec
+        # with an Idempotency-Key the id follows from the owner, the key and the spec (with its
+        # seed): a script (such as the README's) knows the id of what it submits. A job purged
+        # and submitted again under its key gets its old id only with the same spec and seed,
+        # so a chunk of the purged job still in flight holds exactly the results it would compute.
+        job_id = "j_" + (uuid.uuid4().hex[:16] if idempotency_key is None else hashlib.sha256(
+            f"{owner}\0{idempotency_key}\0{request_hash}\0{meta.get('seed')}".encode()
+        ).hexdigest()[:16])
         with self._tx() as db:
             if idempotency_key is not None:
                 row = db.execute("SELECT id, request_hash FROM jobs WHERE owner = ? AND "

@@ -88,7 +88,9 @@ def _json(obj, status: int = 200) -> Response:
 def submit_job(request: Request, spec: Annotated[JobSpec, Body()], who: Owner,
                idempotency_key: Annotated[str | None, Header(
                    description="Resubmitting with the same key returns the first job (200) "
-                               "instead of starting another.", max_length=200)] = None
+                               "instead of starting another; the job's id follows from the key, "
+                               "the API key and the spec (the same three give the same id).",
+                   max_length=200)] = None
                ) -> Response:
     """Store the job and run it in the background; 202 with the job (`id`, `status` queued).
     Results of a batch are in item order, each shaped like the single-analysis response (an
@@ -117,11 +119,35 @@ def list_jobs(request: Request, who: Owner,
     return _json({"jobs": out, "count": len(out)})
 
 
+#: Longest a GET /v1/jobs/{id}?wait=... holds its answer [s], and how often it looks [s].
+MAX_WAIT_SECONDS = 60.0
+WAIT_POLL_SECONDS = 0.05
+
+
 @router.get("/jobs/{job_id}", response_model=JobOut, operation_id="getJob",
             summary="Status and progress of a job", responses=NOT_FOUND)
-def get_job(request: Request, job_id: str, who: Owner) -> Response:
-    """`status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA)."""
-    jobs, row = _job(request, job_id, who)
+async def get_job(request: Request, job_id: str, who: Owner,
+                  wait: Annotated[float, Query(
+                      ge=0, le=MAX_WAIT_SECONDS,
+                      description="Wait up to this long for the job to finish before answering "
+                                  f"[s], 0 to {MAX_WAIT_SECONDS:g} (long polling; the answer "
+                                  "comes as soon as the job is done, failed or cancelled, else "
+                                  "after `wait` with the job as it stands).")] = 0.0
+                  ) -> Response:
+    """`status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA);
+    with `wait`, once the job has finished or `wait` seconds have passed."""
+    import time
+
+    import anyio
+
+    from ..jobs.store import FINISHED
+
+    jobs, row = await anyio.to_thread.run_sync(_job, request, job_id, who)
+    deadline = time.monotonic() + wait
+    # async: a waiting request holds no worker thread, only a look at the store per poll
+    while row["status"] not in FINISHED and (left := deadline - time.monotonic()) > 0:
+        await anyio.sleep(min(WAIT_POLL_SECONDS, left))
+        row = await anyio.to_thread.run_sync(jobs.store.get, job_id) or row
     return _json(service.job_out(row, jobs.settings))
 
 

@@ -309,7 +309,8 @@ export interface paths {
         };
         /**
          * Status and progress of a job
-         * @description `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
+         * @description `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA);
+         *     with `wait`, once the job has finished or `wait` seconds have passed.
          */
         get: operations["getJob"];
         put?: never;
@@ -7013,7 +7014,7 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description Resubmitting with the same key returns the first job (200) instead of starting another. */
+                /** @description Resubmitting with the same key returns the first job (200) instead of starting another; the job's id follows from the key, the API key and the spec (the same three give the same id). */
                 "idempotency-key"?: string | null;
                 /** @description API key (when GEAR_RATTLE_API_KEYS is set); a job is visible only to the key that created it. */
                 "x-api-key"?: string | null;
@@ -7094,7 +7095,10 @@ export interface operations {
     };
     getJob: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Wait up to this long for the job to finish before answering [s], 0 to 60 (long polling; the answer comes as soon as the job is done, failed or cancelled, else after `wait` with the job as it stands). */
+                wait?: number;
+            };
             header?: {
                 /** @description API key (when GEAR_RATTLE_API_KEYS is set); a job is visible only to the key that created it. */
                 "x-api-key"?: string | null;

@@ -14,17 +14,25 @@ from ...types import UNSET, Response, Unset
 def _get_kwargs(
     job_id: str,
     *,
+    wait: float | Unset = 0.0,
     x_api_key: None | str | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
     if not isinstance(x_api_key, Unset):
         headers["x-api-key"] = x_api_key
 
+    params: dict[str, Any] = {}
+
+    params["wait"] = wait
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
     _kwargs: dict[str, Any] = {
         "method": "get",
         "url": "/v1/jobs/{job_id}".format(
             job_id=quote(str(job_id), safe=""),
         ),
+        "params": params,
     }
 
     _kwargs["headers"] = headers
@@ -78,14 +86,19 @@ def sync_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient | Client,
+    wait: float | Unset = 0.0,
     x_api_key: None | str | Unset = UNSET,
 ) -> Response[ErrorResponse | JobOut]:
     """Status and progress of a job
 
-     `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
+     `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA);
+    with `wait`, once the job has finished or `wait` seconds have passed.
 
     Args:
         job_id (str):
+        wait (float | Unset): Wait up to this long for the job to finish before answering [s], 0
+            to 60 (long polling; the answer comes as soon as the job is done, failed or cancelled,
+            else after `wait` with the job as it stands). Default: 0.0.
         x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
@@ -99,6 +112,7 @@ def sync_detailed(
 
     kwargs = _get_kwargs(
         job_id=job_id,
+        wait=wait,
         x_api_key=x_api_key,
     )
 
@@ -113,14 +127,19 @@ def sync(
     job_id: str,
     *,
     client: AuthenticatedClient | Client,
+    wait: float | Unset = 0.0,
     x_api_key: None | str | Unset = UNSET,
 ) -> ErrorResponse | JobOut | None:
     """Status and progress of a job
 
-     `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
+     `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA);
+    with `wait`, once the job has finished or `wait` seconds have passed.
 
     Args:
         job_id (str):
+        wait (float | Unset): Wait up to this long for the job to finish before answering [s], 0
+            to 60 (long polling; the answer comes as soon as the job is done, failed or cancelled,
+            else after `wait` with the job as it stands). Default: 0.0.
         x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
@@ -135,6 +154,7 @@ def sync(
     return sync_detailed(
         job_id=job_id,
         client=client,
+        wait=wait,
         x_api_key=x_api_key,
     ).parsed
 
@@ -143,14 +163,19 @@ async def asyncio_detailed(
     job_id: str,
     *,
     client: AuthenticatedClient | Client,
+    wait: float | Unset = 0.0,
     x_api_key: None | str | Unset = UNSET,
 ) -> Response[ErrorResponse | JobOut]:
     """Status and progress of a job
 
-     `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
+     `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA);
+    with `wait`, once the job has finished or `wait` seconds have passed.
 
     Args:
         job_id (str):
+        wait (float | Unset): Wait up to this long for the job to finish before answering [s], 0
+            to 60 (long polling; the answer comes as soon as the job is done, failed or cancelled,
+            else after `wait` with the job as it stands). Default: 0.0.
         x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
@@ -164,6 +189,7 @@ async def asyncio_detailed(
 
     kwargs = _get_kwargs(
         job_id=job_id,
+        wait=wait,
         x_api_key=x_api_key,
     )
 
@@ -176,14 +202,19 @@ async def asyncio(
     job_id: str,
     *,
     client: AuthenticatedClient | Client,
+    wait: float | Unset = 0.0,
     x_api_key: None | str | Unset = UNSET,
 ) -> ErrorResponse | JobOut | None:
     """Status and progress of a job
 
-     `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
+     `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA);
+    with `wait`, once the job has finished or `wait` seconds have passed.
 
     Args:
         job_id (str):
+        wait (float | Unset): Wait up to this long for the job to finish before answering [s], 0
+            to 60 (long polling; the answer comes as soon as the job is done, failed or cancelled,
+            else after `wait` with the job as it stands). Default: 0.0.
         x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
 
@@ -199,6 +230,7 @@ async def asyncio(
         await asyncio_detailed(
             job_id=job_id,
             client=client,
+            wait=wait,
             x_api_key=x_api_key,
         )
     ).parsed

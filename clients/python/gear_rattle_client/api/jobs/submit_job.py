@@ -117,7 +117,8 @@ def sync_detailed(
 
     Args:
         idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
-            (200) instead of starting another.
+            (200) instead of starting another; the job's id follows from the key, the API key and the
+            spec (the same three give the same id).
         x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
         body (BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec):
@@ -160,7 +161,8 @@ def sync(
 
     Args:
         idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
-            (200) instead of starting another.
+            (200) instead of starting another; the job's id follows from the key, the API key and the
+            spec (the same three give the same id).
         x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
         body (BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec):
@@ -198,7 +200,8 @@ async def asyncio_detailed(
 
     Args:
         idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
-            (200) instead of starting another.
+            (200) instead of starting another; the job's id follows from the key, the API key and the
+            spec (the same three give the same id).
         x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
         body (BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec):
@@ -239,7 +242,8 @@ async def asyncio(
 
     Args:
         idempotency_key (None | str | Unset): Resubmitting with the same key returns the first job
-            (200) instead of starting another.
+            (200) instead of starting another; the job's id follows from the key, the API key and the
+            spec (the same three give the same id).
         x_api_key (None | str | Unset): API key (when GEAR_RATTLE_API_KEYS is set); a job is
             visible only to the key that created it.
         body (BasinsJobSpecWithDesign | BasinsJobSpecWithModel | BatchJobSpec | SweepJobSpec):
