@@ -1,5 +1,6 @@
 """P(1,1,1) events along epsilon: the exact graph (G) against the former seeded continuation and
-a brute-force baseline, on the README example pump (and two more), each timed in this run.
+a brute-force baseline, on the README example pump (and two more), each timed in this run; and
+the same along the backlash (the graph at each value, solver/boundaries/p111_sweep.py).
 
 - graph: ``solver.boundaries.p111_events.p111_line_events`` (method "auto": the graph (G) of
   solver/boundaries/p111_graph.py along epsilon);
@@ -41,9 +42,13 @@ def _sig(os):
     return tuple(sorted((o["admissible"], o["stable"]) for o in os))
 
 
-def baseline(m):
-    eps = np.linspace(LO, HI, 2000)
-    mods = lambda e: Model(np.full(np.size(e), m.delta), m.kappa, m.beta, np.asarray(e), m.eta, m.zeta)  # noqa: E731
+def baseline(m, name="epsilon", lo=LO, hi=HI):
+    eps = np.linspace(lo, hi, 2000)
+
+    def mods(e):
+        f = {k: np.full(np.size(e), float(getattr(m, k))) for k in ("delta", "kappa", "beta", "epsilon", "eta", "zeta")}
+        f[name] = np.asarray(e, float)
+        return Model(f["delta"], f["kappa"], f["beta"], f["epsilon"], f["eta"], f["zeta"])
     res = p111_orbits_batch(mods(eps))
     sig = [_sig(r) for r in res]
     cells = [i for i in range(eps.size - 1) if sig[i] != sig[i + 1]]
@@ -82,6 +87,20 @@ def main():
         vg = sorted({e.value for e in eg})
         worst = max((min(abs(v / x - 1) for x in vg) for v in vb), default=0.0)
         print(f"  every baseline flag change within {worst:.1e} (relative) of a graph event")
+    # along the backlash (the graph at each value, solver/boundaries/p111_sweep.py)
+    m = Model(1e-4, 1e3, 1e-4, 7e-5, 0.2)
+    lo, hi = 8e-5, 1.1e-4
+    al = along(m, "beta")
+    p111_line_events(al, lo, hi)
+    tg, eg = _best(lambda: p111_line_events(al, lo, hi), 2)
+    tc, ec = _best(lambda: p111_line_events(al, lo, hi, method="continuation"), 1)
+    tb, vb = _best(lambda: baseline(m, "beta", lo, hi), 1)
+    vg = sorted({e.value for e in eg})
+    worst = max((min(abs(v / x - 1) for x in vg) for v in vb), default=0.0)
+    print(f"README example at epsilon 7e-05 along beta in [8e-05, 1.1e-04]: graph per value "
+          f"{tg * 1e3:.0f} ms ({len(eg)} events), continuation {tc * 1e3:.0f} ms ({len(ec)} events), "
+          f"baseline grid 2000 + 30 bisections {tb * 1e3:.0f} ms ({len(vb)} flag changes, each within "
+          f"{worst:.1e} of a graph event); ratio baseline / graph {tb / tg:.1f}")
 
 
 if __name__ == "__main__":
