@@ -615,6 +615,30 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
                 if name == "fold" and kc in fold_cells:
                     continue
                 br.append((name, kind, face, kc, u[kc], u[kc + 1], ga[c], gb[c]))
+        # a root pair of a condition hidden inside one cell (a dip of |F| at a node whose parabola
+        # reaches zero: events._hidden_pairs, as for P(m,1,0)), on runs of adjacent good cells
+        run_ok = np.zeros(u.size, bool)
+        run_ok[k] = True
+        run_ok[k + 1] = True
+        sel = idx[run_ok[idx]]
+        if sel.size >= 3:
+            names5 = [nm for nm, _, _ in _COND_KINDS if nm != "torus"]
+            Gm = np.stack([cnd[nm][pos[sel]] for nm in names5], axis=1)
+            # break the runs: a node next to a bad cell or a fold cell splits them
+            brk = ~(np.r_[cell_ok, False][sel] & np.isin(sel + 1, sel))
+            Gm[np.r_[False, brk[:-1]] & brk] = np.nan
+
+            def fun_line(x, col):
+                _, cc = gr.conditions(np.asarray(x, float))
+                return np.array([cc[names5[c]][j] for j, c in enumerate(np.atleast_1d(col))])
+            for c, a, b, fa, fb in _hidden_pairs(u[sel], Gm, fun_line):
+                name = names5[c]
+                kc = int(np.searchsorted(u, a, "right") - 1)
+                if name == "fold" and (kc in fold_cells or kc + 1 in fold_cells):
+                    continue
+                kind = "admissibility" if name.endswith("_face") else name
+                face = {"minus_face": "minus", "plus_face": "plus"}.get(name)
+                br.append((name, kind, face, kc, a, b, fa, fb))
         if br:
             names = np.array([b[0] for b in br])
 
