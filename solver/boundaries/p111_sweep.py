@@ -16,7 +16,11 @@ graph of that model (its alpha, P, Q move with x). So along x:
   sign change of an orbit's face or multiplier condition is located by Illinois in x with the
   root re-solved in u at each trial x;
 - a cell whose root or critical-point counts do not match is split (up to ``MAX_SPLIT`` times),
-  so that every count change is explained by located folds; what stays unexplained is reported.
+  so that every count change is explained by located folds; what stays unexplained is reported;
+- an isola inside one cell (a critical value dipping through zero and back between nodes) is
+  looked for by the parabola test of the P(m,1,0) events on the critical values at three
+  neighbouring nodes (cells split up to ``HIDDEN_ROUNDS`` times); one that leaves no dip at the
+  nodes can still be missed: the stated limit along parameters other than epsilon.
 """
 
 from __future__ import annotations
@@ -30,6 +34,7 @@ from . import p111_graph as G
 
 N_NODES = 33
 MAX_SPLIT = 12
+HIDDEN_ROUNDS = 4
 #: At most this many slices per line (each a refined graph): beyond, a cell is left unexplained.
 MAX_SLICES = 600
 
@@ -123,6 +128,34 @@ def sweep_events(curve, deadline=None):
             s.c = orbit_conditions(s.model, s.sa, s.roots) if s.roots.size else None
         return s.c
 
+    # an isola born and dying inside one cell: a critical value that dips towards zero at a node
+    # (same sign at three neighbours, smallest in the middle, the parabola through them reaching
+    # zero or within a quarter of it) has its two cells split, up to HIDDEN_ROUNDS times
+    for _ in range(HIDDEN_ROUNDS):
+        new = set()
+        for i in range(1, len(xs) - 1):
+            try:
+                S = [sl(xs[i - 1]), sl(xs[i]), sl(xs[i + 1])]
+            except _TooMany:
+                break
+            if not (S[0].crit.size == S[1].crit.size == S[2].crit.size) or not (
+                    np.all(S[0].crit_min == S[1].crit_min) and np.all(S[1].crit_min == S[2].crit_min)):
+                continue
+            for j in range(S[1].crit.size):
+                h = np.array([S[0].crit_h[j], S[1].crit_h[j], S[2].crit_h[j]])
+                if not (np.all(np.sign(h) == np.sign(h[1])) and abs(h[1]) < abs(h[0])
+                        and abs(h[1]) < abs(h[2])):
+                    continue
+                x3 = np.array(xs[i - 1:i + 2])
+                d01, d12 = (h[1] - h[0]) / (x3[1] - x3[0]), (h[2] - h[1]) / (x3[2] - x3[1])
+                a2 = (d12 - d01) / (x3[2] - x3[0])
+                xv = 0.5 * (x3[0] + x3[1]) - d01 / (2 * a2) if a2 != 0 else x3[1]
+                fv = h[1] + d01 * (xv - x3[1]) + a2 * (xv - x3[0]) * (xv - x3[1])
+                if np.sign(fv) != np.sign(h[1]) or abs(fv) < 0.25 * abs(h[1]):
+                    new |= {0.5 * (x3[0] + x3[1]), 0.5 * (x3[1] + x3[2])}
+        if not new:
+            break
+        xs = sorted(set(xs) | new)
     out, unexplained = [], []
     stack = [(xs[i], xs[i + 1], 0) for i in range(len(xs) - 1)]
     while stack:
