@@ -152,7 +152,7 @@ def test_p111_multiplier_identities():
             assert np.min(np.abs(lam - np.exp(-m.delta))) < 1e-12
             assert abs(np.prod(lam).real - np.exp(-(par.lam_x + par.lam_y))) < 1e-12 * max(1, np.abs(lam).max())
             tr = orbit_conditions(m, np.array([o["sigma_a"]]), np.array([(o["sigma_b"] - o["sigma_a"]) % 1]))
-            assert tr["stable"][0] == o["stable"]
+            assert tr["stable"][0] == bool(np.all(np.abs(lam) < 1))
             prod_pd, prod_f = np.prod(1 + lam).real, np.prod(1 - lam).real
             for a, b in ((tr["period_doubling"][0], prod_pd), (tr["fold"][0], prod_f)):
                 if abs(b) > 1e-6 * np.prod(1 + np.abs(lam)):
@@ -162,7 +162,8 @@ def test_p111_multiplier_identities():
 
 
 def _signature(orbits):
-    return tuple(sorted((o["admissible"], o["stable"]) for o in orbits))
+    """Sorted (admissible, every multiplier inside the unit circle) flags of the orbits."""
+    return tuple(sorted((o["admissible"], bool(np.all(np.abs(o["multipliers"]) < 1))) for o in orbits))
 
 
 @pytest.mark.parametrize("pump", PUMPS)

@@ -515,9 +515,10 @@ def orbit_conditions(models, sa, ua, faces=True):
            "admissible": (minus > 0) & (plus > 0)}
     out.update(C.multiplier_conditions(ev))
     out.update(multiplier_traces(par, j))
-    # stable: the third multiplier is exp(-delta) < 1, and the other two (sum s, product
-    # p < 1) lie inside the unit circle iff |s| < 1 + p: both trace conditions positive
-    out["stable"] = out["admissible"] & (out["period_doubling"] > 0) & (out["fold"] > 0)
+    # stable (every multiplier inside the unit circle, as p111_conditions and Event.stable; not
+    # tied to admissibility): the third multiplier is exp(-delta) < 1, and the other two (sum s,
+    # product p < 1) lie inside the unit circle iff |s| < 1 + p: both trace conditions positive
+    out["stable"] = (out["period_doubling"] > 0) & (out["fold"] > 0)
     return out
 
 
