@@ -8,11 +8,12 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
 from solver.boundaries.params import UNITS
 
-from .schemas import JSONInt, ModelOut, PumpRequest, Reduction
+from .schemas import (EXAMPLE_DESIGN, EXAMPLE_MODEL, STRICT, JSONInt, ModelOut, PumpRequest,
+                      Reduction)
 from .schemas_events import EventOut, MarginOut, Parameter  # noqa: F401  (re-exported)
 
 _UNITS_TEXT = ", ".join(f"{k} [{v}]" for k, v in UNITS.items())
@@ -20,6 +21,14 @@ _UNITS_TEXT = ", ".join(f"{k} [{v}]" for k, v in UNITS.items())
 
 class BoundariesRequest(PumpRequest):
     """One pump and one parameter swept over a range: every event where its state changes."""
+
+    # examples of this request (PumpRequest's own lack `parameter` and `range`)
+    model_config = ConfigDict(**STRICT, json_schema_extra={
+        "oneOf": PumpRequest.model_config["json_schema_extra"]["oneOf"],
+        "examples": [{"design": EXAMPLE_DESIGN, "parameter": "eccentricity",
+                      "range": [1.0e-7, 5.0e-6], "m_max": 2, "p111": False},
+                     {"model": EXAMPLE_MODEL, "parameter": "epsilon", "range": [1.0e-9, 1.0e-4],
+                      "m_max": 2, "p111": False}]})
 
     parameter: Parameter = Field(
         description="The parameter swept: a model key (moves that quantity alone) or a design "

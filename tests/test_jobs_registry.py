@@ -221,3 +221,18 @@ def test_continuation_and_curves_items_stop_at_the_job_budget(monkeypatch):
     req = CurvesRequest.model_validate({"model": MODEL, "parameters": ["delta", "epsilon"],
                                         "ranges": [[1e-5, 3e-3], [1e-10, 5e-4]]})
     assert curves.run(req, Settings())["reason"] == "budget"
+
+
+def test_every_analysis_request_example_in_the_spec_is_valid():
+    """The examples the spec shows for each job analysis' request body (and its design/model
+    variants) are valid requests of that analysis (BoundariesRequest once showed PumpRequest's,
+    without `parameter` and `range`: a 422 from its own documentation)."""
+    schemas = json.loads((REPO / "openapi" / "openapi.json").read_text())["components"]["schemas"]
+    seen = 0
+    for a in analyses.REGISTRY.values():
+        name = a.request.__name__
+        for variant in (name, name + "WithDesign", name + "WithModel"):
+            for ex in schemas.get(variant, {}).get("examples", []):
+                a.request.model_validate(ex)
+                seen += 1
+    assert seen >= 2 * len(set(a.request for a in analyses.REGISTRY.values()))

@@ -962,9 +962,17 @@ export interface components {
          *         "mesh_stiffness": 50000000,
          *         "pitch_radius": 0.05,
          *         "speed_rpm": 3000
-         *       }
+         *       },
+         *       "m_max": 2,
+         *       "p111": false,
+         *       "parameter": "eccentricity",
+         *       "range": [
+         *         1e-7,
+         *         0.000005
+         *       ]
          *     }
          * @example {
+         *       "m_max": 2,
          *       "model": {
          *         "beta": 0.0001,
          *         "delta": 0.0001,
@@ -972,7 +980,13 @@ export interface components {
          *         "eta": 0.2,
          *         "kappa": 1000,
          *         "zeta": 0
-         *       }
+         *       },
+         *       "p111": false,
+         *       "parameter": "epsilon",
+         *       "range": [
+         *         1e-9,
+         *         0.0001
+         *       ]
          *     }
          */
         BoundariesRequest: components["schemas"]["BoundariesRequestWithDesign"] | components["schemas"]["BoundariesRequestWithModel"];
@@ -5392,7 +5406,14 @@ export interface components {
          *         "mesh_stiffness": 50000000,
          *         "pitch_radius": 0.05,
          *         "speed_rpm": 3000
-         *       }
+         *       },
+         *       "m_max": 2,
+         *       "p111": false,
+         *       "parameter": "eccentricity",
+         *       "range": [
+         *         1e-7,
+         *         0.000005
+         *       ]
          *     }
          */
         BoundariesRequestWithDesign: {
@@ -5433,6 +5454,7 @@ export interface components {
          * BoundariesRequestWithModel
          * @description BoundariesRequest given by `model`. One pump and one parameter swept over a range: every event where its state changes.
          * @example {
+         *       "m_max": 2,
          *       "model": {
          *         "beta": 0.0001,
          *         "delta": 0.0001,
@@ -5440,7 +5462,13 @@ export interface components {
          *         "eta": 0.2,
          *         "kappa": 1000,
          *         "zeta": 0
-         *       }
+         *       },
+         *       "p111": false,
+         *       "parameter": "epsilon",
+         *       "range": [
+         *         1e-9,
+         *         0.0001
+         *       ]
          *     }
          */
         BoundariesRequestWithModel: {
