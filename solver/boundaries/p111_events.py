@@ -472,12 +472,13 @@ class _Graph:
         return g, orbit_conditions(self.models(g["eps"]), g["sigma_a"], u)
 
 
-def orbit_conditions(models, sa, ua):
+def orbit_conditions(models, sa, ua, faces=True):
     """Face and multiplier conditions of P(1,1,1) orbits at (sigma_A, u_A) (1-d arrays), as
     :func:`solver.boundaries.conditions.p111_conditions` (same keys and signs), with two
     differences: the periodic state comes from the closed form (*) of the certified search
     (solver.orbits.p111_kernel.p111_points, free of the O(eps / delta) cancellation of the cycle
-    map), and period_doubling / fold are the trace forms of :func:`multiplier_traces`."""
+    map), and period_doubling / fold are the trace forms of :func:`multiplier_traces`. With
+    ``faces`` false the flight extremes are skipped (faces and admissible then NaN / False)."""
     sa, ua = np.atleast_1d(np.asarray(sa, float)), np.atleast_1d(np.asarray(ua, float))
     n = sa.size
     par = C._par_of(models, sa.shape)
@@ -493,8 +494,11 @@ def orbit_conditions(models, sa, ua):
         _, psi_a_pre, _ = phi_psi(par, -par.beta, sb, w_b, m_b, ub)
         two = lambda x, y: np.concatenate([cc(x), cc(y)])  # noqa: E731
         pp = par.map(lambda x: np.concatenate([cc(x), cc(x)]))
-        mn, mx, _, _ = flight_extremes(pp, two(par.beta, -par.beta), two(sa, sb), two(w_a, w_b),
-                                       two(m_a, m_b), two(ua, ub))
+        if faces:
+            mn, mx, _, _ = flight_extremes(pp, two(par.beta, -par.beta), two(sa, sb),
+                                           two(w_a, w_b), two(m_a, m_b), two(ua, ub))
+        else:   # multiplier conditions only (root finding on them): no flight extremes
+            mn = mx = np.full(2 * n, np.nan)
         beta = cc(par.beta)
         vscale = TWO_PI * cc(par.delta) + np.abs(psi_a_pre) + np.abs(psi_b_pre)
         minus = np.minimum(np.minimum(mn[:n], mn[n:]) + beta, 2.0 * beta) / beta
@@ -611,6 +615,30 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
                 if name == "fold" and kc in fold_cells:
                     continue
                 br.append((name, kind, face, kc, u[kc], u[kc + 1], ga[c], gb[c]))
+        # a root pair of a condition hidden inside one cell (a dip of |F| at a node whose parabola
+        # reaches zero: events._hidden_pairs, as for P(m,1,0)), on runs of adjacent good cells
+        run_ok = np.zeros(u.size, bool)
+        run_ok[k] = True
+        run_ok[k + 1] = True
+        sel = idx[run_ok[idx]]
+        if sel.size >= 3:
+            names5 = [nm for nm, _, _ in _COND_KINDS if nm != "torus"]
+            Gm = np.stack([cnd[nm][pos[sel]] for nm in names5], axis=1)
+            # break the runs: a node next to a bad cell or a fold cell splits them
+            brk = ~(np.r_[cell_ok, False][sel] & np.isin(sel + 1, sel))
+            Gm[np.r_[False, brk[:-1]] & brk] = np.nan
+
+            def fun_line(x, col):
+                _, cc = gr.conditions(np.asarray(x, float))
+                return np.array([cc[names5[c]][j] for j, c in enumerate(np.atleast_1d(col))])
+            for c, a, b, fa, fb in _hidden_pairs(u[sel], Gm, fun_line):
+                name = names5[c]
+                kc = int(np.searchsorted(u, a, "right") - 1)
+                if name == "fold" and (kc in fold_cells or kc + 1 in fold_cells):
+                    continue
+                kind = "admissibility" if name.endswith("_face") else name
+                face = {"minus_face": "minus", "plus_face": "plus"}.get(name)
+                br.append((name, kind, face, kc, a, b, fa, fb))
         if br:
             names = np.array([b[0] for b in br])
 
