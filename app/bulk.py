@@ -345,6 +345,41 @@ def read_columns(body: bytes) -> tuple[str, dict[str, Any], dict]:
     return form, arrays, req
 
 
+def _float_array(v):
+    """A float64 Arrow array on ``v``'s memory, non-finite values null (the validity bitmap is
+    packed by numpy: pa.array(v, mask=...) takes 0.1 s per 10^6 values)."""
+    import numpy as np
+    import pyarrow as pa
+
+    v = np.ascontiguousarray(v, dtype=np.float64)
+    finite = np.isfinite(v)
+    if finite.all():
+        return pa.array(v)
+    bits = np.packbits(finite, bitorder="little")
+    return pa.Array.from_buffers(pa.float64(), len(v), [pa.py_buffer(bits), pa.py_buffer(v)])
+
+
+def _label_array(v, most: int = 16):
+    """A string Arrow array of a numpy str array with few distinct values (``reduction``),
+    through integer codes (pa.array of a numpy str array takes 0.25 s per 10^6 values)."""
+    import numpy as np
+    import pyarrow as pa
+
+    codes = np.full(len(v), -1, dtype=np.int8)
+    labels: list[str] = []
+    left = np.ones(len(v), dtype=bool)
+    while left.any():
+        if len(labels) == most:
+            return pa.array(v)
+        label = v[int(np.argmax(left))]
+        hit = v == label
+        codes[hit] = len(labels)
+        left &= ~hit
+        labels.append(str(label))
+    return pa.DictionaryArray.from_arrays(pa.array(codes), pa.array(labels, pa.string())).cast(
+        pa.string())
+
+
 def columns_table(out: dict, metadata: dict[str, str]):
     """A columnar batch response (service.batch_columns) as a pyarrow Table: nested objects as
     dotted column names, float arrays with non-finite values as nulls (as JSON writes them)."""
@@ -360,8 +395,9 @@ def columns_table(out: dict, metadata: dict[str, str]):
                 continue
             v = np.asarray(v)
             if v.dtype.kind == "f":
-                finite = np.isfinite(v)
-                arr = pa.array(v, mask=None if finite.all() else ~finite)
+                arr = _float_array(v)
+            elif v.dtype.kind == "U":
+                arr = _label_array(v)
             else:
                 arr = pa.array(v)
             names.append(prefix + k)
@@ -381,11 +417,15 @@ def batch_metadata(version: str, out: dict, form: str | None) -> dict[str, str]:
     return meta
 
 
-def stream_bytes(tbl) -> bytes:
-    """An Arrow IPC stream of ``tbl`` (one record batch)."""
+def stream_bytes(tbl) -> memoryview:
+    """An Arrow IPC stream of ``tbl`` (a Starlette Response takes the memoryview as it is)."""
     import pyarrow as pa
 
-    sink = pa.BufferOutputStream()
-    with pa.ipc.new_stream(sink, tbl.schema) as w:
+    # sized first (no data copied), then written once into its final buffer
+    mock = pa.MockOutputStream()
+    with pa.ipc.new_stream(mock, tbl.schema) as w:
         w.write_table(tbl)
-    return sink.getvalue().to_pybytes()
+    out = bytearray(mock.size())
+    with pa.ipc.new_stream(pa.FixedSizeBufferWriter(pa.py_buffer(out)), tbl.schema) as w:
+        w.write_table(tbl)
+    return memoryview(out)

@@ -20,8 +20,10 @@ once, each in its own process (documented per worker in the README).
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import multiprocessing
 import os
+import tempfile
 import threading
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -77,6 +79,7 @@ def _get_pool(workers: int) -> ProcessPoolExecutor:
             _pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx,
                                         initializer=_init_worker, initargs=(os.getpid(),))
             _pool_key = workers
+            _sweep_files()
             with _main_module_hidden():
                 for f in [_pool.submit(time.sleep, 0.05) for _ in range(workers)]:
                     f.result()
@@ -131,6 +134,77 @@ def serve(settings, scope: dict, body: bytes) -> tuple[int, list, bytes]:
     return asyncio.run(_drive(_worker_app(settings), scope, body))
 
 
+# Bodies and answers of at least FILE_BYTES travel between the processes as files in a memory
+# file system (/dev/shm): a write and a read each way (memory speed) instead of pickling
+# through a pipe (a 72 MB Arrow body with its 165 MB answer: 2.5 s through the pipe on the
+# loaded 2-core test machine). A file that cannot be written (a full or missing /dev/shm, as
+# Docker's default 64 MB one can be) falls back to the pipe. The server unlinks a body file
+# when the worker is done with it, an answer file as soon as it has opened it; files a killed
+# server left behind are removed when the next pool starts (older than an hour).
+
+#: Smallest body or answer sent as a file [bytes].
+FILE_BYTES = 1 << 20
+_SHM = "/dev/shm"
+
+
+def _file_dir() -> str | None:
+    return _SHM if os.path.isdir(_SHM) and os.access(_SHM, os.W_OK) else None
+
+
+def _write_file(data, prefix: str) -> str | None:
+    """``data`` in a new file of the memory file system; its path, or None (not possible)."""
+    where = _file_dir()
+    if where is None:
+        return None
+    path = None
+    try:
+        fd, path = tempfile.mkstemp(prefix=prefix, dir=where)
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        return path
+    except OSError:
+        if path is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(path)
+        return None
+
+
+def _sweep_files(age: float = 3600.0) -> None:
+    where = _file_dir()
+    if where is None:
+        return
+    now = time.time()
+    with contextlib.suppress(OSError):
+        for entry in os.scandir(where):
+            if entry.name.startswith(("gear-rattle-body-", "gear-rattle-answer-")):
+                with contextlib.suppress(OSError):
+                    if now - entry.stat().st_mtime > age:
+                        os.unlink(entry.path)
+
+
+def _take_file(path: str):
+    """The open file at ``path`` (binary), already unlinked."""
+    f = open(path, "rb")  # noqa: SIM115 - the caller closes it
+    with contextlib.suppress(OSError):
+        os.unlink(path)
+    return f
+
+
+def serve_files(settings, scope: dict, body: bytes | None, body_path: str | None):
+    """In a worker: :func:`serve` with the body from ``body_path`` when given; a large answer
+    comes back as a file: (status, headers, content or None, path or None, size)."""
+    if body_path is not None:  # the server unlinks it (a retry after a worker died reads it)
+        with open(body_path, "rb") as f:
+            body = f.read()
+    status, headers, content = serve(settings, scope, body)
+    size = len(content)
+    if size >= FILE_BYTES:
+        path = _write_file(content, "gear-rattle-answer-")
+        if path is not None:
+            return status, headers, None, path, size
+    return status, headers, content, None, size
+
+
 def call_prepare_job(settings, body: bytes):
     """In a worker: parse, validate and resolve a job spec (see app.jobs.service)."""
     from .jobs.service import prepare_body
@@ -167,22 +241,43 @@ async def run(request: Request, body: bytes, settings) -> Response:
         from .routes.jobs import submit_large
 
         return await submit_large(request, body, settings)
-    status, headers, content = await submit(settings, serve, settings, _scope_of(request), body)
+    loop = asyncio.get_running_loop()
+    body_path = None
+    if len(body) >= FILE_BYTES:  # written in a thread: no O(body) work on the event loop
+        body_path = await loop.run_in_executor(None, _write_file, body, "gear-rattle-body-")
+    try:
+        status, headers, content, path, size = await submit(
+            settings, serve_files, settings, _scope_of(request),
+            None if body_path else body, body_path)
+    finally:
+        if body_path is not None:
+            with contextlib.suppress(OSError):
+                os.unlink(body_path)
     keep = [(k, v) for k, v in headers
             if k.lower() not in _HOP and not k.lower().startswith(b"access-control-")]
-    if len(content) <= STREAM_PART:
+    if path is None and size <= STREAM_PART:
         response = Response(content=content, status_code=status)
         response.raw_headers = [h for h in response.raw_headers
                                 if h[0] == b"content-length"] + keep
         return response
     # a 300 MB answer is written in parts: one write of it all would copy it into the
     # transport's buffer on the event loop (~0.1 s per 300 MB)
-    view = memoryview(content)
+    if path is not None:
+        source = _take_file(path)
 
-    async def parts():
-        for a in range(0, len(view), STREAM_PART):
-            yield bytes(view[a:a + STREAM_PART])
+        async def parts():
+            try:
+                while part := await loop.run_in_executor(None, source.read, STREAM_PART):
+                    yield part
+            finally:
+                source.close()
+    else:
+        view = memoryview(content)
+
+        async def parts():
+            for a in range(0, len(view), STREAM_PART):
+                yield bytes(view[a:a + STREAM_PART])
 
     response = StreamingResponse(parts(), status_code=status)
-    response.raw_headers = [(b"content-length", str(len(content)).encode()), *keep]
+    response.raw_headers = [(b"content-length", str(size).encode()), *keep]
     return response

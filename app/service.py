@@ -75,22 +75,24 @@ def plc_columns(res: PLCResult, model: Model, pitch_radius=None) -> dict[str, An
     """
     n = np.size(res.epsilon_crit)
     col = lambda x: np.broadcast_to(np.asarray(x), (n,)) if np.ndim(x) == 0 else np.ravel(x)  # noqa: E731
-    ec = col(res.epsilon_crit).astype(float)
-    margin = col(res.margin).astype(float)
+    # float arrays as they are when already contiguous doubles (no copy: 10^6-row batches)
+    f64 = lambda x: np.ascontiguousarray(x, dtype=float)  # noqa: E731
+    ec = f64(col(res.epsilon_crit))
+    margin = f64(col(res.margin))
     unbounded = np.isposinf(margin)
-    r = np.full(n, np.nan) if pitch_radius is None else col(pitch_radius).astype(float)
+    r = np.full(n, np.nan) if pitch_radius is None else f64(col(pitch_radius))
     return {
         "epsilon_crit": ec,
         "eccentricity_crit": ec * r,
         "margin": np.where(unbounded, np.nan, margin),
         "margin_unbounded": unbounded,
         "silent": col(res.silent).astype(bool),
-        "mean_gap": col(res.mean_gap).astype(float),
-        "amplitude": col(res.amplitude).astype(float),
-        "min_gap": col(res.min_gap).astype(float),
-        "closed_forms": {k: col(v).astype(float) for k, v in res.closed_forms.items()},
+        "mean_gap": f64(col(res.mean_gap)),
+        "amplitude": f64(col(res.amplitude)),
+        "min_gap": f64(col(res.min_gap)),
+        "closed_forms": {k: f64(col(v)) for k, v in res.closed_forms.items()},
         "reduction": col(res.reduction).astype(str),
-        "model": {k: col(getattr(model, k)).astype(float) for k in MODEL_FIELDS},
+        "model": {k: f64(col(getattr(model, k))) for k in MODEL_FIELDS},
     }
 
 

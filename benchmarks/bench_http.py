@@ -147,9 +147,9 @@ def arrow_columnar(client: httpx.Client, cols: dict[str, np.ndarray]):
     sink = pa.BufferOutputStream()
     with pa.ipc.new_stream(sink, tbl.schema) as w:
         w.write_table(tbl)
-    body = sink.getvalue()
+    body = sink.getvalue().to_pybytes()
     t1 = time.perf_counter()
-    r = client.post("/v1/batch", content=memoryview(body),
+    r = client.post("/v1/batch", content=body,
                     headers={"content-type": ARROW, "accept": ARROW})
     t2 = time.perf_counter()
     assert r.status_code == 200, r.text[:500]

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import decimal
 import json
+import os
 
 import numpy as np
 import pyarrow as pa
@@ -260,3 +261,34 @@ def test_items_form_answers_in_arrow_too(client, design, model):
 ])
 def test_content_negotiation(accept, arrow):
     assert bulk.wants_arrow(accept) is arrow
+
+
+def test_offload_moves_large_bodies_and_answers_as_memory_files(monkeypatch, tmp_path):
+    """app.offload's file transport (run here in-process): a large body read from its file, a
+    large answer written to one; without a usable /dev/shm both go through the pipe."""
+    from app import offload
+    from app.settings import Settings
+
+    cols = designs(20_000, seed=1)
+    body = stream(cols)
+    assert len(body) >= offload.FILE_BYTES
+    scope = {"type": "http", "asgi": {"version": "3.0"}, "http_version": "1.1", "method": "POST",
+             "scheme": "http", "path": "/v1/batch", "raw_path": b"/v1/batch", "root_path": "",
+             "query_string": b"", "headers": [(b"content-type", ARROW.encode()),
+                                              (b"accept", ARROW.encode())],
+             "client": None, "server": None}
+    settings = Settings(offload_body_bytes=0)
+    monkeypatch.setattr(offload, "_SHM", str(tmp_path))
+    path = offload._write_file(body, "gear-rattle-body-")
+    assert path is not None and path.startswith(str(tmp_path))
+    status, _, content, answer, size = offload.serve_files(settings, scope, None, path)
+    assert status == 200 and content is None and answer.startswith(str(tmp_path))
+    with offload._take_file(answer) as f:
+        via_file = f.read()
+    assert len(via_file) == size and read(via_file).num_rows == 20_000
+    os.unlink(path)
+    assert sorted(os.listdir(tmp_path)) == []  # the answer file went when it was opened
+    monkeypatch.setattr(offload, "_SHM", str(tmp_path / "missing"))
+    assert offload._write_file(body, "gear-rattle-body-") is None
+    status, _, content, answer, size = offload.serve_files(settings, scope, body, None)
+    assert answer is None and content == via_file
