@@ -104,7 +104,7 @@ def _worker_app(settings):
     return app
 
 
-async def _drive(app, scope: dict, body: bytes) -> tuple[int, list, bytes]:
+async def _drive(app, scope: dict, body: bytes) -> tuple[int, list, bytes | memoryview]:
     """Run one request through an ASGI app; (status, headers, body)."""
     given = False
     never = asyncio.get_running_loop().create_future()
@@ -126,12 +126,27 @@ async def _drive(app, scope: dict, body: bytes) -> tuple[int, list, bytes]:
             chunks.append(message.get("body", b""))
 
     await app(scope, receive, send)
-    return status, headers, b"".join(chunks)
+    # one part (a Response's whole body, possibly a memoryview) is not copied
+    return status, headers, chunks[0] if len(chunks) == 1 else b"".join(chunks)
 
 
-def serve(settings, scope: dict, body: bytes) -> tuple[int, list, bytes]:
-    """In a worker: the whole request through this process' app."""
-    return asyncio.run(_drive(_worker_app(settings), scope, body))
+def serve(settings, scope: dict, body: bytes) -> tuple[int, list, bytes | memoryview]:
+    """In a worker: the whole request through this process' app.
+
+    Not asyncio.run: in the main thread it installs a SIGINT handler (a partial holding the
+    main task) and, restoring the old one, signal.signal formats that handler's repr, in
+    which the pending thread call's arguments appear through reprlib, which calls repr() on
+    the whole body before cutting it: 9 s for a 72 MB body (found profiling bench_http.py).
+    """
+    loop = asyncio.new_event_loop()
+    try:
+        return loop.run_until_complete(_drive(_worker_app(settings), scope, body))
+    finally:
+        try:
+            loop.run_until_complete(loop.shutdown_asyncgens())
+            loop.run_until_complete(loop.shutdown_default_executor())
+        finally:
+            loop.close()
 
 
 # Bodies and answers of at least FILE_BYTES travel between the processes as files in a memory
@@ -202,7 +217,7 @@ def serve_files(settings, scope: dict, body: bytes | None, body_path: str | None
         path = _write_file(content, "gear-rattle-answer-")
         if path is not None:
             return status, headers, None, path, size
-    return status, headers, content, None, size
+    return status, headers, bytes(content), None, size  # a memoryview does not pickle
 
 
 def call_prepare_job(settings, body: bytes):
