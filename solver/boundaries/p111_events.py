@@ -4,7 +4,9 @@ Along epsilon (and the design's eccentricity, epsilon = e / r) every orbit of ev
 on one explicit curve over u_A (:mod:`solver.boundaries.p111_graph`, (G)); the events are found
 on it by :func:`p111_eps_events` (critical points of E(u) for the folds, sign changes along u of
 the face conditions and of the trace forms of the multiplier conditions,
-:func:`multiplier_traces`), each solved to the last bit of u. Along any other parameter:
+:func:`multiplier_traces`), each solved to the last bit of u. Along any other parameter the
+same graph is taken at each value (:mod:`solver.boundaries.p111_sweep`). The former path, kept as
+``method="continuation"`` (benchmarks/bench_p111_events.py times it):
 
 P(1,1,1) orbits are zeros of the two arrival residuals (25), (26) in (sigma_A, u_A)
 (:func:`solver.boundaries.conditions.p111_residuals`). Along a parameter their zero set is a
@@ -327,6 +329,11 @@ def p111_line_events(al, lo, hi, deadline=None, wall_seconds=None, method="auto"
         except TimeoutError:
             raise BudgetExceeded(wall_seconds if wall_seconds is not None else 0.0) from None
     cv = _Curve(al, lo, hi)
+    if method == "auto":
+        try:
+            return _sweep_line_events(cv, lo, hi, deadline)
+        except TimeoutError:
+            raise BudgetExceeded(wall_seconds if wall_seconds is not None else 0.0) from None
     try:
         curves = _curves(cv, deadline)
         raw = []   # (x, kind, face, becomes, sa, ua, y_above)
@@ -465,12 +472,13 @@ class _Graph:
         return g, orbit_conditions(self.models(g["eps"]), g["sigma_a"], u)
 
 
-def orbit_conditions(models, sa, ua):
+def orbit_conditions(models, sa, ua, faces=True):
     """Face and multiplier conditions of P(1,1,1) orbits at (sigma_A, u_A) (1-d arrays), as
     :func:`solver.boundaries.conditions.p111_conditions` (same keys and signs), with two
     differences: the periodic state comes from the closed form (*) of the certified search
     (solver.orbits.p111_kernel.p111_points, free of the O(eps / delta) cancellation of the cycle
-    map), and period_doubling / fold are the trace forms of :func:`multiplier_traces`."""
+    map), and period_doubling / fold are the trace forms of :func:`multiplier_traces`. With
+    ``faces`` false the flight extremes are skipped (faces and admissible then NaN / False)."""
     sa, ua = np.atleast_1d(np.asarray(sa, float)), np.atleast_1d(np.asarray(ua, float))
     n = sa.size
     par = C._par_of(models, sa.shape)
@@ -486,8 +494,11 @@ def orbit_conditions(models, sa, ua):
         _, psi_a_pre, _ = phi_psi(par, -par.beta, sb, w_b, m_b, ub)
         two = lambda x, y: np.concatenate([cc(x), cc(y)])  # noqa: E731
         pp = par.map(lambda x: np.concatenate([cc(x), cc(x)]))
-        mn, mx, _, _ = flight_extremes(pp, two(par.beta, -par.beta), two(sa, sb), two(w_a, w_b),
-                                       two(m_a, m_b), two(ua, ub))
+        if faces:
+            mn, mx, _, _ = flight_extremes(pp, two(par.beta, -par.beta), two(sa, sb),
+                                           two(w_a, w_b), two(m_a, m_b), two(ua, ub))
+        else:   # multiplier conditions only (root finding on them): no flight extremes
+            mn = mx = np.full(2 * n, np.nan)
         beta = cc(par.beta)
         vscale = TWO_PI * cc(par.delta) + np.abs(psi_a_pre) + np.abs(psi_b_pre)
         minus = np.minimum(np.minimum(mn[:n], mn[n:]) + beta, 2.0 * beta) / beta
@@ -604,6 +615,30 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
                 if name == "fold" and kc in fold_cells:
                     continue
                 br.append((name, kind, face, kc, u[kc], u[kc + 1], ga[c], gb[c]))
+        # a root pair of a condition hidden inside one cell (a dip of |F| at a node whose parabola
+        # reaches zero: events._hidden_pairs, as for P(m,1,0)), on runs of adjacent good cells
+        run_ok = np.zeros(u.size, bool)
+        run_ok[k] = True
+        run_ok[k + 1] = True
+        sel = idx[run_ok[idx]]
+        if sel.size >= 3:
+            names5 = [nm for nm, _, _ in _COND_KINDS if nm != "torus"]
+            Gm = np.stack([cnd[nm][pos[sel]] for nm in names5], axis=1)
+            # break the runs: a node next to a bad cell or a fold cell splits them
+            brk = ~(np.r_[cell_ok, False][sel] & np.isin(sel + 1, sel))
+            Gm[np.r_[False, brk[:-1]] & brk] = np.nan
+
+            def fun_line(x, col):
+                _, cc = gr.conditions(np.asarray(x, float))
+                return np.array([cc[names5[c]][j] for j, c in enumerate(np.atleast_1d(col))])
+            for c, a, b, fa, fb in _hidden_pairs(u[sel], Gm, fun_line):
+                name = names5[c]
+                kc = int(np.searchsorted(u, a, "right") - 1)
+                if name == "fold" and (kc in fold_cells or kc + 1 in fold_cells):
+                    continue
+                kind = "admissibility" if name.endswith("_face") else name
+                face = {"minus_face": "minus", "plus_face": "plus"}.get(name)
+                br.append((name, kind, face, kc, a, b, fa, fb))
         if br:
             names = np.array([b[0] for b in br])
 
@@ -668,6 +703,56 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
                      own=above)
         out.append(Event("P(1,1,1)", 1, None, idx_, kind, v, becomes, face, adm, st, float(sa), float(uu)))
     return out, check
+
+
+def _sweep_line_events(cv, lo, hi, deadline):
+    """P(1,1,1) events along any parameter from the graph at each value
+    (:mod:`solver.boundaries.p111_sweep`), with the state above each one."""
+    from .events import Event
+    from .p111_sweep import Sweep, _Slice, sweep_events
+
+    raw, _ = sweep_events(cv, deadline)
+    sw = Sweep(cv)
+    kinds = {"minus_face": ("admissibility", "minus"), "plus_face": ("admissibility", "plus"),
+             "period_doubling": ("period_doubling", None), "fold": ("fold", None)}
+    out, seen = [], []
+    for x, name, _, u, sa, up in sorted(raw, key=lambda r: r[0]):
+        if any(abs(x - xx) <= 1e-12 and nn == name and abs(u - uu) < 1e-9 for xx, nn, uu in seen):
+            continue
+        seen.append((x, name, u))
+        v = float(cv.value(x))
+        if not (lo <= v <= hi):
+            continue
+        dx = 1e-7
+        gone = name == "existence" and up < 0
+        s = _Slice(sw, min(1.0, x + dx) if not gone else max(0.0, x - dx))
+        if s.roots.size == 0:
+            continue
+        sa_all = G.graph(s.consts, s.roots)["sigma_a"]
+        c = orbit_conditions(s.model, sa_all, s.roots)
+        order = np.argsort(sa_all)
+        rank = np.empty(order.size, int)
+        rank[order] = np.arange(order.size)
+        if name == "existence":
+            near = np.argsort(np.abs(s.roots - u))[:2]
+            m = cv.models(np.array([x]))
+            sa_f = float(G.graph(G.constants(_Par.of(m)), np.array([u]))["sigma_a"][0])
+            for k in sorted(near, key=lambda k: rank[k]):
+                out.append(Event("P(1,1,1)", 1, None, int(rank[k]), "existence", v,
+                                 "gone" if gone else "exists", None,
+                                 None if gone else bool(c["admissible"][k]),
+                                 None if gone else bool(c["stable"][k]), sa_f, float(u)))
+            continue
+        k = int(np.argmin(np.abs(s.roots - u)))
+        kind, face = kinds[name]
+        adm, st = bool(c["admissible"][k]), bool(c["stable"][k])
+        if kind == "admissibility":
+            becomes = "admissible" if c[name][k] > 0 else "inadmissible"
+        else:
+            becomes = "stable" if st else "unstable"
+        out.append(Event("P(1,1,1)", 1, None, int(rank[k]), kind, v, becomes, face, adm, st,
+                         float(np.mod(sa, 1.0)), float(u)))
+    return out
 
 
 def _polish(gr, eps, sa, ua):

@@ -317,7 +317,8 @@ export interface paths {
         };
         /**
          * Status and progress of a job
-         * @description `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
+         * @description `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA);
+         *     with `wait`, once the job has finished or `wait` seconds have passed.
          */
         get: operations["getJob"];
         put?: never;
@@ -961,9 +962,17 @@ export interface components {
          *         "mesh_stiffness": 50000000,
          *         "pitch_radius": 0.05,
          *         "speed_rpm": 3000
-         *       }
+         *       },
+         *       "m_max": 2,
+         *       "p111": false,
+         *       "parameter": "eccentricity",
+         *       "range": [
+         *         1e-7,
+         *         0.000005
+         *       ]
          *     }
          * @example {
+         *       "m_max": 2,
          *       "model": {
          *         "beta": 0.0001,
          *         "delta": 0.0001,
@@ -971,7 +980,13 @@ export interface components {
          *         "eta": 0.2,
          *         "kappa": 1000,
          *         "zeta": 0
-         *       }
+         *       },
+         *       "p111": false,
+         *       "parameter": "epsilon",
+         *       "range": [
+         *         1e-9,
+         *         0.0001
+         *       ]
          *     }
          */
         BoundariesRequest: components["schemas"]["BoundariesRequestWithDesign"] | components["schemas"]["BoundariesRequestWithModel"];
@@ -5391,7 +5406,14 @@ export interface components {
          *         "mesh_stiffness": 50000000,
          *         "pitch_radius": 0.05,
          *         "speed_rpm": 3000
-         *       }
+         *       },
+         *       "m_max": 2,
+         *       "p111": false,
+         *       "parameter": "eccentricity",
+         *       "range": [
+         *         1e-7,
+         *         0.000005
+         *       ]
          *     }
          */
         BoundariesRequestWithDesign: {
@@ -5432,6 +5454,7 @@ export interface components {
          * BoundariesRequestWithModel
          * @description BoundariesRequest given by `model`. One pump and one parameter swept over a range: every event where its state changes.
          * @example {
+         *       "m_max": 2,
          *       "model": {
          *         "beta": 0.0001,
          *         "delta": 0.0001,
@@ -5439,7 +5462,13 @@ export interface components {
          *         "eta": 0.2,
          *         "kappa": 1000,
          *         "zeta": 0
-         *       }
+         *       },
+         *       "p111": false,
+         *       "parameter": "epsilon",
+         *       "range": [
+         *         1e-9,
+         *         0.0001
+         *       ]
          *     }
          */
         BoundariesRequestWithModel: {
@@ -7022,7 +7051,7 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description Resubmitting with the same key returns the first job (200) instead of starting another. */
+                /** @description Resubmitting with the same key returns the first job (200) instead of starting another; the job's id follows from the key, the API key and the spec (the same three give the same id). */
                 "idempotency-key"?: string | null;
                 /** @description API key (when GEAR_RATTLE_API_KEYS is set); a job is visible only to the key that created it. */
                 "x-api-key"?: string | null;
@@ -7103,7 +7132,10 @@ export interface operations {
     };
     getJob: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Wait up to this long for the job to finish before answering [s], 0 to 60 (long polling; the answer comes as soon as the job is done, failed or cancelled, else after `wait` with the job as it stands). */
+                wait?: number;
+            };
             header?: {
                 /** @description API key (when GEAR_RATTLE_API_KEYS is set); a job is visible only to the key that created it. */
                 "x-api-key"?: string | null;
