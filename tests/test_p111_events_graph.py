@@ -259,3 +259,19 @@ def test_events_along_backlash_from_the_graph_at_each_value_match_brute_force():
             return 1.0 + float(np.sum(o["multipliers"]).real) - np.exp(-delta) + p
         ref = optimize.brentq(f, e.value * (1 - 2e-5), e.value * (1 + 2e-5), xtol=1e-22, rtol=1e-14)
         assert abs(e.value / ref - 1) < 1e-10
+
+
+def test_eccentricity_events_are_the_epsilon_events_times_the_pitch_radius():
+    """Along the design's eccentricity only epsilon = e / r moves: the P(1,1,1) events are those
+    along epsilon of its model, value times r (1e-14), same kinds, indices and states."""
+    from solver.model import Design
+
+    d = Design(0.06, 0.04, 2.5e-4, 2.5e-4, 5e7, 0.05, 2e-5, 1e-6, 3000.0)
+    m, r = d.to_model(), d.pitch_radius
+    hi = 20 * float(m.delta)
+    a = _p111(one_parameter_events(d, "eccentricity", 0.0, hi * r, 1))
+    b = _p111(one_parameter_events(m, "epsilon", 0.0, hi, 1))
+    assert len(a) == len(b) > 4
+    for x, y in zip(a, b):
+        assert (x.kind, x.index, x.face, x.becomes, x.stable) == (y.kind, y.index, y.face, y.becomes, y.stable)
+        assert abs(x.value / (y.value * r) - 1) < 1e-14
