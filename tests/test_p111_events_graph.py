@@ -275,3 +275,27 @@ def test_eccentricity_events_are_the_epsilon_events_times_the_pitch_radius():
     for x, y in zip(a, b):
         assert (x.kind, x.index, x.face, x.becomes, x.stable) == (y.kind, y.index, y.face, y.becomes, y.stable)
         assert abs(x.value / (y.value * r) - 1) < 1e-14
+
+
+def test_graph_rows_have_the_same_poles():
+    """The rows (F_1, G_2) of (G) are a non-singular combination of (F_1, F_2) unless c_1 = 0,
+    which would show as a pole of E (a sign change of det M) that (F_1, F_2) do not have: on 30
+    random pumps (delta, beta in [1e-5, 1e-2], eta, zeta in (-0.9, 0.9)) both row pairs change
+    sign at the same cells wherever E reaches below 1, and give the same E (1e-8) outside the
+    layer |u - 1/2| < 1e-6. Inside it they differ by up to ~1e-5 for small delta (a known limit:
+    the kernel forms cos(pi u) from pi u, whose rounding is relative 1e-16 / |u - 1/2|)."""
+    from solver.orbits.flight import _Par
+
+    rng = np.random.default_rng(1)
+    u = G.u_grid()
+    for _ in range(30):
+        m = Model(10 ** rng.uniform(-5, -2), 1e3, 10 ** rng.uniform(-5, -2), 1e-5,
+                  rng.uniform(-0.9, 0.9), rng.uniform(-0.9, 0.9))
+        k = G.constants(_Par.of(m))
+        g0, g1 = G.graph(k, u, 0), G.graph(k, u, 1)
+        low = np.fmin(g0["eps"][1:], g0["eps"][:-1]) < 1.0
+        for g in (g0, g1):
+            g["ch"] = (np.sign(g["det"][1:]) != np.sign(g["det"][:-1])) & low
+        assert np.array_equal(g0["ch"], g1["ch"])
+        ok = (g0["eps"] < 1e-2) & (np.abs(u - 0.5) > 1e-6)
+        assert np.all(np.abs(g0["eps"][ok] / g1["eps"][ok] - 1) < 1e-8)

@@ -28,8 +28,12 @@ leaves every finite epsilon range). Consequences, each used below:
   condition along u, located in u on the condition itself and reported at eps = E(u).
 
 The rows used are (F_1, G_2) with G_2 = c_2 F_1 - c_1 F_2 of the certified search (computed there
-free of the O(eps / delta) cancellation of F_1, F_2), a non-singular combination while c_1 != 0;
-where c_1 is small against the other coefficients the rows (F_1, F_2) are used instead.
+free of the O(eps / delta) cancellation of F_1, F_2), a non-singular combination while c_1 != 0.
+A zero of c_1 would show as a pole of E that (F_1, F_2) do not have: on 30 random pumps the det M
+of both row pairs changes sign at the same cells (test_graph_rows_have_the_same_poles), and
+``rows=1`` selects (F_1, F_2). Known limit: within |u - 1/2| < 1e-6 the two row pairs give E
+apart by up to ~1e-5 (relative) for small delta, because the kernel forms cos(pi u) from pi u
+(relative rounding 1e-16 / |u - 1/2|); sin(pi (1/2 - u)), with 1/2 - u exact, would remove it.
 """
 
 from __future__ import annotations
