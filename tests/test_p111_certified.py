@@ -154,6 +154,52 @@ def test_enclosures_contain_sampled_values_and_derivatives(seed):
             assert np.all(box[:, 2] - slack <= fd) and np.all(fd <= box[:, 3] + slack)
 
 
+
+@pytest.mark.parametrize("seed", [4, 5])
+def test_tightened_enclosures_contain_sampled_values(seed):
+    """The search's mean-value tightening (p111_kernel._tighten: f(U) in f(p) + f'(U) (U - p)
+    for a point p of U, the mean value theorem) still contains the point values at 40 sampled u,
+    for the residual rows and the normalised first row, and is what makes it worth doing: on
+    narrow intervals it is several times tighter than the naive enclosure of G2's alpha
+    (measured 9-14x; asserted > 2x in the median)."""
+    rng = np.random.default_rng(seed)
+    mods = _random_models(8, rng, -6, -1)
+    box, pt, samp = np.empty((19, 4)), np.empty((19, 4)), np.empty((19, 4))
+    gain = []
+    for i in range(8):
+        mod = _one(mods, i)
+        eta, lx, ly, w0x, beta, eps = _consts(mod)
+        for _ in range(10):
+            w = 10 ** rng.uniform(-6, np.log10(0.3))
+            lo = rng.uniform(0, 1 - w)
+            p = lo + w * rng.choice([0.0, rng.uniform(), 1.0])
+            pk.coef_jets(eta, lx, ly, w0x, beta, lo, lo + w, box)
+            naive = box[6, 1] - box[6, 0]
+            pk.coef_jets(eta, lx, ly, w0x, beta, p, p, pt)
+            pk._tighten(box, pt, p, lo, lo + w, 0, 10)
+            norm = pk._normalise_row(box) and pk._normalise_row(pt)
+            if norm:
+                pk._tighten(box, pt, p, lo, lo + w, 16, 19)
+            rows = list(range(10)) + ([16, 18] if norm else [])
+            for u in np.linspace(lo, lo + w, 40):
+                pk.coef_jets(eta, lx, ly, w0x, beta, u, u, samp)
+                if norm:
+                    assert pk._normalise_row(samp)
+                assert np.all(box[rows, 0] <= samp[rows, 0]) and np.all(samp[rows, 1] <= box[rows, 1])
+            if w < 1e-3:
+                gain.append(naive / (box[6, 1] - box[6, 0]))
+    assert len(gain) > 10 and np.median(gain) > 2.0
+
+
+def test_fast_orbit_equals_the_constructed_one():
+    """The batch builds its Orbits without the dataclass constructor (solver.orbits._orbit_of):
+    they equal, field by field, the Orbits the constructor builds from the same values."""
+    mod = Model(1e-4, 1e3, 2e-4, 2e-5, 0.2)
+    for o in orbits.rattle_orbits(mod):
+        built = orbits.Orbit(**{f: getattr(o, f) for f in orbits._ORBIT_FIELDS})
+        assert o == built and repr(o) == repr(built)
+    assert orbits._ORBIT_FIELDS == tuple(orbits.Orbit.__dataclass_fields__)
+
 def _brute_force_roots(mod, n=48):
     """Independent brute force: an n x n grid of (theta, u) starts (u also log-spaced towards 0
     and 1), Newton on the former cycle map's residuals (compiled p111_cycle, finite-difference

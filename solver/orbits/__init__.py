@@ -35,7 +35,7 @@ written through g so that the ~1e-9 right-hand side is not the difference of num
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -97,6 +97,18 @@ class Orbit:
     near_boundary: bool = False
 
 
+_ORBIT_FIELDS = tuple(f.name for f in fields(Orbit))
+
+
+def _orbit_of(values) -> Orbit:
+    """Orbit(*values) (every field, in declaration order) without the frozen dataclass's
+    per-field object.__setattr__ (7 us an orbit: the batch builds 10^4 of them per 1000 designs);
+    equal to the Orbit the constructor builds (test_fast_orbit_equals_the_constructed_one)."""
+    o = object.__new__(Orbit)
+    o.__dict__.update(zip(_ORBIT_FIELDS, values))
+    return o
+
+
 def _pm10_near_boundary(res: PM10, beta, eps):
     """P(m,1,0) orbits within NEAR_BOUNDARY of existence (|arg| = 1) or admissibility
     (min_phi = -beta, max_phi = beta), relative to 1 and to beta + epsilon."""
@@ -121,45 +133,52 @@ def rattle_orbits_batch(models, m_max: int = 4, p111: bool = True) -> list[list[
     res = pm10_orbits(flat, m_max=m_max)
     near = _pm10_near_boundary(res, flat.beta, flat.epsilon)
     p3 = p111_orbits_batch(flat) if p111 else [[] for _ in range(n)]
-    # plain Python lists once (numpy scalar access per element is slow)
-    ex_l, adm_l, st_l = res.exists.tolist(), res.admissible.tolist(), res.stable.tolist()
-    fin = math.isfinite
-    fl = lambda a: [[[x if fin(x) else None for x in r2] for r2 in r1]  # noqa: E731
-                    for r1 in np.asarray(a, float).tolist()]
-    sig, mn, mx, arg = fl(res.sigma), fl(res.min_phi), fl(res.max_phi), fl(res.arg)
-    sas, mas = fl(res.sigma_asymptotic), fl(res.min_phi_asymptotic)
-    v_l, aas_l, near_l = res.impact_velocity.tolist(), res.admissible_asymptotic.tolist(), near.tolist()
-    mult = res.multipliers.tolist()
+    # Python objects built column-wise, once per field (per-element numpy access and per-element
+    # isfinite tests dominated the batch's cost beside the compiled search)
+    shape = (n * m_max * 2,)
+    ex = np.reshape(res.exists, shape)
+    adm = np.reshape(res.admissible, shape)
+
+    def col(a, keep=None):
+        """Flat list of a's values in orbit order, None where not finite (or not `keep`)."""
+        a = np.reshape(np.asarray(a, float), shape)
+        bad = ~np.isfinite(a) if keep is None else ~(np.isfinite(a) & keep)
+        o = a.astype(object)
+        o[bad] = None
+        return o.tolist()
+
+    sig, mn, mx = col(res.sigma, ex), col(res.min_phi, ex), col(res.max_phi, ex)
+    v_l = np.reshape(np.asarray(res.impact_velocity, float), shape).astype(object)
+    v_l[~ex] = None
+    v_l = v_l.tolist()
+    st_l = np.reshape(res.stable, shape).astype(object)
+    st_l[~adm] = None
+    st_l = st_l.tolist()
+    mult = np.reshape(res.multipliers, shape + res.multipliers.shape[3:]).tolist()
+    mult = [tuple(z) if e else () for z, e in zip(mult, ex.tolist())]
+    asym = [{"sigma_eq19": a, "min_phi_eq22_23": b, "admissible_eq22_23": c, "arcsin_argument_eq18": g}
+            for a, b, c, g in zip(col(res.sigma_asymptotic), col(res.min_phi_asymptotic),
+                                  np.reshape(res.admissible_asymptotic, shape).tolist(), col(res.arg))]
+    ms = [i + 1 for i in range(m_max) for _ in range(2)]
+    phases = ["in", "out"] * m_max
+    pm_rows = list(zip(ex.tolist(), adm.tolist(), sig, v_l, mn, mx, st_l, mult, asym,
+                       np.reshape(near, shape).tolist()))
+    per = 2 * m_max
     out = []
     for d in range(n):
-        orbs = []
-        for i in range(m_max):
-            for k, phase in enumerate(("in", "out")):
-                ex = ex_l[d][i][k]
-                adm = adm_l[d][i][k]
-                orbs.append(Orbit(
-                    type="P(m,1,0)", m=i + 1, phase=phase, exists=ex, admissible=adm,
-                    sigma=sig[d][i][k] if ex else None,
-                    impact_velocity=float(v_l[d][i][k]) if ex else None,
-                    min_phi=mn[d][i][k] if ex else None,
-                    max_phi=mx[d][i][k] if ex else None,
-                    stable=st_l[d][i][k] if adm else None,
-                    multipliers=tuple(mult[d][i][k]) if ex else (),
-                    asymptotic={"sigma_eq19": sas[d][i][k],
-                                "min_phi_eq22_23": mas[d][i][k],
-                                "admissible_eq22_23": aas_l[d][i][k],
-                                "arcsin_argument_eq18": arg[d][i][k]},
-                    near_boundary=near_l[d][i][k],
-                ))
+        # fields in Orbit's order: type, m, phase, exists, admissible, sigma, sigma_a, sigma_b,
+        # impact_velocity, impact_velocity_b, min_phi, max_phi, stable, multipliers,
+        # asymptotic, near_boundary
+        orbs = [_orbit_of(("P(m,1,0)", m, phase, e, a, sg, None, None, v, None, lo, hi, st, mu,
+                           asy, nb))
+                for m, phase, (e, a, sg, v, lo, hi, st, mu, asy, nb)
+                in zip(ms, phases, pm_rows[d * per:(d + 1) * per])]
         for o in p3[d]:
-            orbs.append(Orbit(
-                type="P(1,1,1)", m=1, phase=None, exists=True, admissible=o["admissible"],
-                sigma_a=o["sigma_a"], sigma_b=o["sigma_b"], impact_velocity=o["impact_velocity"],
-                impact_velocity_b=o["impact_velocity_b"], min_phi=o["min_phi"], max_phi=o["max_phi"],
-                stable=o["stable"] if o["admissible"] else None,
-                multipliers=tuple(complex(z) for z in o["multipliers"]),
-                near_boundary=o["near_boundary"],
-            ))
+            orbs.append(_orbit_of((
+                "P(1,1,1)", 1, None, True, o["admissible"], None, o["sigma_a"], o["sigma_b"],
+                o["impact_velocity"], o["impact_velocity_b"], o["min_phi"], o["max_phi"],
+                o["stable"] if o["admissible"] else None,
+                tuple(complex(z) for z in o["multipliers"]), {}, o["near_boundary"])))
         out.append(orbs)
     return out
 

@@ -351,6 +351,27 @@ def coef_point(eta, lx, ly, w0x, beta, u, out):
 # The box search.
 
 @nb.njit(cache=True)
+def _tighten(cj, pt, p, lo, hi, k0, k1):
+    """Intersect the value enclosures of rows k0..k1-1 of cj (over u in [lo, hi]) with their
+    mean-value form about a point p of [lo, hi]: f(u) in f(p) + f'([lo, hi]) (u - p), with the
+    point enclosure pt[k] of f(p) and cj's derivative enclosure (mean value theorem; derived:
+    test_tightened_enclosures_contain_sampled_values). Naive interval evaluation of the long
+    expressions for alpha, P, Q overestimates their range 4-14 times at every width (dependency);
+    this form is exact to first order, so the search excludes boxes several levels sooner."""
+    if not (lo <= p <= hi):
+        return
+    dl, dh = _dn(lo - p), _up(hi - p)
+    dl, dh = min(dl, 0.0), max(dh, 0.0)
+    for k in range(k0, k1):
+        t = _imul(cj[k, 2], cj[k, 3], dl, dh)
+        v = _iadd(pt[k, 0], pt[k, 1], t[0], t[1])
+        if v[0] > cj[k, 0]:
+            cj[k, 0] = v[0]
+        if v[1] < cj[k, 1]:
+            cj[k, 1] = v[1]
+
+
+@nb.njit(cache=True)
 def _normalise_row(cj):
     """Rows 16-18: the first search row divided by P_1, G1 = F1 / P_1 = alpha_1 / P_1
     + eps (cos 2 pi theta + (Q_1 / P_1) sin 2 pi theta), when P_1's enclosure excludes 0.
@@ -398,6 +419,19 @@ def _f_enclosure(cj, ia, ip, iq, eps, cr, sr):
 
 
 @nb.njit(cache=True)
+def _f_excluded(cj, eps, cr, sr):
+    """Whether the enclosure of F1, F2 or G2 (rows of cj) over the box misses 0 (no root)."""
+    f1 = _f_enclosure(cj, 0, 2, 4, eps, cr, sr)
+    if f1[0] > 0.0 or f1[1] < 0.0:
+        return True
+    f2 = _f_enclosure(cj, 1, 3, 5, eps, cr, sr)
+    if f2[0] > 0.0 or f2[1] < 0.0:
+        return True
+    g2 = _f_enclosure(cj, 6, 7, 8, eps, cr, sr)
+    return (g2[0] > 0.0 or g2[1] < 0.0) and cj[9, 0] > 0.0
+
+
+@nb.njit(cache=True)
 def _jac_enclosure(cj, ia, ip, iq, eps, cr, sr):
     """Enclosures of d/dtheta = 2 pi eps (Q cos - P sin) and d/du = alpha' + eps (P' cos + Q' sin)
     of alpha + eps (P cos + Q sin) (rows ia, ip, iq of cj) from the jets."""
@@ -412,6 +446,52 @@ def _jac_enclosure(cj, ia, ip, iq, eps, cr, sr):
     t = _imul(eps, eps, t[0], t[1])
     du = _iadd(cj[ia, 2], cj[ia, 3], t[0], t[1])
     return ds, du
+
+
+@nb.njit(cache=True)
+def _k_rows(y11, y12, y21, y22, pf1, pf2, d1s, d1u, d2s, d2u, tc, ucc, xs_lo, xs_hi, xu_lo, xu_hi):
+    """Krawczyk image K = c - Y F(c) + (I - Y J(box)) (box - c), every product enclosed, for the
+    centre c = (tc, ucc), the search rows' enclosure F(c) = (pf1, pf2), their Jacobian's
+    enclosure over the box (d1s, d1u; d2s, d2u), the preconditioner Y and the box's offsets
+    from c, box - c = [xs_lo, xs_hi] x [xu_lo, xu_hi]. Returns (theta_lo, theta_hi, u_lo, u_hi,
+    w_s, w_u) with w_s, w_u the summed widths of the columns of I - Y J."""
+    k0 = 0.0
+    k1 = 0.0
+    k2 = 0.0
+    k3 = 0.0
+    w_s = 0.0
+    w_u = 0.0
+    for row in range(2):
+        ya, yb = (y11, y12) if row == 0 else (y21, y22)
+        t1 = _imul(ya, ya, pf1[0], pf1[1])
+        t2 = _imul(yb, yb, pf2[0], pf2[1])
+        yf = _iadd(t1[0], t1[1], t2[0], t2[1])
+        # M = I - Y J(box): row entries for ds and du
+        ms1 = _imul(ya, ya, d1s[0], d1s[1])
+        ms2 = _imul(yb, yb, d2s[0], d2s[1])
+        ms = _iadd(ms1[0], ms1[1], ms2[0], ms2[1])
+        mu1 = _imul(ya, ya, d1u[0], d1u[1])
+        mu2 = _imul(yb, yb, d2u[0], d2u[1])
+        mu = _iadd(mu1[0], mu1[1], mu2[0], mu2[1])
+        if row == 0:
+            ms = (_dn(1.0 - ms[1]), _up(1.0 - ms[0]))
+            mu = (-mu[1], -mu[0])
+        else:
+            ms = (-ms[1], -ms[0])
+            mu = (_dn(1.0 - mu[1]), _up(1.0 - mu[0]))
+        w_s += ms[1] - ms[0]
+        w_u += mu[1] - mu[0]
+        es = _imul(ms[0], ms[1], xs_lo, xs_hi)
+        eu = _imul(mu[0], mu[1], xu_lo, xu_hi)
+        e = _iadd(es[0], es[1], eu[0], eu[1])
+        ctr = tc if row == 0 else ucc
+        lo = _dn(_dn(ctr - yf[1]) + e[0])
+        hi = _up(_up(ctr - yf[0]) + e[1])
+        if row == 0:
+            k0, k1 = lo, hi
+        else:
+            k2, k3 = lo, hi
+    return k0, k1, k2, k3, w_s, w_u
 
 
 @nb.njit(cache=True)
@@ -437,6 +517,27 @@ def _point_from(pj, eps, s, r0):
 
 
 @nb.njit(cache=True)
+def _k_excluded_parent(cjp, pp, eps, cr, sr, tc, p, t_lo, t_hi, u_lo, u_hi):
+    """Whether the Krawczyk image about c = (tc, p) misses the box [t_lo, t_hi] x [u_lo, u_hi],
+    from the parent box's jets cjp (their derivative enclosures hold over this sub-box) and the
+    point jets pp at u = p (a point of the box): no root in the box then."""
+    if not (u_lo <= p <= u_hi and t_lo <= tc <= t_hi):
+        return False
+    norm = not math.isnan(cjp[16, 0])
+    r0, r1, r2 = (16, 17, 18) if norm else (0, 2, 4)
+    d1s, d1u = _jac_enclosure(cjp, r0, r1, r2, eps, cr, sr)
+    d2s, d2u = _jac_enclosure(cjp, 6, 7, 8, eps, cr, sr)
+    pf1, pf2, a, b, c, d = _point_from(pp, eps, tc, r0)
+    det = a * d - b * c
+    if det == 0.0 or not math.isfinite(det):
+        return False
+    k0, k1, k2, k3, _, _ = _k_rows(d / det, -b / det, -c / det, a / det, pf1, pf2,
+                                   d1s, d1u, d2s, d2u, tc, p, _dn(t_lo - tc), _up(t_hi - tc),
+                                   _dn(u_lo - p), _up(u_hi - p))
+    return k1 < t_lo or k0 > t_hi or k3 < u_lo or k2 > u_hi
+
+
+@nb.njit(cache=True)
 def _krawczyk_image(eta, lx, ly, w0x, beta, eps, t_lo, t_hi, u_lo, u_hi, cj, pj):
     """The Krawczyk image of the box [t_lo, t_hi] x [u_lo, u_hi] (no inflation): every root in
     the box lies in it. Returns (ok, theta_lo, theta_hi, u_lo, u_hi)."""
@@ -456,31 +557,9 @@ def _krawczyk_image(eta, lx, ly, w0x, beta, eps, t_lo, t_hi, u_lo, u_hi, cj, pj)
     det = a * d - b * c
     if det == 0.0 or not math.isfinite(det):
         return False, t_lo, t_hi, u_lo, u_hi
-    y = ((d / det, -b / det), (-c / det, a / det))
-    out = [(0.0, 0.0), (0.0, 0.0)]
-    for row in range(2):
-        ya, yb = y[row]
-        t1 = _imul(ya, ya, pf1[0], pf1[1])
-        t2 = _imul(yb, yb, pf2[0], pf2[1])
-        yf = _iadd(t1[0], t1[1], t2[0], t2[1])
-        ms1 = _imul(ya, ya, d1s[0], d1s[1])
-        ms2 = _imul(yb, yb, d2s[0], d2s[1])
-        ms = _iadd(ms1[0], ms1[1], ms2[0], ms2[1])
-        mu1 = _imul(ya, ya, d1u[0], d1u[1])
-        mu2 = _imul(yb, yb, d2u[0], d2u[1])
-        mu = _iadd(mu1[0], mu1[1], mu2[0], mu2[1])
-        if row == 0:
-            ms = (_dn(1.0 - ms[1]), _up(1.0 - ms[0]))
-            mu = (-mu[1], -mu[0])
-        else:
-            ms = (-ms[1], -ms[0])
-            mu = (_dn(1.0 - mu[1]), _up(1.0 - mu[0]))
-        es = _imul(ms[0], ms[1], -(tc - t_lo), t_hi - tc)
-        eu = _imul(mu[0], mu[1], -(uc - u_lo), u_hi - uc)
-        e = _iadd(es[0], es[1], eu[0], eu[1])
-        ctr = tc if row == 0 else uc
-        out[row] = (_dn(_dn(ctr - yf[1]) + e[0]), _up(_up(ctr - yf[0]) + e[1]))
-    return True, out[0][0], out[0][1], out[1][0], out[1][1]
+    k0, k1, k2, k3, _, _ = _k_rows(d / det, -b / det, -c / det, a / det, pf1, pf2, d1s, d1u,
+                                   d2s, d2u, tc, uc, -(tc - t_lo), t_hi - tc, -(uc - u_lo), u_hi - uc)
+    return True, k0, k1, k2, k3
 
 
 @nb.njit(cache=True)
@@ -512,7 +591,9 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
     the half-width of the certifying box. Returns (number of roots, number of boxes examined);
     a negative count means the box budget ran out (the search is then incomplete)."""
     cap = 4096
-    stack = np.empty((cap, 5))
+    # box, how its jets are known (0 compute, 1 the parent's (a theta split: same u-range),
+    # 2 compute and tighten with the parent's point jets c_pj at u = column 5 (a u split))
+    stack = np.empty((cap, 6))
     # a box split in theta hands its u-jets (box and centre) to both halves
     c_cj = np.empty((cap, 19, 4))
     c_pj = np.empty((cap, 19, 4))
@@ -525,6 +606,7 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
             top += 1
     cj = np.empty((19, 4))
     pj = np.empty((19, 4))
+    pp = np.empty((19, 4))
     unres = np.empty((1024, 4))
     n_unres = 0
     n_roots = 0
@@ -544,23 +626,39 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
         # the inflated box (u kept in [0, 1], where the formulas hold)
         bs_lo, bs_hi = sc - rs, sc + rs
         bu_lo, bu_hi = max(0.0, uc - ru), min(1.0, uc + ru)
-        cached = stack[top, 4] > 0.0
+        how = stack[top, 4]
+        cached = how == 1.0
+        cr, sr = (0.0, 0.0), (0.0, 0.0)
         if cached:
             cj[:, :] = c_cj[top]
         else:
+            tight = how == 2.0
+            if tight:
+                pp[:, :] = c_pj[top]
+                # a first test without new jets: the parent's derivative enclosures hold over
+                # this half too, so its mean-value form about the parent's centre encloses F here
+                cj[:, :] = c_cj[top]
+                _tighten(cj, pp, stack[top, 5], bu_lo, bu_hi, 0, 9)
+                cr, sr = _trig_box(bs_lo, bs_hi)
+                if _f_excluded(cj, eps, cr, sr):
+                    continue
+                # and the Krawczyk exclusion with the parent's Jacobian enclosure, centred at
+                # (sc, parent's centre) where the parent's point jets give F
+                if not s_only and _k_excluded_parent(cj, pp, eps, cr, sr, sc, stack[top, 5],
+                                                     bs_lo, bs_hi, bu_lo, bu_hi):
+                    continue
             coef_jets(eta, lx, ly, w0x, beta, bu_lo, bu_hi, cj)
+            if tight:
+                _tighten(cj, pp, stack[top, 5], bu_lo, bu_hi, 0, 10)
             cj[16, 0] = math.nan
             if not s_only:
-                _normalise_row(cj)
+                if _normalise_row(cj) and tight and _normalise_row(pp):
+                    _tighten(cj, pp, stack[top, 5], bu_lo, bu_hi, 16, 19)
         norm = not math.isnan(cj[16, 0])
         r0, r1, r2 = (16, 17, 18) if norm else (0, 2, 4)
-        cr, sr = _trig_box(bs_lo, bs_hi)
-        f1 = _f_enclosure(cj, 0, 2, 4, eps, cr, sr)
-        f2 = _f_enclosure(cj, 1, 3, 5, eps, cr, sr)
-        if f1[0] > 0.0 or f1[1] < 0.0 or f2[0] > 0.0 or f2[1] < 0.0:
-            continue
-        g2 = _f_enclosure(cj, 6, 7, 8, eps, cr, sr)
-        if (g2[0] > 0.0 or g2[1] < 0.0) and cj[9, 0] > 0.0:
+        if how != 2.0:
+            cr, sr = _trig_box(bs_lo, bs_hi)
+        if _f_excluded(cj, eps, cr, sr):
             continue
         excluded = False
         certified = False
@@ -583,37 +681,11 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
             det = a * d - b * c
             if det != 0.0 and math.isfinite(det):
                 y11, y12, y21, y22 = d / det, -b / det, -c / det, a / det
-                # K = c - Y F(c) + (I - Y J) (box - c), every product enclosed
-                kk = [(0.0, 0.0), (0.0, 0.0)]
-                col_s, col_u = 0.0, 0.0
-                for row in range(2):
-                    ya, yb = (y11, y12) if row == 0 else (y21, y22)
-                    t1 = _imul(ya, ya, pf1[0], pf1[1])
-                    t2 = _imul(yb, yb, pf2[0], pf2[1])
-                    yf = _iadd(t1[0], t1[1], t2[0], t2[1])
-                    # M = I - Y J(box): row entries for ds and du
-                    ms1 = _imul(ya, ya, d1s[0], d1s[1])
-                    ms2 = _imul(yb, yb, d2s[0], d2s[1])
-                    ms = _iadd(ms1[0], ms1[1], ms2[0], ms2[1])
-                    mu1 = _imul(ya, ya, d1u[0], d1u[1])
-                    mu2 = _imul(yb, yb, d2u[0], d2u[1])
-                    mu = _iadd(mu1[0], mu1[1], mu2[0], mu2[1])
-                    if row == 0:
-                        ms = (_dn(1.0 - ms[1]), _up(1.0 - ms[0]))
-                        mu = (-mu[1], -mu[0])
-                    else:
-                        ms = (-ms[1], -ms[0])
-                        mu = (_dn(1.0 - mu[1]), _up(1.0 - mu[0]))
-                    col_s += (ms[1] - ms[0]) * rs
-                    col_u += (mu[1] - mu[0]) * ru
-                    es = _imul(ms[0], ms[1], -rs, rs)
-                    eu = _imul(mu[0], mu[1], -(uc - bu_lo), bu_hi - uc)
-                    e = _iadd(es[0], es[1], eu[0], eu[1])
-                    ctr = sc if row == 0 else uc
-                    lo = _dn(_dn(ctr - yf[1]) + e[0])
-                    hi = _up(_up(ctr - yf[0]) + e[1])
-                    kk[row] = (lo, hi)
-                ks, ku = kk[0], kk[1]
+                k0, k1, k2, k3, w_s, w_u = _k_rows(
+                    y11, y12, y21, y22, pf1, pf2, d1s, d1u, d2s, d2u, sc, uc,
+                    -rs, rs, -(uc - bu_lo), bu_hi - uc)
+                ks, ku = (k0, k1), (k2, k3)
+                col_s, col_u = w_s * rs, w_u * ru
                 # bisect the direction that widens the Krawczyk image most
                 split_s = col_s >= col_u
                 if ks[1] < bs_lo or ks[0] > bs_hi or ku[1] < bu_lo or ku[0] > bu_hi:
@@ -701,7 +773,16 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
             stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = s_lo, s_hi, u_lo, uc
             stack[top + 1, 0], stack[top + 1, 1] = s_lo, s_hi
             stack[top + 1, 2], stack[top + 1, 3] = uc, u_hi
-            stack[top, 4] = stack[top + 1, 4] = 0.0
+            if s_only:
+                stack[top, 4] = stack[top + 1, 4] = 0.0
+            else:
+                # pj holds the point jets at uc, an end of both halves
+                stack[top, 4] = stack[top + 1, 4] = 2.0
+                stack[top, 5] = stack[top + 1, 5] = uc
+                c_pj[top] = pj
+                c_pj[top + 1] = pj
+                c_cj[top] = cj
+                c_cj[top + 1] = cj
         top += 2
     # unresolved boxes: drop those inside a certified root's isolating box (that root is the
     # only one there), cluster the rest (touching, mod 1 in s) into near-degenerate roots
