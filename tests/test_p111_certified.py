@@ -13,6 +13,7 @@ from __future__ import annotations
 import itertools
 import warnings
 
+import mpmath as mp
 import numpy as np
 import pytest
 
@@ -240,29 +241,91 @@ def _contains(roots, s, u, tol=1e-7):
     return bool(np.any((ds < tol) & (np.abs(roots[:, 1] - u) < tol)))
 
 
+def _mp_cycle_residual(consts, s, u, dps=40):
+    """The residuals of (25), (26) of the cycle map in dps-digit mpmath (independent of the
+    closed form (*) and of the compiled cycle): flights from orbits/__init__.py's docstring, the
+    periodic (w, M) solved exactly from the affine cycle map's values at three states."""
+    with mp.workdps(dps):
+        eta, lx, ly, w0x, eps, beta = (mp.mpf(float(x)) for x in consts)
+        s, u = mp.mpf(s), mp.mpf(u)
+
+        def flight(w, m, t):
+            q = (m - (1 + eta) * w) / 2
+            p = w + q
+            ex, ey = mp.exp(-lx * t), mp.exp(-ly * t)
+            p2, q2 = w0x + (p - w0x) * ex, q * ey
+            dth = w0x * t + (p - w0x) * (1 - ex) / lx - q * (1 - ey) / ly
+            return p2 - q2, (1 + eta) * p2 + (1 - eta) * q2, dth
+
+        def cycle(w, m):
+            w1, m1, d1 = flight(w, m, u)
+            w1 = -w1 + 4 * mp.pi * eps * mp.sin(2 * mp.pi * (s + u))
+            w2, m2, d2 = flight(w1, m1, 1 - u)
+            return -w2 + 4 * mp.pi * eps * mp.sin(2 * mp.pi * s), m2, d1, d2
+
+        m0 = 4 * mp.pi
+        c0, cw, cm = cycle(0, m0), cycle(1, m0), cycle(0, m0 + 1)
+        a = mp.matrix([[cw[0] - c0[0], cm[0] - c0[0]], [cw[1] - c0[1], cm[1] - c0[1]]])
+        x = mp.lu_solve(mp.eye(2) - a, mp.matrix([c0[0] - a[0, 1] * m0, c0[1] - a[1, 1] * m0]))
+        _, _, d1, d2 = cycle(x[0], x[1])
+        dc = eps * (mp.cos(2 * mp.pi * (s + u)) - mp.cos(2 * mp.pi * s))
+        return mp.matrix([2 * beta + d1 + dc, -2 * beta + d2 - dc])
+
+
+def _mp_newton_step(consts, s, u):
+    """Size of one 40-digit Newton step on the cycle-form residuals from (s, u) (the distance to
+    the nearest exact root, to second order) and the exact residual's size there."""
+    with mp.workdps(40):
+        f = _mp_cycle_residual(consts, float(s), float(u))
+        h = mp.mpf("1e-22")
+        jac = mp.matrix(2, 2)
+        for k, (ds, du) in enumerate(((h, 0), (0, h))):
+            fk = _mp_cycle_residual(consts, mp.mpf(float(s)) + ds, mp.mpf(float(u)) + du)
+            for r in range(2):
+                jac[r, k] = (fk[r] - f[r]) / h
+        step = mp.lu_solve(jac, f)
+        return float(max(abs(step[0]), abs(step[1]))), float(max(abs(f[0]), abs(f[1])))
+
+
+def _check_roots_are_roots(mods, idx, sa, ua):
+    """Every certified root is a root of the independent cycle-form residual. In double precision
+    (compiled flight_scan.p111_cycle) first; that form builds its fixed point from differences
+    of a cycle map whose diagonal is 1 - O(delta), so det(I - A) ~ delta^2 carries a relative
+    error ~ ulp / delta^2 (3.7e-6 of beta + eps at delta = 1.2e-5: the former xfail of the
+    10^4-design test, design 136 of seed 8, whose roots are exact to 1e-16). A root it cannot
+    confirm to 1e-9 (beta + eps) is checked in 40-digit arithmetic instead: one exact Newton step
+    from it must be < 1e-13 rev and the exact residual < 1e-9 (beta + eps). Returns how many
+    roots needed the extended-precision check."""
+    n_mp = 0
+    for i in np.unique(idx):
+        mod = _one(mods, int(i))
+        c = orbits.p111_constants(orbits._Par.of(mod))
+        scale = float(mod.beta + mod.epsilon)
+        sel = idx == i
+        r = flight_scan.p111_cycle(*c, sa[sel].copy(), ua[sel].copy(), 1.0)[1]
+        bad = np.any(np.abs(r) >= 1e-9 * scale, axis=1)
+        for s, u in zip(sa[sel][bad], ua[sel][bad]):
+            step, res = _mp_newton_step(c, s, u)
+            assert step < 1e-13 and res < 1e-9 * scale, (i, mod, s, u, step, res / scale)
+            n_mp += 1
+    return n_mp
+
+
 def _check_against_brute_force(n_designs, seed):
     rng = np.random.default_rng(seed)
     mods = _random_models(n_designs, rng)
     idx, sa, ua, cert, _ = orbits.p111_roots(mods)
-    par = orbits._Par.of(mods)
+    _check_roots_are_roots(mods, idx, sa, ua)
     missed_by_search = missed_by_brute = 0
     for i in range(n_designs):
         mine = np.column_stack([sa[idx == i], ua[idx == i]])
-        # every certified root is a root of the independent residual
-        mod = _one(mods, i)
-        c = orbits.p111_constants(orbits._Par.of(mod))
-        if len(mine):
-            r = flight_scan.p111_cycle(*c, mine[:, 0].copy(), mine[:, 1].copy(), 1.0)[1]
-            assert np.all(np.abs(r) < 1e-9 * (mod.beta + mod.epsilon) + 1e-7 * np.abs(r).max(initial=0)) or \
-                np.all(np.abs(r) < 1e-9 * (mod.beta + mod.epsilon) * 1e3)
-        brute = _brute_force_roots(mod)
+        brute = _brute_force_roots(_one(mods, i))
         for s, u in brute:
             if not _contains(mine, s, u):
                 missed_by_search += 1
         for s, u in mine:
             if not _contains(brute, s, u):
                 missed_by_brute += 1
-    del par
     return missed_by_search, missed_by_brute, idx.size
 
 
@@ -279,11 +342,26 @@ def test_search_finds_every_root_a_dense_brute_force_finds():
     assert missed_by_brute < total
 
 
+def test_certified_roots_are_exact_roots():
+    """Every certified root of the first 300 of the 10^4-design test's designs (seed 8: among
+    them designs 136 and 251, whose roots the double-precision cycle form misjudged by 5e-6 and
+    4e-6 of beta + eps, the former xfail) is a root of the independent cycle form: to 1e-9
+    (beta + eps) in double precision, or within 1e-13 rev of an exact root in 40-digit
+    arithmetic (_check_roots_are_roots). The 10^4 designs run in the slow test."""
+    full = _random_models(10_000, np.random.default_rng(8))
+    mods = Model(*(np.broadcast_to(getattr(full, f), (10_000,))[:300]
+                   for f in ("delta", "kappa", "beta", "epsilon", "eta", "zeta")))
+    assert _one(mods, 136) == _one(full, 136)
+    idx, sa, ua, _, _ = orbits.p111_roots(mods)
+    assert idx.size > 800
+    n_mp = _check_roots_are_roots(mods, idx, sa, ua)
+    assert n_mp >= 2   # designs 136 and 251 at least: the extended check ran
+
+
 @pytest.mark.slow
-@pytest.mark.xfail(run=False, strict=True, reason=(
-    "open defect (issue 13): on one of 10^4 random designs a certified root's residual in the "
-    "independent cycle form exceeds 1e-6 (beta + eps); not yet explained"))
 def test_search_against_brute_force_10k():
+    """test_search_finds_every_root_a_dense_brute_force_finds on 10^4 designs (about an hour on
+    one core: the brute force runs 2600 Newton starts per design)."""
     missed_by_search, _, total = _check_against_brute_force(10_000, 8)
     assert missed_by_search == 0 and total > 10_000
 

@@ -34,7 +34,6 @@ written through g so that the ~1e-9 right-hand side is not the difference of num
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, fields
 
 import numpy as np
@@ -133,6 +132,11 @@ def rattle_orbits_batch(models, m_max: int = 4, p111: bool = True) -> list[list[
     res = pm10_orbits(flat, m_max=m_max)
     near = _pm10_near_boundary(res, flat.beta, flat.epsilon)
     p3 = p111_orbits_batch(flat) if p111 else [[] for _ in range(n)]
+    return _build_orbits(res, near, p3, n, m_max)
+
+
+def _build_orbits(res, near, p3, n, m_max):
+    """The Orbit lists of rattle_orbits_batch from its P(m,1,0) table and P(1,1,1) dicts."""
     # Python objects built column-wise, once per field (per-element numpy access and per-element
     # isfinite tests dominated the batch's cost beside the compiled search)
     shape = (n * m_max * 2,)

@@ -408,6 +408,23 @@ def _trig_box(s_lo, s_hi):
 
 
 @nb.njit(cache=True)
+def _trig_point(s):
+    """_trig_box(s, s) from one sin and one cos: the rounded angle 2 pi s is off by <= 1e-15
+    and |sin'|, |cos'| <= 1, so +-(1e-15 + 4e-15) covers the angle and the library's rounding."""
+    x = TWO_PI * s
+    c, sn = math.cos(x), math.sin(x)
+    return ((max(-1.0, c - 5e-15), min(1.0, c + 5e-15)),
+            (max(-1.0, sn - 5e-15), min(1.0, sn + 5e-15)))
+
+
+@nb.njit(cache=True)
+def _trig_widen(r, d):
+    """Enclosure of sin (or cos) over an angle interval widened by d >= 0 on each side, from
+    its enclosure r over the interval (|sin'| <= 1)."""
+    return max(-1.0, _dn(r[0] - d)), min(1.0, _up(r[1] + d))
+
+
+@nb.njit(cache=True)
 def _f_enclosure(cj, ia, ip, iq, eps, cr, sr):
     """Enclosure of alpha + eps (P cos + Q sin) (rows ia, ip, iq of cj) from value intervals."""
     a = cj[ia, 0], cj[ia, 1]
@@ -505,7 +522,7 @@ def _point_eval(eta, lx, ly, w0x, beta, eps, s, u, pj):
 def _point_from(pj, eps, s, r0):
     """_point_eval from the point jets pj at u (they do not depend on theta); the first row
     from rows r0, r0 + 2, r0 + 4 (0: F1, 16: F1 / P_1)."""
-    cr, sr = _trig_box(s, s)
+    cr, sr = _trig_point(s)
     f1 = _f_enclosure(pj, r0, r0 + 2 if r0 == 0 else r0 + 1, r0 + 4 if r0 == 0 else r0 + 2,
                       eps, cr, sr)
     f2 = _f_enclosure(pj, 6, 7, 8, eps, cr, sr)
@@ -607,6 +624,7 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
     cj = np.empty((19, 4))
     pj = np.empty((19, 4))
     pp = np.empty((19, 4))
+    cx = np.empty((19, 4))
     unres = np.empty((1024, 4))
     n_unres = 0
     n_roots = 0
@@ -628,24 +646,25 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
         bu_lo, bu_hi = max(0.0, uc - ru), min(1.0, uc + ru)
         how = stack[top, 4]
         cached = how == 1.0
-        cr, sr = (0.0, 0.0), (0.0, 0.0)
+        tight = how == 2.0
+        # Exclusion is tested on the box itself (the boxes tile the square), certification on
+        # its inflated copy; both enclosures hold over either.
+        cr0, sr0 = _trig_box(s_lo, s_hi)
         if cached:
             cj[:, :] = c_cj[top]
         else:
-            tight = how == 2.0
             if tight:
                 pp[:, :] = c_pj[top]
                 # a first test without new jets: the parent's derivative enclosures hold over
                 # this half too, so its mean-value form about the parent's centre encloses F here
                 cj[:, :] = c_cj[top]
-                _tighten(cj, pp, stack[top, 5], bu_lo, bu_hi, 0, 9)
-                cr, sr = _trig_box(bs_lo, bs_hi)
-                if _f_excluded(cj, eps, cr, sr):
+                _tighten(cj, pp, stack[top, 5], u_lo, u_hi, 0, 9)
+                if _f_excluded(cj, eps, cr0, sr0):
                     continue
                 # and the Krawczyk exclusion with the parent's Jacobian enclosure, centred at
                 # (sc, parent's centre) where the parent's point jets give F
-                if not s_only and _k_excluded_parent(cj, pp, eps, cr, sr, sc, stack[top, 5],
-                                                     bs_lo, bs_hi, bu_lo, bu_hi):
+                if not s_only and _k_excluded_parent(cj, pp, eps, cr0, sr0, sc, stack[top, 5],
+                                                     s_lo, s_hi, u_lo, u_hi):
                     continue
             coef_jets(eta, lx, ly, w0x, beta, bu_lo, bu_hi, cj)
             if tight:
@@ -656,10 +675,16 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
                     _tighten(cj, pp, stack[top, 5], bu_lo, bu_hi, 16, 19)
         norm = not math.isnan(cj[16, 0])
         r0, r1, r2 = (16, 17, 18) if norm else (0, 2, 4)
-        if how != 2.0:
-            cr, sr = _trig_box(bs_lo, bs_hi)
-        if _f_excluded(cj, eps, cr, sr):
+        if tight:
+            cx[:10, :] = cj[:10, :]
+            _tighten(cx, pp, stack[top, 5], u_lo, u_hi, 0, 9)
+            if _f_excluded(cx, eps, cr0, sr0):
+                continue
+        elif _f_excluded(cj, eps, cr0, sr0):
             continue
+        # the inflated box's ranges from the box's: its angles reach 2 pi (rs - half-width) further
+        dth = _up(TWO_PI * _up(rs - 0.5 * (s_hi - s_lo))) + 1e-15
+        cr, sr = _trig_widen(cr0, dth), _trig_widen(sr0, dth)
         excluded = False
         certified = False
         k_box = (0.0, 0.0, 0.0, 0.0)
@@ -688,7 +713,11 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
                 col_s, col_u = w_s * rs, w_u * ru
                 # bisect the direction that widens the Krawczyk image most
                 split_s = col_s >= col_u
-                if ks[1] < bs_lo or ks[0] > bs_hi or ku[1] < bu_lo or ku[0] > bu_hi:
+                # exclusion: the image of the box itself misses it
+                e0, e1, e2, e3, _, _ = _k_rows(
+                    y11, y12, y21, y22, pf1, pf2, d1s, d1u, d2s, d2u, sc, uc,
+                    _dn(s_lo - sc), _up(s_hi - sc), _dn(u_lo - uc), _up(u_hi - uc))
+                if e1 < s_lo or e0 > s_hi or e3 < u_lo or e2 > u_hi:
                     excluded = True
                 elif bs_lo < ks[0] and ks[1] < bs_hi and bu_lo < ku[0] and ku[1] < bu_hi and cj[9, 0] > 0.0 \
                         and (bu_lo > 0.0 or ku[0] > 0.0) and (bu_hi < 1.0 or ku[1] < 1.0):
