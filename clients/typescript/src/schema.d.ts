@@ -103,6 +103,14 @@ export interface paths {
          *     invalid item carries its own `error` (field, value, rule) and the others are unaffected.
          *     `columns` / `design_columns`: one array per field in, one array per output field out
          *     (plc only; the fast path for 10^5 designs).
+         *
+         *     Arrow IPC (`application/vnd.apache.arrow.stream`): the columnar form may be sent as an
+         *     Arrow stream instead of JSON, one column per array (any design key makes it
+         *     `design_columns`, else `columns`; schema metadata `analysis`, default plc), with the same
+         *     rules and the same 422 bodies. `Accept: application/vnd.apache.arrow.stream` returns the
+         *     result as an Arrow stream (output columns with dotted names such as `closed_forms.eq7`,
+         *     non-finite values as nulls; schema metadata `gear_rattle.version`, `gear_rattle.analysis`,
+         *     `gear_rattle.form`, `gear_rattle.count`, `gear_rattle.failed`), from either body.
          */
         post: operations["analyseBatch"];
         delete?: never;
@@ -309,7 +317,8 @@ export interface paths {
         };
         /**
          * Status and progress of a job
-         * @description `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA).
+         * @description `status` (queued, running, done, failed, cancelled) and `progress` (done, total, ETA);
+         *     with `wait`, once the job has finished or `wait` seconds have passed.
          */
         get: operations["getJob"];
         put?: never;
@@ -815,10 +824,10 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries" | "continuation" | "curves";
             /**
              * Items
-             * @description Request bodies of the analysis (PlcRequest, RattleRequest, ReportRequest, OptimiseMassRequest, SimulateRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS [-].
+             * @description Request bodies of the analysis (plc: PlcRequest, rattle: RattleRequest, report: ReportRequest, optimise: OptimiseMassRequest, simulate: SimulateRequest, simulate_ramp: SimulateRequest, envelope: EnvelopeRequest, boundaries: BoundariesRequest, continuation: ContinuationRequest, curves: CurvesRequest); an invalid item gets its own `error` in the results. At most GEAR_RATTLE_JOBS_MAX_ITEMS (plc, envelope) or GEAR_RATTLE_JOBS_MAX_ORBIT_ITEMS (the others) [-].
              * @example [
              *       {
              *         "design": {
@@ -4491,7 +4500,7 @@ export interface components {
              * @example plc
              * @enum {string}
              */
-            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries";
+            analysis?: "plc" | "rattle" | "report" | "optimise" | "simulate" | "simulate_ramp" | "envelope" | "boundaries" | "continuation" | "curves";
             /**
              * Options
              * @description Further request keys of the analysis, the same for every sample (e.g. m_max, objective, constraints) [units as in that request].
@@ -4516,7 +4525,7 @@ export interface components {
              * @example 100000
              */
             chunk_size?: number;
-        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
+        } & (unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown & unknown);
         /**
          * SweepPlotRequest
          * @description A heat map of sweep results given as (x, y, z) points, e.g. from POST /v1/batch or a
@@ -6560,10 +6569,11 @@ export interface operations {
         requestBody: {
             content: {
                 "application/json": components["schemas"]["BatchRequest"];
+                "application/vnd.apache.arrow.stream": string;
             };
         };
         responses: {
-            /** @description Successful Response */
+            /** @description The batch result: JSON by default, an Arrow IPC stream when Accept asks for application/vnd.apache.arrow.stream. */
             200: {
                 headers: {
                     [name: string]: unknown;
@@ -7013,7 +7023,7 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description Resubmitting with the same key returns the first job (200) instead of starting another. */
+                /** @description Resubmitting with the same key returns the first job (200) instead of starting another; the job's id follows from the key, the API key and the spec (the same three give the same id). */
                 "idempotency-key"?: string | null;
                 /** @description API key (when GEAR_RATTLE_API_KEYS is set); a job is visible only to the key that created it. */
                 "x-api-key"?: string | null;
@@ -7094,7 +7104,10 @@ export interface operations {
     };
     getJob: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description Wait up to this long for the job to finish before answering [s], 0 to 60 (long polling; the answer comes as soon as the job is done, failed or cancelled, else after `wait` with the job as it stands). */
+                wait?: number;
+            };
             header?: {
                 /** @description API key (when GEAR_RATTLE_API_KEYS is set); a job is visible only to the key that created it. */
                 "x-api-key"?: string | null;
