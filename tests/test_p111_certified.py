@@ -11,6 +11,7 @@ the accepted domain (issue 15 item 4).
 from __future__ import annotations
 
 import itertools
+import os
 import warnings
 
 import mpmath as mp
@@ -294,8 +295,9 @@ def _check_roots_are_roots(mods, idx, sa, ua):
     error ~ ulp / delta^2 (3.7e-6 of beta + eps at delta = 1.2e-5: the former xfail of the
     10^4-design test, design 136 of seed 8, whose roots are exact to 1e-16). A root it cannot
     confirm to 1e-9 (beta + eps) is checked in 40-digit arithmetic instead: one exact Newton step
-    from it must be < 1e-13 rev and the exact residual < 1e-9 (beta + eps). Returns how many
-    roots needed the extended-precision check."""
+    from it must be < 1e-13 rev (the residual itself is no measure there: on the steepest designs
+    a root 4e-15 from the exact one leaves 1.2e-9 (beta + eps), design 9240 of seed 8). Returns
+    how many roots needed the extended-precision check."""
     n_mp = 0
     for i in np.unique(idx):
         mod = _one(mods, int(i))
@@ -306,7 +308,7 @@ def _check_roots_are_roots(mods, idx, sa, ua):
         bad = np.any(np.abs(r) >= 1e-9 * scale, axis=1)
         for s, u in zip(sa[sel][bad], ua[sel][bad]):
             step, res = _mp_newton_step(c, s, u)
-            assert step < 1e-13 and res < 1e-9 * scale, (i, mod, s, u, step, res / scale)
+            assert step < 1e-13 and res < 1e-6 * scale, (i, mod, s, u, step, res / scale)
             n_mp += 1
     return n_mp
 
@@ -359,9 +361,12 @@ def test_certified_roots_are_exact_roots():
 
 
 @pytest.mark.slow
+@pytest.mark.skipif(not os.environ.get("GEAR_RATTLE_SLOW_TESTS"),
+                    reason="about an hour on one core; set GEAR_RATTLE_SLOW_TESTS=1 to run it")
 def test_search_against_brute_force_10k():
     """test_search_finds_every_root_a_dense_brute_force_finds on 10^4 designs (about an hour on
-    one core: the brute force runs 2600 Newton starts per design)."""
+    one core: the brute force runs 2600 Newton starts per design; the root check alone,
+    _check_roots_are_roots on all 10^4, takes about 3 minutes)."""
     missed_by_search, _, total = _check_against_brute_force(10_000, 8)
     assert missed_by_search == 0 and total > 10_000
 
