@@ -152,7 +152,7 @@ def test_p111_multiplier_identities():
             assert np.min(np.abs(lam - np.exp(-m.delta))) < 1e-12
             assert abs(np.prod(lam).real - np.exp(-(par.lam_x + par.lam_y))) < 1e-12 * max(1, np.abs(lam).max())
             tr = orbit_conditions(m, np.array([o["sigma_a"]]), np.array([(o["sigma_b"] - o["sigma_a"]) % 1]))
-            assert tr["stable"][0] == o["stable"]
+            assert tr["stable"][0] == bool(np.all(np.abs(lam) < 1))
             prod_pd, prod_f = np.prod(1 + lam).real, np.prod(1 - lam).real
             for a, b in ((tr["period_doubling"][0], prod_pd), (tr["fold"][0], prod_f)):
                 if abs(b) > 1e-6 * np.prod(1 + np.abs(lam)):
@@ -162,7 +162,8 @@ def test_p111_multiplier_identities():
 
 
 def _signature(orbits):
-    return tuple(sorted((o["admissible"], o["stable"]) for o in orbits))
+    """Sorted (admissible, every multiplier inside the unit circle) flags of the orbits."""
+    return tuple(sorted((o["admissible"], bool(np.all(np.abs(o["multipliers"]) < 1))) for o in orbits))
 
 
 @pytest.mark.parametrize("pump", PUMPS)
@@ -258,3 +259,19 @@ def test_events_along_backlash_from_the_graph_at_each_value_match_brute_force():
             return 1.0 + float(np.sum(o["multipliers"]).real) - np.exp(-delta) + p
         ref = optimize.brentq(f, e.value * (1 - 2e-5), e.value * (1 + 2e-5), xtol=1e-22, rtol=1e-14)
         assert abs(e.value / ref - 1) < 1e-10
+
+
+def test_eccentricity_events_are_the_epsilon_events_times_the_pitch_radius():
+    """Along the design's eccentricity only epsilon = e / r moves: the P(1,1,1) events are those
+    along epsilon of its model, value times r (1e-14), same kinds, indices and states."""
+    from solver.model import Design
+
+    d = Design(0.06, 0.04, 2.5e-4, 2.5e-4, 5e7, 0.05, 2e-5, 1e-6, 3000.0)
+    m, r = d.to_model(), d.pitch_radius
+    hi = 20 * float(m.delta)
+    a = _p111(one_parameter_events(d, "eccentricity", 0.0, hi * r, 1))
+    b = _p111(one_parameter_events(m, "epsilon", 0.0, hi, 1))
+    assert len(a) == len(b) > 4
+    for x, y in zip(a, b):
+        assert (x.kind, x.index, x.face, x.becomes, x.stable) == (y.kind, y.index, y.face, y.becomes, y.stable)
+        assert abs(x.value / (y.value * r) - 1) < 1e-14
