@@ -29,6 +29,7 @@ figures, 40000-start basin jobs), so this file bounds their work in two document
   invalid one stays invalid for the same reason. The full-size requests are timed and checked
   in test_app_simulate.py and test_plots.py;
 - the app under test has a compute budget of ``BUDGET_SECONDS`` per request instead of 5 s
+  (twice that for the P(1,1,1) part of /v1/boundaries instead of 15 s)
   (``REQUEST_WALL_SECONDS``), and its job store is a temporary SQLite file with one worker,
   one running job and small job limits (413 beyond them). These settings leave the served spec
   unchanged: it is the one of the default Settings (checked below), as committed in
@@ -62,6 +63,7 @@ from schemathesis.specs.openapi.checks import positive_data_acceptance
 from app.jobs import service
 from app.main import create_app
 from app import schemas_simulate as simulate_route
+from app import service_boundaries
 from app.settings import Settings
 
 load_all_checks()
@@ -109,12 +111,15 @@ def _bounded_app():
     """The app under test: a small compute budget; afterwards the job runner stops and the
     temporary store is removed."""
     STORE.mkdir()
-    saved = simulate_route.REQUEST_WALL_SECONDS
+    saved = simulate_route.REQUEST_WALL_SECONDS, service_boundaries.REQUEST_WALL_SECONDS
     simulate_route.REQUEST_WALL_SECONDS = BUDGET_SECONDS
+    # /v1/boundaries' P(1,1,1) budget (15 s) is beyond the client's 10 s read timeout: a
+    # degenerate model (zeta one ulp below 1) that spends it was a ReadTimeout on a loaded machine
+    service_boundaries.REQUEST_WALL_SECONDS = 2 * BUDGET_SECONDS
     try:
         yield
     finally:
-        simulate_route.REQUEST_WALL_SECONDS = saved
+        simulate_route.REQUEST_WALL_SECONDS, service_boundaries.REQUEST_WALL_SECONDS = saved
         service.stop(APP)
         shutil.rmtree(STORE, ignore_errors=True)
 
