@@ -541,6 +541,55 @@ def multiplier_traces(par, j):
     return {"period_doubling": 1.0 + s + p, "fold": 1.0 - s + p}
 
 
+#: Safety factor on the rounding gauge of E at a fold (:func:`_resolved_folds`).
+FOLD_NOISE = 16.0
+
+
+def _resolved_folds(gr, u, e, cell_ok, fold_br, uf, ef):
+    """Mask of the existence folds (critical points of E at ``uf``, values ``ef``) that stand
+    above the rounding of E: next to u = 1/2 the kernel's cos(pi u) carries a relative rounding
+    ~1e-16 / |u - 1/2| (module docstring of p111_graph), and where E is flat there to that
+    level (a Y shaft without drag, lam_Y -> 0: E(u) -> e* on both sides of u = 1/2) its sign of
+    dE/du is noise and gives hundreds of spurious fold pairs. The rounding of E at each fold is
+    gauged by the other row pair of (G) (``rows=1``: the same E from (F_1, F_2), rounded
+    differently), at the fold and at its cell's nodes, times FOLD_NOISE; then, as in a
+    persistence simplification, adjacent folds (no pole between) whose values differ by no more
+    than their two gauges are cancelled in pairs (a minimum and a maximum: what remains still
+    alternates), smallest difference first. A real fold pair shallower than the rounding of E
+    cannot be resolved in double precision either way; the pair removed has the same count of
+    orbits on both sides of it. Checked in tests/test_p111_fix.py against the certified search."""
+    n = len(fold_br)
+    keep = np.ones(n, bool)
+    if n < 2:
+        return keep
+    kc = np.array([b[0] for b in fold_br], int)
+    pts = np.concatenate([uf, u[kc], u[kc + 1]])
+    e0 = np.concatenate([ef, e[kc], e[kc + 1]])
+    e1 = G.graph(gr.consts, pts, rows=1)["eps"]
+    with np.errstate(invalid="ignore"):
+        d = np.abs(e1 - e0).reshape(3, n)
+    d = np.where(np.isfinite(d), d, np.inf)
+    gauge = FOLD_NOISE * np.max(d, axis=0)
+    order = np.argsort(uf)
+    bad_before = np.concatenate([[0], np.cumsum(~cell_ok)])   # bad cells before node k
+    alive = list(order)
+    while len(alive) >= 2:
+        best, bj = None, -1
+        for j in range(len(alive) - 1):
+            a, b = alive[j], alive[j + 1]
+            lo_k, hi_k = sorted((kc[a], kc[b]))
+            if bad_before[hi_k] - bad_before[lo_k + 1] > 0:
+                continue   # a pole or bad cell between: not one piece of the curve
+            diff = abs(ef[a] - ef[b])
+            if diff <= gauge[a] + gauge[b] and (best is None or diff < best):
+                best, bj = diff, j
+        if best is None:
+            break
+        keep[alive[bj]] = keep[alive[bj + 1]] = False
+        del alive[bj:bj + 2]
+    return keep
+
+
 def _crossings(u, e, ok, level):
     """Cells of the grid where E - level changes sign (orbits at that epsilon)."""
     r = e - level
@@ -578,7 +627,10 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
         fb_ = np.array([b[1:] for b in fold_br])
         uf, _, _ = G.bisect_u(lambda x, idx: gr.at(x)["slope"], *fb_.T)
         gf = gr.at(uf)
+        keep = _resolved_folds(gr, u, e, cell_ok, fold_br, uf, gf["eps"])
         for j, (k, a, b, fa, fb) in enumerate(fold_br):
+            if not keep[j]:
+                continue
             ef = float(gf["eps"][j])
             if not (e_lo <= ef <= e_hi):
                 continue
