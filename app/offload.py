@@ -236,14 +236,30 @@ def _scope_of(request: Request) -> dict:
             "client": s.get("client"), "server": s.get("server")}
 
 
+def _drop_answer_file(future) -> None:
+    """Done-callback of a :func:`serve_files` call nobody awaits any more (the request was
+    cancelled): its answer file, if any, is removed."""
+    if future.cancelled() or future.exception() is not None:
+        return
+    path = future.result()[3]
+    if path is not None:
+        with contextlib.suppress(OSError):
+            os.unlink(path)
+
+
 async def submit(settings, fn, *args):
     """Run ``fn(*args)`` in the offload pool without blocking the event loop (the pool itself
     is built in a thread: starting its processes takes a second)."""
     loop = asyncio.get_running_loop()
     for attempt in range(2):
         pool = await loop.run_in_executor(None, _get_pool, settings.offload_workers)
+        future = pool.submit(fn, *args)
         try:
-            return await asyncio.wrap_future(pool.submit(fn, *args))
+            return await asyncio.wrap_future(future)
+        except asyncio.CancelledError:
+            if fn is serve_files:  # the worker may still finish and write an answer file
+                future.add_done_callback(_drop_answer_file)
+            raise
         except BrokenProcessPool:  # a worker died (killed): a fresh pool, once
             _reset_pool()
             if attempt:

@@ -292,3 +292,19 @@ def test_offload_moves_large_bodies_and_answers_as_memory_files(monkeypatch, tmp
     assert offload._write_file(body, "gear-rattle-body-") is None
     status, _, content, answer, size = offload.serve_files(settings, scope, body, None)
     assert answer is None and content == via_file
+
+
+def test_an_answer_file_nobody_awaits_is_removed(tmp_path):
+    from concurrent.futures import Future
+
+    from app import offload
+
+    path = tmp_path / "gear-rattle-answer-x"
+    path.write_bytes(b"answer")
+    done = Future()
+    done.set_result((200, [], None, str(path), 6))
+    offload._drop_answer_file(done)
+    assert not path.exists()
+    failed = Future()
+    failed.set_exception(RuntimeError("worker failed"))
+    offload._drop_answer_file(failed)  # nothing to remove, no error
