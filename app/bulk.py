@@ -168,9 +168,11 @@ def _invalid(errors: list[dict]):
 
 
 def _column_rules(model) -> dict[str, tuple[Any, list]]:
-    """column -> (item annotation, [(numpy comparison, bound)]) from a columns model's fields."""
-    import annotated_types as at
+    """column -> (required, [(numpy comparison that flags a bad value, bound)]) from the
+    constraints of a columns model's fields (their annotated_types Ge/Le/Gt/Lt)."""
     import typing
+
+    import annotated_types as at
 
     out = {}
     for name, field in model.model_fields.items():

@@ -29,11 +29,11 @@ from fastapi.routing import APIRoute
 # the parser and encoder live in app/jsoncodec.py (no FastAPI import: the CLI's plc path
 # loads only that); every name stays importable from here
 from .jsoncodec import (  # noqa: F401
+    _SURROGATE_RULE,
     DUMP_OPTIONS,
     MAX_DEPTH,
     MAX_KEYS,
     BodyError,
-    _SURROGATE_RULE,
     _pairs_no_duplicates,
     _stdlib_loads,
     _valid_unicode,

@@ -76,7 +76,7 @@ def plc_columns(res: PLCResult, model: Model, pitch_radius=None) -> dict[str, An
     n = np.size(res.epsilon_crit)
     col = lambda x: np.broadcast_to(np.asarray(x), (n,)) if np.ndim(x) == 0 else np.ravel(x)  # noqa: E731
     # float arrays as they are when already contiguous doubles (no copy: 10^6-row batches)
-    f64 = lambda x: np.ascontiguousarray(x, dtype=float)  # noqa: E731
+    f64 = lambda x: np.ascontiguousarray(x, dtype=float)
     ec = f64(col(res.epsilon_crit))
     margin = f64(col(res.margin))
     unbounded = np.isposinf(margin)

@@ -12,9 +12,9 @@ import os
 import numpy as np
 import pyarrow as pa
 import pytest
+from conftest import make_client
 
 from app import __version__, bulk
-from conftest import make_client
 
 ARROW = "application/vnd.apache.arrow.stream"
 MODEL = {"delta": [1e-4, 2e-4, 5e-3], "kappa": [1e3, 1e3, 50.0], "beta": [1e-4, 1e-4, 3e-4],

@@ -28,7 +28,7 @@ def _probe(tmp_path, body: dict) -> dict:
     f = tmp_path / "req.json"
     f.write_text(json.dumps(body))
     run = subprocess.run([sys.executable, "-c", PROBE, str(f), json.dumps(NOT_NEEDED)],
-                         cwd=REPO, capture_output=True, text=True, timeout=120)
+                         cwd=REPO, capture_output=True, text=True, timeout=120, check=False)
     assert run.returncode == 0, run.stderr[-2000:]
     body, summary = run.stdout.strip().splitlines()  # the command's output, then the probe's
     return {**json.loads(summary), "body": json.loads(body)}
