@@ -7,6 +7,8 @@ answers in Arrow IPC when ``Accept`` asks for it; JSON otherwise. Errors are alw
 
 from __future__ import annotations
 
+import asyncio
+import weakref
 from typing import Annotated
 
 import anyio
@@ -21,11 +23,40 @@ BINARY = {"schema": {"type": "string", "format": "binary"}}
 
 
 def arrow_batch(body: bytes, accept: str | None, settings: Settings) -> Response:
-    """The whole Arrow-body request (parse, validate, compute, encode): run in a worker thread,
-    or in an offload process for a large body, never on the event loop."""
+    """The whole Arrow-body request (parse, validate, compute, encode): run in a worker thread
+    of the server process, never on the event loop."""
     form, arrays, _ = bulk.read_columns(body)
     out = service.batch_columns(*service.columns_model(form, arrays, settings))
     return _respond(out, accept, form)
+
+
+#: Answers longer than this are sent in parts of this size [bytes] (as app/offload.py does).
+PART = 1 << 20
+_limiters: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # event loop -> {n: limiter}
+
+
+def _large_limiter(settings: Settings) -> anyio.CapacityLimiter:
+    """At most ``offload_workers`` large Arrow requests computed at once (the bound the offload
+    pool gives JSON bodies: memory and CPU of 10^6-row requests), per event loop."""
+    per_loop = _limiters.setdefault(asyncio.get_running_loop(), {})
+    n = settings.offload_workers
+    if n not in per_loop:
+        per_loop[n] = anyio.CapacityLimiter(n)
+    return per_loop[n]
+
+
+def _in_parts(data: memoryview, headers: dict, media_type: str) -> Response:
+    """A large body as a StreamingResponse of zero-copy memoryview parts: one write of it all
+    would copy the part the socket cannot take at once into the transport's buffer on the
+    event loop."""
+    from fastapi.responses import StreamingResponse
+
+    async def parts():
+        for a in range(0, len(data), PART):
+            yield data[a:a + PART]
+
+    return StreamingResponse(parts(), media_type=media_type,
+                             headers={**headers, "content-length": str(len(data))})
 
 
 def _respond(out: dict, accept: str | None, form: str | None) -> Response:
@@ -34,7 +65,10 @@ def _respond(out: dict, accept: str | None, form: str | None) -> Response:
         meta = bulk.batch_metadata(__version__, out, form)
         tbl = (bulk.columns_table(out, meta) if out["columns"] is not None
                else bulk.table(out["results"], meta))
-        return Response(bulk.stream_bytes(tbl), media_type=bulk.ARROW_STREAM, headers=headers)
+        data = bulk.stream_bytes(tbl)
+        if len(data) > PART:
+            return _in_parts(data, headers, bulk.ARROW_STREAM)
+        return Response(data, media_type=bulk.ARROW_STREAM, headers=headers)
     if out["columns"] is not None and not isinstance(out["columns"]["reduction"], list):
         out["columns"]["reduction"] = out["columns"]["reduction"].tolist()  # orjson: no numpy str
     # encoded here with orjson (numpy arrays, non-finite -> null) rather than re-validated
@@ -54,10 +88,16 @@ class BatchRoute(JSONRoute):
 
                 body = await request.body()
                 settings = request.app.state.settings
+                accept = request.headers.get("accept")
                 if offload.wanted(request, body, settings):
-                    return await offload.run(request, body, settings)
-                return await anyio.to_thread.run_sync(
-                    arrow_batch, body, request.headers.get("accept"), settings)
+                    if not bulk.wants_arrow(accept):  # a large JSON answer: orjson holds the GIL
+                        return await offload.run(request, body, settings)
+                    # Arrow in and out needs no GIL-bound parsing or encoding (pyarrow, numpy
+                    # release it): a thread of this process, no copies to and from an offload
+                    # process; still at most offload_workers of these at once
+                    return await anyio.to_thread.run_sync(
+                        arrow_batch, body, accept, settings, limiter=_large_limiter(settings))
+                return await anyio.to_thread.run_sync(arrow_batch, body, accept, settings)
             return await handler(request)
 
         return route_handler
