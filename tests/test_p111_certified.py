@@ -366,7 +366,7 @@ def test_certified_roots_are_exact_roots():
 def test_search_against_brute_force_10k():
     """test_search_finds_every_root_a_dense_brute_force_finds on 10^4 designs (about an hour on
     one core: the brute force runs 2600 Newton starts per design; the root check alone,
-    _check_roots_are_roots on all 10^4, takes about 3 minutes)."""
+    _check_roots_are_roots on all 10^4, takes about 30 s)."""
     missed_by_search, _, total = _check_against_brute_force(10_000, 8)
     assert missed_by_search == 0 and total > 10_000
 

@@ -609,8 +609,10 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
     a negative count means the box budget ran out (the search is then incomplete)."""
     cap = 4096
     # box, how its jets are known (0 compute, 1 the parent's (a theta split: same u-range),
-    # 2 compute and tighten with the parent's point jets c_pj at u = column 5 (a u split))
-    stack = np.empty((cap, 6))
+    # 2 compute and tighten with the parent's point jets c_pj at u = column 5 (a u split)), and
+    # the slot of c_cj, c_pj holding the parent's jets (one copy for both halves: the second half
+    # and its subtree only write slots above the first half's)
+    stack = np.empty((cap, 7))
     # a box split in theta hands its u-jets (box and centre) to both halves
     c_cj = np.empty((cap, 19, 4))
     c_pj = np.empty((cap, 19, 4))
@@ -620,6 +622,7 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
             stack[top, 0], stack[top, 1] = i / n_s0, (i + 1) / n_s0
             stack[top, 2], stack[top, 3] = j / n_u0, (j + 1) / n_u0
             stack[top, 4] = 0.0
+            stack[top, 6] = 0.0
             top += 1
     cj = np.empty((19, 4))
     pj = np.empty((19, 4))
@@ -645,19 +648,20 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
         bs_lo, bs_hi = sc - rs, sc + rs
         bu_lo, bu_hi = max(0.0, uc - ru), min(1.0, uc + ru)
         how = stack[top, 4]
+        slot = int(stack[top, 6])
         cached = how == 1.0
         tight = how == 2.0
         # Exclusion is tested on the box itself (the boxes tile the square), certification on
         # its inflated copy; both enclosures hold over either.
         cr0, sr0 = _trig_box(s_lo, s_hi)
         if cached:
-            cj[:, :] = c_cj[top]
+            cj[:, :] = c_cj[slot]
         else:
             if tight:
-                pp[:, :] = c_pj[top]
+                pp[:, :] = c_pj[slot]
                 # a first test without new jets: the parent's derivative enclosures hold over
                 # this half too, so its mean-value form about the parent's centre encloses F here
-                cj[:, :] = c_cj[top]
+                cj[:, :] = c_cj[slot]
                 _tighten(cj, pp, stack[top, 5], u_lo, u_hi, 0, 9)
                 if _f_excluded(cj, eps, cr0, sr0):
                     continue
@@ -697,7 +701,7 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
             wu = (abs(d1u[0] + d1u[1]) + abs(d2u[0] + d2u[1])) * (u_hi - u_lo)
             split_s = ws >= wu
             if cached:
-                pj[:, :] = c_pj[top]
+                pj[:, :] = c_pj[slot]
             else:
                 coef_jets(eta, lx, ly, w0x, beta, uc, uc, pj)
                 if norm and not _normalise_row(pj):
@@ -795,9 +799,8 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
             else:
                 stack[top, 4] = stack[top + 1, 4] = 1.0
                 c_cj[top] = cj
-                c_cj[top + 1] = cj
                 c_pj[top] = pj
-                c_pj[top + 1] = pj
+                stack[top, 6] = stack[top + 1, 6] = top
         else:
             stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = s_lo, s_hi, u_lo, uc
             stack[top + 1, 0], stack[top + 1, 1] = s_lo, s_hi
@@ -809,9 +812,8 @@ def p111_search_one(eta, lx, ly, w0x, beta, eps, roots, n_s0, n_u0, trace):
                 stack[top, 4] = stack[top + 1, 4] = 2.0
                 stack[top, 5] = stack[top + 1, 5] = uc
                 c_pj[top] = pj
-                c_pj[top + 1] = pj
                 c_cj[top] = cj
-                c_cj[top + 1] = cj
+                stack[top, 6] = stack[top + 1, 6] = top
         top += 2
     # unresolved boxes: drop those inside a certified root's isolating box (that root is the
     # only one there), cluster the rest (touching, mod 1 in s) into near-degenerate roots
