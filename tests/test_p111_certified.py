@@ -201,6 +201,17 @@ def test_fast_orbit_equals_the_constructed_one():
         built = orbits.Orbit(**{f: getattr(o, f) for f in orbits._ORBIT_FIELDS})
         assert o == built and repr(o) == repr(built)
     assert orbits._ORBIT_FIELDS == tuple(orbits.Orbit.__dataclass_fields__)
+    # the batch pauses the cyclic collector while building and restores its state
+    import gc
+    assert gc.isenabled()
+    orbits.rattle_orbits(mod)
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        orbits.rattle_orbits(mod)
+        assert not gc.isenabled()
+    finally:
+        gc.enable()
 
 def _brute_force_roots(mod, n=48):
     """Independent brute force: an n x n grid of (theta, u) starts (u also log-spaced towards 0

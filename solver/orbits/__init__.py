@@ -34,6 +34,7 @@ written through g so that the ~1e-9 right-hand side is not the difference of num
 
 from __future__ import annotations
 
+import gc
 from dataclasses import dataclass, field, fields
 
 import numpy as np
@@ -132,7 +133,16 @@ def rattle_orbits_batch(models, m_max: int = 4, p111: bool = True) -> list[list[
     res = pm10_orbits(flat, m_max=m_max)
     near = _pm10_near_boundary(res, flat.beta, flat.epsilon)
     p3 = p111_orbits_batch(flat) if p111 else [[] for _ in range(n)]
-    return _build_orbits(res, near, p3, n, m_max)
+    # The cyclic collector's passes, triggered by the 10^4 containers built per 1000 designs (none
+    # cyclic), traverse every live object: half the building time. Paused while building, and
+    # resumed only if it was running (a caller that paused it keeps it paused).
+    was_on = gc.isenabled()
+    gc.disable()
+    try:
+        return _build_orbits(res, near, p3, n, m_max)
+    finally:
+        if was_on:
+            gc.enable()
 
 
 def _build_orbits(res, near, p3, n, m_max):
