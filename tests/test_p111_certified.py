@@ -442,6 +442,28 @@ def test_regression_designs_the_former_search_missed():
         assert len(_admissible_set(new)) > len(_admissible_set(old))
 
 
+
+def test_example_pump_from_its_design_keeps_its_admissible_orbits():
+    """Issue 13's defect was a design converted from SI units (kappa one ulp off 1000) losing
+    one of three admissible orbits. The README's example pump, converted by Design.to_model
+    (kappa = 1000.0000000000002, epsilon and eta an ulp below 2e-5 and 0.2), and at 10x its
+    eccentricity (three admissible orbits, sigma_A = 0.409, 0.5, 0.591), gives the admissible
+    set of its decimal model, and so do +-1, +-3 ulp nudges of both."""
+    from solver.model import Design
+    for e, eps, n_adm in ((1e-6, 2e-5, 2), (1e-5, 2e-4, 3)):
+        design = Design(0.06, 0.04, 2.5e-4, 2.5e-4, 5e7, 0.05, 2e-5, e, 3000.0)
+        conv = design.to_model()
+        dec = Model(1e-4, 1e3, 2e-4, eps, 0.2)
+        assert conv.kappa != 1e3 and conv.eta != 0.2   # the conversion moved bits
+        variants = [conv, dec] + [_nudge(m, k) for m in (conv, dec) for k in (-3, -1, 1, 3)]
+        found = orbits.p111_orbits_batch(Model(*(np.array([float(getattr(m, f)) for m in variants])
+                                                 for f in ("delta", "kappa", "beta", "epsilon", "eta", "zeta"))))
+        ref = _admissible_set(found[1])
+        assert len(ref) == n_adm and not any(o["near_boundary"] for o in found[1])
+        for orbs in found:
+            np.testing.assert_allclose(np.array(_admissible_set(orbs)).reshape(-1, 2),
+                                       np.array(ref).reshape(-1, 2), atol=1e-9)
+
 def test_symmetric_pairs_survive_ulp_nudges():
     """At eta = 0 the pair sigma_A near 0 and near 1/2 is found at the design and at every
     nudge of 1..4 ulps in delta and kappa (issue 13: the former search lost both at 2e-16)."""
