@@ -84,7 +84,7 @@ def test_plc_condition_zero_at_epsilon_crit():
 
 
 def test_p111_conditions_reproduce_the_orbit_solver():
-    """At every P(1,1,1) orbit p111_orbits finds: both residuals vanish (1e-10 of beta + eps),
+    """At every P(1,1,1) orbit p111_orbits finds: both residuals vanish (1e-8 of beta + eps: the residual form's rounding, below),
     the face conditions' signs give its admissible flag, the multipliers are its multipliers, and
     the fold determinant is non-zero (the orbits are not at a fold)."""
     for mod in (Model(1e-4, 1e3, 1e-4, 2e-5, 0.2), Model(0.02, 1e3, 0.02, 0.03, 0.0),
@@ -95,8 +95,11 @@ def test_p111_conditions_reproduce_the_orbit_solver():
             sa = o["sigma_a"]
             ua = (o["sigma_b"] - sa) % 1.0
             res = C.p111_residuals(mod, sa, ua)
-            # 1e-8: the certified search's roots leave ~3e-13 in this (independent) residual
-            # form at eta = -0.3, zeta = 0.1 (open, issue 13: polish in the cycle form)
+            # 1e-8, not 1e-10: this independent residual form (the double-precision cycle, whose
+            # fixed point divides by a determinant of order delta^2 formed by subtraction) rounds
+            # to ~ulp / delta^2 of beta + eps (~2e-9 at delta = 3e-4, eta = -0.3, zeta = 0.1).
+            # The roots themselves are exact: within 1e-16 rev of the 40-digit roots
+            # (tests/test_p111_certified.py::test_certified_roots_are_exact_roots).
             assert np.max(np.abs(res)) < 1e-8 * (mod.beta + mod.epsilon)
             c = C.p111_conditions(mod, np.array([sa]), np.array([ua]))
             assert bool(c["admissible"][0]) == o["admissible"]
