@@ -33,7 +33,15 @@ def test_zeta_one_ulp_below_one_has_one_fold_pair_not_hundreds():
     eps = np.array([6.7e-5, 6.9e-5])
     mm = C._unchecked({k: np.array([getattr(Model(1e-4, 1000.0, 1e-4, e, 0.2, 1 - 1e-8), k)
                                     for e in eps], float) for k in MODEL_FIELDS})
-    assert [len(o) for o in p111_orbits_batch(mm)] == [2, 4]
+    below, above = p111_orbits_batch(mm)
+    assert [len(below), len(above)] == [2, 4]
+    # the pair born: the two orbits above that have no partner below (sigma_A 0.4775, 0.5225)
+    born = sorted(o["sigma_a"] for o in above
+                  if min(abs(o["sigma_a"] - b["sigma_a"]) for b in below) > 1e-3)
+    np.testing.assert_allclose(born, [0.47752, 0.52249], atol=1e-4)
+    # ranked among the orbits the graph resolves (those two only: the orbits within ~1e-12 of
+    # u_A = 1/2, sigma_A ~ 1/2 and ~ 1, are below its resolution, README): indices 0 and 1
+    assert sorted(e.index for e in ex) == [0, 1]
     ev8 = one_parameter_events(Model(1e-4, 1000.0, 1e-4, 2e-5, 0.2, 1 - 1e-8), "epsilon", 0.0, 1e-3)
     ex8 = _p111(ev8, "existence")
     assert len(ex8) == 2

@@ -557,18 +557,24 @@ def _resolved_folds(gr, u, e, cell_ok, fold_br, uf, ef):
     than their two gauges are cancelled in pairs (a minimum and a maximum: what remains still
     alternates), smallest difference first. A real fold pair shallower than the rounding of E
     cannot be resolved in double precision either way; the pair removed has the same count of
-    orbits on both sides of it. Checked in tests/test_p111_fix.py against the certified search."""
+    orbits on both sides of it. Checked in tests/test_p111_fix.py against the certified search.
+
+    Returns (keep, band): ``band[j]`` is, for a kept fold with cancelled folds beside it (those
+    nearer to it than to any other kept fold, in its piece of the curve), the range of epsilon
+    their noise spans (values -+ gauges); NaN otherwise. Outside that band no root of E = eps
+    lies in the noisy stretch, so the fold's orbits are ranked at a level outside it."""
     n = len(fold_br)
     keep = np.ones(n, bool)
+    band = np.full((n, 2), np.nan)
     if n < 2:
-        return keep
+        return keep, band
     kc = np.array([b[0] for b in fold_br], int)
     pts = np.concatenate([uf, u[kc], u[kc + 1]])
     e0 = np.concatenate([ef, e[kc], e[kc + 1]])
     e1 = G.graph(gr.consts, pts, rows=1)["eps"]
     with np.errstate(invalid="ignore"):
         d = np.abs(e1 - e0).reshape(3, n)
-    d = np.where(np.isfinite(d), d, np.inf)
+    d = np.where(np.isfinite(d), d, 0.0)   # no gauge where the other rows have a pole
     gauge = FOLD_NOISE * np.max(d, axis=0)
     order = np.argsort(uf)
     bad_before = np.concatenate([[0], np.cumsum(~cell_ok)])   # bad cells before node k
@@ -587,7 +593,19 @@ def _resolved_folds(gr, u, e, cell_ok, fold_br, uf, ef):
             break
         keep[alive[bj]] = keep[alive[bj + 1]] = False
         del alive[bj:bj + 2]
-    return keep
+    kept = np.nonzero(keep)[0]
+    if kept.size and not keep.all():
+        piece = bad_before[kc + 1]                  # pole-free piece of each fold's cell
+        for c in np.nonzero(~keep)[0]:
+            same = kept[piece[kept] == piece[c]]
+            if same.size == 0:
+                continue
+            j = int(same[np.argmin(np.abs(uf[same] - uf[c]))])
+            lo_, hi_ = ef[c] - gauge[c], ef[c] + gauge[c]
+            if np.isnan(band[j, 0]):
+                band[j] = (ef[j] - gauge[j], ef[j] + gauge[j])
+            band[j] = (min(band[j, 0], lo_), max(band[j, 1], hi_))
+    return keep, band
 
 
 def _crossings(u, e, ok, level):
@@ -623,11 +641,12 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
     for _, a, b, fa, fb in _hidden_pairs(u, sl, lambda x, c: gr.at(x)["slope"]):
         fold_br.append((int(np.searchsorted(u, a, "right") - 1), a, b, fa, fb))
     events = []   # (eps, kind, face, becomes, u, sa, above_u)
+    noise_band = {}   # index in events of a fold -> epsilon range of the rounding noise cancelled beside it
     if fold_br:
         fb_ = np.array([b[1:] for b in fold_br])
         uf, _, _ = G.bisect_u(lambda x, idx: gr.at(x)["slope"], *fb_.T)
         gf = gr.at(uf)
-        keep = _resolved_folds(gr, u, e, cell_ok, fold_br, uf, gf["eps"])
+        keep, band = _resolved_folds(gr, u, e, cell_ok, fold_br, uf, gf["eps"])
         for j, (k, a, b, fa, fb) in enumerate(fold_br):
             if not keep[j]:
                 continue
@@ -636,6 +655,8 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
                 continue
             born = fa < 0 < fb or (fa < 0 and fb > 0)   # E falls then rises: a minimum
             h = 1e-4 * (b - a)   # clear of the rounding noise of the multipliers at the fold
+            if np.isfinite(band[j, 0]):
+                noise_band[len(events)] = (float(band[j, 0]), float(band[j, 1]))
             events.append((ef, "existence", None, "exists" if born else "gone", float(uf[j]),
                            float(gf["sigma_a"][j]), (float(uf[j]) - h, float(uf[j]) + h)))
     # --- face and multiplier conditions along u, on the nodes whose epsilon can reach the range
@@ -730,7 +751,7 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
         check.append((float(lv / fac), n_found, n_graph))
     # --- the events, with the state above each
     out = []
-    for ev, kind, face, becomes, uu, sa, above in events:
+    for i_ev, (ev, kind, face, becomes, uu, sa, above) in enumerate(events):
         sa, uu = _polish(gr, ev, sa, uu)
         v = float(ev / fac)
         v = min(max(v, lo), hi)
@@ -738,9 +759,15 @@ def p111_eps_events(al, lo, hi, fac, deadline=None):
             gp, cp = gr.conditions(np.array(above))
             pair = sorted(zip(gp["sigma_a"], cp["admissible"], cp["stable"]))
             kk = int(np.clip(np.searchsorted(u, uu), 1, u.size - 2))
-            i0 = _rank(gr, u, e, cell_ok & node_ok[:-1] & node_ok[1:],
-                       ev * (1 + 1e-9) if becomes == "exists" else ev * (1 - 1e-9), sa,
-                       exclude=(uu, 1.01 * (u[kk + 1] - u[kk - 1])))
+            nb = noise_band.get(i_ev)
+            if nb is None:
+                i0 = _rank(gr, u, e, cell_ok & node_ok[:-1] & node_ok[1:],
+                           ev * (1 + 1e-9) if becomes == "exists" else ev * (1 - 1e-9), sa,
+                           exclude=(uu, 1.01 * (u[kk + 1] - u[kk - 1])))
+            else:   # ranked on the side of the noise band where the pair does not exist
+                i0 = _rank(gr, u, e, cell_ok & node_ok[:-1] & node_ok[1:],
+                           nb[0] * (1 - 1e-9) if becomes == "exists" else nb[1] * (1 + 1e-9), sa,
+                           exclude=(uu, 0.0))
             for jj, (_, adm, st) in enumerate(pair):
                 out.append(Event("P(1,1,1)", 1, None, i0 + jj, kind, v, becomes, None,
                                  bool(adm) if becomes == "exists" else None,
