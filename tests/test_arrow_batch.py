@@ -308,3 +308,21 @@ def test_an_answer_file_nobody_awaits_is_removed(tmp_path):
     failed = Future()
     failed.set_exception(RuntimeError("worker failed"))
     offload._drop_answer_file(failed)  # nothing to remove, no error
+
+
+def test_stream_parts_are_the_bytes_of_the_stream_without_copying_the_columns():
+    """bulk.stream_parts (the large Arrow answer) gives the same bytes as stream_bytes, for a
+    table with nulls, strings and booleans, and its long parts are views of the table's own
+    column buffers (no copy)."""
+    n = 5_000
+    v = np.linspace(0.0, 1.0, n)
+    v[::7] = np.nan
+    out = {"columns": {"x": v, "flag": v > 0.5, "reduction": np.where(v > 0.3, "2dof", "1dof"),
+                       "model": {"delta": np.arange(n, dtype=float)}}}
+    tbl = bulk.columns_table(out, {"gear_rattle.count": str(n)})
+    parts, size = bulk.stream_parts(tbl)
+    whole = bytes(bulk.stream_bytes(tbl))
+    assert size == len(whole) and b"".join(parts) == whole
+    data = np.frombuffer(tbl.column("model.delta").chunks[0].buffers()[1], dtype=np.uint8)
+    assert any(np.shares_memory(np.frombuffer(p, dtype=np.uint8), data) for p in parts)
+    assert read(whole).equals(tbl)

@@ -45,18 +45,19 @@ def _large_limiter(settings: Settings) -> anyio.CapacityLimiter:
     return per_loop[n]
 
 
-def _in_parts(data: memoryview, headers: dict, media_type: str) -> Response:
-    """A large body as a StreamingResponse of zero-copy memoryview parts: one write of it all
-    would copy the part the socket cannot take at once into the transport's buffer on the
-    event loop."""
+def _in_parts(parts: list[memoryview], size: int, headers: dict, media_type: str) -> Response:
+    """A large body as a StreamingResponse of zero-copy memoryview parts of at most PART
+    bytes: one write of it all would copy what the socket cannot take at once into the
+    transport's buffer on the event loop."""
     from fastapi.responses import StreamingResponse
 
-    async def parts():
-        for a in range(0, len(data), PART):
-            yield data[a:a + PART]
+    async def chunks():
+        for view in parts:
+            for a in range(0, len(view), PART):
+                yield view[a:a + PART]
 
-    return StreamingResponse(parts(), media_type=media_type,
-                             headers={**headers, "content-length": str(len(data))})
+    return StreamingResponse(chunks(), media_type=media_type,
+                             headers={**headers, "content-length": str(size)})
 
 
 def _respond(out: dict, accept: str | None, form: str | None) -> Response:
@@ -65,10 +66,10 @@ def _respond(out: dict, accept: str | None, form: str | None) -> Response:
         meta = bulk.batch_metadata(__version__, out, form)
         tbl = (bulk.columns_table(out, meta) if out["columns"] is not None
                else bulk.table(out["results"], meta))
-        data = bulk.stream_bytes(tbl)
-        if len(data) > PART:
-            return _in_parts(data, headers, bulk.ARROW_STREAM)
-        return Response(data, media_type=bulk.ARROW_STREAM, headers=headers)
+        parts, size = bulk.stream_parts(tbl)  # views of tbl's buffers, no copy
+        if size > PART:
+            return _in_parts(parts, size, headers, bulk.ARROW_STREAM)
+        return Response(b"".join(parts), media_type=bulk.ARROW_STREAM, headers=headers)
     if out["columns"] is not None and not isinstance(out["columns"]["reduction"], list):
         out["columns"]["reduction"] = out["columns"]["reduction"].tolist()  # orjson: no numpy str
     # encoded here with orjson (numpy arrays, non-finite -> null) rather than re-validated
