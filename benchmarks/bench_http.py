@@ -19,7 +19,9 @@ the end. Figures:
   < 1 s) beside the same request in JSON (orjson encode, post, orjson decode, numpy arrays) in
   the same run, with the ratio and each path's parts (client encode, request, client decode).
   A 10^6-row design_columns body is 72 MB in Arrow (170 MB in JSON), above the default 64 MiB
-  GEAR_RATTLE_MAX_BODY_BYTES: the server this script starts gets 512 MiB (--url: set it there).
+  GEAR_RATTLE_MAX_BODY_BYTES: the server this script starts gets 512 MiB (--url: set it there);
+- GET /healthz latency (p50, max) on a second connection while one 10^6-row Arrow batch runs
+  (it is computed in a thread of the server process: the event loop must stay responsive).
 """
 
 from __future__ import annotations
@@ -178,6 +180,31 @@ def json_columnar(client: httpx.Client, cols: dict[str, np.ndarray]):
     return (t1 - t0, t2 - t1, t3 - t2), res
 
 
+def healthz_during(url: str, fn):
+    """fn() while a second connection polls GET /healthz (every ~5 ms): fn's result and the
+    polls' latencies [s] (the event loop's responsiveness during a large request)."""
+    import threading
+
+    lat: list[float] = []
+    done = threading.Event()
+
+    def poll() -> None:
+        with httpx.Client(base_url=url, timeout=60) as h:
+            while not done.is_set():
+                t = time.perf_counter()
+                h.get("/healthz")
+                lat.append(time.perf_counter() - t)
+                time.sleep(0.005)
+
+    th = threading.Thread(target=poll)
+    th.start()
+    try:
+        return fn(), lat
+    finally:
+        done.set()
+        th.join()
+
+
 def best_of(fn, repeat: int):
     runs = [fn() for _ in range(repeat)]
     return min(runs, key=lambda x: sum(x[0]))
@@ -223,7 +250,7 @@ def main() -> None:
 
             n = 1_000_000
             cols = random_designs(n, seed=2)
-            arrow_columnar(c, random_designs(10_000))  # the offload workers' first Arrow request
+            arrow_columnar(c, random_designs(10_000))  # warm-up: the first Arrow request
             ta, ra = best_of(lambda: arrow_columnar(c, cols), args.repeat)
             tj, rj = best_of(lambda: json_columnar(c, cols), max(1, args.repeat - 1))
             assert list(ra) == list(rj) and all(
@@ -234,6 +261,10 @@ def main() -> None:
                       f"{t[2]:.3f} s), {n / sum(t):.3g} designs/s")
             print(f"  ratio JSON / Arrow: {sum(tj) / sum(ta):.1f}   (Arrow target < 1 s; the "
                   "results of both equal, NaN positions included)")
+            (tp, _), lat = healthz_during(url, lambda: arrow_columnar(c, cols))
+            print(f"  GET /healthz on a second connection during one 10^6 Arrow batch "
+                  f"({sum(tp):.3f} s, the client's polling thread included): {len(lat)} polls, "
+                  f"p50 {statistics.median(lat) * 1e3:.1f} ms, max {max(lat) * 1e3:.1f} ms")
     finally:
         if proc is not None:
             proc.terminate()
