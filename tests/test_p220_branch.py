@@ -37,7 +37,10 @@ def _fold_test(prob, y):
     return K._point_tests(prob, y, "fold")
 
 
-def test_doubled_branch_fold_near_6_4e_05_is_a_fold_pair_not_a_branch_point():
+def test_doubled_branch_fold_near_6_4e_05_is_a_fold_pair_not_a_branch_point(monkeypatch):
+    # the coarse march as it was before steps crossing a multiplier test's zero were refined
+    # (REFINE_FRACTION): it jumps to the other sheet, which this test then examines
+    monkeypatch.setattr(K, "REFINE_FRACTION", np.inf)
     ch, prob = _doubled()
     ev = [e for e in ch.events if e["kind"] == "fold"]
     assert len(ev) == 1 and not ev[0]["located"] and 6.2e-5 < ev[0]["value"] < 6.7e-5
@@ -84,3 +87,20 @@ def test_doubled_branch_fold_near_6_4e_05_is_a_fold_pair_not_a_branch_point():
         pts.append(y3[:-1])
     d = [np.max(np.abs(pts[a] - pts[b])) for a, b in ((0, 1), (0, 2), (1, 2))]
     assert min(d) > 1e-4, d
+
+
+def test_refined_march_stays_on_the_doubled_branch_and_equals_a_fine_continuation():
+    """With steps that cross a multiplier test's zero refined (the default), the 200-point
+    continuation stays on the doubled branch: no fold near 6.4e-05, and its events are those of
+    an 8x finer continuation (1600 points), each located, to 1e-10 relative."""
+    ch, _ = _doubled()
+    fine = K.continue_orbit(MODEL, "epsilon", (1e-9, 1e-4),
+                            {"orbit": "P(m,1,0)", "m": 1, "phase": "in"}, points=1600,
+                            wall_seconds=120).children[0]
+    got = [(e["kind"], e["value"]) for e in ch.events]
+    want = [(e["kind"], e["value"]) for e in fine.events]
+    assert [k for k, _ in got] == [k for k, _ in want] == ["period_doubling"] * 3
+    assert all(e["located"] for e in ch.events)
+    for (_, a), (_, b) in zip(got, want):
+        assert abs(a - b) < 1e-10 * b, (a, b)
+    assert abs(got[2][1] - 6.8286394780e-5) < 1e-14

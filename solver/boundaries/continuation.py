@@ -70,6 +70,8 @@ MAX_POINTS = 2000
 NEWTON_ITERS = 10
 #: Smallest step, relative to the nominal one, before a branch ends as ``singular``.
 H_MIN_FRACTION = 1e-7
+#: Steps longer than this fraction of the nominal one may not cross a multiplier test's zero.
+REFINE_FRACTION = 1.0 / 16.0
 
 
 @dataclass(frozen=True)
@@ -468,6 +470,13 @@ class _Problem:
         return np.tile([a, b, c], self.n)
 
 
+def _multiplier_sign_change(prob: _Problem, y, yn) -> bool:
+    """Whether the period-doubling or fold test (_stability_tests) changes sign from y to yn."""
+    a, b = (_stability_tests(monodromy(prob.par(prob.value(v)), prob.spec,
+                                       v[:-1].reshape(prob.n, 3)))[:2] for v in (y, yn))
+    return bool(np.any(np.sign(a) * np.sign(b) < 0))
+
+
 def _march(prob: _Problem, y0, t0, max_points: int, h_nom: float, deadline: float,
            stop_test=None):
     """Follow the branch from y0 along +t0: points, tangents, the step to the next, reason."""
@@ -496,6 +505,13 @@ def _march(prob: _Problem, y0, t0, max_points: int, h_nom: float, deadline: floa
             tn = prob.tangent(yn, t, last=True)
             cos = float(np.sum(prob.wts * tn * t))
             ok = cos > 0.95 or h <= 4 * h_min
+        if ok and h > REFINE_FRACTION * h_nom:
+            # a multiplier test (det(I + J), det(I - J)) that changes sign across a long step is
+            # crossed again with shorter steps: near an imperfect branch point two sheets of
+            # orbits lie closer than a nominal step, and a long step's corrector can land on
+            # the other one (the example's P(2,2,0) near 6.4e-05: tests/test_p220_branch.py);
+            # a genuine crossing is then simply resolved in short steps
+            ok = not _multiplier_sign_change(prob, y, yn)
         if not ok:
             h *= 0.5
             if h < h_min:
