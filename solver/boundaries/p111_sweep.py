@@ -98,6 +98,29 @@ def _window_root(fun, center, lo_lim, hi_lim):
         w *= 4.0
 
 
+def _illinois(fun, a, b, fa, fb, check_time, iters=80):
+    """The last finite evaluation (x, f(x), *extras) of an Illinois regula falsi on [a, b]
+    (fa fb < 0; bisection where the step leaves the bracket) for ``fun(x) -> (f, *extras)``,
+    stopped at 4 ulp of the bracket or an exact zero; None if no evaluation was finite."""
+    last = None
+    for _ in range(iters):
+        check_time()
+        x = b - fb * (b - a) / (fb - fa)
+        if not (min(a, b) < x < max(a, b)):
+            x = 0.5 * (a + b)
+        fx, *extras = fun(x)
+        if not np.isfinite(fx):
+            break
+        last = (x, fx, *extras)
+        if np.sign(fx) == np.sign(fa):
+            a, fa, fb = x, fx, 0.5 * fb
+        else:
+            b, fb, fa = x, fx, 0.5 * fa
+        if abs(b - a) <= 4e-16 * max(1.0, abs(a)) or fx == 0:
+            break
+    return last
+
+
 def sweep_events(curve, deadline=None):
     """Raw P(1,1,1) events along the curve's parameter: list of (x, kind, face, u, sa, up) with
     kind "existence" (up: +1 born as x grows, -1 dying) or a condition name (up: the slice side
@@ -199,26 +222,11 @@ def sweep_events(curve, deadline=None):
                     return np.nan, uc0
                 uc = G.section_u(lambda z: G.graph(s.consts, z)["slope"], br[0], br[1], br[2])
                 return float(s.h(np.array([uc]))[0]), float(uc)
-            a, b, fa, fb = xa, xb, A.crit_h[j], B.crit_h[j]
-            xf, uf = None, None
-            for _ in range(80):
-                check_time()
-                x = b - fb * (b - a) / (fb - fa)
-                if not (min(a, b) < x < max(a, b)):
-                    x = 0.5 * (a + b)
-                fx, ux = crit_value(x)
-                if not np.isfinite(fx):
-                    break
-                xf, uf = x, ux
-                if np.sign(fx) == np.sign(fa):
-                    a, fa, fb = x, fx, 0.5 * fb
-                else:
-                    b, fb, fa = x, fx, 0.5 * fa
-                if abs(b - a) <= 4e-16 * max(1.0, abs(a)) or fx == 0:
-                    break
-            if xf is None:
+            last = _illinois(crit_value, xa, xb, A.crit_h[j], B.crit_h[j], check_time)
+            if last is None:
                 unexplained.append((xa, xb))
                 continue
+            xf, _, uf = last
             # a minimum of E going below eps (or a maximum above it): a pair is born
             born = (A.crit_min[j] and B.crit_h[j] < 0) or (not A.crit_min[j] and B.crit_h[j] > 0)
             out.append((xf, "existence", None, uf, None, 1.0 if born else -1.0))
@@ -261,24 +269,8 @@ def sweep_events(curve, deadline=None):
                     sa = G.graph(consts, ur)["sigma_a"]
                     c = orbit_conditions(mod, sa, ur, faces=name.endswith("_face"))
                     return float(c[name][0]), float(ur[0]), float(sa[0])
-                a, b, fa, fb = xa, xb, ga, gb
-                res = None
-                for _ in range(80):
-                    check_time()
-                    x = b - fb * (b - a) / (fb - fa)
-                    if not (min(a, b) < x < max(a, b)):
-                        x = 0.5 * (a + b)
-                    fx, ux, sx = cond_at(x)
-                    if not np.isfinite(fx):
-                        break
-                    res = (x, ux, sx, fx)
-                    if np.sign(fx) == np.sign(fa):
-                        a, fa, fb = x, fx, 0.5 * fb
-                    else:
-                        b, fb, fa = x, fx, 0.5 * fa
-                    if abs(b - a) <= 4e-16 * max(1.0, abs(a)) or fx == 0:
-                        break
-                if res is None or not abs(res[3]) <= 1e-6 * (abs(ga) + abs(gb)):
+                res = _illinois(cond_at, xa, xb, ga, gb, check_time)
+                if res is None or not abs(res[1]) <= 1e-6 * (abs(ga) + abs(gb)):
                     continue   # a pole (an impact speed through zero), not a zero
-                out.append((res[0], name, None, res[1], res[2], 1.0))
+                out.append((res[0], name, None, res[2], res[3], 1.0))
     return out, unexplained
