@@ -9,6 +9,7 @@ from scipy import optimize
 
 from solver.boundaries import continuation as cont
 from solver.boundaries.params import along
+from solver.boundaries.shooting_kernel import monodromy as monodromy_compiled
 from solver.boundaries.shooting_kernel import shoot
 from solver.errors import DomainError
 from solver.model import Design, Model
@@ -58,6 +59,11 @@ def test_shooting_jacobian_matches_finite_differences(spec, x):
     r, j = shoot(*consts, np.asarray(spec.faces, float), float(spec.m), x, True)
     np.testing.assert_allclose(r, cont.residual(par, spec, x).ravel(), rtol=0, atol=1e-13)
     np.testing.assert_allclose(j, jac, rtol=1e-13, atol=1e-13)
+    # the compiled monodromy (from the shooting blocks, -B_i^-1 A_i) is the numpy one (from
+    # solver.orbits.flight.map_jacobian); the march's refinement guard uses it
+    mono = monodromy_compiled(*consts, np.asarray(spec.faces, float), float(spec.m), x)
+    ref = cont.monodromy(par, spec, x)
+    np.testing.assert_allclose(mono, ref, rtol=1e-10, atol=1e-12 * np.abs(ref).max())
 
 
 def test_pm10_branch_points_are_the_exact_orbits(paper_branch):

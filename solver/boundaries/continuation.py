@@ -63,6 +63,7 @@ from ..orbits.flight import TWO_PI, _Par, flight, flight_extremes, map_jacobian
 from ..orbits.pm10 import M_MAX_LIMIT, pm10_initial_state, pm10_orbits
 from .params import Along, along, check_range, parameter_range
 from .shooting_kernel import approach_speeds, bordered_solve, shoot
+from .shooting_kernel import monodromy as monodromy_compiled
 
 #: Largest number of points of one branch.
 MAX_POINTS = 2000
@@ -340,6 +341,14 @@ class _Problem:
     def _shoot(self, p, x, want_jac):
         return shoot(*self._entry(p)[1], self.faces, float(self.spec.m), x, want_jac)
 
+    def multiplier_tests(self, y):
+        """(det(J + I), det(J - I)) of the orbit y, from the compiled monodromy."""
+        x = np.ascontiguousarray(y[:-1].reshape(self.n, 3))
+        mono = monodromy_compiled(*self._entry(self.value(y))[1], self.faces,
+                                  float(self.spec.m), x)
+        eye = np.eye(3)
+        return np.array([np.linalg.det(mono + eye), np.linalg.det(mono - eye)])
+
     def value(self, y):
         return self.value_of(y[-1])
 
@@ -470,13 +479,6 @@ class _Problem:
         return np.tile([a, b, c], self.n)
 
 
-def _multiplier_sign_change(prob: _Problem, y, yn) -> bool:
-    """Whether the period-doubling or fold test (_stability_tests) changes sign from y to yn."""
-    a, b = (_stability_tests(monodromy(prob.par(prob.value(v)), prob.spec,
-                                       v[:-1].reshape(prob.n, 3)))[:2] for v in (y, yn))
-    return bool(np.any(np.sign(a) * np.sign(b) < 0))
-
-
 def _march(prob: _Problem, y0, t0, max_points: int, h_nom: float, deadline: float,
            stop_test=None):
     """Follow the branch from y0 along +t0: points, tangents, the step to the next, reason."""
@@ -484,6 +486,7 @@ def _march(prob: _Problem, y0, t0, max_points: int, h_nom: float, deadline: floa
     h = 0.5 * h_nom
     h_min = H_MIN_FRACTION * h_nom
     reason = "points"
+    tests = prob.multiplier_tests(y0)   # of the last accepted point
     while len(ys) < max_points:
         if time.monotonic() > deadline:
             reason = "budget"
@@ -501,6 +504,7 @@ def _march(prob: _Problem, y0, t0, max_points: int, h_nom: float, deadline: floa
                 break
         yn, its = prob.correct(yp, t, s_target=h, y_ref=y)
         ok = yn is not None
+        tests_n = None
         if ok:
             tn = prob.tangent(yn, t, last=True)
             cos = float(np.sum(prob.wts * tn * t))
@@ -511,7 +515,8 @@ def _march(prob: _Problem, y0, t0, max_points: int, h_nom: float, deadline: floa
             # orbits lie closer than a nominal step, and a long step's corrector can land on
             # the other one (the example's P(2,2,0) near 6.4e-05: tests/test_p220_branch.py);
             # a genuine crossing is then simply resolved in short steps
-            ok = not _multiplier_sign_change(prob, y, yn)
+            tests_n = prob.multiplier_tests(yn)
+            ok = not np.any(np.sign(tests) * np.sign(tests_n) < 0)
         if not ok:
             h *= 0.5
             if h < h_min:
@@ -538,6 +543,7 @@ def _march(prob: _Problem, y0, t0, max_points: int, h_nom: float, deadline: floa
                 break
         ys.append(yn)
         ts.append(tn)
+        tests = prob.multiplier_tests(yn) if tests_n is None else tests_n
         if its <= 4:
             h = min(1.5 * h, h_nom)
     return ys, ts, reason

@@ -19,11 +19,13 @@ TWO_PI = 2.0 * np.pi
 
 
 @nb.njit(cache=True)
-def shoot(eta, lam_x, lam_y, w0x, eps, beta, faces, m, x, want_jac):
-    """(residual (3N,), Jacobian (3N, 3N)) of the orbit x (N, 3) = (tau, w, M) after each impact."""
+def shoot_blocks(eta, lam_x, lam_y, w0x, eps, beta, faces, m, x, want_jac):
+    """(residual (3N,), blocks (N, 2, 3, 3)): flight i's residual R_i(x_i, x_{i+1}) and, with
+    ``want_jac``, its Jacobian blocks A_i = dR_i/dx_i and B_i = dR_i/dx_{i+1}, so the impact map
+    of flight i has the Jacobian -B_i^-1 A_i (implicit function theorem; :func:`monodromy`)."""
     n = x.shape[0]
     res = np.empty(3 * n)
-    jac = np.zeros((3 * n, 3 * n)) if want_jac else np.zeros((1, 1))
+    blk = np.zeros((n, 2, 3, 3)) if want_jac else np.zeros((1, 2, 3, 3))
     pw, qw = 0.5 * (1.0 - eta), -0.5 * (1.0 + eta)
     for i in range(n):
         j = (i + 1) % n
@@ -47,24 +49,54 @@ def shoot(eta, lam_x, lam_y, w0x, eps, beta, faces, m, x, want_jac):
         res[3 * i + 1] = x[j, 1] + thd - 2.0 * TWO_PI * eps * s1
         res[3 * i + 2] = x[j, 2] - mom_u
         if want_jac:
-            r0, r1, r2 = 3 * i, 3 * i + 1, 3 * i + 2
-            ci, cj = 3 * i, 3 * j
-            jac[r0, ci] += -thd + TWO_PI * eps * math.sin(TWO_PI * tau)
-            jac[r0, cj] += thd - TWO_PI * eps * s1
-            jac[r0, ci + 1] += u + (-pw * lam_x * hx + qw * lam_y * hy) * u * u
-            jac[r0, ci + 2] += (-0.5 * lam_x * hx + 0.5 * lam_y * hy) * u * u
-            jac[r1, ci] += -thdd
-            jac[r1, cj] += thdd - 2.0 * TWO_PI * TWO_PI * eps * math.cos(TWO_PI * t1)
-            jac[r1, ci + 1] += 1.0 - pw * omx + qw * omy
-            jac[r1, ci + 2] += -0.5 * omx + 0.5 * omy
+            A, B = blk[i, 0], blk[i, 1]
+            A[0, 0] = -thd + TWO_PI * eps * math.sin(TWO_PI * tau)
+            B[0, 0] = thd - TWO_PI * eps * s1
+            A[0, 1] = u + (-pw * lam_x * hx + qw * lam_y * hy) * u * u
+            A[0, 2] = (-0.5 * lam_x * hx + 0.5 * lam_y * hy) * u * u
+            A[1, 0] = -thdd
+            B[1, 0] = thdd - 2.0 * TWO_PI * TWO_PI * eps * math.cos(TWO_PI * t1)
+            A[1, 1] = 1.0 - pw * omx + qw * omy
+            A[1, 2] = -0.5 * omx + 0.5 * omy
             mu_u = (1.0 + eta) * a * lam_x * ex - (1.0 - eta) * q * lam_y * ey
-            jac[r2, ci] += mu_u
-            jac[r2, cj] += -mu_u
-            jac[r2, ci + 1] += -((1.0 + eta) * pw * ex + (1.0 - eta) * qw * ey)
-            jac[r2, ci + 2] += -((1.0 + eta) * 0.5 * ex + (1.0 - eta) * 0.5 * ey)
-            jac[r1, cj + 1] += 1.0
-            jac[r2, cj + 2] += 1.0
+            A[2, 0] = mu_u
+            B[2, 0] = -mu_u
+            A[2, 1] = -((1.0 + eta) * pw * ex + (1.0 - eta) * qw * ey)
+            A[2, 2] = -((1.0 + eta) * 0.5 * ex + (1.0 - eta) * 0.5 * ey)
+            B[1, 1] = 1.0
+            B[2, 2] = 1.0
+    return res, blk
+
+
+@nb.njit(cache=True)
+def shoot(eta, lam_x, lam_y, w0x, eps, beta, faces, m, x, want_jac):
+    """(residual (3N,), Jacobian (3N, 3N)) of the orbit x (N, 3) = (tau, w, M) after each impact:
+    the blocks of :func:`shoot_blocks` placed at (i, i) and (i, i + 1 mod N), summed where they
+    meet (N = 1)."""
+    n = x.shape[0]
+    res, blk = shoot_blocks(eta, lam_x, lam_y, w0x, eps, beta, faces, m, x, want_jac)
+    jac = np.zeros((3 * n, 3 * n)) if want_jac else np.zeros((1, 1))
+    if want_jac:
+        for i in range(n):
+            j = (i + 1) % n
+            for r in range(3):
+                for c in range(3):
+                    jac[3 * i + r, 3 * i + c] += blk[i, 0, r, c]
+                for c in range(3):
+                    jac[3 * i + r, 3 * j + c] += blk[i, 1, r, c]
     return res, jac
+
+
+@nb.njit(cache=True)
+def monodromy(eta, lam_x, lam_y, w0x, eps, beta, faces, m, x):
+    """Product over one period of the impact maps' Jacobians -B_i^-1 A_i (state (tau, w, M)
+    after impact 0), from :func:`shoot_blocks`: the numpy ``continuation.monodromy`` (from
+    solver.orbits.flight.map_jacobian) in microseconds (tests/test_continuation.py)."""
+    _, blk = shoot_blocks(eta, lam_x, lam_y, w0x, eps, beta, faces, m, x, True)
+    out = np.eye(3)
+    for i in range(x.shape[0]):
+        out = -np.linalg.solve(blk[i, 1], blk[i, 0]) @ out
+    return out
 
 
 @nb.njit(cache=True)
