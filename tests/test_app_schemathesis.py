@@ -229,8 +229,10 @@ def test_solver_heavy_operations_conform_to_the_spec(case):
     _check(case)
 
 
+# 3 generated cases per operation (was 5): the plot operations that continue branches and trace
+# curves take seconds each, and at 5 this test alone took 5-7 of CI's 20 minutes
 @schema.include(path_regex=r"^/v1/(simulate|plots)").parametrize()
-@settings(max_examples=5, **{**COMMON, "phases": [Phase.explicit, Phase.generate]})
+@settings(max_examples=3, **{**COMMON, "phases": [Phase.explicit, Phase.generate]})
 def test_simulation_and_plots_conform_to_the_spec(case):
     _check(case)
 
