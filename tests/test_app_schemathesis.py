@@ -23,17 +23,25 @@ last three admit requests that legitimately compute for seconds (10^5 periods, 2
 figures, 40000-start basin jobs), so this file bounds their work in two documented ways:
 
 - ``_scale_work`` scales the work-size fields of a request down before it is sent (the
-  ``SCALED`` table: revolutions, samples, grid sizes, image width, sweep points, job items):
+  ``SCALED`` table: revolutions, samples, grid sizes, image width, sweep points, job items,
+  continuation points, curve seeds):
   only a value inside its schema range is changed, and only to a smaller value inside that range
   (lists are cut only in schema-valid requests), so a schema-valid request stays valid and an
   invalid one stays invalid for the same reason. The full-size requests are timed and checked
   in test_app_simulate.py and test_plots.py;
 - the app under test has a compute budget of ``BUDGET_SECONDS`` per request instead of 5 s
   (twice that for the P(1,1,1) part of /v1/boundaries instead of 15 s)
-  (``REQUEST_WALL_SECONDS``), and its job store is a temporary SQLite file with one worker,
-  one running job and small job limits (413 beyond them). These settings leave the served spec
-  unchanged: it is the one of the default Settings (checked below), as committed in
-  openapi/openapi.json.
+  (``REQUEST_WALL_SECONDS``), the traced-boundary operations (continuation, curves, the
+  bifurcation, boundary and existence plots) the same instead of 5 s (3 s for the existence
+  plot's curves), and its job store is a temporary SQLite file with one worker, one running
+  job and small job limits (413 beyond them). These settings leave the served spec unchanged:
+  it is the one of the default Settings (checked below), as committed in openapi/openapi.json.
+
+A case identical to one already sent to a computing (state-free) operation, byte for byte after
+scaling (method, path, query, headers but schemathesis' test-case id, body), is checked on the
+response to that request instead of computing it again (``_call``): scaling makes many coverage
+cases identical (every width, grid or points boundary value becomes the same capped value).
+Every check still runs on every case; the job routes are always called.
 
 Why "their documented examples took over 10 minutes" before: in schemathesis v4 the explicit
 phase also sends the coverage cases, so "examples only" meant every boundary value at full
@@ -49,6 +57,9 @@ stored job is lost), and the runner is stopped and the store removed at the end 
 
 from __future__ import annotations
 
+import functools
+import json
+import re
 import shutil
 import tempfile
 import uuid
@@ -62,9 +73,10 @@ from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 from app.jobs import service
 from app.main import create_app
+from app import plots_boundaries, service_boundaries, service_continuation
 from app import schemas_simulate as simulate_route
-from app import service_boundaries
 from app.settings import Settings
+from solver import warmup
 
 load_all_checks()
 #: Every registered check (``--checks all``); the stateful ones (use_after_free,
@@ -92,15 +104,21 @@ SCALED = {
     "/v1/simulate": {"periods": 20, "transient_periods": 20, "points": 50},
     "/v1/plots/existence": {"grid": 10, "width": 400},
     "/v1/plots/time-series": {"periods": 3, "transient_periods": 5, "points": 50, "width": 400},
-    "/v1/plots/basins": {"n_phi": 3, "n_psi": 3, "periods": 3, "transient_periods": 5,
+    "/v1/plots/basins": {"n_phi": 2, "n_psi": 2, "periods": 3, "transient_periods": 5,
                          "width": 400},
     "/v1/plots/sweep": {"width": 400},
+    "/v1/plots/envelope": {"width": 400},
+    "/v1/plots/production": {"width": 400},
+    "/v1/continuation": {"points": 20},
+    "/v1/plots/bifurcation": {"points": 20, "width": 400},
+    "/v1/boundaries/curves": {"seed": 8},
+    "/v1/plots/boundaries": {"seed": 8, "width": 400},
     "/v1/jobs": {"n_phi": 2, "n_psi": 2, "periods": 3, "transient_periods": 3, "num": 3,
                  "samples": 3},
 }
 #: the schema's lower bound of each scaled field (a value below it is left as it is)
 LOWEST = {"points": 2, "grid": 10, "width": 400, "n_phi": 1, "n_psi": 1, "transient_periods": 0,
-          "num": 1, "samples": 1}
+          "num": 1, "samples": 1, "seed": 8}
 #: list fields cut to this many entries in schema-valid requests (points of a sweep plot,
 #: items of a batch job)
 LIST_CAP = {"points": 50, "items": 3}
@@ -110,18 +128,32 @@ LIST_CAP = {"points": 50, "items": 3}
 def _bounded_app():
     """The app under test: a small compute budget; afterwards the job runner stops and the
     temporary store is removed."""
+    # compiled kernels first (from numba's cache when there is one): a kernel compiled inside a
+    # request (~10 s for the continuation's) was a ReadTimeout of the client's 10 s when this file
+    # ran alone on a cold cache
+    warmup.warm()
     STORE.mkdir()
-    saved = simulate_route.REQUEST_WALL_SECONDS, service_boundaries.REQUEST_WALL_SECONDS
-    simulate_route.REQUEST_WALL_SECONDS = BUDGET_SECONDS
-    # /v1/boundaries' P(1,1,1) budget (15 s) is beyond the client's 10 s read timeout: a
-    # degenerate model (zeta one ulp below 1) that spends it was a ReadTimeout on a loaded machine
-    service_boundaries.REQUEST_WALL_SECONDS = 2 * BUDGET_SECONDS
-    try:
-        yield
-    finally:
-        simulate_route.REQUEST_WALL_SECONDS, service_boundaries.REQUEST_WALL_SECONDS = saved
-        service.stop(APP)
-        shutil.rmtree(STORE, ignore_errors=True)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(simulate_route, "REQUEST_WALL_SECONDS", BUDGET_SECONDS)
+        # /v1/boundaries' P(1,1,1) budget (15 s) is beyond the client's 10 s read timeout: a
+        # degenerate model (zeta one ulp below 1) that spends it was a ReadTimeout on a loaded
+        # machine
+        mp.setattr(service_boundaries, "REQUEST_WALL_SECONDS", 2 * BUDGET_SECONDS)
+        # the traced-boundary operations (continuation, curves and their plots: 5 s; the
+        # existence plot's curves: 3 s) get BUDGET_SECONDS too; a job passes its own budget
+        # explicitly and keeps it
+        for name in ("continuation", "curves"):
+            mp.setattr(service_continuation, name,
+                       functools.partial(getattr(service_continuation, name),
+                                         wall_seconds=BUDGET_SECONDS))
+        mp.setattr(plots_boundaries, "existence_curves_data",
+                   functools.partial(plots_boundaries.existence_curves_data,
+                                     wall_seconds=BUDGET_SECONDS))
+        try:
+            yield
+        finally:
+            service.stop(APP)
+            shutil.rmtree(STORE, ignore_errors=True)
 
 
 def _int_in_range(value, field: str) -> bool:
@@ -192,9 +224,48 @@ def _refused_by_contract(response) -> bool:
     return bool(detail) and all(d.get("type") == "domain_error" for d in detail)
 
 
+#: Responses of the pure (computing, state-free) operations by request: {request key: response}.
+#: A coverage case that scaling (or the phases themselves) makes identical to one already sent,
+#: byte for byte (method, path, query, headers but the test-case id, body), is checked on the
+#: response to that identical request instead of computing it again; every check still runs on
+#: every case.
+_RESPONSES: dict[str, object] = {}
+#: what a response depends on beyond the request itself: the job store (job routes, and basin
+#: plots read from a job)
+_STATEFUL = r"^/v1/jobs"
+
+
+@pytest.fixture(autouse=True)
+def _responses_of_one_operation():
+    """Each test item (one operation) starts with no stored response: they are not kept."""
+    _RESPONSES.clear()
+    yield
+    _RESPONSES.clear()
+
+
+def _request_key(case) -> str | None:
+    if re.match(_STATEFUL, case.path) or case.method.upper() != "POST":
+        return None
+    if isinstance(case.body, dict) and case.body.get("job_id") is not None:
+        return None
+    kwargs = case.as_transport_kwargs()
+    kwargs["headers"] = {k: v for k, v in (kwargs.get("headers") or {}).items()
+                         if k.lower() != "x-schemathesis-testcaseid"}
+    return json.dumps(kwargs, sort_keys=True, default=repr)
+
+
+def _call(case):
+    key = _request_key(case)
+    if key is None:
+        return case.call()
+    if key not in _RESPONSES:
+        _RESPONSES[key] = case.call()
+    return _RESPONSES[key]
+
+
 def _check(case):
     _scale_work(case)
-    response = case.call()
+    response = _call(case)
     waive = _unequal_columns(case) or _refused_by_contract(response)
     case.validate_response(response, checks=ALL_CHECKS,
                            excluded_checks=[positive_data_acceptance] if waive else None)
