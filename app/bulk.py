@@ -474,3 +474,29 @@ def stream_parts(tbl) -> tuple[list[memoryview], int]:
         w.write_table(tbl)
     return sink.parts, sink.size
 
+
+
+def _drain(sink: _Parts, part: int):
+    parts, sink.parts = sink.parts, []
+    for view in parts:
+        for a in range(0, len(view), part):
+            yield view[a:a + part]
+
+
+def stream_tables(tables, part: int):
+    """An Arrow IPC stream of consecutive tables of one schema, one record batch each, as
+    zero-copy memoryview pieces of at most ``part`` bytes; each table is written as soon as
+    ``tables`` gives it, so the first rows are on the wire while later ones are computed. The
+    rows read back are those of the tables concatenated (tests/test_arrow_batch.py)."""
+    import pyarrow as pa
+
+    sink = _Parts()
+    writer = None
+    for tbl in tables:
+        if writer is None:
+            writer = pa.ipc.new_stream(pa.PythonFile(sink, mode="w"), tbl.schema)
+        writer.write_table(tbl)
+        yield from _drain(sink, part)
+    if writer is not None:
+        writer.close()  # the end-of-stream marker
+        yield from _drain(sink, part)

@@ -326,3 +326,78 @@ def test_stream_parts_are_the_bytes_of_the_stream_without_copying_the_columns():
     data = np.frombuffer(tbl.column("model.delta").chunks[0].buffers()[1], dtype=np.uint8)
     assert any(np.shares_memory(np.frombuffer(p, dtype=np.uint8), data) for p in parts)
     assert read(whole).equals(tbl)
+
+
+def test_large_answers_stream_a_record_batch_per_slice_with_the_unsliced_bits(app_client,
+                                                                            monkeypatch):
+    """Above SLICE_ROWS rows the Arrow answer is one record batch per slice of rows, each sent
+    as it is computed on the thread pool: the rows are those of the unsliced computation (the
+    JSON answer comes from the offload process, whose SLICE_ROWS is the default 131072)."""
+    from app import service
+    from app.settings import Settings
+
+    cols = designs(10_000, seed=15)
+    j = app_client.post("/v1/batch", json={"design_columns": {k: v.tolist() for k, v in
+                                                             cols.items()}})
+    assert j.status_code == 200
+    ref = json_columns(j.json())
+    assert 0 < np.isnan(ref["margin"]).sum() < 10_000
+
+    monkeypatch.setattr(service, "SLICE_ROWS", 1000)
+    a = app_client.post("/v1/batch", content=stream(cols),
+                        headers={"content-type": ARROW, "accept": ARROW})
+    assert a.status_code == 200 and a.headers["content-type"] == ARROW
+    assert "content-length" not in a.headers  # streamed: the length is known only at the end
+    batches = list(pa.ipc.open_stream(a.content))
+    assert [b.num_rows for b in batches] == [1000] * 10
+    tbl = pa.Table.from_batches(batches)
+    assert_same(ref, arrow_columns(tbl))
+    assert tbl.schema.metadata[b"gear_rattle.count"] == b"10000"
+    assert tbl.schema.metadata[b"gear_rattle.version"] == __version__.encode()
+
+    # the sliced in-process JSON path: every array equal to the unsliced one, bit for bit
+    args = service.columns_model("design_columns", cols, Settings())
+    sliced = service.batch_columns(*args)
+    monkeypatch.setattr(service, "SLICE_ROWS", 10**9)
+    whole = service.batch_columns(*args)
+    flat = lambda out: json_columns({"columns": {  # noqa: E731
+        k: ({kk: vv.tolist() for kk, vv in v.items()} if isinstance(v, dict) else v.tolist())
+        for k, v in out["columns"].items()}})
+    assert_same(flat(whole), flat(sliced))
+
+    # a bad row in a late slice: the 422 comes before any byte of the answer, as for JSON
+    bad = {k: v.copy() for k, v in cols.items()}
+    bad["backlash"][9_876] = -1.0
+    monkeypatch.setattr(service, "SLICE_ROWS", 1000)
+    d = json_and_arrow_422(app_client, "design_columns",
+                           {k: v.tolist() for k, v in bad.items()}, bad)
+    assert d[0]["field"] == "design_columns.backlash.9876" and d[0]["value"] == -1.0
+
+
+def test_a_stream_closed_early_cancels_the_slices_not_started(monkeypatch):
+    import threading
+
+    from app import service
+    from app.routes.batch import slice_stream
+    from app.settings import Settings
+
+    gate, compute = threading.Event(), service._slice_columns
+
+    def held(m, r, s):  # every slice but the first waits for the gate
+        if s.start:
+            assert gate.wait(30)
+        return compute(m, r, s)
+
+    monkeypatch.setattr(service, "SLICE_ROWS", 200)
+    monkeypatch.setattr(service, "_slice_columns", held)
+    n, futures = service.column_slices(*service.columns_model(
+        "design_columns", designs(40_000, seed=2), Settings()))
+    assert n == 40_000 and len(futures) == 200
+    it = slice_stream(futures, {"gear_rattle.count": str(n)})
+    first = next(it)
+    assert bytes(first[:4]) == b"\xff\xff\xff\xff"  # an IPC message's continuation marker
+    it.close()  # what Starlette does when the client has gone away
+    gate.set()
+    assert futures[0].done() and not futures[0].cancelled()
+    # at most one slice per pool thread had started; the others never run
+    assert sum(f.cancelled() for f in futures) >= 200 - 1 - service._threads()._max_workers

@@ -12,6 +12,7 @@ import weakref
 from typing import Annotated
 
 import anyio
+import numpy as np
 from fastapi import APIRouter, Depends, Request, Response
 
 from .. import __version__, bulk, service
@@ -26,8 +27,40 @@ def arrow_batch(body: bytes, accept: str | None, settings: Settings) -> Response
     """The whole Arrow-body request (parse, validate, compute, encode): run in a worker thread
     of the server process, never on the event loop."""
     form, arrays, _ = bulk.read_columns(body)
-    out = service.batch_columns(*service.columns_model(form, arrays, settings))
-    return _respond(out, accept, form)
+    m, r = service.columns_model(form, arrays, settings)
+    if bulk.wants_arrow(accept) and np.size(m.delta) > service.SLICE_ROWS:
+        return _arrow_slices(m, r, form)
+    return _respond(service.batch_columns(m, r), accept, form)
+
+
+def _arrow_slices(m, r, form: str) -> Response:
+    """A columnar answer of more than SLICE_ROWS rows as an Arrow stream of one record batch
+    per slice of rows, each sent as soon as the shared thread pool has computed it (chunked
+    transfer encoding: the length is not known before the end), so that computing and
+    sending overlap. The inputs are all validated before the first byte; the computation
+    cannot fail on validated rows (non-finite results are nulls). The pool's threads (one per
+    core) bound the CPU that concurrent large batches take."""
+    from fastapi.responses import StreamingResponse
+
+    n, futures = service.column_slices(m, r)
+    meta = bulk.batch_metadata(__version__, {"analysis": "plc", "count": n, "failed": 0}, form)
+    return StreamingResponse(slice_stream(futures, meta), media_type=bulk.ARROW_STREAM,
+                             headers={"x-gear-rattle-version": __version__, "vary": "accept"})
+
+
+def slice_stream(futures: list, meta: dict[str, str]):
+    """The Arrow stream of the slices' column dicts (futures, in row order) as parts of at most
+    4 PART bytes; iterated in worker threads by Starlette (a sync iterator). Closed early (the
+    client went away), it cancels the slices not yet started."""
+    def tables():
+        for f in futures:
+            yield bulk.columns_table({"columns": f.result()}, meta)
+
+    try:
+        yield from bulk.stream_tables(tables(), 4 * PART)
+    finally:
+        for f in futures:
+            f.cancel()
 
 
 #: Answers longer than this are sent in parts of this size [bytes] (as app/offload.py does).
@@ -76,6 +109,13 @@ def _respond(out: dict, accept: str | None, form: str | None) -> Response:
     return Response(dumps(out), media_type="application/json", headers=headers)
 
 
+async def _whole_body(request: Request) -> bytes:
+    """The request body without the copy ``Request.body`` makes of it (it joins the body the
+    BodyLimitMiddleware already joined with the closing empty part: 72 MB for 10^6 rows)."""
+    parts = [chunk async for chunk in request.stream() if chunk]
+    return parts[0] if len(parts) == 1 else b"".join(parts)
+
+
 class BatchRoute(JSONRoute):
     """:class:`JSONRoute` that also takes an Arrow IPC body (the FastAPI body model is JSON)."""
 
@@ -87,7 +127,7 @@ class BatchRoute(JSONRoute):
                     and bulk.media_type(request.headers.get("content-type")) == bulk.ARROW_STREAM):
                 from .. import offload
 
-                body = await request.body()
+                body = await _whole_body(request)
                 settings = request.app.state.settings
                 accept = request.headers.get("accept")
                 if offload.wanted(request, body, settings):
