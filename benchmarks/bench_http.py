@@ -17,7 +17,11 @@ the end. Figures:
 - POST /v1/batch columnar with 10^6 designs end to end in Apache Arrow IPC (the client builds
   the Arrow stream from numpy arrays, posts it, reads the Arrow answer into numpy arrays; target
   < 1 s) beside the same request in JSON (orjson encode, post, orjson decode, numpy arrays) in
-  the same run, with the ratio and each path's parts (client encode, request, client decode).
+  the same run, with the ratio and each path's parts (client encode, request, client decode);
+  the Arrow request twice: with httpx (the answer read whole, then decoded) and with the
+  standard library's http.client, pyarrow reading the answer's record batches from the socket
+  as the server streams them (answers above 131072 rows are sent one record batch per slice
+  of rows as each is computed, app/routes/batch.py).
   A 10^6-row design_columns body is 72 MB in Arrow (170 MB in JSON), above the default 64 MiB
   GEAR_RATTLE_MAX_BODY_BYTES: the server this script starts gets 512 MiB (--url: set it there);
 - GET /healthz latency (p50, max) on a second connection while one 10^6-row Arrow batch runs
@@ -161,6 +165,61 @@ def arrow_columnar(client: httpx.Client, cols: dict[str, np.ndarray]):
     return (t1 - t0, t2 - t1, t3 - t2), res
 
 
+class _Parts:
+    """A write-only file that keeps what pyarrow's IPC writer gives it (the body buffers are
+    views of the table's arrays): the stream's parts without one copy of the data."""
+
+    closed = False
+
+    def __init__(self) -> None:
+        self.parts: list[memoryview] = []
+        self.size = 0
+
+    def write(self, data) -> int:
+        self.parts.append(memoryview(data).cast("B"))
+        self.size += len(self.parts[-1])
+        return len(self.parts[-1])
+
+    def tell(self) -> int:
+        return self.size
+
+    def flush(self) -> None:
+        pass
+
+    def close(self) -> None:
+        self.closed = True
+
+
+def arrow_columnar_stream(url: str, cols: dict[str, np.ndarray]):
+    """The same Arrow batch from the standard library's http.client: the body sent as the
+    stream's parts (views of the arrays, no copy), the answer read as a stream (pyarrow reads
+    each record batch from the socket as the server sends it, as a client of a streamed Arrow
+    answer would): (encode, request until the headers, read and decode) seconds, columns."""
+    import http.client
+    from urllib.parse import urlsplit
+
+    u = urlsplit(url)
+    conn = http.client.HTTPConnection(u.hostname, u.port, timeout=120)
+    try:
+        t0 = time.perf_counter()
+        tbl = pa.table(cols)  # on the arrays' memory
+        sink = _Parts()
+        with pa.ipc.new_stream(pa.PythonFile(sink, mode="w"), tbl.schema) as w:
+            w.write_table(tbl)  # the stream as views of the arrays, not copied into one buffer
+        t1 = time.perf_counter()
+        conn.request("POST", "/v1/batch", body=sink.parts,
+                     headers={"content-type": ARROW, "accept": ARROW, "content-length": str(sink.size)})
+        r = conn.getresponse()
+        t2 = time.perf_counter()
+        assert r.status == 200, r.read()[:500]
+        out = pa.ipc.open_stream(r).read_all()
+        res = {n: out.column(n).to_numpy(zero_copy_only=False) for n in out.schema.names}
+        t3 = time.perf_counter()
+    finally:
+        conn.close()
+    return (t1 - t0, t2 - t1, t3 - t2), res
+
+
 def json_columnar(client: httpx.Client, cols: dict[str, np.ndarray]):
     """The same batch in JSON: (encode, request, decode) seconds and the columns as numpy."""
     t0 = time.perf_counter()
@@ -251,16 +310,22 @@ def main() -> None:
             n = 1_000_000
             cols = random_designs(n, seed=2)
             arrow_columnar(c, random_designs(10_000))  # warm-up: the first Arrow request
+            arrow_columnar_stream(url, random_designs(10_000))
+            ts, rs = best_of(lambda: arrow_columnar_stream(url, cols), args.repeat)
             ta, ra = best_of(lambda: arrow_columnar(c, cols), args.repeat)
             tj, rj = best_of(lambda: json_columnar(c, cols), max(1, args.repeat - 1))
-            assert list(ra) == list(rj) and all(
-                np.array_equal(ra[k], rj[k], equal_nan=ra[k].dtype.kind == "f") for k in ra)
-            for name, t in (("JSON ", tj), ("Arrow", ta)):
+            for r in (ra, rs):
+                assert list(r) == list(rj) and all(
+                    np.array_equal(r[k], rj[k], equal_nan=r[k].dtype.kind == "f") for k in r)
+            for name, t, parts in (
+                    ("JSON, httpx", tj, "request"), ("Arrow, httpx", ta, "request"),
+                    ("Arrow, http.client, answer read as a stream", ts, "request to the headers")):
                 print(f"  POST /v1/batch columnar 10^6 designs {name}, end to end: {sum(t):.3f} s "
-                      f"(client encode {t[0]:.3f} s, request {t[1]:.3f} s, client decode "
+                      f"(client encode {t[0]:.3f} s, {parts} {t[1]:.3f} s, client read and decode "
                       f"{t[2]:.3f} s), {n / sum(t):.3g} designs/s")
-            print(f"  ratio JSON / Arrow: {sum(tj) / sum(ta):.1f}   (Arrow target < 1 s; the "
-                  "results of both equal, NaN positions included)")
+            print(f"  ratio JSON / Arrow (httpx): {sum(tj) / sum(ta):.1f}, JSON / Arrow (stream): "
+                  f"{sum(tj) / sum(ts):.1f}   (Arrow target < 1 s; the results of all three "
+                  "equal, NaN positions included)")
             (tp, _), lat = healthz_during(url, lambda: arrow_columnar(c, cols))
             print(f"  GET /healthz on a second connection during one 10^6 Arrow batch "
                   f"({sum(tp):.3f} s, the client's polling thread included): {len(lat)} polls, "
