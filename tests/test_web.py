@@ -221,5 +221,179 @@ def test_a_coexisting_pump_shows_both_attractors(live_server):
 
 def test_url_parameters_are_documented_on_the_page(client):
     html = client.get("/").text
-    for key in ("kind", "request", "m_max", "auto=1", "inertia_x", "delta"):
+    for key in ("kind", "request", "m_max", "auto=1", "inertia_x", "delta", "span", "p111=1"):
         assert f"<code>{key}" in html
+
+
+# ---------------------------------------------------------------------------------------------
+# The boundaries panel: nearest events along each parameter from /v1/boundaries, and the margin
+# over a speed range from /v1/envelope
+
+
+def _search_range(parameter: str, value: float, span: float = 10.0) -> list[float]:
+    """The range the page asks for: [value/span, value*span] inside the accepted range."""
+    from solver.boundaries.params import parameter_range
+
+    lo, hi, _ = parameter_range(parameter)
+    return [lo, hi] if value <= 0 else [max(lo, value / span), min(hi, value * span)]
+
+
+def _cell(dom: str, parameter: str, column: str) -> str:
+    row = re.search(rf'<tr id="bnd-{parameter}"[^>]*data-state="(\w+)"[^>]*>(.*)', dom, re.S)
+    assert row, f"no boundaries row for {parameter}"
+    assert row.group(1) == "done", (parameter, row.group(1), row.group(2)[:600])
+    cell = re.search(rf'<td class="{column}">(.*?)</td>', row.group(2), re.S)
+    assert cell, (parameter, column)
+    return cell.group(1)
+
+
+def _span(cell: str, cls: str) -> str:
+    m = re.search(rf'<span class="{cls}">([^<]*)</span>', cell)
+    assert m, (cls, cell)
+    return m.group(1)
+
+
+OTHER = {"silent": "rattle", "rattle": "silent", "exists": "gone", "gone": "exists",
+         "admissible": "inadmissible", "inadmissible": "admissible", "stable": "unstable",
+         "unstable": "stable"}
+
+
+def _what(e: dict, column: str) -> str:
+    """The page's line for one event (orbit, kind, face, the state on the far side)."""
+    orbit = "PLC (silent state)" if e["orbit"] == "PLC" else \
+        f'P({e["m"]},1,0) {"in" if e["phase"] == "in" else "out of"} phase' \
+        if e["orbit"] == "P(m,1,0)" else f'P(1,1,1) #{e["index"]}'
+    kind = {"plc": "margin = 1", "existence": "existence fold", "admissibility": "admissibility",
+            "period_doubling": "period doubling", "fold": "fold (multiplier +1)",
+            "torus": "torus"}[e["kind"]]
+    if e["face"]:
+        kind += f' ({e["face"]} face)'
+    state = f'{e["becomes"]} above' if column == "above" else f'{OTHER[e["becomes"]]} below'
+    return f"{orbit}: {kind}, {state}"
+
+
+def _with_unit(text: str, unit: str) -> float:
+    if unit == "-":
+        return float(text)
+    number, shown = text.split(" ", 1)
+    assert shown == unit, (text, unit)
+    return float(number)
+
+
+def _check_nearest(dom: str, answer: dict) -> int:
+    """The panel's nearest events below and above equal the API's (the nearest one's value and
+    relative change, and every event within 1e-6 relative of it), and the full list."""
+    p, v, unit = answer["parameter"], answer["value"], answer["unit"]
+    assert _with_unit(_cell(dom, p, "own"), unit) == pytest.approx(v, rel=1e-3)
+    found = 0
+    for column, events in (("below", [e for e in answer["events"] if e["value"] < v][::-1]),
+                           ("above", [e for e in answer["events"] if e["value"] > v])):
+        cell = _cell(dom, p, column)
+        if not events:
+            assert _span(cell, "ev-none") == "none in range", (p, column, cell)
+            continue
+        e = events[0]
+        found += 1
+        assert _with_unit(_span(cell, "ev-value"), unit) == pytest.approx(e["value"], rel=1e-3)
+        change = _span(cell, "ev-dist")
+        assert change.endswith(" %")
+        assert float(change[:-2]) == pytest.approx(100 * (e["value"] - v) / v, rel=5e-3, abs=0.05)
+        assert (change[0] == "+") is (column == "above")
+        here = [x for x in events if abs(x["value"] - e["value"]) <= 1e-6 * abs(e["value"])]
+        shown = re.findall(r'<span class="ev-what">([^<]*)</span>', cell)
+        assert shown == [_what(x, column) for x in here], (p, column)
+    # every event is in the <details> list, in the API's order
+    listed = re.findall(r"<tr><td>([^<]+)</td>", _cell_details(dom, p))
+    assert [_with_unit(t, unit) for t in listed] == pytest.approx(
+        [e["value"] for e in answer["events"]], rel=1e-3)
+    return found
+
+
+def _cell_details(dom: str, parameter: str) -> str:
+    row = dom[dom.index(f'<tr id="bnd-{parameter}"'):]
+    return row[row.index('<details class="all-events"'):row.index("</details>")]
+
+
+def _boundaries(live_server, pump: dict, parameters, m_max: int) -> list[dict]:
+    key = "design" if "design" in pump else "model"
+    out = []
+    with httpx.Client(timeout=60) as c:
+        for p in parameters:
+            body = {**pump, "parameter": p, "range": _search_range(p, pump[key][p]),
+                    "m_max": m_max, "p111": False}
+            r = c.post(f"{live_server}/v1/boundaries", json=body)
+            assert r.status_code == 200, r.text
+            out.append(r.json())
+    return out
+
+
+@needs_chromium
+def test_boundaries_panel_of_a_design_equals_the_api(live_server, design, tmp_path):
+    params = ["eccentricity", "speed_rpm", "backlash", "mesh_stiffness", "inertia_x",
+              "inertia_y", "damping_x", "damping_y", "pitch_radius"]
+    answers = _boundaries(live_server, {"design": design}, params, m_max=3)
+    query = "&".join(f"{k}={v!r}" for k, v in design.items())
+    dom = chromium(f"{live_server}/?auto=1&kind=design&m_max=3&{query}", "--dump-dom",
+                   budget_ms=90000).stdout
+    assert re.search(r'<body[^>]*data-state="done"', dom), _text(dom, "status")
+    assert re.search(r'<section id="boundaries" data-state="done"', dom)  # shown, not hidden
+    assert re.findall(r'<tr id="bnd-(\w+)"', dom) == params
+    found = sum(_check_nearest(dom, a) for a in answers)
+    assert found >= 8  # the example design has events on both sides of most parameters
+    assert "P(m,1,0) with m ≤ 3" in _text(dom, "bnd-what")
+    # the margin over speed_rpm/10 .. speed_rpm*10 from /v1/envelope, and its plot
+    n = design["speed_rpm"]
+    env = httpx.post(f"{live_server}/v1/envelope", json={
+        "design": design, "speed_rpm": [n / 10, n * 10], "drag_law": {"exponent": 0.0},
+        "points": 0}, timeout=60).json()
+    worst = re.match(r"worst margin (\S+) at (\S+) rpm \(eccentricity_crit (\S+) m\)$",
+                     _text(dom, "env-worst"))
+    assert worst, _text(dom, "env-worst")
+    assert [float(x) for x in worst.groups()] == pytest.approx(
+        [env["worst"]["margin"], env["worst"]["speed_rpm"], env["worst"]["eccentricity_crit"]],
+        rel=1e-3)
+    rattle = _text(dom, "env-rattle")
+    assert not env["silent_everywhere"] and rattle.startswith("rattle speeds [rpm]: ")
+    shown = [[float(x) for x in iv.split("–")] for iv in rattle.split(": ")[1].split(", ")]
+    assert np.allclose(shown, env["rattle_speeds"], rtol=1e-4, atol=0)
+    assert re.search(r'<img id="plot-envelope"[^>]*data-state="done"', dom)
+
+
+@needs_chromium
+def test_boundaries_panel_of_a_model(live_server):
+    params = ["epsilon", "kappa", "beta", "delta"]
+    answers = _boundaries(live_server, {"model": MODEL}, params, m_max=2)
+    query = "&".join(f"{k}={v!r}" for k, v in MODEL.items())
+    dom = dump_dom(f"{live_server}/?auto=1&kind=model&m_max=2&{query}")
+    assert re.search(r'<body[^>]*data-state="done"', dom), _text(dom, "status")
+    assert re.findall(r'<tr id="bnd-(\w+)"', dom) == params
+    assert sum(_check_nearest(dom, a) for a in answers) >= 4
+    assert re.search(r'<div id="envelope" hidden', dom)  # a model has no speed to move
+
+
+@needs_chromium
+def test_boundaries_panel_shows_a_422_as_text(live_server):
+    """span = 1 asks for [value, value]: every row shows the API's 422, the rest of the page
+    (verdict, plots) is intact."""
+    query = "&".join(f"{k}={v!r}" for k, v in MODEL.items())
+    dom = dump_dom(f"{live_server}/?auto=1&kind=model&m_max=2&span=1&{query}")
+    assert re.search(r'<body[^>]*data-state="done"', dom), _text(dom, "status")
+    assert _text(dom, "verdict") in ("silent", "coexisting", "rattle")
+    for p in ("epsilon", "kappa", "beta", "delta"):
+        row = re.search(rf'<tr id="bnd-{p}"[^>]*data-state="error".*?'
+                        r'<td class="state error">([^<]*)</td>', dom, re.S)
+        assert row, p
+        assert row.group(1).startswith("422: range = [") and \
+            row.group(1).endswith("must be increasing: range[0] &lt; range[1]"), row.group(1)
+
+
+def test_the_pages_parameter_ranges_are_the_solvers():
+    from pathlib import Path
+
+    from solver.boundaries.params import DESIGN_RANGE, MODEL_RANGE
+
+    js = (Path(__file__).resolve().parent.parent / "app/static/app.js").read_text()
+    block = re.search(r"const RANGE = \{(.*?)\};", js, re.S).group(1)
+    page = {k: [float(a), float(b)] for k, a, b in
+            re.findall(r"(\w+): \[([-\d.e]+), ([-\d.e]+)\]", block)}
+    assert page == {k: list(v) for k, v in {**DESIGN_RANGE, **MODEL_RANGE}.items()}
