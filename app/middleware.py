@@ -7,7 +7,7 @@ as long as their request runs (reading, then processing); a large body that find
 taken waits up to ``large_wait`` seconds without being read (the server's flow control keeps
 it in the client's socket), then gets a 429 with Retry-After. A body whose parts stop arriving
 for ``idle_timeout`` seconds, or which takes longer than ``read_timeout`` seconds in all, gets a
-408: a client that declares 64 MB and stalls holds nothing for long.
+408: a client that declares 80 MB and stalls holds nothing for long.
 """
 
 from __future__ import annotations

@@ -25,8 +25,9 @@ class Settings(BaseSettings):
     host: str = Field("127.0.0.1", description="Interface `gear-rattle serve` binds to.")
     port: int = Field(8000, ge=1, le=65535, description="TCP port of `gear-rattle serve`.")
     max_body_bytes: int = Field(
-        64 * 1024 * 1024, ge=1024,
-        description="Largest accepted request body [bytes]; larger bodies get 413.")
+        80 * 1024 * 1024, ge=1024,
+        description="Largest accepted request body [bytes]; larger bodies get 413. The default "
+                    "takes a 10^6-row design_columns Arrow stream (72 MB), the columnar row cap.")
     max_batch_items: int = Field(
         10_000, ge=1, description="Most items in one POST /v1/batch `items` list.")
     max_batch_orbit_items: int = Field(
