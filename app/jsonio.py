@@ -67,6 +67,15 @@ def _is_json(request: Request) -> bool:
 
 
 class JSONRequest(Request):
+    async def body(self) -> bytes:
+        """The body as the server gave it when it came in one part (BodyLimitMiddleware gives
+        it so): ``Request.body`` joins it with the stream's closing empty part, a copy (72 MB
+        for a 10^6-row Arrow batch) made on the event loop."""
+        if not hasattr(self, "_body"):
+            parts = [chunk async for chunk in self.stream() if chunk]
+            self._body = parts[0] if len(parts) == 1 else b"".join(parts)
+        return self._body
+
     async def json(self) -> Any:
         if not hasattr(self, "_json"):
             self._json = loads(await self.body())

@@ -21,6 +21,9 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from .errors import detail, error_body
 from .jsonio import dumps
 
+#: Bodies at least this long [bytes] are joined off the event loop.
+JOIN_IN_THREAD = 1 << 20
+
 
 class BodyLimitMiddleware:
     """Reject bodies larger than ``max_bytes`` with 413 before the app parses anything.
@@ -150,14 +153,22 @@ class BodyLimitMiddleware:
                 self._give_back()
 
     async def _run(self, scope: Scope, receive: Receive, send: Send, chunks: list) -> None:
-
+        # A body of a MiB or more is joined in a worker thread: bytes.join releases the GIL for
+        # such sizes, and 72 MB of fresh pages take the event loop 70 ms otherwise.
+        if len(chunks) == 1:
+            body = chunks[0]
+        elif sum(map(len, chunks)) >= JOIN_IN_THREAD:
+            body = await asyncio.get_running_loop().run_in_executor(None, b"".join, chunks)
+        else:
+            body = b"".join(chunks)
+        del chunks[:]
         replayed = False
 
         async def replay() -> Message:
             nonlocal replayed
             if not replayed:
                 replayed = True
-                return {"type": "http.request", "body": b"".join(chunks), "more_body": False}
+                return {"type": "http.request", "body": body, "more_body": False}
             return await receive()
 
         await self.app(scope, replay, send)

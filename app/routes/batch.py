@@ -16,7 +16,7 @@ import numpy as np
 from fastapi import APIRouter, Depends, Request, Response
 
 from .. import __version__, bulk, service
-from ..jsonio import JSONRoute, dumps
+from ..jsonio import JSONRequest, JSONRoute, dumps
 from ..schemas import ERROR_RESPONSES, BatchRequest, BatchResponse
 from ..settings import Settings, get_settings
 
@@ -109,13 +109,6 @@ def _respond(out: dict, accept: str | None, form: str | None) -> Response:
     return Response(dumps(out), media_type="application/json", headers=headers)
 
 
-async def _whole_body(request: Request) -> bytes:
-    """The request body without the copy ``Request.body`` makes of it (it joins the body the
-    BodyLimitMiddleware already joined with the closing empty part: 72 MB for 10^6 rows)."""
-    parts = [chunk async for chunk in request.stream() if chunk]
-    return parts[0] if len(parts) == 1 else b"".join(parts)
-
-
 class BatchRoute(JSONRoute):
     """:class:`JSONRoute` that also takes an Arrow IPC body (the FastAPI body model is JSON)."""
 
@@ -127,7 +120,7 @@ class BatchRoute(JSONRoute):
                     and bulk.media_type(request.headers.get("content-type")) == bulk.ARROW_STREAM):
                 from .. import offload
 
-                body = await _whole_body(request)
+                body = await JSONRequest(request.scope, request.receive).body()
                 settings = request.app.state.settings
                 accept = request.headers.get("accept")
                 if offload.wanted(request, body, settings):
