@@ -309,6 +309,21 @@ def _check_nearest(dom: str, answer: dict) -> int:
     return found
 
 
+def _check_margins(dom: str, report: dict, parameters) -> None:
+    """The margins column shows the report's own margin sentences, down then up."""
+    import html
+
+    for p in parameters:
+        cell = _cell(dom, p, "margins")
+        for d in ("down", "up"):
+            g = next(g for g in report["margins"] if g["parameter"] == p and g["direction"] == d)
+            if g["event"] is None:  # the report found none in its range: one short line
+                assert f'<span class="margin-{d} ev-none" title="{html.escape(g["text"])}">' \
+                    f"{d}: none in range</span>" in cell, (p, d, cell)
+            else:
+                assert html.unescape(_span(cell, f"margin-{d}")) == g["text"], (p, d)
+
+
 def _cell_details(dom: str, parameter: str) -> str:
     row = dom[dom.index(f'<tr id="bnd-{parameter}"'):]
     return row[row.index('<details class="all-events"'):row.index("</details>")]
@@ -340,6 +355,9 @@ def test_boundaries_panel_of_a_design_equals_the_api(live_server, design, tmp_pa
     assert re.findall(r'<tr id="bnd-(\w+)"', dom) == params
     found = sum(_check_nearest(dom, a) for a in answers)
     assert found >= 8  # the example design has events on both sides of most parameters
+    report = httpx.post(f"{live_server}/v1/report", json={"design": design, "m_max": 3},
+                        timeout=60).json()
+    _check_margins(dom, report, params)
     assert "P(m,1,0) with m ≤ 3" in _text(dom, "bnd-what")
     # the margin over speed_rpm/10 .. speed_rpm*10 from /v1/envelope, and its plot
     n = design["speed_rpm"]
@@ -368,6 +386,9 @@ def test_boundaries_panel_of_a_model(live_server):
     assert re.search(r'<body[^>]*data-state="done"', dom), _text(dom, "status")
     assert re.findall(r'<tr id="bnd-(\w+)"', dom) == params
     assert sum(_check_nearest(dom, a) for a in answers) >= 4
+    report = httpx.post(f"{live_server}/v1/report", json={"model": MODEL, "m_max": 2},
+                        timeout=60).json()
+    _check_margins(dom, report, params)
     assert re.search(r'<div id="envelope" hidden', dom)  # a model has no speed to move
 
 

@@ -421,7 +421,7 @@ async function boundaryRow(tr, pump, parameter, value, opts) {
   all.replaceChildren(details);
   state.className = "state";
   state.textContent = {
-    complete: "with P(1,1,1)", skipped: "P(1,1,1) not searched",
+    complete: "with P(1,1,1)", skipped: "no P(1,1,1)",
     budget: "P(1,1,1) left out: its search did not fit the request's compute budget",
   }[d.p111_status];
   tr.dataset.state = "done";
@@ -436,8 +436,10 @@ async function envelopeInto(pump) {
   out.className = "";
   out.textContent = "computing…";
   $("envelope").dataset.state = "busy";
+  const generation = ++envelopeGeneration;
   const plot = plotInto($("plot-envelope"), "/v1/plots/envelope", body);
   const r = await postJSONStatus("/v1/envelope", { ...body, points: 0 });
+  if (generation !== envelopeGeneration) return;
   if (!r.ok) {
     out.className = "error";
     out.textContent = r.message;
@@ -452,10 +454,11 @@ async function envelopeInto(pump) {
         : `rattle speeds [rpm]: ${rattle}`), ".");
   }
   await plot;
-  $("envelope").dataset.state = r.ok ? "done" : "error";
+  if (generation === envelopeGeneration) $("envelope").dataset.state = r.ok ? "done" : "error";
 }
 
 let lastPump = null;
+let envelopeGeneration = 0;  // a newer envelope request makes older answers stale
 
 async function boundariesPanel(req, report) {
   const k = req.design ? "design" : "model";
@@ -472,12 +475,24 @@ async function boundariesPanel(req, report) {
   tbody.replaceChildren();
   panel.dataset.state = "busy";
   const jobs = [];
+  let jobsRow = null;  // this call's first row: gone from the table when a newer call redrew it
   for (const p of BOUNDARY_PARAMETERS[k]) {
     const tr = el("tr", { id: `bnd-${p}`, "data-parameter": p });
+    const margins = el("td", { class: "margins" });
+    // the report's own margins: the nearest boundary that changes what the pump can do
+    for (const dir of ["down", "up"]) {
+      const g = (report.margins || []).find((x) => x.parameter === p && x.direction === dir);
+      if (!g) continue;
+      if (margins.childNodes.length) margins.append(el("br"));
+      // a margin without a boundary in its searched range (the same factor 10) is one line
+      margins.append(g.event ? el("span", { class: `margin-${dir}` }, g.text)
+        : el("span", { class: `margin-${dir} ev-none`, title: g.text }, `${dir}: none in range`));
+    }
     tr.append(el("th", {}, p), el("td", { class: "own" }, fmtv(req[k][p])),
-      el("td", { class: "below" }), el("td", { class: "above" }), el("td", { class: "all" }),
-      el("td", { class: "state" }));
+      el("td", { class: "below" }), el("td", { class: "above" }), margins,
+      el("td", { class: "all" }), el("td", { class: "state" }));
     tbody.append(tr);
+    jobsRow = jobsRow || tr;
     // all rows at once: the panel fills as the answers come
     jobs.push(boundaryRow(tr, pump, p, req[k][p], opts));
   }
@@ -489,7 +504,7 @@ async function boundariesPanel(req, report) {
     jobs.push(envelopeInto(pump));
   }
   await Promise.all(jobs);
-  panel.dataset.state = "done";
+  if (tbody.contains(jobsRow)) panel.dataset.state = "done";
 }
 
 function initBoundaries() {
@@ -497,9 +512,9 @@ function initBoundaries() {
   if (params.has("span")) $("bnd-span").value = params.get("span");
   if (params.get("p111") === "1") $("bnd-p111").checked = true;
   window.gearRattle.addPanel(boundariesPanel);
-  $("bnd-redo").addEventListener("click", () => {
-    if (lastPump) boundariesPanel(lastPump.req, lastPump.report);
-  });
+  const redo = () => { if (lastPump) boundariesPanel(lastPump.req, lastPump.report); };
+  $("bnd-redo").addEventListener("click", redo);
+  $("bnd-p111").addEventListener("change", redo);
   $("env-redo").addEventListener("click", () => {
     if (lastPump && lastPump.req.design) envelopeInto({ design: lastPump.req.design });
   });
