@@ -16,11 +16,14 @@ the rule:
 - a 413 from a size limit the deployment configures (items per job);
 - a columnar batch whose columns have unequal lengths (tested in test_app_batch.py).
 
-Runs are derandomised (the same cases every run) and bounded in time (about 2 minutes on two
-cores): the fast operations get 40 generated examples; rattle, report and optimisation (0.1-5 s
-a call) 3; simulation, plots and jobs 5 each beside their explicit cases. The schemas of the
-last three admit requests that legitimately compute for seconds (10^5 periods, 2400 px
-figures, 40000-start basin jobs), so this file bounds their work in two documented ways:
+Runs are derandomised (the same cases every run) and bounded in time (about 5.5 minutes on one
+core, 7 before the memo and the budgets below; about 9700 cases, 1200 of them answered 2xx after
+computing): the fast operations get 40 generated examples; rattle, report, optimisation,
+simulation and plots 3; the jobs their explicit cases only. Nearly all of the time is the
+coverage phase's schema-valid cases of the plots: a figure costs about 0.3 s to draw beside its
+computation. The schemas of simulation, plots and jobs admit requests that legitimately compute
+for seconds (10^5 periods, 2400 px figures, 40000-start basin jobs), so this file bounds their
+work in two documented ways:
 
 - ``_scale_work`` scales the work-size fields of a request down before it is sent (the
   ``SCALED`` table: revolutions, samples, grid sizes, image width, sweep points, job items,
