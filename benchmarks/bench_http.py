@@ -24,7 +24,7 @@ the end. Figures:
   of rows as each is computed, app/routes/batch.py).
   A 10^6-row design_columns body is 72 MB in Arrow (170 MB in JSON), above the default 64 MiB
   GEAR_RATTLE_MAX_BODY_BYTES: the server this script starts gets 512 MiB (--url: set it there);
-- GET /healthz latency (p50, max) on a second connection while one 10^6-row Arrow batch runs
+- GET /healthz latency (p50, max) from another process while one 10^6-row Arrow batch runs
   (it is computed in a thread of the server process: the event loop must stay responsive).
 """
 
@@ -239,29 +239,42 @@ def json_columnar(client: httpx.Client, cols: dict[str, np.ndarray]):
     return (t1 - t0, t2 - t1, t3 - t2), res
 
 
+_POLLER = """
+import http.client, json, sys, time, urllib.parse
+u = urllib.parse.urlsplit(sys.argv[1])
+c = http.client.HTTPConnection(u.hostname, u.port, timeout=60)
+lat = []
+print("ready", flush=True)
+while not lat or time.monotonic() < stop:
+    if not lat:
+        stop = time.monotonic() + float(sys.stdin.readline())
+    t = time.perf_counter()
+    c.request("GET", "/healthz")
+    c.getresponse().read()
+    lat.append(time.perf_counter() - t)
+    time.sleep(0.005)
+print(json.dumps(lat))
+"""
+
+
 def healthz_during(url: str, fn):
-    """fn() while a second connection polls GET /healthz (every ~5 ms): fn's result and the
-    polls' latencies [s] (the event loop's responsiveness during a large request)."""
-    import threading
-
-    lat: list[float] = []
-    done = threading.Event()
-
-    def poll() -> None:
-        with httpx.Client(base_url=url, timeout=60) as h:
-            while not done.is_set():
-                t = time.perf_counter()
-                h.get("/healthz")
-                lat.append(time.perf_counter() - t)
-                time.sleep(0.005)
-
-    th = threading.Thread(target=poll)
-    th.start()
+    """fn() while another process polls GET /healthz on its own connection (every ~5 ms, for
+    as long as fn took in a first run): fn's result and the polls' latencies [s], the event
+    loop's responsiveness during a large request (a poller thread in this process would also
+    measure this process's own GIL, held by the client's decoding)."""
+    t = time.perf_counter()
+    fn()
+    took = time.perf_counter() - t
+    p = subprocess.Popen([sys.executable, "-c", _POLLER, url], stdin=subprocess.PIPE,
+                         stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "ready"
+    p.stdin.write(f"{took}\n")
+    p.stdin.flush()
     try:
-        return fn(), lat
+        out = fn()
     finally:
-        done.set()
-        th.join()
+        lat = orjson.loads(p.communicate(timeout=120)[0])
+    return out, lat
 
 
 def best_of(fn, repeat: int):
@@ -327,8 +340,8 @@ def main() -> None:
                   f"{sum(tj) / sum(ts):.1f}   (Arrow target < 1 s; the results of all three "
                   "equal, NaN positions included)")
             (tp, _), lat = healthz_during(url, lambda: arrow_columnar(c, cols))
-            print(f"  GET /healthz on a second connection during one 10^6 Arrow batch "
-                  f"({sum(tp):.3f} s, the client's polling thread included): {len(lat)} polls, "
+            print(f"  GET /healthz from another process during one 10^6 Arrow batch "
+                  f"({sum(tp):.3f} s): {len(lat)} polls, "
                   f"p50 {statistics.median(lat) * 1e3:.1f} ms, max {max(lat) * 1e3:.1f} ms")
     finally:
         if proc is not None:
