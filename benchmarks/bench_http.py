@@ -278,8 +278,16 @@ def healthz_during(url: str, fn):
 
 
 def best_of(fn, repeat: int):
-    runs = [fn() for _ in range(repeat)]
-    return min(runs, key=lambda x: sum(x[0]))
+    """The fastest of ``repeat`` runs of fn() -> (times, result). Only the best run's result is
+    kept: holding every 10^6-row answer (163 MB each) made each later run's decoding fault in
+    fresh memory for pyarrow's pool, 0.2-0.4 s more than a client that drops its last answer."""
+    best = None
+    for _ in range(repeat):
+        run = fn()
+        if best is None or sum(run[0]) < sum(best[0]):
+            best = run
+        del run
+    return best
 
 
 def main() -> None:
