@@ -433,7 +433,7 @@ def stream_bytes(tbl) -> memoryview:
     return memoryview(out)
 
 
-class _Parts:
+class Parts:
     """A write-only file for pa.PythonFile that keeps what it is given: pyarrow hands the
     IPC writer's body buffers over as they are (views of the table's own memory), so the
     stream is collected without copying its data."""
@@ -469,14 +469,14 @@ def stream_parts(tbl) -> tuple[list[memoryview], int]:
     views of ``tbl``'s memory, not copied (163 MB for 10^6 rows: 0.2 s saved)."""
     import pyarrow as pa
 
-    sink = _Parts()
+    sink = Parts()
     with pa.ipc.new_stream(pa.PythonFile(sink, mode="w"), tbl.schema) as w:
         w.write_table(tbl)
     return sink.parts, sink.size
 
 
 
-def _drain(sink: _Parts, part: int):
+def _drain(sink: Parts, part: int):
     parts, sink.parts = sink.parts, []
     for view in parts:
         for a in range(0, len(view), part):
@@ -490,7 +490,7 @@ def stream_tables(tables, part: int):
     rows read back are those of the tables concatenated (tests/test_arrow_batch.py)."""
     import pyarrow as pa
 
-    sink = _Parts()
+    sink = Parts()
     writer = None
     for tbl in tables:
         if writer is None:

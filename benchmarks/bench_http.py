@@ -44,6 +44,9 @@ import numpy as np
 import orjson
 import pyarrow as pa
 
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
+from app.bulk import Parts  # noqa: E402  (the server's zero-copy IPC sink, reused here)
+
 REPO = Path(__file__).resolve().parent.parent
 DESIGN = {"inertia_x": 0.06, "inertia_y": 0.04, "damping_x": 2.5e-4, "damping_y": 2.5e-4,
           "mesh_stiffness": 5.0e7, "pitch_radius": 0.05, "backlash": 2.0e-5,
@@ -165,31 +168,6 @@ def arrow_columnar(client: httpx.Client, cols: dict[str, np.ndarray]):
     return (t1 - t0, t2 - t1, t3 - t2), res
 
 
-class _Parts:
-    """A write-only file that keeps what pyarrow's IPC writer gives it (the body buffers are
-    views of the table's arrays): the stream's parts without one copy of the data."""
-
-    closed = False
-
-    def __init__(self) -> None:
-        self.parts: list[memoryview] = []
-        self.size = 0
-
-    def write(self, data) -> int:
-        self.parts.append(memoryview(data).cast("B"))
-        self.size += len(self.parts[-1])
-        return len(self.parts[-1])
-
-    def tell(self) -> int:
-        return self.size
-
-    def flush(self) -> None:
-        pass
-
-    def close(self) -> None:
-        self.closed = True
-
-
 def arrow_columnar_stream(url: str, cols: dict[str, np.ndarray]):
     """The same Arrow batch from the standard library's http.client: the body sent as the
     stream's parts (views of the arrays, no copy), the answer read as a stream (pyarrow reads
@@ -203,7 +181,7 @@ def arrow_columnar_stream(url: str, cols: dict[str, np.ndarray]):
     try:
         t0 = time.perf_counter()
         tbl = pa.table(cols)  # on the arrays' memory
-        sink = _Parts()
+        sink = Parts()
         with pa.ipc.new_stream(pa.PythonFile(sink, mode="w"), tbl.schema) as w:
             w.write_table(tbl)  # the stream as views of the arrays, not copied into one buffer
         t1 = time.perf_counter()
