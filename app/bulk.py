@@ -475,12 +475,16 @@ def stream_parts(tbl) -> tuple[list[memoryview], int]:
     return sink.parts, sink.size
 
 
-
-def _drain(sink: Parts, part: int):
-    parts, sink.parts = sink.parts, []
-    for view in parts:
+def pieces(views, part: int):
+    """The memoryviews ``views`` cut into zero-copy pieces of at most ``part`` bytes, in order."""
+    for view in views:
         for a in range(0, len(view), part):
             yield view[a:a + part]
+
+
+def _drain(sink: Parts, part: int):
+    views, sink.parts = sink.parts, []
+    yield from pieces(views, part)
 
 
 def stream_tables(tables, part: int):

@@ -553,7 +553,7 @@ def columns_model(name: str, data: dict, settings: Settings) -> tuple[Model, np.
 #: A columnar batch is computed in slices of this many rows, on the cores at once: numpy's
 #: loops release the GIL, and 1 MB temporaries stay in cache instead of faulting in fresh
 #: pages (10^6 rows: 0.15-0.2 s instead of 0.3-0.45 s, benchmarks/bench_http.py). Every row's
-#: arithmetic is elementwise, so its bits do not depend on the slicing (tests/test_app_batch.py).
+#: arithmetic is elementwise, so its bits do not depend on the slicing (tests/test_arrow_batch.py).
 SLICE_ROWS = 1 << 17
 _pool: dict = {}  # process id -> its pool (a forked child's copy has no threads: a new one)
 
@@ -566,13 +566,14 @@ def _threads():
     if pid not in _pool:
         from concurrent.futures import ThreadPoolExecutor
 
+        cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
         _pool.clear()
-        _pool[pid] = ThreadPoolExecutor(max(1, os.cpu_count() or 1), "gear-rattle-batch")
+        _pool[pid] = ThreadPoolExecutor(max(1, cores or 1), "gear-rattle-batch")
     return _pool[pid]
 
 
 def _slice_columns(m: Model, r: np.ndarray | None, s: slice) -> dict:
-    sub = Model(**{f: getattr(m, f)[s] for f in MODEL_FIELDS})
+    sub = m if s == slice(None) else Model(**{f: getattr(m, f)[s] for f in MODEL_FIELDS})
     cols = plc_columns(_analyse_plc(sub), sub, None if r is None else r[s])
     if r is None:
         del cols["eccentricity_crit"]
@@ -589,24 +590,25 @@ def column_slices(m: Model, r: np.ndarray | None) -> tuple[int, list]:
     """The rows of :func:`columns_model`'s result and futures of the output column dicts
     (``plc_columns`` shape; ``reduction`` a numpy str array) of its consecutive slices of
     SLICE_ROWS rows, all submitted to the shared thread pool at once (the Arrow answer
-    streams each slice as it is done: app/routes/batch.py)."""
+    streams each slice as it is done: app/routes/batch.py). Columns are 1-d (columns_model)."""
     m = m.broadcast()
     n = int(np.size(m.delta))
-    if np.ndim(m.delta) != 1:
-        m = Model(**{f: np.ravel(getattr(m, f)) for f in MODEL_FIELDS})
-        r = None if r is None else np.ravel(r)
     pool = _threads()
     return n, [pool.submit(_slice_columns, m, r, slice(a, min(a + SLICE_ROWS, n)))
-               for a in range(0, max(n, 1), SLICE_ROWS)]
+               for a in range(0, n, SLICE_ROWS)]
 
 
 def batch_columns(m: Model, r: np.ndarray | None) -> dict:
     """The columnar batch response (numpy arrays; ``reduction`` a numpy str array) of
     :func:`columns_model`'s result: shared by the JSON and the Arrow paths (app/bulk.py).
-    More than SLICE_ROWS rows are computed in slices of SLICE_ROWS rows on a thread pool."""
-    n, futures = column_slices(m, r)
-    parts = [f.result() for f in futures]
-    cols = parts[0] if len(parts) == 1 else _join(parts)
+    More than SLICE_ROWS rows are computed in slices of SLICE_ROWS rows on a thread pool;
+    fewer in this thread, in one piece."""
+    m = m.broadcast()
+    n = int(np.size(m.delta))
+    if n <= SLICE_ROWS:
+        cols = _slice_columns(m, r, slice(None))
+    else:
+        cols = _join([f.result() for f in column_slices(m, r)[1]])
     return {"analysis": "plc", "count": n, "failed": 0, "results": None, "columns": cols}
 
 

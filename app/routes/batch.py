@@ -85,9 +85,8 @@ def _in_parts(parts: list[memoryview], size: int, headers: dict, media_type: str
     from fastapi.responses import StreamingResponse
 
     async def chunks():
-        for view in parts:
-            for a in range(0, len(view), PART):
-                yield view[a:a + PART]
+        for piece in bulk.pieces(parts, PART):
+            yield piece
 
     return StreamingResponse(chunks(), media_type=media_type,
                              headers={**headers, "content-length": str(size)})
